@@ -1,0 +1,108 @@
+cmake_minimum_required(VERSION 3.20)
+project(donut-tui VERSION 0.1.0 DESCRIPTION "A lit, spinning ASCII torus you steer from the keyboard"
+        LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DONUT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(DONUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DONUT_BUILD_TESTS "Build the tests" ON)
+option(DONUT_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+
+include(GNUInstallDirs)
+include(cmake/CompilerWarnings.cmake)
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Everything compiles with the same standard, warnings and sanitizers.
+add_library(donut_project_options INTERFACE)
+target_compile_features(donut_project_options INTERFACE cxx_std_20)
+donut_set_warnings(donut_project_options)
+if(DONUT_SANITIZE)
+  target_compile_options(donut_project_options INTERFACE -fsanitize=address,undefined
+                                                         -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(donut_project_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(CLI11 CONFIG REQUIRED)
+set(CURSES_NEED_NCURSES TRUE)
+set(CURSES_NEED_WIDE TRUE)
+find_package(Curses REQUIRED)
+add_library(donut_ncursesw INTERFACE)
+target_include_directories(donut_ncursesw INTERFACE ${CURSES_INCLUDE_DIRS})
+target_link_libraries(donut_ncursesw INTERFACE ${CURSES_LIBRARIES})
+target_compile_definitions(donut_ncursesw INTERFACE NCURSES_WIDECHAR=1 _XOPEN_SOURCE_EXTENDED=1)
+
+set(DONUT_INSTALLED_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/donut-tui")
+set(DONUT_GENERATED_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated")
+configure_file(include/donut/version.hpp.in "${DONUT_GENERATED_DIR}/donut/version.hpp" @ONLY)
+configure_file(include/donut/install_paths.hpp.in "${DONUT_GENERATED_DIR}/donut/install_paths.hpp"
+               @ONLY)
+
+# The core: geometry, transform, model, rasterizer, ramps, keys, options. No curses in it.
+add_library(donut_core STATIC
+  src/core/angles.cpp
+  src/core/assets.cpp
+  src/core/frame_renderer.cpp
+  src/core/headless.cpp
+  src/core/keys.cpp
+  src/core/model.cpp
+  src/core/options.cpp
+  src/core/projection.cpp
+  src/core/ramp.cpp
+  src/core/raster.cpp
+  src/core/rasterizer.cpp
+  src/core/rotation.cpp
+  src/core/sampling.cpp
+  src/core/startup.cpp
+  src/core/status_line.cpp
+  src/core/text_file.cpp
+  src/core/text_frame.cpp
+  src/core/torus.cpp)
+target_include_directories(donut_core PUBLIC include "${DONUT_GENERATED_DIR}")
+target_link_libraries(donut_core PUBLIC donut_project_options PRIVATE CLI11::CLI11)
+
+# The view: curses session, signals, drawing, the interactive loop.
+add_library(donut_view STATIC
+  src/view/interactive.cpp
+  src/view/screen.cpp
+  src/view/signals.cpp
+  src/view/terminal.cpp
+  src/view/terminfo.cpp)
+target_link_libraries(donut_view PUBLIC donut_core PRIVATE donut_ncursesw)
+
+add_executable(donut-tui src/main.cpp)
+target_link_libraries(donut-tui PRIVATE donut_view)
+set_target_properties(donut-tui PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+
+# The ramps sit next to the executable in the build tree, as they do under share/ when installed.
+file(GLOB DONUT_RAMP_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/assets/ramps/*.ramp")
+set(DONUT_BUILD_RAMPS "")
+foreach(ramp IN LISTS DONUT_RAMP_FILES)
+  get_filename_component(name "${ramp}" NAME)
+  set(copy "${CMAKE_BINARY_DIR}/assets/ramps/${name}")
+  add_custom_command(OUTPUT "${copy}" COMMAND ${CMAKE_COMMAND} -E copy "${ramp}" "${copy}"
+                     DEPENDS "${ramp}" COMMENT "Copying ramp ${name}")
+  list(APPEND DONUT_BUILD_RAMPS "${copy}")
+endforeach()
+add_custom_target(donut_assets ALL DEPENDS ${DONUT_BUILD_RAMPS})
+add_dependencies(donut-tui donut_assets)
+
+install(TARGETS donut-tui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${DONUT_RAMP_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/donut-tui/ramps)
+
+if(DONUT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(DONUT_BUILD_BENCHMARKS)
+  find_package(benchmark CONFIG QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: benchmarks are not built")
+  endif()
+endif()

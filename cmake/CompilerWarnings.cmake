@@ -1,0 +1,10 @@
+# Warnings for every target that links the given INTERFACE target.
+function(donut_set_warnings target)
+  target_compile_options(${target} INTERFACE
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
+    -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference
+    -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+  if(DONUT_WARNINGS_AS_ERRORS)
+    target_compile_options(${target} INTERFACE -Werror)
+  endif()
+endfunction()

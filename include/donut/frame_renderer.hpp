@@ -1,0 +1,29 @@
+#pragma once
+
+#include "donut/model.hpp"
+#include "donut/ramp.hpp"
+#include "donut/raster.hpp"
+#include "donut/rasterizer.hpp"
+#include "donut/text_frame.hpp"
+
+namespace donut {
+
+// The whole picture path, shared by the terminal view, --dump and --benchmark:
+// model -> raster (transform, depth test, lighting) -> text frame (glyphs).
+class FrameRenderer {
+ public:
+  explicit FrameRenderer(Vec3d toward_light = kLightFromViewer) : toward_light_(toward_light) {}
+
+  const Raster& rasterize(const Model& model);
+  const TextFrame& render(const Model& model, const LuminanceRamp& ramp);
+
+  const Raster& raster() const { return raster_; }
+  const TextFrame& frame() const { return frame_; }
+
+ private:
+  Vec3d toward_light_;
+  Raster raster_;
+  TextFrame frame_;
+};
+
+}  // namespace donut

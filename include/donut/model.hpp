@@ -1,0 +1,81 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+
+#include "donut/angles.hpp"
+#include "donut/projection.hpp"
+#include "donut/torus.hpp"
+
+namespace donut {
+
+inline constexpr double kDefaultMajorRadius = 2.0;
+inline constexpr double kMinMajorRadius = 1.0;
+inline constexpr double kMaxMajorRadius = 10.0;
+inline constexpr double kMaxRate = 10.0;  // rad/s, either way
+inline constexpr double kMinDensity = 0.01;
+inline constexpr double kMaxDensity = 8.0;
+inline constexpr int kDefaultFps = 30;
+inline constexpr int kMinFps = 1;
+inline constexpr int kMaxFps = 240;
+// A tumble about all three axes, near donut.c's 1.2 rad/s about x and 0.6 rad/s about z.
+inline constexpr AngularRates kDefaultRates{1.2, 0.35, 0.6};
+
+enum class Axis { Alpha, Beta, Gamma };
+
+// Everything a user can steer; the start state is one of these, and reset returns to it.
+struct DonutState {
+  EulerAngles angles;  // the running totals, wrapped to [0, 2pi)
+  AngularRates rates = kDefaultRates;
+  double major_radius = kDefaultMajorRadius;
+  double density = 1.0;                 // linear sampling density, times the base counts
+  std::optional<SampleCounts> samples;  // base counts; automatic from the viewport when empty
+  Projection projection = Projection::Perspective;
+  std::size_t ramp = 0;  // index into the ramp library
+  bool paused = false;
+};
+
+// The donut: the state above, the pristine cloud it implies and the viewport it is fitted to.
+// Time moves only through advance() and step(); drawing never changes the model.
+class Model {
+ public:
+  Model(const DonutState& start, RasterGeometry viewport, int fps = kDefaultFps);
+
+  // Adds rate * seconds to the angle totals, unless paused.
+  void advance(double seconds);
+  // One frame (1 / fps seconds) of rotation, paused or not.
+  void step();
+  void reset();
+
+  void toggle_pause() { state_.paused = !state_.paused; }
+  void change_rate(Axis axis, double delta);
+  void stop_rotation();
+  void nudge(const EulerAngles& delta);
+  void change_major_radius(double delta);
+  void scale_density(double factor);
+  void toggle_projection();
+  void cycle_ramp(int delta, std::size_t ramp_count);
+  void set_viewport(RasterGeometry viewport);
+
+  const DonutState& state() const { return state_; }
+  const EulerAngles& angles() const { return state_.angles; }
+  const AngularRates& rates() const { return state_.rates; }
+  bool paused() const { return state_.paused; }
+  int fps() const { return fps_; }
+  RasterGeometry viewport() const { return viewport_; }
+  const ScreenMapping& mapping() const { return mapping_; }
+  const PristineCloud& cloud() const { return cloud_; }
+
+ private:
+  // Refits to the viewport and rebuilds the cloud when R, the density or the viewport changed.
+  void refit();
+
+  DonutState start_;
+  DonutState state_;
+  RasterGeometry viewport_;
+  int fps_;
+  ScreenMapping mapping_;
+  PristineCloud cloud_;
+};
+
+}  // namespace donut

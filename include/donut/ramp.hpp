@@ -1,0 +1,69 @@
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace donut {
+
+// A luminance ramp: glyphs from dimmest to brightest. Each glyph is one UTF-8 encoded code point.
+class LuminanceRamp {
+ public:
+  LuminanceRamp(std::string name, std::vector<std::string> glyphs, std::string source);
+
+  const std::string& name() const { return name_; }
+  const std::vector<std::string>& glyphs() const { return glyphs_; }
+  // Where it came from: a file path.
+  const std::string& source() const { return source_; }
+  std::size_t size() const { return glyphs_.size(); }
+  bool ascii_only() const;
+  std::string joined() const;
+
+  // [0, 1] spread evenly over the ramp; anything lit at or below 0 gets the dimmest glyph.
+  std::size_t level_for(float illumination) const;
+  const std::string& glyph_for(float illumination) const { return glyphs_[level_for(illumination)]; }
+
+ private:
+  std::string name_;
+  std::vector<std::string> glyphs_;
+  std::string source_;
+};
+
+inline constexpr std::size_t kMaxRampFileBytes = 64 * 1024;
+inline constexpr std::size_t kMaxRampGlyphs = 256;
+inline constexpr std::string_view kRampFileExtension = ".ramp";
+
+// Parses a ramp file's text:
+//   # comment
+//   name = classic
+//   glyphs = .,-~:;=!*#$@
+// `name` defaults to `default_name`; a UTF-8 byte order mark and CRLF line ends are accepted.
+// Throws InputError with `source` and the line in the message.
+LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
+                         const std::string& source);
+
+// Reads and parses a ramp file; its stem is the default name.
+LuminanceRamp load_ramp_file(const std::filesystem::path& path);
+
+// The ramps in a directory (every *.ramp file), the one named `first` first, the rest by name.
+class RampLibrary {
+ public:
+  static RampLibrary load_directory(const std::filesystem::path& directory,
+                                    std::string_view first = "classic");
+  explicit RampLibrary(std::vector<LuminanceRamp> ramps);
+
+  const std::vector<LuminanceRamp>& ramps() const { return ramps_; }
+  std::size_t size() const { return ramps_.size(); }
+  const LuminanceRamp& operator[](std::size_t index) const { return ramps_[index]; }
+  // The index of the ramp called `name`, or size() when there is none.
+  std::size_t find(std::string_view name) const;
+  // Adds a ramp, replacing one of the same name; returns its index.
+  std::size_t add(LuminanceRamp ramp);
+
+ private:
+  std::vector<LuminanceRamp> ramps_;
+};
+
+}  // namespace donut

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <signal.h>
+#include <termios.h>
+
+#include <string>
+
+namespace donut::view {
+
+// Signal handling for the interactive session. Handlers only record what arrived; the loop acts.
+// Termination (INT, TERM, HUP, QUIT), suspend (TSTP) and continue (CONT) are blocked except
+// while the loop waits in ppoll with wait_mask(), so none can slip in between check and wait.
+// Crash signals (SEGV, ABRT, FPE, BUS, ILL) write the saved restore sequence, reset the tty modes
+// and re-raise with the default action: that much is async-signal-safe, curses is not.
+class SignalHandlers {
+ public:
+  SignalHandlers();
+  SignalHandlers(const SignalHandlers&) = delete;
+  SignalHandlers& operator=(const SignalHandlers&) = delete;
+  ~SignalHandlers();
+
+  const sigset_t& wait_mask() const { return wait_mask_; }
+
+  // The termination signal that arrived, or 0.
+  static int termination();
+  // Whether Ctrl-Z or SIGCONT arrived since the last call.
+  static bool take_suspend();
+  static bool take_continued();
+
+  // Stops the process the default way; returns once it is continued.
+  void stop_process();
+
+  // What the crash handler restores: bytes for the terminal and the tty modes from before.
+  static void set_crash_restore(const std::string& sequence, const termios& modes);
+  static void clear_crash_restore();
+
+  // After the terminal is restored: dies of `signal` as if it had never been caught.
+  [[noreturn]] static void reraise(int signal);
+
+ private:
+  sigset_t blocked_{};
+  sigset_t previous_mask_{};
+  sigset_t wait_mask_{};
+};
+
+}  // namespace donut::view

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <chrono>
+#include <optional>
+
+#include "donut/keys.hpp"
+#include "donut/view/signals.hpp"
+
+struct screen;
+
+namespace donut::view {
+
+// Refuses, with an InputError saying what to do, when stdin/stdout are not terminals or TERM
+// cannot drive a full-screen program. Runs before anything touches the terminal.
+void check_terminal_usable();
+
+struct TerminalSize {
+  int columns = 0;
+  int rows = 0;
+};
+
+// One curses session, RAII: the constructor enters full-screen mode, the destructor (on every
+// path, exceptions included) leaves the terminal as it found it.
+class TerminalSession {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  explicit TerminalSession(SignalHandlers& signals);
+  TerminalSession(const TerminalSession&) = delete;
+  TerminalSession& operator=(const TerminalSession&) = delete;
+  ~TerminalSession();
+
+  TerminalSize size() const;
+
+  // Sleeps until input, a signal or `deadline` (forever when empty). No busy loop.
+  void wait(std::optional<Clock::time_point> deadline);
+
+  // The next pending key, without waiting. A resize comes back as kResized, a key that has no
+  // KeyCode as kUnknownKey.
+  static constexpr KeyCode kResized = -2;
+  static constexpr KeyCode kUnknownKey = -1;
+  std::optional<KeyCode> read_key();
+
+  // Ctrl-Z: leave full-screen mode, stop, and come back repainted when continued.
+  void suspend();
+  void repaint_all();
+
+ private:
+  SignalHandlers& signals_;
+  struct screen* screen_ = nullptr;
+};
+
+}  // namespace donut::view

@@ -1,0 +1,16 @@
+#pragma once
+
+#include <string>
+
+namespace donut::view {
+
+// Kept apart because <term.h> defines macros (columns, lines, ...) that clash with ordinary names.
+enum class TerminfoProbe { Usable, NoDatabase, UnknownType, CannotMoveCursor };
+
+// Looks `term` up without printing anything or touching the terminal.
+TerminfoProbe probe_terminfo(const char* term);
+
+// A string capability of the current terminal, empty when it has none.
+std::string terminfo_string(const char* name);
+
+}  // namespace donut::view

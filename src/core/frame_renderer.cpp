@@ -1,0 +1,18 @@
+#include "donut/frame_renderer.hpp"
+
+namespace donut {
+
+const Raster& FrameRenderer::rasterize(const Model& model) {
+  if (raster_.geometry() != model.viewport()) {
+    raster_.resize(model.viewport());
+  }
+  donut::rasterize(model.cloud(), model.angles(), {model.mapping(), toward_light_}, raster_);
+  return raster_;
+}
+
+const TextFrame& FrameRenderer::render(const Model& model, const LuminanceRamp& ramp) {
+  compose_text(rasterize(model), ramp, frame_);
+  return frame_;
+}
+
+}  // namespace donut

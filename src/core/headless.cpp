@@ -1,0 +1,60 @@
+#include "donut/headless.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "donut/frame_renderer.hpp"
+#include "donut/model.hpp"
+
+namespace donut {
+namespace {
+
+Model headless_model(const Options& options) {
+  return Model(options.start, {options.width, options.height, options.cell_aspect}, options.fps);
+}
+
+}  // namespace
+
+void run_dump(const Options& options, const RampLibrary& ramps, std::ostream& out) {
+  Model model = headless_model(options);
+  for (int frame = 1; frame < options.frames; ++frame) {
+    model.advance(1.0 / options.fps);
+  }
+  FrameRenderer renderer(options.toward_light);
+  out << renderer.render(model, ramps[model.state().ramp]).to_string();
+}
+
+void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostream& out) {
+  using Clock = std::chrono::steady_clock;
+  Model model = headless_model(options);
+  FrameRenderer renderer(options.toward_light);
+  const LuminanceRamp& ramp = ramps[model.state().ramp];
+  const int frames = options.benchmark_frames.value_or(1);
+  std::vector<double> milliseconds;
+  milliseconds.reserve(static_cast<std::size_t>(frames));
+  renderer.render(model, ramp);  // warm up: first-touch allocations
+  const auto start = Clock::now();
+  for (int frame = 0; frame < frames; ++frame) {
+    const auto before = Clock::now();
+    model.advance(1.0 / options.fps);
+    renderer.render(model, ramp);
+    milliseconds.push_back(std::chrono::duration<double, std::milli>(Clock::now() - before).count());
+  }
+  const double total = std::chrono::duration<double>(Clock::now() - start).count();
+  std::sort(milliseconds.begin(), milliseconds.end());
+  const auto at = [&milliseconds](double quantile) {
+    return milliseconds[static_cast<std::size_t>(quantile * static_cast<double>(milliseconds.size() - 1))];
+  };
+  const SampleCounts counts = model.cloud().counts();
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "donut-tui benchmark: %dx%d, %dx%d samples, %d frames: %.0f fps, median %.3f ms, "
+                "p99 %.3f ms per frame\n",
+                options.width, options.height, counts.theta, counts.phi, frames, frames / total,
+                at(0.5), at(0.99));
+  out << line;
+}
+
+}  // namespace donut

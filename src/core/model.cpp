@@ -1,0 +1,98 @@
+#include "donut/model.hpp"
+
+#include <algorithm>
+
+#include "donut/sampling.hpp"
+
+namespace donut {
+namespace {
+
+SampleCounts counts_for(const DonutState& state, const ScreenMapping& mapping) {
+  const SampleCounts base =
+      state.samples.value_or(automatic_sample_counts(state.major_radius, mapping));
+  return scaled_counts(base, state.density);
+}
+
+}  // namespace
+
+Model::Model(const DonutState& start, RasterGeometry viewport, int fps)
+    : start_(start),
+      state_(start),
+      viewport_(viewport),
+      fps_(std::clamp(fps, kMinFps, kMaxFps)),
+      mapping_(fit_to_raster(start.major_radius, start.projection, viewport)),
+      cloud_(start.major_radius, counts_for(start, mapping_)) {
+  start_.angles = wrapped(start_.angles);
+  state_.angles = start_.angles;
+}
+
+void Model::advance(double seconds) {
+  if (!state_.paused) {
+    state_.angles = donut::advanced(state_.angles, state_.rates, seconds);
+  }
+}
+
+void Model::step() {
+  state_.angles = donut::advanced(state_.angles, state_.rates, 1.0 / fps_);
+}
+
+void Model::reset() {
+  state_ = start_;
+  refit();
+}
+
+void Model::change_rate(Axis axis, double delta) {
+  double& rate = axis == Axis::Alpha  ? state_.rates.alpha
+                 : axis == Axis::Beta ? state_.rates.beta
+                                      : state_.rates.gamma;
+  rate = std::clamp(rate + delta, -kMaxRate, kMaxRate);
+}
+
+void Model::stop_rotation() { state_.rates = {}; }
+
+void Model::nudge(const EulerAngles& delta) {
+  state_.angles = wrapped({state_.angles.alpha + delta.alpha, state_.angles.beta + delta.beta,
+                           state_.angles.gamma + delta.gamma});
+}
+
+void Model::change_major_radius(double delta) {
+  state_.major_radius = std::clamp(state_.major_radius + delta, kMinMajorRadius, kMaxMajorRadius);
+  refit();
+}
+
+void Model::scale_density(double factor) {
+  state_.density = std::clamp(state_.density * factor, kMinDensity, kMaxDensity);
+  refit();
+}
+
+void Model::toggle_projection() {
+  state_.projection = state_.projection == Projection::Perspective ? Projection::Orthographic
+                                                                   : Projection::Perspective;
+  refit();
+}
+
+void Model::cycle_ramp(int delta, std::size_t ramp_count) {
+  if (ramp_count == 0) {
+    return;
+  }
+  const auto count = static_cast<long long>(ramp_count);
+  const long long next = (static_cast<long long>(state_.ramp) + delta) % count;
+  state_.ramp = static_cast<std::size_t>(next < 0 ? next + count : next);
+}
+
+void Model::set_viewport(RasterGeometry viewport) {
+  if (viewport != viewport_) {
+    viewport_ = viewport;
+    refit();
+  }
+}
+
+void Model::refit() {
+  mapping_ = fit_to_raster(state_.major_radius, state_.projection, viewport_);
+  const SampleCounts counts = counts_for(state_, mapping_);
+  if (counts != cloud_.counts() || state_.major_radius != cloud_.major_radius()) {
+    cloud_ = PristineCloud(state_.major_radius, counts);
+  }
+}
+
+}  // namespace donut

@@ -1,0 +1,272 @@
+#include "donut/options.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "donut/input_error.hpp"
+#include "donut/keys.hpp"
+#include "donut/sampling.hpp"
+#include "donut/version.hpp"
+
+namespace donut {
+namespace {
+
+std::string quoted(std::string_view text) { return "'" + std::string(text) + "'"; }
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+void require_range(double value, double low, double high, const std::string& option,
+                   std::string_view text) {
+  if (value < low || value > high) {
+    throw InputError(option + " " + std::string(text) + " is out of range; use " +
+                     number_text(low) + " to " + number_text(high));
+  }
+}
+
+std::vector<std::string_view> split(std::string_view text, char separator) {
+  std::vector<std::string_view> parts;
+  for (;;) {
+    const auto at = text.find(separator);
+    parts.push_back(text.substr(0, at));
+    if (at == std::string_view::npos) {
+      return parts;
+    }
+    text.remove_prefix(at + 1);
+  }
+}
+
+Projection parse_projection(std::string_view text) {
+  if (text == "perspective") {
+    return Projection::Perspective;
+  }
+  if (text == "orthographic") {
+    return Projection::Orthographic;
+  }
+  throw InputError("--projection " + quoted(text) + " is unknown; use perspective or orthographic");
+}
+
+std::string footer() {
+  std::string text = "Keys while it runs (also on '?'):\n";
+  for (const std::string& line : help_lines()) {
+    text += "  " + line + "\n";
+  }
+  return text;
+}
+
+// The raw strings CLI11 collects; turned into Options after parsing.
+struct RawOptions {
+  std::string rates, angles, radius, density, samples, fps, cell_aspect, light, projection;
+  std::string frames, size, benchmark;
+};
+
+Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
+  const auto given = [&app](const char* name) { return app.count(name) > 0; };
+  DonutState& start = options.start;
+  if (given("--rates")) {
+    const auto rates = parse_numbers(raw.rates, 3, "--rates");
+    for (double rate : rates) {
+      require_range(rate, -kMaxRate, kMaxRate, "--rates", raw.rates);
+    }
+    start.rates = {rates[0], rates[1], rates[2]};
+  }
+  if (given("--angles")) {
+    const auto angles = parse_numbers(raw.angles, 3, "--angles");
+    start.angles = wrapped({angles[0], angles[1], angles[2]});
+  }
+  if (given("--radius")) {
+    start.major_radius = parse_number(raw.radius, "--radius");
+    require_range(start.major_radius, kMinMajorRadius, kMaxMajorRadius, "--radius", raw.radius);
+  }
+  if (given("--density")) {
+    start.density = parse_number(raw.density, "--density");
+    require_range(start.density, kMinDensity, kMaxDensity, "--density", raw.density);
+  }
+  if (given("--samples")) {
+    if (given("--density")) {
+      throw InputError("--samples sets the counts exactly; leave out --density");
+    }
+    const auto [theta, phi] = parse_dimensions(raw.samples, "--samples");
+    require_range(theta, 4, kMaxSamplesPerCircle, "--samples", raw.samples);
+    require_range(phi, 4, kMaxSamplesPerCircle, "--samples", raw.samples);
+    const SampleCounts counts{theta, phi};
+    if (counts.total() > kMaxSamples) {
+      throw InputError("--samples " + raw.samples + " is " + std::to_string(counts.total()) +
+                       " samples; use at most " + std::to_string(kMaxSamples));
+    }
+    start.samples = counts;
+  }
+  if (given("--fps")) {
+    options.fps = parse_integer(raw.fps, "--fps");
+    require_range(options.fps, kMinFps, kMaxFps, "--fps", raw.fps);
+  }
+  if (given("--cell-aspect")) {
+    options.cell_aspect = parse_number(raw.cell_aspect, "--cell-aspect");
+    require_range(options.cell_aspect, kMinCellAspect, kMaxCellAspect, "--cell-aspect",
+                  raw.cell_aspect);
+  }
+  if (given("--light")) {
+    const auto light = parse_numbers(raw.light, 3, "--light");
+    const Vec3d direction{light[0], light[1], light[2]};
+    const double norm = length(direction);
+    if (!(norm > 1e-9) || !std::isfinite(norm)) {
+      throw InputError("--light " + raw.light + " has no direction; give a non-zero X,Y,Z");
+    }
+    options.toward_light = (1.0 / norm) * direction;
+  }
+  if (given("--projection")) {
+    start.projection = parse_projection(raw.projection);
+  }
+  const bool benchmark = given("--benchmark");
+  if (options.dump && benchmark) {
+    throw InputError("--dump and --benchmark are separate modes; choose one");
+  }
+  if (given("--frames")) {
+    if (!options.dump) {
+      throw InputError("--frames only applies to --dump");
+    }
+    options.frames = parse_integer(raw.frames, "--frames");
+    require_range(options.frames, 1, kMaxFrames, "--frames", raw.frames);
+  }
+  if (given("--size")) {
+    if (!options.dump && !benchmark) {
+      throw InputError("--size only applies to --dump and --benchmark (a terminal has its own size)");
+    }
+    const auto [width, height] = parse_dimensions(raw.size, "--size");
+    require_range(width, 1, kMaxFrameSide, "--size", raw.size);
+    require_range(height, 1, kMaxFrameSide, "--size", raw.size);
+    options.width = width;
+    options.height = height;
+  }
+  if (benchmark) {
+    options.benchmark_frames = parse_integer(raw.benchmark, "--benchmark");
+    require_range(*options.benchmark_frames, 1, kMaxBenchmarkFrames, "--benchmark", raw.benchmark);
+  }
+  return options;
+}
+
+}  // namespace
+
+std::string_view version() { return kVersion; }
+
+double parse_number(std::string_view text, const std::string& option) {
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || stop != end) {
+    throw InputError(option + " expects a number, got " + quoted(text));
+  }
+  if (!std::isfinite(value)) {
+    throw InputError(option + " expects a finite number, got " + quoted(text));
+  }
+  return value;
+}
+
+int parse_integer(std::string_view text, const std::string& option) {
+  int value = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (error == std::errc::result_out_of_range) {
+    throw InputError(option + " " + quoted(text) + " is far too large");
+  }
+  if (text.empty() || error != std::errc() || stop != end) {
+    throw InputError(option + " expects a whole number, got " + quoted(text));
+  }
+  return value;
+}
+
+std::vector<double> parse_numbers(std::string_view text, std::size_t count,
+                                  const std::string& option) {
+  const auto parts = split(text, ',');
+  if (parts.size() != count) {
+    throw InputError(option + " expects " + std::to_string(count) +
+                     " comma-separated numbers like 1,0.5,0, got " + quoted(text));
+  }
+  std::vector<double> values;
+  for (std::string_view part : parts) {
+    values.push_back(parse_number(part, option));
+  }
+  return values;
+}
+
+std::pair<int, int> parse_dimensions(std::string_view text, const std::string& option) {
+  const auto parts = split(text, 'x');
+  if (parts.size() != 2) {
+    throw InputError(option + " expects two whole numbers like 80x24, got " + quoted(text));
+  }
+  return {parse_integer(parts[0], option), parse_integer(parts[1], option)};
+}
+
+std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::string>& args) {
+  CLI::App app{"donut-tui: a lit, spinning ASCII torus you steer from the keyboard.",
+               "donut-tui"};
+  app.set_version_flag("--version", std::string("donut-tui ") + std::string(kVersion));
+  app.footer(footer());
+  app.get_formatter()->column_width(28);
+
+  Options options;
+  RawOptions raw;
+  bool no_status_line = false;
+  app.add_option("--rates", raw.rates, "rotation rates about x,y,z in rad/s [1.2,0.35,0.6]")
+      ->type_name("A,B,G");
+  app.add_option("--angles", raw.angles, "start angles about x,y,z in radians [0,0,0]")
+      ->type_name("A,B,G");
+  app.add_option("--radius", raw.radius, "major radius R, tube radius 1 [2], 1 to 10")
+      ->type_name("R");
+  app.add_option("--density", raw.density, "sampling density, times automatic [1], 0.01 to 8")
+      ->type_name("D");
+  app.add_option("--samples", raw.samples, "exact theta x phi sample counts, e.g. 90x315")
+      ->type_name("TxP");
+  app.add_option("--ramp", options.ramp,
+                 "luminance ramp: a name from --list-ramps or a file [classic]")
+      ->type_name("NAME|PATH");
+  app.add_flag("--list-ramps", options.list_ramps, "list the ramps and exit");
+  app.add_option("--fps", raw.fps, "frames per second [30], 1 to 240")->type_name("N");
+  app.add_option("--cell-aspect", raw.cell_aspect,
+                 "terminal cell height / width [2], 0.25 to 4")
+      ->type_name("H/W");
+  app.add_option("--light", raw.light, "direction towards the light, x right, y up, z away "
+                                       "from you [0,0,-1]")
+      ->type_name("X,Y,Z");
+  app.add_option("--projection", raw.projection, "perspective or orthographic [perspective]")
+      ->type_name("KIND");
+  app.add_flag("--no-hud", no_status_line, "start without the status line");
+  app.add_flag("--paused", options.start.paused, "start paused");
+  app.add_flag("--dump", options.dump, "print one frame as plain text instead of running");
+  app.add_option("--frames", raw.frames, "with --dump: print frame N-1 of N [1]")
+      ->type_name("N");
+  app.add_option("--size", raw.size, "with --dump or --benchmark: frame size [80x24]")
+      ->type_name("WxH");
+  app.add_option("--benchmark", raw.benchmark, "render N frames headless and print the speed")
+      ->type_name("N");
+
+  std::vector<const char*> argv;
+  argv.reserve(args.size());
+  for (const std::string& arg : args) {
+    argv.push_back(arg.c_str());
+  }
+  try {
+    app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (const CLI::CallForHelp&) {
+    return EarlyExit{0, app.help(), ""};
+  } catch (const CLI::CallForVersion& version_request) {
+    return EarlyExit{0, std::string(version_request.what()) + "\n", ""};
+  } catch (const CLI::ParseError& error) {
+    return EarlyExit{kExitUsage, "",
+                     "donut-tui: " + std::string(error.what()) + "; see donut-tui --help\n"};
+  }
+  try {
+    options.status_line = !no_status_line;
+    return validated(raw, options, app);
+  } catch (const InputError& error) {
+    return EarlyExit{kExitUsage, "", "donut-tui: " + std::string(error.what()) + "\n"};
+  }
+}
+
+}  // namespace donut

@@ -1,0 +1,245 @@
+#include "donut/ramp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <system_error>
+
+#include "donut/input_error.hpp"
+#include "donut/text_file.hpp"
+
+namespace donut {
+namespace {
+
+constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+
+std::string hex_byte(unsigned char byte) {
+  constexpr std::string_view digits = "0123456789abcdef";
+  return std::string("0x") + digits[byte >> 4U] + digits[byte & 0xFU];
+}
+
+// Splits UTF-8 into one string per code point, or returns the offending byte's offset.
+std::optional<std::size_t> split_code_points(std::string_view text,
+                                             std::vector<std::string>& out) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    std::size_t length = 0;
+    char32_t code = 0;
+    if (lead < 0x80U) {
+      length = 1;
+      code = lead;
+    } else if (lead >= 0xC2U && lead <= 0xDFU) {
+      length = 2;
+      code = lead & 0x1FU;
+    } else if (lead >= 0xE0U && lead <= 0xEFU) {
+      length = 3;
+      code = lead & 0x0FU;
+    } else if (lead >= 0xF0U && lead <= 0xF4U) {
+      length = 4;
+      code = lead & 0x07U;
+    } else {
+      return i;
+    }
+    if (i + length > text.size()) {
+      return i;
+    }
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      if ((next & 0xC0U) != 0x80U) {
+        return i + k;
+      }
+      code = (code << 6U) | (next & 0x3FU);
+    }
+    const bool overlong = (length == 3 && code < 0x800) || (length == 4 && code < 0x10000);
+    const bool surrogate = code >= 0xD800 && code <= 0xDFFF;
+    if (overlong || surrogate || code > 0x10FFFF) {
+      return i;
+    }
+    out.emplace_back(text.substr(i, length));
+    i += length;
+  }
+  return std::nullopt;
+}
+
+bool is_control(std::string_view glyph) {
+  const auto lead = static_cast<unsigned char>(glyph[0]);
+  if (glyph.size() == 1) {
+    return lead < 0x20U || lead == 0x7FU;
+  }
+  // U+0080..U+009F (C1 controls) encode as C2 80..C2 9F.
+  return glyph.size() == 2 && lead == 0xC2U && static_cast<unsigned char>(glyph[1]) < 0xA0U;
+}
+
+std::string_view trimmed(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string_view::npos) {
+    return {};
+  }
+  const auto last = text.find_last_not_of(" \t");
+  return text.substr(first, last - first + 1);
+}
+
+bool valid_name(std::string_view name) {
+  return !name.empty() && name.size() <= 64 &&
+         std::all_of(name.begin(), name.end(), [](char c) {
+           return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+         });
+}
+
+}  // namespace
+
+LuminanceRamp::LuminanceRamp(std::string name, std::vector<std::string> glyphs, std::string source)
+    : name_(std::move(name)), glyphs_(std::move(glyphs)), source_(std::move(source)) {
+  if (glyphs_.empty()) {
+    throw std::invalid_argument("a ramp needs glyphs");
+  }
+}
+
+bool LuminanceRamp::ascii_only() const {
+  return std::all_of(glyphs_.begin(), glyphs_.end(),
+                     [](const std::string& glyph) { return glyph.size() == 1; });
+}
+
+std::string LuminanceRamp::joined() const {
+  std::string text;
+  for (const std::string& glyph : glyphs_) {
+    text += glyph;
+  }
+  return text;
+}
+
+std::size_t LuminanceRamp::level_for(float illumination) const {
+  if (!(illumination > 0.0F)) {
+    return 0;
+  }
+  const auto level = static_cast<std::size_t>(illumination * static_cast<float>(glyphs_.size()));
+  return std::min(level, glyphs_.size() - 1);
+}
+
+LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
+                         const std::string& source) {
+  const std::string where = "ramp file '" + source + "'";
+  if (text.substr(0, kByteOrderMark.size()) == kByteOrderMark) {
+    text.remove_prefix(kByteOrderMark.size());
+  }
+  std::string name = default_name;
+  std::optional<std::vector<std::string>> glyphs;
+  std::size_t line_number = 0;
+  while (!text.empty()) {
+    ++line_number;
+    const auto end = text.find('\n');
+    std::string_view line = text.substr(0, end);
+    text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+    if (!line.empty() && line.back() == '\r') {
+      line.remove_suffix(1);
+    }
+    const std::string at = where + ", line " + std::to_string(line_number) + ": ";
+
+    std::vector<std::string> characters;
+    if (const auto bad = split_code_points(line, characters)) {
+      throw InputError(at + "invalid UTF-8 (byte " +
+                       hex_byte(static_cast<unsigned char>(line[*bad])) +
+                       "); save the file as UTF-8");
+    }
+    for (const std::string& character : characters) {
+      if (is_control(character) && character != "\t") {
+        throw InputError(at + "control character " +
+                         hex_byte(static_cast<unsigned char>(character.back())) +
+                         " is not allowed; remove it");
+      }
+    }
+    const std::string_view content = trimmed(line);
+    if (content.empty() || content.front() == '#') {
+      continue;
+    }
+    const auto equals = content.find('=');
+    if (equals == std::string_view::npos) {
+      throw InputError(at + "expected 'name = ...' or 'glyphs = ...', got '" +
+                       std::string(content) + "'");
+    }
+    const std::string_view key = trimmed(content.substr(0, equals));
+    const std::string_view value = trimmed(content.substr(equals + 1));
+    if (key == "name") {
+      if (!valid_name(value)) {
+        throw InputError(at + "name '" + std::string(value) +
+                         "' must be 1 to 64 of a-z, 0-9, '-' and '_'");
+      }
+      name = value;
+    } else if (key == "glyphs") {
+      std::vector<std::string> list;
+      split_code_points(value, list);
+      if (std::any_of(list.begin(), list.end(),
+                      [](const std::string& glyph) { return glyph == " " || glyph == "\t"; })) {
+        throw InputError(at + "glyphs must not include spaces (blank is the background)");
+      }
+      if (list.size() < 2 || list.size() > kMaxRampGlyphs) {
+        throw InputError(at + "a ramp needs 2 to " + std::to_string(kMaxRampGlyphs) +
+                         " glyphs, got " + std::to_string(list.size()));
+      }
+      glyphs = std::move(list);
+    } else {
+      throw InputError(at + "unknown key '" + std::string(key) + "' (expected name or glyphs)");
+    }
+  }
+  if (!glyphs) {
+    throw InputError(where + " has no 'glyphs = ...' line, dimmest glyph first");
+  }
+  if (!valid_name(name)) {
+    throw InputError(where + " needs a 'name = ...' line (1 to 64 of a-z, 0-9, '-' and '_')");
+  }
+  return {name, std::move(*glyphs), source};
+}
+
+LuminanceRamp load_ramp_file(const std::filesystem::path& path) {
+  const std::string text = read_small_file(path, kMaxRampFileBytes, "ramp file");
+  return parse_ramp(text, path.stem().string(), path.string());
+}
+
+RampLibrary RampLibrary::load_directory(const std::filesystem::path& directory,
+                                        std::string_view first) {
+  std::error_code error;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+    if (entry.path().extension() == kRampFileExtension) {
+      files.push_back(entry.path());
+    }
+  }
+  if (error) {
+    throw InputError("cannot list ramps in '" + directory.string() + "': " + error.message());
+  }
+  std::vector<LuminanceRamp> ramps;
+  for (const auto& file : files) {
+    ramps.push_back(load_ramp_file(file));
+  }
+  std::sort(ramps.begin(), ramps.end(), [first](const LuminanceRamp& a, const LuminanceRamp& b) {
+    return std::make_pair(a.name() != first, a.name()) < std::make_pair(b.name() != first, b.name());
+  });
+  for (std::size_t i = 1; i < ramps.size(); ++i) {
+    if (ramps[i].name() == ramps[i - 1].name()) {
+      throw InputError("two ramps are named '" + ramps[i].name() + "': '" +
+                       ramps[i - 1].source() + "' and '" + ramps[i].source() + "'");
+    }
+  }
+  return RampLibrary(std::move(ramps));
+}
+
+RampLibrary::RampLibrary(std::vector<LuminanceRamp> ramps) : ramps_(std::move(ramps)) {}
+
+std::size_t RampLibrary::find(std::string_view name) const {
+  const auto found = std::find_if(ramps_.begin(), ramps_.end(),
+                                  [name](const LuminanceRamp& ramp) { return ramp.name() == name; });
+  return static_cast<std::size_t>(found - ramps_.begin());
+}
+
+std::size_t RampLibrary::add(LuminanceRamp ramp) {
+  const std::size_t index = find(ramp.name());
+  if (index < ramps_.size()) {
+    ramps_[index] = std::move(ramp);
+    return index;
+  }
+  ramps_.push_back(std::move(ramp));
+  return ramps_.size() - 1;
+}
+
+}  // namespace donut

@@ -1,0 +1,59 @@
+#include "donut/startup.hpp"
+
+#include "donut/assets.hpp"
+#include "donut/input_error.hpp"
+
+namespace donut {
+namespace {
+
+bool looks_like_path(const std::string& text) {
+  return text.find('/') != std::string::npos ||
+         std::filesystem::path(text).extension() == kRampFileExtension;
+}
+
+}  // namespace
+
+RampLibrary load_ramps(Options& options, const std::filesystem::path& executable) {
+  const auto directory = find_ramp_directory(executable);
+  if (!directory) {
+    std::string looked;
+    for (const auto& candidate : ramp_search_path(executable)) {
+      looked += (looked.empty() ? "" : ", ") + candidate.string();
+    }
+    throw InputError("cannot find the ramp files (looked in " + looked +
+                     "); reinstall donut-tui or run it from its build directory");
+  }
+  RampLibrary ramps = RampLibrary::load_directory(*directory);
+  const std::size_t by_name = ramps.find(options.ramp);
+  if (by_name < ramps.size() && !looks_like_path(options.ramp)) {
+    options.start.ramp = by_name;
+  } else if (looks_like_path(options.ramp) || std::filesystem::exists(options.ramp)) {
+    options.start.ramp = ramps.add(load_ramp_file(options.ramp));
+  } else {
+    throw InputError("--ramp '" + options.ramp +
+                     "' is neither a ramp name nor a file; --list-ramps shows the names");
+  }
+  if (ramps.size() == 0) {
+    throw InputError("no ramp files in '" + directory->string() + "'; reinstall donut-tui");
+  }
+  return ramps;
+}
+
+std::string ramp_listing(const RampLibrary& ramps) {
+  std::size_t name_width = 0, glyph_width = 0;
+  for (const LuminanceRamp& ramp : ramps.ramps()) {
+    name_width = std::max(name_width, ramp.name().size());
+    glyph_width = std::max(glyph_width, ramp.size());
+  }
+  std::string text;
+  for (const LuminanceRamp& ramp : ramps.ramps()) {
+    std::string line = ramp.name();
+    line.resize(name_width + 2, ' ');
+    line += ramp.joined();
+    line.append(glyph_width - ramp.size() + 2, ' ');
+    text += line + ramp.source() + "\n";
+  }
+  return text;
+}
+
+}  // namespace donut

@@ -1,0 +1,31 @@
+#include "donut/text_frame.hpp"
+
+namespace donut {
+
+std::string TextFrame::to_string() const {
+  std::string text;
+  for (const std::string& row : rows) {
+    text += row;
+    text += '\n';
+  }
+  return text;
+}
+
+void compose_text(const Raster& raster, const LuminanceRamp& ramp, TextFrame& frame) {
+  frame.width = raster.width();
+  frame.height = raster.height();
+  frame.rows.resize(static_cast<std::size_t>(frame.height));
+  for (int y = 0; y < frame.height; ++y) {
+    std::string& row = frame.rows[static_cast<std::size_t>(y)];
+    row.clear();
+    for (int x = 0; x < frame.width; ++x) {
+      if (raster.covered(x, y)) {
+        row += ramp.glyph_for(raster.illumination(x, y));
+      } else {
+        row += ' ';
+      }
+    }
+  }
+}
+
+}  // namespace donut

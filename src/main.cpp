@@ -1,0 +1,44 @@
+#include <clocale>
+#include <iostream>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "donut/assets.hpp"
+#include "donut/headless.hpp"
+#include "donut/input_error.hpp"
+#include "donut/options.hpp"
+#include "donut/startup.hpp"
+#include "donut/view/interactive.hpp"
+
+int main(int argc, char** argv) {
+  std::setlocale(LC_ALL, "");
+  const std::vector<std::string> args(argv, argv + argc);
+  auto parsed = donut::parse_command_line(args);
+  if (const auto* early = std::get_if<donut::EarlyExit>(&parsed)) {
+    std::cout << early->out;
+    std::cerr << early->err;
+    return early->code;
+  }
+  auto& options = std::get<donut::Options>(parsed);
+  try {
+    const auto ramps = donut::load_ramps(options, donut::current_executable(args.at(0)));
+    if (options.list_ramps) {
+      std::cout << donut::ramp_listing(ramps);
+    } else if (options.dump) {
+      donut::run_dump(options, ramps, std::cout);
+    } else if (options.benchmark_frames) {
+      donut::run_benchmark(options, ramps, std::cout);
+    } else {
+      return donut::view::run_interactive(options, ramps);
+    }
+    std::cout.flush();
+    return std::cout ? 0 : 1;
+  } catch (const donut::InputError& error) {
+    std::cerr << "donut-tui: " << error.what() << '\n';
+    return donut::kExitUsage;
+  } catch (const std::exception& error) {
+    std::cerr << "donut-tui: internal error: " << error.what() << '\n';
+    return 1;
+  }
+}

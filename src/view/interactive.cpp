@@ -1,0 +1,182 @@
+#include "donut/view/interactive.hpp"
+
+#include <langinfo.h>
+
+#include <algorithm>
+#include <chrono>
+#include <clocale>
+#include <cstdlib>
+#include <cstring>
+#include <cwchar>
+#include <optional>
+
+#include "donut/frame_renderer.hpp"
+#include "donut/input_error.hpp"
+#include "donut/keys.hpp"
+#include "donut/model.hpp"
+#include "donut/status_line.hpp"
+#include "donut/view/screen.hpp"
+#include "donut/view/signals.hpp"
+#include "donut/view/terminal.hpp"
+
+namespace donut::view {
+namespace {
+
+using Clock = TerminalSession::Clock;
+
+// After a stall (a suspend, a slow terminal) the donut moves on by at most this much.
+constexpr double kLongestStepSeconds = 0.25;
+
+bool locale_is_utf8() { return std::strcmp(nl_langinfo(CODESET), "UTF-8") == 0; }
+
+// Every glyph must take exactly one cell in this locale.
+void require_displayable(const LuminanceRamp& ramp) {
+  if (ramp.ascii_only()) {
+    return;
+  }
+  if (!locale_is_utf8()) {
+    throw InputError("ramp '" + ramp.name() + "' has non-ASCII glyphs, which need a UTF-8 "
+                     "locale; set LANG=C.UTF-8 or choose another ramp");
+  }
+  for (const std::string& glyph : ramp.glyphs()) {
+    wchar_t wide = 0;
+    std::mbstate_t state{};
+    if (std::mbrtowc(&wide, glyph.c_str(), glyph.size(), &state) != glyph.size() ||
+        ::wcwidth(wide) != 1) {
+      throw InputError("ramp '" + ramp.name() + "' glyph '" + glyph +
+                       "' is not one terminal cell wide; choose single-width characters");
+    }
+  }
+}
+
+RasterGeometry viewport_for(TerminalSize size, double cell_aspect) {
+  return {std::max(0, size.columns), std::max(0, size.rows), cell_aspect};
+}
+
+bool too_small(TerminalSize size) {
+  return size.columns < kSmallestPicture.columns || size.rows < kSmallestPicture.rows;
+}
+
+class InteractiveLoop {
+ public:
+  InteractiveLoop(const Options& options, const RampLibrary& ramps, TerminalSession& terminal)
+      : options_(options),
+        ramps_(ramps),
+        terminal_(terminal),
+        model_(options.start, viewport_for(terminal.size(), options.cell_aspect), options.fps),
+        renderer_(options.toward_light),
+        period_(std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(1.0 / options.fps))) {
+    view_.status_line = options.status_line;
+  }
+
+  void run() {
+    auto last = Clock::now();
+    auto next_frame = last;
+    while (!view_.quit && SignalHandlers::termination() == 0) {
+      const auto now = Clock::now();
+      model_.advance(std::min(std::chrono::duration<double>(now - last).count(),
+                              kLongestStepSeconds));
+      last = now;
+      draw();
+
+      std::optional<Clock::time_point> deadline;
+      if (!model_.paused()) {
+        next_frame += period_;
+        if (next_frame < now) {  // fell behind: start afresh rather than rush
+          next_frame = now + period_;
+        }
+        deadline = next_frame;
+      }
+      wait_and_handle_input(deadline);
+    }
+  }
+
+ private:
+  void draw() {
+    const TerminalSize size = terminal_.size();
+    if (view_.redraw) {
+      terminal_.repaint_all();
+      view_.redraw = false;
+    }
+    if (too_small(size)) {
+      draw_too_small(size);
+      return;
+    }
+    const LuminanceRamp& ramp = ramps_[model_.state().ramp];
+    const TextFrame& frame = renderer_.render(model_, ramp);
+    draw_frame(frame, view_.status_line ? status_line(model_, ramp.name(), frame.width) : "",
+               view_.help);
+  }
+
+  // Handles keys and signals until the deadline; returns early when paused and something
+  // happened, so the change shows at once.
+  void wait_and_handle_input(std::optional<Clock::time_point> deadline) {
+    for (;;) {
+      terminal_.wait(deadline);
+      const bool changed = handle_pending_input();
+      if (view_.quit || SignalHandlers::termination() != 0) {
+        return;
+      }
+      if (deadline ? Clock::now() >= *deadline || model_.paused() : changed) {
+        return;
+      }
+    }
+  }
+
+  // Returns whether anything arrived that needs a redraw.
+  bool handle_pending_input() {
+    bool changed = false;
+    if (SignalHandlers::take_suspend()) {
+      terminal_.suspend();
+      changed = true;
+    }
+    if (SignalHandlers::take_continued()) {
+      view_.redraw = true;
+      changed = true;
+    }
+    while (const auto key = terminal_.read_key()) {
+      changed = true;
+      if (*key == TerminalSession::kResized) {
+        model_.set_viewport(viewport_for(terminal_.size(), options_.cell_aspect));
+        view_.redraw = true;
+      } else if (const auto action = action_for(*key)) {
+        apply(*action, model_, view_, ramps_.size());
+      }
+    }
+    return changed;
+  }
+
+  const Options& options_;
+  const RampLibrary& ramps_;
+  TerminalSession& terminal_;
+  Model model_;
+  FrameRenderer renderer_;
+  ViewState view_;
+  Clock::duration period_;
+};
+
+}  // namespace
+
+int run_interactive(const Options& options, const RampLibrary& ramps) {
+  check_terminal_usable();
+  for (const LuminanceRamp& ramp : ramps.ramps()) {
+    require_displayable(ramp);
+  }
+  int signal = 0;
+  {
+    SignalHandlers signals;
+    {
+      TerminalSession terminal(signals);
+      InteractiveLoop loop(options, ramps, terminal);
+      loop.run();
+    }
+    signal = SignalHandlers::termination();
+  }
+  if (signal != 0) {
+    SignalHandlers::reraise(signal);
+  }
+  return 0;
+}
+
+}  // namespace donut::view

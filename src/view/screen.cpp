@@ -1,0 +1,87 @@
+#include "donut/view/screen.hpp"
+
+#include <curses.h>
+
+#include <algorithm>
+
+#include "donut/keys.hpp"
+
+namespace donut::view {
+namespace {
+
+void put_centered(int row, const std::string& text, int columns) {
+  const int length = std::min(static_cast<int>(text.size()), columns);
+  mvaddnstr(row, std::max(0, (columns - length) / 2), text.c_str(), length);
+}
+
+void draw_help_box(int columns, int rows) {
+  static const std::vector<std::string> lines = help_lines();
+  const std::string title = " donut-tui keys ";
+  const std::string footer = " ? or Esc closes ";
+  int inner = static_cast<int>(title.size());
+  for (const std::string& line : lines) {
+    inner = std::max(inner, static_cast<int>(line.size()));
+  }
+  const int box_width = std::min(inner + 4, columns);
+  const int box_height = std::min(static_cast<int>(lines.size()) + 2, rows);
+  if (box_width < 8 || box_height < 3) {
+    return;
+  }
+  const int left = (columns - box_width) / 2;
+  const int top = (rows - box_height) / 2;
+  for (int row = top; row < top + box_height; ++row) {
+    mvhline(row, left, ' ', box_width);
+  }
+  mvhline(top, left + 1, ACS_HLINE, box_width - 2);
+  mvhline(top + box_height - 1, left + 1, ACS_HLINE, box_width - 2);
+  mvvline(top + 1, left, ACS_VLINE, box_height - 2);
+  mvvline(top + 1, left + box_width - 1, ACS_VLINE, box_height - 2);
+  mvaddch(top, left, ACS_ULCORNER);
+  mvaddch(top, left + box_width - 1, ACS_URCORNER);
+  mvaddch(top + box_height - 1, left, ACS_LLCORNER);
+  mvaddch(top + box_height - 1, left + box_width - 1, ACS_LRCORNER);
+  attron(A_BOLD);
+  mvaddnstr(top, left + 2, title.c_str(), box_width - 4);
+  attroff(A_BOLD);
+  if (static_cast<int>(footer.size()) <= box_width - 4) {
+    mvaddstr(top + box_height - 1, left + box_width - 2 - static_cast<int>(footer.size()),
+             footer.c_str());
+  }
+  const int shown = box_height - 2;
+  for (int i = 0; i < shown; ++i) {
+    const bool cut = i == shown - 1 && shown < static_cast<int>(lines.size());
+    const std::string& text = cut ? std::string("... (a taller terminal shows all)")
+                                  : lines[static_cast<std::size_t>(i)];
+    mvaddnstr(top + 1 + i, left + 2, text.c_str(), box_width - 4);
+  }
+}
+
+}  // namespace
+
+void draw_frame(const TextFrame& frame, const std::string& status_line, bool help) {
+  erase();
+  for (int row = 0; row < frame.height; ++row) {
+    mvaddstr(row, 0, frame.rows[static_cast<std::size_t>(row)].c_str());
+  }
+  if (!status_line.empty() && frame.height > 0) {
+    mvaddnstr(frame.height - 1, 0, status_line.c_str(), frame.width);
+  }
+  if (help) {
+    draw_help_box(frame.width, frame.height);
+  }
+  wnoutrefresh(stdscr);
+  doupdate();
+}
+
+void draw_too_small(TerminalSize size) {
+  erase();
+  const int middle = std::max(0, size.rows / 2 - 1);
+  put_centered(middle, "too small", size.columns);
+  if (size.rows > 1) {
+    put_centered(middle + 1, "q quits", size.columns);
+  }
+  wnoutrefresh(stdscr);
+  doupdate();
+}
+
+}  // namespace donut::view

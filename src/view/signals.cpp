@@ -1,0 +1,148 @@
+#include "donut/view/signals.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <cstring>
+
+namespace donut::view {
+namespace {
+
+constexpr std::array kTerminationSignals = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+constexpr std::array kCrashSignals = {SIGSEGV, SIGABRT, SIGFPE, SIGBUS, SIGILL};
+
+volatile sig_atomic_t g_termination = 0;
+volatile sig_atomic_t g_suspend = 0;
+volatile sig_atomic_t g_continued = 0;
+
+// Filled before the crash handler can need it, read only by it.
+char g_restore_bytes[512];
+volatile sig_atomic_t g_restore_length = 0;
+termios g_restore_modes{};
+volatile sig_atomic_t g_restore_armed = 0;
+
+extern "C" void on_termination(int signal) { g_termination = signal; }
+extern "C" void on_suspend(int /*signal*/) { g_suspend = 1; }
+extern "C" void on_continue(int /*signal*/) { g_continued = 1; }
+
+extern "C" void on_crash(int signal) {
+  if (g_restore_armed != 0) {
+    ssize_t ignored = ::write(STDOUT_FILENO, g_restore_bytes,
+                              static_cast<std::size_t>(g_restore_length));
+    (void)ignored;
+    ::tcsetattr(STDIN_FILENO, TCSANOW, &g_restore_modes);
+  }
+  // SA_RESETHAND put the default action back; SA_NODEFER lets this raise land at once.
+  ::raise(signal);
+}
+
+void install(int signal, void (*handler)(int), int flags) {
+  struct sigaction action {};
+  action.sa_handler = handler;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = flags;
+  ::sigaction(signal, &action, nullptr);
+}
+
+}  // namespace
+
+SignalHandlers::SignalHandlers() {
+  g_termination = 0;
+  g_suspend = 0;
+  g_continued = 0;
+  sigemptyset(&blocked_);
+  for (int signal : kTerminationSignals) {
+    sigaddset(&blocked_, signal);
+  }
+  sigaddset(&blocked_, SIGTSTP);
+  sigaddset(&blocked_, SIGCONT);
+  sigaddset(&blocked_, SIGWINCH);
+  ::sigprocmask(SIG_BLOCK, &blocked_, &previous_mask_);
+  wait_mask_ = previous_mask_;
+  for (int signal : kTerminationSignals) {
+    sigdelset(&wait_mask_, signal);
+  }
+  sigdelset(&wait_mask_, SIGTSTP);
+  sigdelset(&wait_mask_, SIGCONT);
+  sigdelset(&wait_mask_, SIGWINCH);
+
+  // No SA_RESTART: a signal must wake the wait.
+  for (int signal : kTerminationSignals) {
+    install(signal, on_termination, 0);
+  }
+  install(SIGTSTP, on_suspend, 0);
+  install(SIGCONT, on_continue, 0);
+  for (int signal : kCrashSignals) {
+    install(signal, on_crash, static_cast<int>(SA_RESETHAND | SA_NODEFER));
+  }
+}
+
+SignalHandlers::~SignalHandlers() {
+  clear_crash_restore();
+  for (int signal : kTerminationSignals) {
+    install(signal, SIG_DFL, 0);
+  }
+  install(SIGTSTP, SIG_DFL, 0);
+  install(SIGCONT, SIG_DFL, 0);
+  for (int signal : kCrashSignals) {
+    install(signal, SIG_DFL, 0);
+  }
+  // Leave termination signals blocked: the caller may still reraise() one that arrived.
+  sigset_t restore = previous_mask_;
+  if (g_termination != 0) {
+    sigaddset(&restore, g_termination);
+  }
+  ::sigprocmask(SIG_SETMASK, &restore, nullptr);
+}
+
+int SignalHandlers::termination() { return g_termination; }
+
+bool SignalHandlers::take_suspend() {
+  const bool requested = g_suspend != 0;
+  g_suspend = 0;
+  return requested;
+}
+
+bool SignalHandlers::take_continued() {
+  const bool continued = g_continued != 0;
+  g_continued = 0;
+  return continued;
+}
+
+void SignalHandlers::stop_process() {
+  install(SIGTSTP, SIG_DFL, 0);
+  sigset_t only_stop;
+  sigemptyset(&only_stop);
+  sigaddset(&only_stop, SIGTSTP);
+  ::raise(SIGTSTP);  // pending while blocked: unblocking delivers it and stops us here
+  ::sigprocmask(SIG_UNBLOCK, &only_stop, nullptr);
+  ::sigprocmask(SIG_BLOCK, &only_stop, nullptr);
+  install(SIGTSTP, on_suspend, 0);
+  g_suspend = 0;
+}
+
+void SignalHandlers::set_crash_restore(const std::string& sequence, const termios& modes) {
+  g_restore_armed = 0;
+  const std::size_t length = std::min(sequence.size(), sizeof g_restore_bytes);
+  std::memcpy(g_restore_bytes, sequence.data(), length);
+  g_restore_length = static_cast<sig_atomic_t>(length);
+  g_restore_modes = modes;
+  g_restore_armed = 1;
+}
+
+void SignalHandlers::clear_crash_restore() { g_restore_armed = 0; }
+
+void SignalHandlers::reraise(int signal) {
+  install(signal, SIG_DFL, 0);
+  sigset_t only;
+  sigemptyset(&only);
+  sigaddset(&only, signal);
+  ::raise(signal);
+  ::sigprocmask(SIG_UNBLOCK, &only, nullptr);
+  // Not reached for signals whose default is to terminate.
+  std::_Exit(128 + signal);
+}
+
+}  // namespace donut::view

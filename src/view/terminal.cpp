@@ -1,0 +1,141 @@
+#include "donut/view/terminal.hpp"
+
+#include <curses.h>
+#include <poll.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <string>
+
+#include "donut/input_error.hpp"
+#include "donut/view/terminfo.hpp"
+
+namespace donut::view {
+namespace {
+
+constexpr int kEscapeDelayMs = 25;
+
+}  // namespace
+
+void check_terminal_usable() {
+  if (::isatty(STDIN_FILENO) == 0) {
+    throw InputError("standard input is not a terminal; run donut-tui in a terminal, or use "
+                     "--dump to print a frame as text");
+  }
+  if (::isatty(STDOUT_FILENO) == 0) {
+    throw InputError("standard output is not a terminal; use --dump to write frames to a file "
+                     "or pipe");
+  }
+  const char* term = std::getenv("TERM");
+  if (term == nullptr || *term == '\0') {
+    throw InputError("TERM is not set; set it to your terminal's type (for example "
+                     "TERM=xterm-256color), or use --dump");
+  }
+  const std::string name = term;
+  if (name == "dumb" || name == "unknown") {
+    throw InputError("TERM=" + name + " cannot draw a full-screen picture; use a terminal such "
+                     "as xterm-256color, or --dump");
+  }
+  switch (probe_terminfo(term)) {
+    case TerminfoProbe::NoDatabase:
+      throw InputError("the terminfo database is missing; install ncurses-base, or use --dump");
+    case TerminfoProbe::UnknownType:
+      throw InputError("TERM=" + name + " is not a terminal type this system knows; set TERM "
+                       "to one it does (for example xterm-256color), or use --dump");
+    case TerminfoProbe::CannotMoveCursor:
+      throw InputError("TERM=" + name + " cannot move the cursor; use a full terminal, or --dump");
+    case TerminfoProbe::Usable: break;
+  }
+}
+
+TerminalSession::TerminalSession(SignalHandlers& signals) : signals_(signals) {
+  termios modes{};
+  ::tcgetattr(STDIN_FILENO, &modes);
+  if (std::getenv("ESCDELAY") == nullptr) {
+    set_escdelay(kEscapeDelayMs);
+  }
+  screen_ = newterm(nullptr, stdout, stdin);
+  if (screen_ == nullptr) {
+    throw InputError("cannot start curses on this terminal; check TERM, or use --dump");
+  }
+  set_term(screen_);
+  // What the crash handler writes: leave the alternate screen, normal cursor and attributes.
+  SignalHandlers::set_crash_restore(
+      terminfo_string("sgr0") + terminfo_string("cnorm") + terminfo_string("rmkx") +
+          terminfo_string("rmcup"),
+      modes);
+  cbreak();
+  noecho();
+  nonl();
+  keypad(stdscr, TRUE);
+  nodelay(stdscr, TRUE);
+  leaveok(stdscr, TRUE);
+  // Enter the alternate screen before hiding the cursor: tmux otherwise keeps it hidden on exit.
+  refresh();
+  curs_set(0);
+}
+
+TerminalSession::~TerminalSession() {
+  curs_set(1);
+  endwin();
+  SignalHandlers::clear_crash_restore();
+  delscreen(screen_);
+}
+
+TerminalSize TerminalSession::size() const {
+  int rows = 0;
+  int columns = 0;
+  getmaxyx(stdscr, rows, columns);
+  return {columns, rows};
+}
+
+void TerminalSession::wait(std::optional<Clock::time_point> deadline) {
+  timespec timeout{};
+  timespec* limit = nullptr;
+  if (deadline) {
+    const auto left = std::max(Clock::duration::zero(), *deadline - Clock::now());
+    const auto nanoseconds = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
+    timeout.tv_sec = static_cast<time_t>(nanoseconds / 1'000'000'000);
+    timeout.tv_nsec = static_cast<long>(nanoseconds % 1'000'000'000);
+    limit = &timeout;
+  }
+  pollfd input{STDIN_FILENO, POLLIN, 0};
+  ::ppoll(&input, 1, limit, &signals_.wait_mask());
+}
+
+std::optional<KeyCode> TerminalSession::read_key() {
+  wint_t code = 0;
+  const int kind = get_wch(&code);
+  if (kind == ERR) {
+    return std::nullopt;
+  }
+  if (kind == OK) {
+    return static_cast<KeyCode>(code);
+  }
+  switch (code) {
+    case KEY_RESIZE: return kResized;
+    case KEY_UP: return key::kUp;
+    case KEY_DOWN: return key::kDown;
+    case KEY_LEFT: return key::kLeft;
+    case KEY_RIGHT: return key::kRight;
+    case KEY_BTAB: return key::kBackTab;
+    case KEY_F(1): return key::kF1;
+    default: return kUnknownKey;
+  }
+}
+
+void TerminalSession::suspend() {
+  curs_set(1);
+  endwin();
+  signals_.stop_process();
+  repaint_all();
+}
+
+void TerminalSession::repaint_all() {
+  clearok(curscr, TRUE);
+  refresh();
+  curs_set(0);
+}
+
+}  // namespace donut::view
