@@ -68,9 +68,14 @@ SignalHandlers::SignalHandlers() {
   sigdelset(&wait_mask_, SIGCONT);
   sigdelset(&wait_mask_, SIGWINCH);
 
-  // No SA_RESTART: a signal must wake the wait.
+  // No SA_RESTART: a signal must wake the wait. A signal ignored by whoever started us
+  // (nohup, for one) stays ignored.
   for (int signal : kTerminationSignals) {
-    install(signal, on_termination, 0);
+    struct sigaction current {};
+    ::sigaction(signal, nullptr, &current);
+    if (current.sa_handler != SIG_IGN) {
+      install(signal, on_termination, 0);
+    }
   }
   install(SIGTSTP, on_suspend, 0);
   install(SIGCONT, on_continue, 0);
@@ -82,7 +87,11 @@ SignalHandlers::SignalHandlers() {
 SignalHandlers::~SignalHandlers() {
   clear_crash_restore();
   for (int signal : kTerminationSignals) {
-    install(signal, SIG_DFL, 0);
+    struct sigaction current {};
+    ::sigaction(signal, nullptr, &current);
+    if (current.sa_handler == on_termination) {
+      install(signal, SIG_DFL, 0);
+    }
   }
   install(SIGTSTP, SIG_DFL, 0);
   install(SIGCONT, SIG_DFL, 0);

@@ -1,0 +1,151 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "donut/keys.hpp"
+
+namespace donut {
+namespace {
+
+const RasterGeometry kScreen{80, 24, 2.0};
+constexpr std::size_t kRamps = 3;
+
+struct Pressed {
+  Model model;
+  ViewState view;
+};
+
+Pressed press(Action action, ViewState view = {}) {
+  DonutState start;
+  start.angles = {1.0, 1.0, 1.0};
+  start.ramp = 1;
+  Pressed pressed{Model(start, kScreen), view};
+  apply(action, pressed.model, pressed.view, kRamps);
+  return pressed;
+}
+
+TEST(KeyTable, NoKeyIsBoundTwice) {
+  std::set<KeyCode> seen;
+  for (const KeyCommand& command : key_table()) {
+    EXPECT_FALSE(command.keys.empty());
+    EXPECT_FALSE(command.description.empty());
+    EXPECT_FALSE(command.bindings.empty()) << command.keys;
+    for (const KeyBinding& binding : command.bindings) {
+      EXPECT_TRUE(seen.insert(binding.key).second) << "key " << binding.key << " bound twice";
+    }
+  }
+}
+
+TEST(KeyTable, TheRequiredBindingsExist) {
+  EXPECT_EQ(action_for('q'), Action::Quit);
+  EXPECT_EQ(action_for(key::kEscape), Action::CloseHelpOrQuit);
+  EXPECT_EQ(action_for(' '), Action::TogglePause);
+  EXPECT_EQ(action_for('.'), Action::Step);
+  EXPECT_EQ(action_for('x'), Action::AlphaRateDown);
+  EXPECT_EQ(action_for('X'), Action::AlphaRateUp);
+  EXPECT_EQ(action_for('y'), Action::BetaRateDown);
+  EXPECT_EQ(action_for('Y'), Action::BetaRateUp);
+  EXPECT_EQ(action_for('z'), Action::GammaRateDown);
+  EXPECT_EQ(action_for('Z'), Action::GammaRateUp);
+  EXPECT_EQ(action_for('+'), Action::RadiusBigger);
+  EXPECT_EQ(action_for('-'), Action::RadiusSmaller);
+  EXPECT_EQ(action_for(']'), Action::DensityUp);
+  EXPECT_EQ(action_for('['), Action::DensityDown);
+  EXPECT_EQ(action_for(key::kTab), Action::NextRamp);
+  EXPECT_EQ(action_for(key::kBackTab), Action::PreviousRamp);
+  EXPECT_EQ(action_for('r'), Action::Reset);
+  EXPECT_EQ(action_for(key::kUp), Action::NudgeUp);
+  EXPECT_EQ(action_for(key::kDown), Action::NudgeDown);
+  EXPECT_EQ(action_for(key::kLeft), Action::NudgeLeft);
+  EXPECT_EQ(action_for(key::kRight), Action::NudgeRight);
+  EXPECT_EQ(action_for('i'), Action::ToggleStatusLine);
+  EXPECT_EQ(action_for('?'), Action::ToggleHelp);
+  EXPECT_EQ(action_for('Q'), std::nullopt);
+}
+
+// What each action must change, seen from outside.
+bool has_effect(Action action) {
+  const Pressed before = press(Action::Redraw);  // a baseline that changes nothing in the model
+  const Pressed after = press(action);
+  const DonutState& a = before.model.state();
+  const DonutState& b = after.model.state();
+  switch (action) {
+    case Action::Quit: return after.view.quit;
+    case Action::CloseHelpOrQuit: {
+      ViewState help_open;
+      help_open.help = true;
+      const Pressed closing = press(action, help_open);
+      return after.view.quit && !closing.view.help && !closing.view.quit;
+    }
+    case Action::TogglePause: return b.paused != a.paused;
+    case Action::Step: return b.angles.alpha > a.angles.alpha;
+    case Action::AlphaRateDown: return b.rates.alpha < a.rates.alpha;
+    case Action::AlphaRateUp: return b.rates.alpha > a.rates.alpha;
+    case Action::BetaRateDown: return b.rates.beta < a.rates.beta;
+    case Action::BetaRateUp: return b.rates.beta > a.rates.beta;
+    case Action::GammaRateDown: return b.rates.gamma < a.rates.gamma;
+    case Action::GammaRateUp: return b.rates.gamma > a.rates.gamma;
+    case Action::StopRotation: return b.rates == AngularRates{};
+    case Action::RadiusSmaller: return b.major_radius < a.major_radius;
+    case Action::RadiusBigger: return b.major_radius > a.major_radius;
+    case Action::DensityDown:
+      return after.model.cloud().counts().total() < before.model.cloud().counts().total();
+    case Action::DensityUp:
+      return after.model.cloud().counts().total() > before.model.cloud().counts().total();
+    case Action::NextRamp: return b.ramp == 2;
+    case Action::PreviousRamp: return b.ramp == 0;
+    case Action::ToggleProjection: return b.projection != a.projection;
+    case Action::NudgeUp: return b.angles.alpha > a.angles.alpha;
+    case Action::NudgeDown: return b.angles.alpha < a.angles.alpha;
+    case Action::NudgeLeft: return b.angles.beta > a.angles.beta;
+    case Action::NudgeRight: return b.angles.beta < a.angles.beta;
+    case Action::Reset: {
+      Pressed moved = press(Action::RadiusBigger);
+      apply(Action::AlphaRateUp, moved.model, moved.view, kRamps);
+      apply(Action::Reset, moved.model, moved.view, kRamps);
+      return moved.model.state().major_radius == a.major_radius &&
+             moved.model.state().rates == a.rates;
+    }
+    case Action::ToggleStatusLine: return after.view.status_line != before.view.status_line;
+    case Action::ToggleHelp: return after.view.help != before.view.help;
+    case Action::Redraw: return after.view.redraw;
+  }
+  return false;
+}
+
+TEST(KeyTable, EveryBindingReachesItsAction) {
+  for (const KeyCommand& command : key_table()) {
+    for (const KeyBinding& binding : command.bindings) {
+      ASSERT_EQ(action_for(binding.key), binding.action);
+      EXPECT_TRUE(has_effect(binding.action)) << "keys '" << command.keys << "', key " << binding.key;
+    }
+  }
+}
+
+TEST(KeyTable, ReadmeListsEveryBinding) {
+  std::ifstream readme(std::string(DONUT_SOURCE_DIR) + "/README.md");
+  ASSERT_TRUE(readme) << "README.md not found";
+  std::stringstream text;
+  text << readme.rdbuf();
+  std::istringstream rows(key_table_markdown());
+  std::string row;
+  while (std::getline(rows, row)) {
+    EXPECT_NE(text.str().find(row + "\n"), std::string::npos) << "README lacks the row: " << row;
+  }
+}
+
+TEST(KeyTable, HelpLinesShowEveryCommandAligned) {
+  const auto lines = help_lines();
+  ASSERT_EQ(lines.size(), key_table().size());
+  const std::size_t column = lines[0].find(key_table()[0].description);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    EXPECT_EQ(lines[i].rfind(key_table()[i].keys, 0), 0U);
+    EXPECT_EQ(lines[i].find(key_table()[i].description), column) << lines[i];
+  }
+}
+
+}  // namespace
+}  // namespace donut

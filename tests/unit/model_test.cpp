@@ -1,0 +1,174 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "donut/frame_renderer.hpp"
+#include "donut/model.hpp"
+#include "donut/sampling.hpp"
+
+namespace donut {
+namespace {
+
+const RasterGeometry kScreen{80, 24, 2.0};
+
+bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+bool same_bits(const PristineCloud& a, const PristineCloud& b) {
+  return a.counts() == b.counts() && a.major_radius() == b.major_radius() &&
+         std::memcmp(a.rings().data(), b.rings().data(),
+                     a.rings().size() * sizeof(PristineCloud::Ring)) == 0 &&
+         same_bits(a.sin_phi(), b.sin_phi()) && same_bits(a.cos_phi(), b.cos_phi());
+}
+
+TEST(Model, AMillionAdvancesMatchTheDirectAngleAndLeaveTheCloudUntouched) {
+  DonutState start;
+  start.rates = {1.2, 0.35, 0.6};
+  start.angles = {0.1, 0.2, 0.3};
+  Model model(start, kScreen);
+  const PristineCloud pristine = model.cloud();
+  constexpr int kSteps = 1'000'000;
+  const double dt = 1.0 / 30.0;
+  for (int i = 0; i < kSteps; ++i) {
+    model.advance(dt);
+  }
+  const double seconds = kSteps * dt;
+  const EulerAngles direct = wrapped({0.1 + 1.2 * seconds, 0.2 + 0.35 * seconds, 0.3 + 0.6 * seconds});
+  EXPECT_NEAR(model.angles().alpha, direct.alpha, 1e-7);
+  EXPECT_NEAR(model.angles().beta, direct.beta, 1e-7);
+  EXPECT_NEAR(model.angles().gamma, direct.gamma, 1e-7);
+  EXPECT_TRUE(same_bits(model.cloud(), pristine));
+
+  DonutState at_direct = start;
+  at_direct.angles = direct;
+  const Model fresh(at_direct, kScreen);
+  const LuminanceRamp ramp("classic", {".", ",", "-", "~", ":", ";", "=", "!", "*", "#", "$", "@"}, "t");
+  FrameRenderer a, b;
+  EXPECT_EQ(a.render(model, ramp).to_string(), b.render(fresh, ramp).to_string());
+}
+
+TEST(Model, AnglesStayWrapped) {
+  DonutState start;
+  start.rates = {-kMaxRate, kMaxRate, 3.0};
+  Model model(start, kScreen);
+  for (int i = 0; i < 10000; ++i) {
+    model.advance(0.37);
+    for (double angle : {model.angles().alpha, model.angles().beta, model.angles().gamma}) {
+      ASSERT_GE(angle, 0.0);
+      ASSERT_LT(angle, kTwoPi);
+    }
+  }
+}
+
+TEST(Model, PausedAdvanceDoesNothingButStepMovesOneFrame) {
+  DonutState start;
+  start.paused = true;
+  start.rates = {0.9, 0.0, -0.3};
+  Model model(start, kScreen, 30);
+  model.advance(5.0);
+  EXPECT_EQ(model.angles(), EulerAngles{});
+  model.step();
+  EXPECT_NEAR(model.angles().alpha, 0.9 / 30, 1e-15);
+  EXPECT_NEAR(model.angles().gamma, wrap_angle(-0.3 / 30), 1e-15);
+  model.toggle_pause();
+  model.advance(0.5);
+  EXPECT_NEAR(model.angles().alpha, 0.9 / 30 + 0.45, 1e-12);
+}
+
+TEST(Model, ResetReturnsToTheStart) {
+  DonutState start;
+  start.angles = {1.0, 2.0, 3.0};
+  start.major_radius = 3.0;
+  Model model(start, kScreen);
+  const SampleCounts counts = model.cloud().counts();
+  model.advance(1.7);
+  model.change_rate(Axis::Beta, 0.4);
+  model.change_major_radius(1.0);
+  model.scale_density(2.0);
+  model.toggle_projection();
+  model.toggle_pause();
+  model.cycle_ramp(1, 3);
+  model.reset();
+  EXPECT_EQ(model.state().angles, start.angles);
+  EXPECT_EQ(model.state().rates, start.rates);
+  EXPECT_EQ(model.state().major_radius, 3.0);
+  EXPECT_EQ(model.state().density, 1.0);
+  EXPECT_EQ(model.state().projection, Projection::Perspective);
+  EXPECT_FALSE(model.paused());
+  EXPECT_EQ(model.state().ramp, 0U);
+  EXPECT_EQ(model.cloud().counts(), counts);
+  EXPECT_EQ(model.cloud().major_radius(), 3.0);
+}
+
+TEST(Model, ChangingRadiusOrDensityRebuildsTheCloudAndKeepsTheAngles) {
+  DonutState start;
+  start.angles = {0.5, 0.25, 0.125};
+  Model model(start, kScreen);
+  const SampleCounts before = model.cloud().counts();
+  model.change_major_radius(0.5);
+  EXPECT_EQ(model.cloud().major_radius(), 2.5);
+  EXPECT_EQ(model.angles(), start.angles);
+  model.scale_density(2.0);
+  EXPECT_GT(model.cloud().counts().theta, before.theta);
+  EXPECT_GT(model.cloud().counts().phi, before.phi);
+  EXPECT_EQ(model.angles(), start.angles);
+}
+
+TEST(Model, LimitsHold) {
+  Model model(DonutState{}, kScreen);
+  for (int i = 0; i < 200; ++i) {
+    model.change_major_radius(1.0);
+    model.change_rate(Axis::Alpha, 1.0);
+    model.scale_density(2.0);
+  }
+  EXPECT_EQ(model.state().major_radius, kMaxMajorRadius);
+  EXPECT_EQ(model.rates().alpha, kMaxRate);
+  EXPECT_EQ(model.state().density, kMaxDensity);
+  EXPECT_LE(model.cloud().counts().total(), kMaxSamples);
+  for (int i = 0; i < 400; ++i) {
+    model.change_major_radius(-1.0);
+    model.change_rate(Axis::Alpha, -1.0);
+    model.scale_density(0.5);
+  }
+  EXPECT_EQ(model.state().major_radius, kMinMajorRadius);
+  EXPECT_EQ(model.rates().alpha, -kMaxRate);
+  EXPECT_EQ(model.state().density, kMinDensity);
+  EXPECT_GE(model.cloud().counts().theta, 4);
+}
+
+TEST(Model, FixedSamplesAreExactAndScaleWithDensity) {
+  DonutState start;
+  start.samples = SampleCounts{90, 315};
+  Model model(start, kScreen);
+  EXPECT_EQ(model.cloud().counts(), (SampleCounts{90, 315}));
+  model.set_viewport({200, 60, 2.0});
+  EXPECT_EQ(model.cloud().counts(), (SampleCounts{90, 315}));
+  model.scale_density(2.0);
+  EXPECT_EQ(model.cloud().counts(), (SampleCounts{180, 630}));
+}
+
+TEST(Model, AutomaticSamplesFollowTheViewport) {
+  Model model(DonutState{}, kScreen);
+  const SampleCounts small = model.cloud().counts();
+  model.set_viewport({400, 150, 2.0});
+  const SampleCounts large = model.cloud().counts();
+  EXPECT_GT(large.theta, small.theta);
+  EXPECT_GT(large.phi, small.phi);
+  EXPECT_EQ(model.mapping().center_x, 200.0);
+}
+
+TEST(Model, RampCyclesBothWays) {
+  Model model(DonutState{}, kScreen);
+  model.cycle_ramp(-1, 5);
+  EXPECT_EQ(model.state().ramp, 4U);
+  model.cycle_ramp(1, 5);
+  model.cycle_ramp(1, 5);
+  EXPECT_EQ(model.state().ramp, 1U);
+  model.cycle_ramp(1, 0);
+  EXPECT_EQ(model.state().ramp, 1U);
+}
+
+}  // namespace
+}  // namespace donut

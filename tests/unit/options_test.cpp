@@ -1,0 +1,178 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "donut/input_error.hpp"
+#include "donut/options.hpp"
+#include "donut/sampling.hpp"
+
+namespace donut {
+namespace {
+
+std::variant<Options, EarlyExit> parse(std::vector<std::string> args) {
+  args.insert(args.begin(), "donut-tui");
+  return parse_command_line(args);
+}
+
+Options parse_ok(const std::vector<std::string>& args) {
+  auto result = parse(args);
+  if (const auto* early = std::get_if<EarlyExit>(&result)) {
+    ADD_FAILURE() << "refused: " << early->err;
+    return {};
+  }
+  return std::get<Options>(result);
+}
+
+TEST(Options, Defaults) {
+  const Options options = parse_ok({});
+  EXPECT_EQ(options.start.rates, kDefaultRates);
+  EXPECT_EQ(options.start.angles, EulerAngles{});
+  EXPECT_EQ(options.start.major_radius, 2.0);
+  EXPECT_EQ(options.start.density, 1.0);
+  EXPECT_FALSE(options.start.samples);
+  EXPECT_EQ(options.start.projection, Projection::Perspective);
+  EXPECT_FALSE(options.start.paused);
+  EXPECT_EQ(options.ramp, "classic");
+  EXPECT_EQ(options.fps, 30);
+  EXPECT_EQ(options.cell_aspect, 2.0);
+  EXPECT_EQ(options.toward_light, kLightFromViewer);
+  EXPECT_TRUE(options.status_line);
+  EXPECT_FALSE(options.dump);
+  EXPECT_EQ(options.frames, 1);
+  EXPECT_EQ(options.width, 80);
+  EXPECT_EQ(options.height, 24);
+  EXPECT_FALSE(options.benchmark_frames);
+}
+
+TEST(Options, EveryOptionIsRead) {
+  const Options options = parse_ok(
+      {"--rates", "0.5,-1,2", "--angles=-1,7,0.25", "--radius", "3.5", "--ramp", "smooth", "--fps",
+       "60", "--cell-aspect", "2.2", "--light", "0,3,-4", "--projection", "orthographic",
+       "--no-hud", "--paused", "--dump", "--frames", "7", "--size", "100x40"});
+  EXPECT_EQ(options.start.rates, (AngularRates{0.5, -1, 2}));
+  EXPECT_NEAR(options.start.angles.alpha, kTwoPi - 1, 1e-12);
+  EXPECT_NEAR(options.start.angles.beta, 7 - kTwoPi, 1e-12);
+  EXPECT_EQ(options.start.major_radius, 3.5);
+  EXPECT_EQ(options.ramp, "smooth");
+  EXPECT_EQ(options.fps, 60);
+  EXPECT_EQ(options.cell_aspect, 2.2);
+  EXPECT_NEAR(options.toward_light.y, 0.6, 1e-15);
+  EXPECT_NEAR(options.toward_light.z, -0.8, 1e-15);
+  EXPECT_EQ(options.start.projection, Projection::Orthographic);
+  EXPECT_FALSE(options.status_line);
+  EXPECT_TRUE(options.start.paused);
+  EXPECT_TRUE(options.dump);
+  EXPECT_EQ(options.frames, 7);
+  EXPECT_EQ(options.width, 100);
+  EXPECT_EQ(options.height, 40);
+}
+
+TEST(Options, SamplesDensityAndBenchmark) {
+  EXPECT_EQ(parse_ok({"--samples", "90x315"}).start.samples, (SampleCounts{90, 315}));
+  EXPECT_EQ(parse_ok({"--density", "0.5"}).start.density, 0.5);
+  const Options bench = parse_ok({"--benchmark", "500", "--size", "200x60"});
+  EXPECT_EQ(bench.benchmark_frames, 500);
+  EXPECT_EQ(bench.width, 200);
+  EXPECT_TRUE(parse_ok({"--list-ramps"}).list_ramps);
+}
+
+TEST(Options, HelpAndVersion) {
+  const auto help = std::get<EarlyExit>(parse({"--help"}));
+  EXPECT_EQ(help.code, 0);
+  for (const char* word : {"--rates", "--angles", "--radius", "--density", "--samples", "--ramp",
+                           "--list-ramps", "--fps", "--cell-aspect", "--light", "--projection",
+                           "--no-hud", "--paused", "--dump", "--frames", "--size", "--benchmark",
+                           "--version", "pause or resume"}) {
+    EXPECT_NE(help.out.find(word), std::string::npos) << word;
+  }
+  const auto version_exit = std::get<EarlyExit>(parse({"--version"}));
+  EXPECT_EQ(version_exit.code, 0);
+  EXPECT_EQ(version_exit.out, "donut-tui " + std::string(version()) + "\n");
+}
+
+struct BadInput {
+  std::vector<std::string> args;
+  std::string expected;  // part of the message
+};
+
+void PrintTo(const BadInput& input, std::ostream* out) {
+  for (const std::string& arg : input.args) {
+    *out << "'" << arg << "' ";
+  }
+}
+
+class BadOptions : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadOptions, AreRefusedWithOneClearLine) {
+  const auto result = parse(GetParam().args);
+  ASSERT_TRUE(std::holds_alternative<EarlyExit>(result));
+  const auto& early = std::get<EarlyExit>(result);
+  EXPECT_EQ(early.code, kExitUsage);
+  EXPECT_TRUE(early.out.empty());
+  EXPECT_EQ(early.err.rfind("donut-tui: ", 0), 0U) << early.err;
+  EXPECT_EQ(early.err.find('\n'), early.err.size() - 1) << "one line: " << early.err;
+  EXPECT_NE(early.err.find(GetParam().expected), std::string::npos) << early.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, BadOptions,
+    ::testing::Values(
+        BadInput{{"--rates", "nan,0,0"}, "finite"}, BadInput{{"--rates", "inf,0,0"}, "finite"},
+        BadInput{{"--rates", "1,2"}, "3 comma-separated"},
+        BadInput{{"--rates", "1,2,3,4"}, "3 comma-separated"},
+        BadInput{{"--rates", "a,b,c"}, "expects a number"},
+        BadInput{{"--rates", "11,0,0"}, "out of range"},
+        BadInput{{"--rates=-10.5,0,0"}, "out of range"},
+        BadInput{{"--rates", "1,,0"}, "expects a number"},
+        BadInput{{"--angles", "0,0,-inf"}, "finite"}, BadInput{{"--angles", "1e999,0,0"}, "number"},
+        BadInput{{"--radius", "0"}, "out of range"}, BadInput{{"--radius", "-2"}, "out of range"},
+        BadInput{{"--radius", "0.5"}, "out of range"}, BadInput{{"--radius", "11"}, "out of range"},
+        BadInput{{"--radius", "nan"}, "finite"}, BadInput{{"--radius", "2x"}, "expects a number"},
+        BadInput{{"--radius", ""}, "expects a number"},
+        BadInput{{"--density", "0"}, "out of range"}, BadInput{{"--density", "-1"}, "out of range"},
+        BadInput{{"--density", "1e9"}, "out of range"}, BadInput{{"--density", "inf"}, "finite"},
+        BadInput{{"--samples", "90"}, "two whole numbers"},
+        BadInput{{"--samples", "0x100"}, "out of range"},
+        BadInput{{"--samples", "3x100"}, "out of range"},
+        BadInput{{"--samples", "100000x100000"}, "use at most"},
+        BadInput{{"--samples", "99999999999x5"}, "far too large"},
+        BadInput{{"--samples", "1.5x20"}, "whole number"},
+        BadInput{{"--samples", "90x315", "--density", "2"}, "leave out --density"},
+        BadInput{{"--fps", "0"}, "out of range"}, BadInput{{"--fps", "241"}, "out of range"},
+        BadInput{{"--fps", "30.5"}, "whole number"}, BadInput{{"--fps", "-5"}, "out of range"},
+        BadInput{{"--cell-aspect", "0"}, "out of range"},
+        BadInput{{"--cell-aspect", "nan"}, "finite"},
+        BadInput{{"--cell-aspect", "100"}, "out of range"},
+        BadInput{{"--light", "0,0,0"}, "no direction"},
+        BadInput{{"--light", "1e300,1e300,1e300"}, "no direction"},
+        BadInput{{"--light", "0,nan,1"}, "finite"}, BadInput{{"--light", "1,0"}, "3 comma-separated"},
+        BadInput{{"--projection", "fisheye"}, "perspective or orthographic"},
+        BadInput{{"--dump", "--size", "0x10"}, "out of range"},
+        BadInput{{"--dump", "--size", "100000x100000"}, "out of range"},
+        BadInput{{"--dump", "--size", "80-24"}, "two whole numbers"},
+        BadInput{{"--dump", "--frames", "0"}, "out of range"},
+        BadInput{{"--dump", "--frames", "-3"}, "out of range"},
+        BadInput{{"--frames", "3"}, "only applies to --dump"},
+        BadInput{{"--size", "80x24"}, "only applies to --dump"},
+        BadInput{{"--benchmark", "0"}, "out of range"},
+        BadInput{{"--benchmark", "10", "--dump"}, "choose one"},
+        BadInput{{"--no-such-option"}, "--no-such-option"},
+        BadInput{{"stray"}, "stray"}, BadInput{{"--radius"}, "--radius"}));
+
+TEST(ValueParsers, AreStrict) {
+  EXPECT_EQ(parse_number("2.5", "--x"), 2.5);
+  EXPECT_EQ(parse_number("-1e-3", "--x"), -1e-3);
+  EXPECT_THROW(parse_number(" 2", "--x"), InputError);
+  EXPECT_THROW(parse_number("2 ", "--x"), InputError);
+  EXPECT_THROW(parse_number("0x10", "--x"), InputError);
+  EXPECT_EQ(parse_integer("42", "--x"), 42);
+  EXPECT_THROW(parse_integer("+", "--x"), InputError);
+  EXPECT_EQ(parse_numbers("1,2,3", 3, "--x"), (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(parse_dimensions("80x24", "--x"), std::make_pair(80, 24));
+  EXPECT_THROW(parse_dimensions("80x24x1", "--x"), InputError);
+}
+
+}  // namespace
+}  // namespace donut

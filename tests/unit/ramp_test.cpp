@@ -1,0 +1,188 @@
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "donut/input_error.hpp"
+#include "donut/ramp.hpp"
+
+namespace donut {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "donut-ramp-XXXXXX").string();
+    path_ = ::mkdtemp(pattern.data());
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  fs::path write(const std::string& name, const std::string& content) const {
+    std::ofstream(path_ / name, std::ios::binary) << content;
+    return path_ / name;
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+std::string error_of(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+std::string parse_error(const std::string& text) {
+  return error_of([&] { parse_ramp(text, "fallback", "test.ramp"); });
+}
+
+TEST(Ramp, ParsesNameAndGlyphsDimmestFirst) {
+  const LuminanceRamp ramp = parse_ramp("# a comment\n\nname = dots\nglyphs = .:o@\n", "x", "f");
+  EXPECT_EQ(ramp.name(), "dots");
+  EXPECT_EQ(ramp.joined(), ".:o@");
+  EXPECT_EQ(ramp.size(), 4U);
+  EXPECT_TRUE(ramp.ascii_only());
+  EXPECT_EQ(ramp.source(), "f");
+}
+
+TEST(Ramp, NameDefaultsToTheFileStem) {
+  EXPECT_EQ(parse_ramp("glyphs = .:\n", "stem", "f").name(), "stem");
+}
+
+TEST(Ramp, AcceptsCrlfAndAByteOrderMark) {
+  const LuminanceRamp ramp = parse_ramp("\xEF\xBB\xBFname = crlf\r\nglyphs = .-#\r\n", "x", "f");
+  EXPECT_EQ(ramp.name(), "crlf");
+  EXPECT_EQ(ramp.joined(), ".-#");
+}
+
+TEST(Ramp, KeepsUtf8GlyphsWhole) {
+  const LuminanceRamp ramp = parse_ramp("glyphs = ░▒▓█\n", "blocks", "f");
+  ASSERT_EQ(ramp.size(), 4U);
+  EXPECT_EQ(ramp.glyphs()[0], "░");
+  EXPECT_EQ(ramp.glyphs()[3], "█");
+  EXPECT_FALSE(ramp.ascii_only());
+}
+
+TEST(Ramp, MapsIlluminationEvenlyOntoTheGlyphs) {
+  const LuminanceRamp ramp("r", {"a", "b", "c", "d"}, "f");
+  EXPECT_EQ(ramp.glyph_for(-1.0F), "a");  // facing away from the light: dimmest, still drawn
+  EXPECT_EQ(ramp.glyph_for(0.0F), "a");
+  EXPECT_EQ(ramp.glyph_for(0.24F), "a");
+  EXPECT_EQ(ramp.glyph_for(0.26F), "b");
+  EXPECT_EQ(ramp.glyph_for(0.51F), "c");
+  EXPECT_EQ(ramp.glyph_for(0.99F), "d");
+  EXPECT_EQ(ramp.glyph_for(1.0F), "d");
+  EXPECT_EQ(ramp.glyph_for(1.5F), "d");
+  EXPECT_EQ(ramp.level_for(std::numeric_limits<float>::quiet_NaN()), 0U);
+}
+
+TEST(Ramp, RefusesBadText) {
+  EXPECT_NE(parse_error("").find("no 'glyphs"), std::string::npos);
+  EXPECT_NE(parse_error("# only a comment\n").find("no 'glyphs"), std::string::npos);
+  EXPECT_NE(parse_error("glyphs = .\xff#\n").find("line 1: invalid UTF-8 (byte 0xff)"), std::string::npos);
+  EXPECT_NE(parse_error("name = a\nglyphs = \xC0\xAF\n").find("line 2: invalid UTF-8"), std::string::npos);
+  EXPECT_NE(parse_error("glyphs = .\x01#\n").find("control character 0x01"), std::string::npos);
+  EXPECT_NE(parse_error("glyphs = .\x1b[31m#\n").find("control character 0x1b"), std::string::npos);
+  EXPECT_NE(parse_error("glyphs = .\x7f#\n").find("control character 0x7f"), std::string::npos);
+  EXPECT_NE(parse_error("glyphs = .\xC2\x9B#\n").find("control character 0x9b"), std::string::npos);
+  EXPECT_NE(parse_error("glyphs = . #\n").find("spaces"), std::string::npos);
+  EXPECT_NE(parse_error("glyphs = #\n").find("2 to 256 glyphs, got 1"), std::string::npos);
+  EXPECT_NE(parse_error("glyphs = " + std::string(300, '#') + "\n").find("got 300"), std::string::npos);
+  EXPECT_NE(parse_error("colour = red\n").find("unknown key 'colour'"), std::string::npos);
+  EXPECT_NE(parse_error("just glyphs\n").find("expected 'name = ...'"), std::string::npos);
+  EXPECT_NE(parse_error("name = Bad Name\nglyphs = .#\n").find("name 'Bad Name'"), std::string::npos);
+  EXPECT_NE(parse_error("glyphs = .#\n").find(""), std::string::npos);  // "fallback" is a fine name
+  // Every message names the file and fits on one line.
+  for (const std::string& text : {std::string(""), std::string("glyphs = .\x01#"), std::string("x")}) {
+    const std::string message = parse_error(text);
+    EXPECT_NE(message.find("test.ramp"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+TEST(Ramp, RefusesBadFiles) {
+  const TempDir dir;
+  const auto load_error = [](const fs::path& path) { return error_of([&] { load_ramp_file(path); }); };
+  EXPECT_NE(load_error(dir.path() / "missing.ramp").find("No such file"), std::string::npos);
+  EXPECT_NE(load_error(dir.path()).find("is a directory"), std::string::npos);
+  EXPECT_NE(load_error(dir.write("empty.ramp", "")).find("no 'glyphs"), std::string::npos);
+  EXPECT_NE(load_error("/dev/null").find("not a regular file"), std::string::npos);
+  EXPECT_NE(load_error(dir.write("big.ramp", std::string(kMaxRampFileBytes + 1, '#')))
+                .find("larger than 64 KiB"),
+            std::string::npos);
+  EXPECT_NE(load_error(dir.write("bad.ramp", "glyphs = .\xfe#\n")).find("invalid UTF-8"),
+            std::string::npos);
+  // Reading /proc/self/mem at offset 0 fails with EIO, even for root.
+  EXPECT_NE(load_error("/proc/self/mem").find("cannot be read"), std::string::npos);
+  const fs::path fifo = dir.path() / "pipe.ramp";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(load_error(fifo).find("not a regular file"), std::string::npos);
+  if (::geteuid() != 0) {  // root reads through permissions
+    const fs::path locked = dir.write("locked.ramp", "glyphs = .#\n");
+    fs::permissions(locked, fs::perms::none);
+    EXPECT_NE(load_error(locked).find("Permission denied"), std::string::npos);
+  }
+}
+
+TEST(Ramp, LoadsAFileWithItsStemAsDefaultName) {
+  const TempDir dir;
+  const LuminanceRamp ramp = load_ramp_file(dir.write("mine.ramp", "glyphs = .oO\n"));
+  EXPECT_EQ(ramp.name(), "mine");
+  EXPECT_EQ(ramp.source(), (dir.path() / "mine.ramp").string());
+}
+
+TEST(RampLibrary, LoadsEveryRampFileClassicFirst) {
+  const TempDir dir;
+  dir.write("zebra.ramp", "glyphs = .z\n");
+  dir.write("classic.ramp", "glyphs = .,-~:;=!*#$@\n");
+  dir.write("apple.ramp", "glyphs = .a\n");
+  dir.write("notes.txt", "not a ramp");
+  const RampLibrary library = RampLibrary::load_directory(dir.path());
+  ASSERT_EQ(library.size(), 3U);
+  EXPECT_EQ(library[0].name(), "classic");
+  EXPECT_EQ(library[1].name(), "apple");
+  EXPECT_EQ(library[2].name(), "zebra");
+  EXPECT_EQ(library.find("zebra"), 2U);
+  EXPECT_EQ(library.find("nope"), 3U);
+}
+
+TEST(RampLibrary, RefusesTwoRampsOfOneName) {
+  const TempDir dir;
+  dir.write("a.ramp", "name = same\nglyphs = .a\n");
+  dir.write("b.ramp", "name = same\nglyphs = .b\n");
+  EXPECT_NE(error_of([&] { RampLibrary::load_directory(dir.path()); }).find("two ramps are named 'same'"),
+            std::string::npos);
+}
+
+TEST(RampLibrary, AddReplacesByName) {
+  RampLibrary library({LuminanceRamp("a", {".", "a"}, "1"), LuminanceRamp("b", {".", "b"}, "2")});
+  EXPECT_EQ(library.add(LuminanceRamp("b", {".", "B"}, "3")), 1U);
+  EXPECT_EQ(library[1].joined(), ".B");
+  EXPECT_EQ(library.add(LuminanceRamp("c", {".", "c"}, "4")), 2U);
+  EXPECT_EQ(library.size(), 3U);
+}
+
+TEST(Assets, ShippedRampsAreValidAndEnough) {
+  const RampLibrary library = RampLibrary::load_directory(fs::path(DONUT_SOURCE_DIR) / "assets" / "ramps");
+  ASSERT_GE(library.size(), 5U);
+  EXPECT_EQ(library[0].name(), "classic");
+  EXPECT_EQ(library[0].joined(), ".,-~:;=!*#$@");  // donut.c's
+  for (const LuminanceRamp& ramp : library.ramps()) {
+    EXPECT_TRUE(ramp.ascii_only()) << ramp.name();
+    EXPECT_GE(ramp.size(), 4U) << ramp.name();
+  }
+}
+
+}  // namespace
+}  // namespace donut

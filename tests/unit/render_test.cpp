@@ -1,0 +1,369 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "donut/model.hpp"
+#include "donut/rasterizer.hpp"
+#include "donut/rotation.hpp"
+#include "donut/sampling.hpp"
+#include "donut/text_frame.hpp"
+#include "raycast.hpp"
+
+namespace donut {
+namespace {
+
+constexpr double kPi = kTwoPi / 2.0;
+
+struct Picture {
+  ScreenMapping mapping;
+  PristineCloud cloud;
+  Raster raster;
+};
+
+Picture draw(double major_radius, Projection projection, RasterGeometry geometry,
+             const EulerAngles& angles, Vec3d light = kLightFromViewer) {
+  const ScreenMapping mapping = fit_to_raster(major_radius, projection, geometry);
+  Picture picture{mapping, PristineCloud(major_radius, automatic_sample_counts(major_radius, mapping)),
+                  Raster(geometry)};
+  rasterize(picture.cloud, angles, {mapping, light}, picture.raster);
+  return picture;
+}
+
+std::string describe(double major_radius, Projection projection, RasterGeometry g,
+                     const EulerAngles& a) {
+  return "R=" + std::to_string(major_radius) +
+         (projection == Projection::Perspective ? " perspective " : " orthographic ") +
+         std::to_string(g.width) + "x" + std::to_string(g.height) + " angles " +
+         std::to_string(a.alpha) + "," + std::to_string(a.beta) + "," + std::to_string(a.gamma);
+}
+
+// Face-on, edge-on both ways, two oblique, then random ones; the first `count` of those.
+std::vector<EulerAngles> test_orientations(int count) {
+  std::vector<EulerAngles> angles = {
+      {0, 0, 0}, {kPi / 2, 0, 0}, {0, kPi / 2, 0}, {kPi / 4, kPi / 4, 0}, {1.0, 0.5, 0.25}};
+  std::mt19937 random(2024);
+  std::uniform_real_distribution<double> angle(0.0, kTwoPi);
+  while (static_cast<int>(angles.size()) < count) {
+    angles.push_back({angle(random), angle(random), angle(random)});
+  }
+  angles.resize(static_cast<std::size_t>(count));
+  return angles;
+}
+
+// The covered pixels on the row through the middle, as columns right of the centre.
+std::vector<int> covered_columns_right_of_centre(const Raster& raster, int row) {
+  std::vector<int> columns;
+  for (int x = raster.width() / 2; x < raster.width(); ++x) {
+    if (raster.covered(x, row)) {
+      columns.push_back(x);
+    }
+  }
+  return columns;
+}
+
+TEST(Render, FaceOnRingHasRadiusRatioOfTorusInOrthographic) {
+  const RasterGeometry geometry{400, 150, 2.0};
+  for (double major_radius : {2.0, 3.0}) {
+    const Picture picture = draw(major_radius, Projection::Orthographic, geometry, {});
+    const double scale = picture.mapping.scale_x;
+    const auto columns = covered_columns_right_of_centre(picture.raster, geometry.height / 2);
+    ASSERT_FALSE(columns.empty());
+    const double centre = picture.mapping.center_x;
+    const double inner = columns.front() - centre;  // first covered pixel's left edge
+    const double outer = columns.back() + 1 - centre;  // last covered pixel's right edge
+    EXPECT_NEAR(inner, (major_radius - 1) * scale, 1.0) << "R=" << major_radius;
+    EXPECT_NEAR(outer, (major_radius + 1) * scale, 1.0) << "R=" << major_radius;
+    EXPECT_NEAR(inner / outer, (major_radius - 1) / (major_radius + 1), 0.01);
+    // And the hole is empty: no covered pixel between the centre and the inner edge.
+    EXPECT_FALSE(picture.raster.covered(geometry.width / 2, geometry.height / 2));
+  }
+}
+
+TEST(Render, FaceOnIsRoundOnScreen) {
+  // Cells twice as tall as wide: the vertical radius in rows is half the horizontal one in columns.
+  const RasterGeometry geometry{300, 150, 2.0};
+  const Picture picture = draw(2.0, Projection::Orthographic, geometry, {});
+  int top = geometry.height, bottom = -1, left = geometry.width, right = -1;
+  for (int y = 0; y < geometry.height; ++y) {
+    for (int x = 0; x < geometry.width; ++x) {
+      if (picture.raster.covered(x, y)) {
+        top = std::min(top, y);
+        bottom = std::max(bottom, y);
+        left = std::min(left, x);
+        right = std::max(right, x);
+      }
+    }
+  }
+  const double across = right - left + 1;
+  const double down = bottom - top + 1;
+  EXPECT_NEAR(across / down, 2.0, 0.05);
+}
+
+TEST(Render, BrightestAtRadiusRUnderTheDefaultLight) {
+  const RasterGeometry geometry{400, 150, 2.0};
+  for (double major_radius : {2.0, 3.0}) {
+    const Picture picture = draw(major_radius, Projection::Orthographic, geometry, {});
+    const int row = geometry.height / 2;
+    int brightest = -1;
+    float best = -2.0F;
+    for (int x : covered_columns_right_of_centre(picture.raster, row)) {
+      if (picture.raster.illumination(x, row) > best) {
+        best = picture.raster.illumination(x, row);
+        brightest = x;
+      }
+    }
+    EXPECT_GT(best, 0.99F);
+    EXPECT_NEAR(brightest + 0.5 - picture.mapping.center_x, major_radius * picture.mapping.scale_x,
+                1.5);
+    // Dimmer towards both edges of the tube.
+    const auto columns = covered_columns_right_of_centre(picture.raster, row);
+    EXPECT_LT(picture.raster.illumination(columns.front(), row), 0.3F);
+    EXPECT_LT(picture.raster.illumination(columns.back(), row), 0.3F);
+  }
+}
+
+TEST(Render, FaceOnPictureIsSymmetric) {
+  for (Projection projection : {Projection::Orthographic, Projection::Perspective}) {
+    const RasterGeometry geometry{120, 40, 2.0};
+    const Picture picture = draw(2.0, projection, geometry, {});
+    int mismatches = 0, covered = 0;
+    for (int y = 0; y < geometry.height; ++y) {
+      for (int x = 0; x < geometry.width; ++x) {
+        const bool here = picture.raster.covered(x, y);
+        covered += here ? 1 : 0;
+        mismatches += here != picture.raster.covered(geometry.width - 1 - x, y) ? 1 : 0;
+        mismatches += here != picture.raster.covered(x, geometry.height - 1 - y) ? 1 : 0;
+      }
+    }
+    EXPECT_GT(covered, 1000);
+    EXPECT_LE(mismatches, covered / 200);
+  }
+}
+
+TEST(Render, KeepsAMarginAtEveryOrientationAndRadius) {
+  for (RasterGeometry geometry :
+       {RasterGeometry{20, 6, 2.0}, RasterGeometry{80, 24, 2.0}, RasterGeometry{37, 41, 2.0},
+        RasterGeometry{200, 60, 2.0}, RasterGeometry{80, 24, 1.0}}) {
+    for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+      for (double major_radius : {kMinMajorRadius, 1.5, 2.0, 4.0, kMaxMajorRadius}) {
+        for (const EulerAngles& angles : test_orientations(45)) {
+          const Picture picture = draw(major_radius, projection, geometry, angles);
+          const Raster& r = picture.raster;
+          bool clean = true;
+          for (int x = 0; x < r.width(); ++x) {
+            clean = clean && !r.covered(x, 0) && !r.covered(x, r.height() - 1);
+          }
+          for (int y = 0; y < r.height(); ++y) {
+            clean = clean && !r.covered(0, y) && !r.covered(r.width() - 1, y);
+          }
+          ASSERT_TRUE(clean) << describe(major_radius, projection, geometry, angles);
+        }
+      }
+    }
+  }
+}
+
+TEST(Render, FillsMostOfTheScreenFaceOn) {
+  for (RasterGeometry geometry :
+       {RasterGeometry{40, 12, 2.0}, RasterGeometry{80, 24, 2.0}, RasterGeometry{100, 30, 2.0},
+        RasterGeometry{200, 60, 2.0}, RasterGeometry{400, 150, 2.0}, RasterGeometry{40, 60, 2.0}}) {
+    for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+      const Picture picture = draw(2.0, projection, geometry, {});
+      int top = geometry.height, bottom = -1, left = geometry.width, right = -1;
+      for (int y = 0; y < geometry.height; ++y) {
+        for (int x = 0; x < geometry.width; ++x) {
+          if (picture.raster.covered(x, y)) {
+            top = std::min(top, y);
+            bottom = std::max(bottom, y);
+            left = std::min(left, x);
+            right = std::max(right, x);
+          }
+        }
+      }
+      const double down = (bottom - top + 1.0) / geometry.height;
+      const double across = (right - left + 1.0) / geometry.width;
+      EXPECT_GE(std::max(down, across), 0.75) << describe(2.0, projection, geometry, {});
+    }
+  }
+}
+
+struct RayCastComparison {
+  int must_cover = 0;  // pixels the surface covers whole
+  int holes = 0;       // of those, not drawn
+  int compared = 0;    // drawn pixels the surface covers whole
+  int wrong_depth = 0;
+  int wrong_light = 0;
+};
+
+struct Range {
+  double low = 1e300, high = -1e300;
+  void add(double value) {
+    low = std::min(low, value);
+    high = std::max(high, value);
+  }
+  // Samples sit anywhere in the pixel, rays on a grid: allow for the gaps between rays.
+  bool holds(double value) const {
+    const double slack = 0.25 * (high - low) + 0.01;
+    return value >= low - slack && value <= high + slack;
+  }
+};
+
+// Casts a 4x4 grid of rays through every pixel. The drawn depth and light must lie within what
+// the rays see there: a far surface drawn over a near one, or a wrong light, falls outside.
+RayCastComparison compare_with_rays(const Picture& picture, double major_radius,
+                                    const EulerAngles& angles, Vec3d light) {
+  constexpr int kRaysAcross = 4;
+  const Mat3 turn = rotation_zyx(angles);
+  const Raster& raster = picture.raster;
+  RayCastComparison result;
+  for (int y = 0; y < raster.height(); ++y) {
+    for (int x = 0; x < raster.width(); ++x) {
+      Range depth, illumination;
+      int hits = 0;
+      for (int i = 0; i < kRaysAcross; ++i) {
+        for (int j = 0; j < kRaysAcross; ++j) {
+          const auto hit = testing::cast(
+              picture.mapping.ray_through(x + (i + 0.5) / kRaysAcross, y + (j + 0.5) / kRaysAcross),
+              turn, major_radius, picture.mapping);
+          if (hit) {
+            ++hits;
+            depth.add(hit->depth);
+            illumination.add(dot(hit->normal, light));
+          }
+        }
+      }
+      if (hits < kRaysAcross * kRaysAcross) {
+        continue;  // an edge: rays miss parts of the pixel where samples may be
+      }
+      ++result.must_cover;
+      result.holes += raster.covered(x, y) ? 0 : 1;
+      if (raster.covered(x, y)) {
+        ++result.compared;
+        result.wrong_depth += depth.holds(raster.depth(x, y)) ? 0 : 1;
+        result.wrong_light += illumination.holds(raster.illumination(x, y)) ? 0 : 1;
+      }
+    }
+  }
+  return result;
+}
+
+TEST(Render, NoHolesAndRightDepthAndLightAgainstRayCasting) {
+  const std::vector<RasterGeometry> sizes = {{20, 6, 2.0},   {40, 12, 2.0},  {80, 24, 2.0},
+                                             {132, 43, 2.0}, {200, 60, 2.0}, {400, 150, 2.0}};
+  for (RasterGeometry geometry : sizes) {
+    const int orientations = geometry.width >= 400 ? 3 : geometry.width >= 200 ? 5 : 10;
+    for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+      for (const EulerAngles& angles : test_orientations(orientations)) {
+        const Picture picture = draw(2.0, projection, geometry, angles);
+        const auto result = compare_with_rays(picture, 2.0, angles, kLightFromViewer);
+        const std::string where = describe(2.0, projection, geometry, angles);
+        if (geometry.width >= 40) {
+          EXPECT_GT(result.must_cover, 0) << where;
+        }
+        EXPECT_EQ(result.holes, 0) << where << " of " << result.must_cover;
+        // Where a fold grazes the view inside a pixel, depth changes steeply between rays.
+        const int allowed = 2 + result.compared / 100;
+        EXPECT_LE(result.wrong_depth, allowed) << where << " of " << result.compared;
+        EXPECT_LE(result.wrong_light, allowed) << where << " of " << result.compared;
+      }
+    }
+  }
+}
+
+TEST(Render, NoHolesAcrossRadiiAndCellAspects) {
+  for (double major_radius : {kMinMajorRadius, 1.5, 3.0, 6.0, kMaxMajorRadius}) {
+    for (RasterGeometry geometry : {RasterGeometry{80, 24, 2.0}, RasterGeometry{80, 40, 1.0},
+                                    RasterGeometry{60, 24, 3.0}}) {
+      for (const EulerAngles& angles : test_orientations(8)) {
+        const Picture picture = draw(major_radius, Projection::Perspective, geometry, angles);
+        const auto result = compare_with_rays(picture, major_radius, angles, kLightFromViewer);
+        EXPECT_EQ(result.holes, 0) << describe(major_radius, Projection::Perspective, geometry,
+                                               angles);
+      }
+    }
+  }
+}
+
+TEST(Render, NearestPointWinsBeforeLighting) {
+  // Lit from behind, every visible point faces away from the light: the silhouette is the same
+  // as when lit from the front, and every cell shows the dimmest glyph.
+  const RasterGeometry geometry{100, 30, 2.0};
+  const LuminanceRamp ramp("test", {".", "o", "O", "@"}, "test");
+  for (const EulerAngles& angles : test_orientations(11)) {
+    const Picture front = draw(2.0, Projection::Orthographic, geometry, angles);
+    const Picture back = draw(2.0, Projection::Orthographic, geometry, angles, {0, 0, 1});
+    TextFrame text;
+    compose_text(back.raster, ramp, text);
+    for (int y = 0; y < geometry.height; ++y) {
+      for (int x = 0; x < geometry.width; ++x) {
+        ASSERT_EQ(front.raster.covered(x, y), back.raster.covered(x, y));
+        if (back.raster.covered(x, y)) {
+          ASSERT_EQ(front.raster.depth(x, y), back.raster.depth(x, y));
+          ASSERT_LE(back.raster.illumination(x, y), 1e-6F);
+          ASSERT_EQ(text.rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)], '.');
+        }
+      }
+    }
+  }
+}
+
+TEST(Render, EdgeOnTheNearTubeHidesTheFarOne) {
+  // Turned a quarter about x, the ring is seen edge-on: near and far tubes share pixels.
+  // With light from the right, compare against ray casting, which only sees the near surface.
+  const RasterGeometry geometry{120, 40, 2.0};
+  const EulerAngles angles{kPi / 2, 0.0, 0.0};
+  const Vec3d light = normalized(Vec3d{1.0, 0.0, -0.2});
+  const Picture picture = draw(2.0, Projection::Perspective, geometry, angles, light);
+  const auto result = compare_with_rays(picture, 2.0, angles, light);
+  EXPECT_GT(result.compared, 500);
+  EXPECT_EQ(result.holes, 0);
+  EXPECT_LE(result.wrong_depth, result.compared / 100);
+  EXPECT_LE(result.wrong_light, result.compared / 100);
+}
+
+TEST(Render, RingTransformMatchesTheSeedsPerSampleMethod) {
+  for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+    for (const EulerAngles& angles : test_orientations(15)) {
+      const RasterGeometry geometry{120, 40, 2.0};
+      const Picture fast = draw(2.0, projection, geometry, angles);
+      Raster seed(geometry);
+      rasterize_per_sample(fast.cloud, angles, {fast.mapping, kLightFromViewer}, seed);
+      int differing = 0, covered = 0, other_sample = 0;
+      for (int y = 0; y < geometry.height; ++y) {
+        for (int x = 0; x < geometry.width; ++x) {
+          covered += seed.covered(x, y) ? 1 : 0;
+          if (seed.covered(x, y) != fast.raster.covered(x, y)) {
+            ++differing;
+          } else if (seed.covered(x, y) &&
+                     (std::abs(seed.depth(x, y) - fast.raster.depth(x, y)) > 1e-4F ||
+                      std::abs(seed.illumination(x, y) - fast.raster.illumination(x, y)) > 1e-4F)) {
+            ++other_sample;
+          }
+        }
+      }
+      // float against double: a sample on a pixel edge may land on the other side.
+      EXPECT_LE(differing, 2) << describe(2.0, projection, geometry, angles);
+      EXPECT_LE(other_sample, 3) << describe(2.0, projection, geometry, angles);
+      EXPECT_GT(covered, 500);
+    }
+  }
+}
+
+TEST(Render, EmptyAndTinyRastersAreSafe) {
+  for (RasterGeometry geometry : {RasterGeometry{0, 0, 2.0}, RasterGeometry{1, 1, 2.0},
+                                  RasterGeometry{2, 3, 2.0}, RasterGeometry{3, 1, 2.0}}) {
+    const Picture picture = draw(2.0, Projection::Perspective, geometry, {0.3, 0.2, 0.1});
+    for (int y = 0; y < geometry.height; ++y) {
+      for (int x = 0; x < geometry.width; ++x) {
+        EXPECT_FALSE(picture.raster.covered(x, y));
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace donut
