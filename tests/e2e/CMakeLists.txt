@@ -1,0 +1,43 @@
+# End-to-end tests (owned by tests/e2e/*.py): the real donut-tui in a private tmux server or a
+# pty, one CTest entry per scenario of donut_e2e.py. Run them with
+#   ctest --test-dir <build> -L e2e --output-on-failure -j2
+# They need tmux and Debian's python3 with python3-pexpect and python3-pyte.
+
+find_program(DONUT_TMUX tmux REQUIRED)
+# Debian's python3: the one with python3-pexpect and python3-pyte (a pyenv python may come first
+# on PATH without them).
+set(DONUT_E2E_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 with pexpect and pyte, for e2e tests")
+
+set(DONUT_E2E_SCENARIOS
+  launch                 # 1. the donut appears, large, with a margin and a status line
+  spins                  # 2. the picture moves
+  pause                  # 3. space pauses and resumes
+  step                   # 4. '.' steps one frame while paused
+  tab_ramps              # 5. Tab / Shift-Tab over the ramps that ship
+  tab_ramp_file          # 5b. the same with a second ramp from --ramp FILE
+  help                   # 6. '?' help box; Esc closes it first, then quits
+  hud                    # 7. 'i' and --no-hud
+  resize                 # 8. too small, large again, q while too small
+  resize_storm           # 8b. 30 random sizes, then 100x30
+  quit_q                 # 9. every way out restores the terminal
+  quit_esc
+  quit_ctrl_c
+  quit_sigterm
+  hangup                 # 9b. the terminal goes away: the program must end
+  suspend                # 10. Ctrl-Z, fg (also after a resize while stopped), q
+  keys                   # 11. the keys reach their actions
+  refuse_stdin_not_tty   # 12. refusing to start, cleanly
+  refuse_stdout_not_tty
+  refuse_term_dumb
+  refuse_term_unset
+  refuse_term_unknown
+  pyte_grid              # 13. the exact grid through pexpect + pyte
+)
+
+foreach(scenario IN LISTS DONUT_E2E_SCENARIOS)
+  add_test(NAME e2e.${scenario}
+           COMMAND ${DONUT_E2E_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/donut_e2e.py
+                   $<TARGET_FILE:donut-tui> ${scenario})
+  set_tests_properties(e2e.${scenario} PROPERTIES TIMEOUT 60 LABELS e2e
+                       ENVIRONMENT "DONUT_E2E_TMUX=${DONUT_TMUX}")
+endforeach()
