@@ -27,6 +27,9 @@ import traceback
 
 CLASSIC_GLYPHS = set(".,-~:;=!*#$@")
 BINARY = None  # set in main()
+# Stretches every wait for a screen or a process (not the fixed "stays still" intervals), for a
+# very slow or loaded machine: DONUT_E2E_TIMEOUT_SCALE=3.
+SCALE = float(os.environ.get("DONUT_E2E_TIMEOUT_SCALE", "1"))
 TMUX = os.environ.get("DONUT_E2E_TMUX", "tmux")  # CTest passes the tmux it found
 
 
@@ -214,7 +217,7 @@ def is_binary(pid):
 
 
 def wait_until(predicate, timeout, what, interval=0.05):
-    deadline = time.monotonic() + timeout
+    deadline = time.monotonic() + timeout * SCALE
     while True:
         value = predicate()
         if value:
@@ -347,7 +350,7 @@ class Tmux:
 
     def wait_screen(self, predicate, timeout, what):
         """Polls captures until predicate(screen) is true; returns that screen."""
-        deadline = time.monotonic() + timeout
+        deadline = time.monotonic() + timeout * SCALE
         while True:
             screen = self.capture()
             if predicate(screen):
@@ -952,7 +955,7 @@ def run_refusing(stdin_tty, stdout_tty, term, what):
         os.close(slave)
         slave = None
         output = b""
-        deadline = time.monotonic() + 10
+        deadline = time.monotonic() + 5 * SCALE
         while True:
             ready, _, _ = select.select([master], [], [], 0.1)
             if ready:
@@ -968,7 +971,7 @@ def run_refusing(stdin_tty, stdout_tty, term, what):
             if time.monotonic() > deadline:
                 child.kill()
                 child.wait()
-                raise TestFailure("%s: donut-tui did not exit within 10 s" % what)
+                raise TestFailure("%s: donut-tui did not exit within 5 s" % what)
         err = child.stderr.read().decode("utf-8", "replace")
         child.stderr.close()
         rc = child.wait()
@@ -1034,7 +1037,7 @@ class PyteSession:
         return Screen(list(self.screen.display), self.screen.columns)
 
     def wait(self, predicate, timeout, what):
-        deadline = time.monotonic() + timeout
+        deadline = time.monotonic() + timeout * SCALE
         while True:
             self.pump(quiet=0.05, limit=0.2)
             screen = self.grab()
