@@ -22,6 +22,7 @@ class FrameRenderer {
 
  private:
   Vec3d toward_light_;
+  Rasterizer rasterizer_;
   Raster raster_;
   TextFrame frame_;
 };

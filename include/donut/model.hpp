@@ -45,6 +45,7 @@ class Model {
   void advance(double seconds);
   // One frame (1 / fps seconds) of rotation, paused or not.
   void step();
+  // Back to the start state, except that a paused donut stays paused and a spinning one spins.
   void reset();
 
   void toggle_pause() { state_.paused = !state_.paused; }

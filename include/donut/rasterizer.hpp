@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "donut/angles.hpp"
 #include "donut/projection.hpp"
 #include "donut/raster.hpp"
@@ -16,15 +19,44 @@ struct Scene {
   Vec3d toward_light = kLightFromViewer;  // unit vector from the surface towards the light
 };
 
-// Draws the pristine cloud turned by T(angles) into `raster`: in each pixel the nearest sample
+// Draws the pristine cloud turned by T(angles) into a raster: in each pixel the nearest sample
 // wins, then it is lit. Samples facing away from the viewer are skipped: on a closed surface a
-// nearer front-facing sample always hides them. Transforms once per ring (see PristineCloud).
+// nearer front-facing sample always hides them.
+//
+// T is applied once per ring (see PristineCloud). Per ring, the front-facing samples form one
+// arc of the tube circle, found in closed form, so the per-sample loop runs over that arc only;
+// it is split into a branch-free pass that projects a run of samples, which the compiler
+// vectorises, and a pass that depth-tests them into the raster.
+// The scratch space is kept between frames, so drawing does not allocate once warmed up.
+class Rasterizer {
+ public:
+  void draw(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
+            Raster& raster);
+
+ private:
+  std::vector<float> depth_;
+  std::vector<float> illumination_;
+  std::vector<std::int32_t> pixel_;
+};
+
+// One-off convenience: a Rasterizer used once.
 void rasterize(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
                Raster& raster);
 
 // The same picture by the seed's method, point by point: each sample's point and normal point go
-// through T and the illumination is their difference. Slower; kept to check `rasterize`.
+// through T and the illumination is their difference. Slower; kept to check Rasterizer.
 void rasterize_per_sample(const PristineCloud& cloud, const EulerAngles& angles,
                           const Scene& scene, Raster& raster);
+
+// The samples j of a circle of `count` that may face the viewer, as up to two runs [begin, end).
+struct SampleRuns {
+  int begin[2] = {0, 0};
+  int end[2] = {0, 0};
+  int runs = 0;
+};
+
+// Front-facing means a sin(phi) + b cos(phi) + c <= 0 (see rasterizer.cpp); the runs cover every
+// sample for which float rounding could still say so.
+SampleRuns front_facing_runs(double a, double b, double c, int count);
 
 }  // namespace donut

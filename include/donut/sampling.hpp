@@ -7,11 +7,12 @@
 
 namespace donut {
 
-// Neighbouring samples land at most this many pixels apart, which leaves no holes (tested
-// against ray casting from 20x6 to 400x150).
-inline constexpr double kMaxSampleSpacingPixels = 0.5;
-// Frame time grows with the sample count; beyond this a frame takes too long to be worth it.
-inline constexpr std::int64_t kMaxSamples = 16'000'000;
+// Neighbouring samples land at most this many pixels apart where the torus is nearest. Tests
+// against ray casting from 20x6 to 400x150 find no holes up to 0.7 and the first at 0.8.
+inline constexpr double kMaxSampleSpacingPixels = 0.6;
+// Frame time grows with the sample count: this many take about 10 ms, which keeps the keys
+// responsive at any density.
+inline constexpr std::int64_t kMaxSamples = 4'000'000;
 inline constexpr int kMaxSamplesPerCircle = 100'000;
 
 // The fewest samples that cover the torus as `mapping` draws it without holes.

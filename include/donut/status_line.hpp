@@ -6,8 +6,11 @@
 
 namespace donut {
 
-// The status line: pause state, rates, R, samples, projection, ramp, fps and the help hint.
-// Fields that do not fit in `width` columns are dropped, least useful first.
-std::string status_line(const Model& model, const std::string& ramp_name, int width);
+// The status line: pause state, rates (labelled by their keys x, y, z), R, sample counts,
+// projection, ramp, frame rate and the help hint. Fields that do not fit in `width` columns are
+// dropped, least useful first. `measured_fps` (0 when unknown) is shown next to the target when
+// the program cannot keep up.
+std::string status_line(const Model& model, const std::string& ramp_name, int width,
+                        double measured_fps = 0.0);
 
 }  // namespace donut

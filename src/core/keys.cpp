@@ -25,7 +25,7 @@ const std::vector<KeyCommand>& key_table() {
         {key::kDown, Action::NudgeDown},
         {key::kLeft, Action::NudgeLeft},
         {key::kRight, Action::NudgeRight}}},
-      {"r", "reset to the start", {{'r', Action::Reset}}},
+      {"r", "reset to the start (pause stays as it is)", {{'r', Action::Reset}}},
       {"i", "show / hide the status line", {{'i', Action::ToggleStatusLine}}},
       {"? / h / F1", "show / hide this help",
        {{'?', Action::ToggleHelp}, {'h', Action::ToggleHelp}, {key::kF1, Action::ToggleHelp}}},

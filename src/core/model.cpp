@@ -37,7 +37,9 @@ void Model::step() {
 }
 
 void Model::reset() {
+  const bool paused = state_.paused;
   state_ = start_;
+  state_.paused = paused;
   refit();
 }
 

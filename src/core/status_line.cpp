@@ -1,6 +1,5 @@
 #include "donut/status_line.hpp"
 
-#include <algorithm>
 #include <cstdio>
 #include <vector>
 
@@ -12,46 +11,55 @@ struct Field {
   std::string text;
 };
 
-std::string fixed2(double value) {
+std::string fixed(double value, int decimals = 2) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.2f", value);
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
   return buffer;
 }
 
 }  // namespace
 
-std::string status_line(const Model& model, const std::string& ramp_name, int width) {
+std::string status_line(const Model& model, const std::string& ramp_name, int width,
+                        double measured_fps) {
   const DonutState& state = model.state();
   const SampleCounts counts = model.cloud().counts();
-  std::string samples = std::to_string(counts.theta) + "x" + std::to_string(counts.phi) +
-                        (state.samples ? " samples" : " auto");
+  std::string samples = std::to_string(counts.theta) + "x" + std::to_string(counts.phi);
   if (state.density != 1.0) {
-    samples += " x" + fixed2(state.density);
+    samples += " x" + fixed(state.density);
   }
+  const bool lagging = measured_fps > 0.0 && measured_fps < 0.9 * model.fps();
+  const std::string fps =
+      (lagging ? fixed(measured_fps, 0) + "/" : "") + std::to_string(model.fps()) + " fps";
   const std::vector<Field> fields = {
       {0, state.paused ? "PAUSED" : ""},
-      {1, "alpha " + fixed2(state.rates.alpha) + " beta " + fixed2(state.rates.beta) + " gamma " +
-              fixed2(state.rates.gamma) + " rad/s"},
-      {2, "R " + fixed2(state.major_radius)},
+      {1, "x " + fixed(state.rates.alpha) + " y " + fixed(state.rates.beta) + " z " +
+              fixed(state.rates.gamma) + " rad/s"},
+      {2, "R " + fixed(state.major_radius)},
       {5, samples},
-      {6, state.projection == Projection::Perspective ? "perspective" : "orthographic"},
-      {3, "ramp " + ramp_name},
-      {7, std::to_string(model.fps()) + " fps"},
-      {4, "? help"},
+      {6, state.projection == Projection::Perspective ? "persp" : "ortho"},
+      {4, "ramp " + ramp_name},
+      {lagging ? 3 : 7, fps},
+      {3, "? help"},
   };
-  // Drop the least useful fields until the rest fit.
-  for (int keep = 7; keep >= 0; --keep) {
-    std::string line;
-    for (const Field& field : fields) {
-      if (field.priority <= keep && !field.text.empty()) {
-        line += (line.empty() ? "" : "  ") + field.text;
+  // Take fields by priority while they fit (two columns between fields), show them in order.
+  std::vector<bool> shown(fields.size(), false);
+  int used = -2;
+  for (int priority = 0; priority <= 7; ++priority) {
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      const int cost = static_cast<int>(fields[i].text.size()) + 2;
+      if (fields[i].priority == priority && !fields[i].text.empty() && used + cost <= width) {
+        shown[i] = true;
+        used += cost;
       }
     }
-    if (static_cast<int>(line.size()) <= width || keep == 0) {
-      return line.substr(0, static_cast<std::size_t>(std::max(0, width)));
+  }
+  std::string line;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (shown[i]) {
+      line += (line.empty() ? "" : "  ") + fields[i].text;
     }
   }
-  return {};
+  return line;
 }
 
 }  // namespace donut

@@ -53,6 +53,33 @@ RasterGeometry viewport_for(TerminalSize size, double cell_aspect) {
   return {std::max(0, size.columns), std::max(0, size.rows), cell_aspect};
 }
 
+// Frames drawn per second of spinning, over the last second or so.
+class FrameRateMeter {
+ public:
+  void count(Clock::time_point now, bool paused) {
+    if (paused) {
+      frames_ = 0;
+      measured_ = 0.0;
+      return;
+    }
+    if (frames_ == 0) {
+      since_ = now;
+    }
+    ++frames_;
+    const double elapsed = std::chrono::duration<double>(now - since_).count();
+    if (elapsed >= 1.0) {
+      measured_ = (frames_ - 1) / elapsed;
+      frames_ = 0;
+    }
+  }
+  double measured() const { return measured_; }
+
+ private:
+  Clock::time_point since_;
+  int frames_ = 0;
+  double measured_ = 0.0;
+};
+
 bool too_small(TerminalSize size) {
   return size.columns < kSmallestPicture.columns || size.rows < kSmallestPicture.rows;
 }
@@ -105,8 +132,12 @@ class InteractiveLoop {
     }
     const LuminanceRamp& ramp = ramps_[model_.state().ramp];
     const TextFrame& frame = renderer_.render(model_, ramp);
-    draw_frame(frame, view_.status_line ? status_line(model_, ramp.name(), frame.width) : "",
+    draw_frame(frame,
+               view_.status_line
+                   ? status_line(model_, ramp.name(), frame.width, frame_rate_.measured())
+                   : "",
                view_.help);
+    frame_rate_.count(Clock::now(), model_.paused());
   }
 
   // Handles keys and signals until the deadline; returns early when paused and something
@@ -154,6 +185,7 @@ class InteractiveLoop {
   FrameRenderer renderer_;
   ViewState view_;
   Clock::duration period_;
+  FrameRateMeter frame_rate_;
 };
 
 }  // namespace

@@ -108,6 +108,20 @@ SignalHandlers::~SignalHandlers() {
 
 int SignalHandlers::termination() { return g_termination; }
 
+void SignalHandlers::notice_pending(bool terminal_hung_up) {
+  sigset_t pending;
+  sigemptyset(&pending);
+  ::sigpending(&pending);
+  for (int signal : kTerminationSignals) {
+    if (g_termination == 0 && sigismember(&pending, signal) == 1) {
+      g_termination = signal;
+    }
+  }
+  if (g_termination == 0 && terminal_hung_up) {
+    g_termination = SIGHUP;
+  }
+}
+
 bool SignalHandlers::take_suspend() {
   const bool requested = g_suspend != 0;
   g_suspend = 0;

@@ -101,7 +101,8 @@ void TerminalSession::wait(std::optional<Clock::time_point> deadline) {
     limit = &timeout;
   }
   pollfd input{STDIN_FILENO, POLLIN, 0};
-  ::ppoll(&input, 1, limit, &signals_.wait_mask());
+  const int ready = ::ppoll(&input, 1, limit, &signals_.wait_mask());
+  SignalHandlers::notice_pending(ready > 0 && (input.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0);
 }
 
 std::optional<KeyCode> TerminalSession::read_key() {

@@ -122,11 +122,12 @@ def donut_problems(screen, status_row=True, glyphs=CLASSIC_GLYPHS, min_fill=0.10
     return problems
 
 
+STATUS_START = "x "  # the status line starts with the x (alpha) rate, after PAUSED if paused
 STATUS_RE = re.compile(
-    r"alpha (?P<alpha>-?\d+\.\d\d) beta (?P<beta>-?\d+\.\d\d) gamma (?P<gamma>-?\d+\.\d\d) rad/s"
+    r"x (?P<alpha>-?\d+\.\d\d) y (?P<beta>-?\d+\.\d\d) z (?P<gamma>-?\d+\.\d\d) rad/s"
     r"(?:  R (?P<R>\d+\.\d\d))?"
-    r"(?:  (?P<theta>\d+)x(?P<phi>\d+) (?P<sampling>auto|samples)(?: x(?P<density>\d+\.\d\d))?)?"
-    r"(?:  (?P<projection>perspective|orthographic))?"
+    r"(?:  (?P<theta>\d+)x(?P<phi>\d+)(?: x(?P<density>\d+\.\d\d))?)?"
+    r"(?:  (?P<projection>persp|ortho))?"
     r"(?:  ramp (?P<ramp>\S+))?")
 
 
@@ -483,8 +484,8 @@ def launch():
         elapsed = time.monotonic() - started
         check(screen.width == 80 and screen.height == 24,
               "pane is %dx%d, want 80x24" % (screen.width, screen.height))
-        check(screen.last_row.startswith("alpha"),
-              "the last row should be the status line starting with 'alpha', got %r"
+        check(screen.last_row.startswith(STATUS_START),
+              "the last row should be the status line starting with 'x ', got %r"
               % screen.last_row, screen)
         check(t.display("#{alternate_on}") == "1", "the program is not on the alternate screen")
         check(t.display("#{cursor_flag}") == "0", "the cursor is visible while the donut runs")
@@ -656,7 +657,7 @@ def hud():
         time.sleep(0.3)
         screen = t.capture()
         check(screen.last_row == "", "--no-hud shows a last row %r" % screen.last_row, screen)
-        check(not screen.contains("alpha"), "--no-hud shows the status text", screen)
+        check(not screen.contains("rad/s"), "--no-hud shows the status text", screen)
         t.type("i")
         t.wait_status(lambda s: True, what="'i' to show the status line under --no-hud")
 
@@ -710,7 +711,7 @@ def resize_storm():
             raise TestFailure("%s %s\n--- expected ---\n%s" % (failure, context, expected.text()))
         check(not donut_problems(screen), "after the storm: %s %s"
               % (donut_problems(screen), context), screen)
-        check(screen.last_row.startswith("alpha"), "no status line after the storm", screen)
+        check(screen.last_row.startswith(STATUS_START), "no status line after the storm", screen)
         time.sleep(0.2)
         check(process_state(pid) not in (None, "Z"), "donut-tui died after the storm")
 
@@ -807,7 +808,7 @@ def suspend():
         t.type("fg")
         t.keys("Enter")
         resumed = t.wait_donut(min_height=0)
-        check(resumed.last_row.startswith("alpha"), "resumed without the status line", resumed)
+        check(resumed.last_row.startswith(STATUS_START), "resumed without the status line", resumed)
         check(t.display("#{alternate_on}") == "1", "resumed, but not on the alternate screen")
         check(t.display("#{cursor_flag}") == "0", "resumed, but the cursor is visible")
         check(picture_moves(t), "after fg the donut does not spin", t.capture())
@@ -819,11 +820,11 @@ def suspend():
         t.type("fg")
         t.keys("Enter")
         resized = t.wait_screen(lambda s: s.width == 120 and not donut_problems(s, min_height=0)
-                                and s.last_row.startswith("alpha"), 3.0,
+                                and s.last_row.startswith(STATUS_START), 3.0,
                                 "fg after a resize to redraw at 120x40")
-        check("perspective" in resized.last_row,
-              "after fg the status line is cut as for 80 columns: the program kept the old size",
-              resized)
+        check(not donut_problems(resized),
+              "after fg the picture is not fitted to 120x40: the program kept the old size: %s"
+              % donut_problems(resized), resized)
 
         t.type("q")
         t.wait_screen(at_prompt, 3.0, "q to give the prompt back")
@@ -858,7 +859,7 @@ def keys():
 
         # The fields each key must leave alone unless it means to change them. The sample
         # counts are left out: in auto mode they follow R and the projection.
-        steady = ("alpha", "beta", "gamma", "R", "sampling", "density", "projection", "ramp",
+        steady = ("alpha", "beta", "gamma", "R", "density", "projection", "ramp",
                   "paused")
 
         def press(key, change, literal=True):
@@ -906,9 +907,9 @@ def keys():
         state = down
 
         before = t.capture()
-        press("o", lambda s: {"projection": "orthographic"})
+        press("o", lambda s: {"projection": "ortho"})
         settled_change(t, before, "'o' to change the picture")
-        press("o", lambda s: {"projection": "perspective"})
+        press("o", lambda s: {"projection": "persp"})
 
         press("r", lambda s: {k: start[k] for k in start})
         t.wait_screen(lambda s: s == start_screen, 2.0,
@@ -1061,7 +1062,7 @@ class PyteSession:
 def pyte_grid():
     def grid_ok(screen, paused):
         return (not donut_problems(screen) and not screen.rows[22].strip() and
-                screen.last_row.startswith("PAUSED  alpha" if paused else "alpha"))
+                screen.last_row.startswith("PAUSED  " + STATUS_START if paused else STATUS_START))
 
     session = PyteSession([])
     try:

@@ -96,16 +96,33 @@ TEST(StatusLine, ShowsTheStateAndFitsTheWidth) {
   state.paused = true;
   Model model(state, {120, 30, 2.0});
   const std::string wide = status_line(model, "classic", 200);
-  for (const char* part : {"PAUSED", "alpha 1.20 beta 0.35 gamma 0.60 rad/s", "R 2.00", "auto",
-                           "perspective", "ramp classic", "30 fps", "? help"}) {
+  const std::string counts = std::to_string(model.cloud().counts().theta) + "x" +
+                             std::to_string(model.cloud().counts().phi);
+  for (const std::string& part : {std::string("PAUSED"), std::string("x 1.20 y 0.35 z 0.60 rad/s"),
+                                  std::string("R 2.00"), counts, std::string("persp"),
+                                  std::string("ramp classic"), std::string("30 fps"),
+                                  std::string("? help")}) {
     EXPECT_NE(wide.find(part), std::string::npos) << wide;
   }
+  // Everything fits in 80 columns, paused or not (the frame rate gives way when paused).
+  EXPECT_NE(status_line(model, "letters", 80).find("persp"), std::string::npos);
+  model.toggle_pause();
+  EXPECT_NE(status_line(model, "letters", 80).find("30 fps"), std::string::npos);
+  model.toggle_pause();
   for (int width : {0, 5, 20, 40, 60, 80}) {
     const std::string narrow = status_line(model, "classic", width);
     EXPECT_LE(static_cast<int>(narrow.size()), width);
   }
   EXPECT_NE(status_line(model, "classic", 80).find("PAUSED"), std::string::npos);
   EXPECT_NE(status_line(model, "classic", 80).find("ramp classic"), std::string::npos);
+  EXPECT_NE(status_line(model, "classic", 50).find("? help"), std::string::npos);
+}
+
+TEST(StatusLine, ShowsTheMeasuredRateOnlyWhenItLags) {
+  Model model(DonutState{}, {200, 50, 2.0}, 30);
+  EXPECT_NE(status_line(model, "classic", 200, 29.5).find("  30 fps"), std::string::npos);
+  EXPECT_NE(status_line(model, "classic", 200, 12.2).find("12/30 fps"), std::string::npos);
+  EXPECT_NE(status_line(model, "classic", 60, 12.2).find("12/30 fps"), std::string::npos);
 }
 
 }  // namespace

@@ -96,7 +96,7 @@ TEST(Model, ResetReturnsToTheStart) {
   EXPECT_EQ(model.state().major_radius, 3.0);
   EXPECT_EQ(model.state().density, 1.0);
   EXPECT_EQ(model.state().projection, Projection::Perspective);
-  EXPECT_FALSE(model.paused());
+  EXPECT_TRUE(model.paused());  // pausing is the user's, not part of the picture
   EXPECT_EQ(model.state().ramp, 0U);
   EXPECT_EQ(model.cloud().counts(), counts);
   EXPECT_EQ(model.cloud().major_radius(), 3.0);

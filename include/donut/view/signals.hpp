@@ -23,6 +23,9 @@ class SignalHandlers {
 
   // The termination signal that arrived, or 0.
   static int termination();
+  // A termination signal can be pending but undelivered when ppoll returns at once (a hung-up
+  // terminal is always readable); this notices it, and treats a hang-up seen on stdin as SIGHUP.
+  static void notice_pending(bool terminal_hung_up);
   // Whether Ctrl-Z or SIGCONT arrived since the last call.
   static bool take_suspend();
   static bool take_continued();
