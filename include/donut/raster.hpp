@@ -32,6 +32,12 @@ class Raster {
   float depth(int x, int y) const { return depth_[index(x, y)]; }
   float illumination(int x, int y) const { return illumination_[index(x, y)]; }
 
+  // For the rasterizer's inner loop: the arrays, and a spare pixel past the end that takes the
+  // samples that land nowhere, so that the depth test needs no branch.
+  float* depth_data() { return depth_.data(); }
+  float* illumination_data() { return illumination_.data(); }
+  std::size_t spare_pixel() const { return depth_.size() - 1; }
+
   // Keeps the sample if it is nearer than what the pixel holds.
   void plot(std::size_t pixel, float depth, float illumination) {
     if (depth < depth_[pixel]) {

@@ -10,8 +10,8 @@ void Raster::resize(RasterGeometry geometry) {
   geometry_ = geometry;
   const auto pixels = static_cast<std::size_t>(std::max(0, geometry.width)) *
                       static_cast<std::size_t>(std::max(0, geometry.height));
-  depth_.assign(pixels, kEmpty);
-  illumination_.assign(pixels, 0.0F);
+  depth_.assign(pixels + 1, kEmpty);
+  illumination_.assign(pixels + 1, 0.0F);
 }
 
 void Raster::clear() { std::fill(depth_.begin(), depth_.end(), kEmpty); }

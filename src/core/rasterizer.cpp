@@ -20,14 +20,102 @@ std::int32_t pixel_at(const Raster& raster, float column, float row) {
   return static_cast<std::int32_t>(raster.index(static_cast<int>(column), static_cast<int>(row)));
 }
 
+// Everything pass 1 needs for one ring, in float.
+struct RingProjection {
+  Vec3f radial;  // T applied to (cos theta, sin theta, 0)
+  Vec3f axis;    // T applied to e_z
+  Vec3f light;
+  float major_radius;
+  float camera_distance;
+  float center_x, center_y, scale_x, scale_y;
+  float width, height;
+  std::int32_t stride;
+  std::int32_t spare_pixel;
+};
+
+// Pass 1 over samples [begin, begin + length) of the tube circle: projects each sample and
+// stores its depth, light and pixel (the raster's spare pixel when it faces away or falls
+// outside). No branches, so the compiler vectorises it.
+template <bool kPerspective>
+void project_run(const RingProjection& ring, const float* __restrict sin_phi,
+                 const float* __restrict cos_phi, int length, float* __restrict depths,
+                 float* __restrict lights, std::int32_t* __restrict pixels) {
+  const RingProjection r = ring;
+  for (int k = 0; k < length; ++k) {
+    const float s = sin_phi[k];
+    const float c = cos_phi[k];
+    const float nx = s * r.radial.x + c * r.axis.x;
+    const float ny = s * r.radial.y + c * r.axis.y;
+    const float nz = s * r.radial.z + c * r.axis.z;
+    const float px = r.major_radius * r.radial.x + nx;
+    const float py = r.major_radius * r.radial.y + ny;
+    const float pz = r.major_radius * r.radial.z + nz;
+    float depth = pz;
+    float facing = nz;
+    float shrink = 1.0F;
+    if constexpr (kPerspective) {
+      depth = pz + r.camera_distance;
+      facing = nx * px + ny * py + nz * depth;
+      shrink = r.camera_distance / depth;
+    }
+    const float column = r.center_x + px * shrink * r.scale_x;
+    const float row = r.center_y - py * shrink * r.scale_y;
+    const bool inside = (facing <= 0.0F) & (column >= 0.0F) & (row >= 0.0F) &
+                        (column < r.width) & (row < r.height);
+    // Clamped so that the conversion to int is defined whatever the sample.
+    const auto x = static_cast<std::int32_t>(std::min(std::max(column, 0.0F), r.width - 1.0F));
+    const auto y = static_cast<std::int32_t>(std::min(std::max(row, 0.0F), r.height - 1.0F));
+    pixels[k] = inside ? y * r.stride + x : r.spare_pixel;
+    depths[k] = depth;
+    lights[k] = nx * r.light.x + ny * r.light.y + nz * r.light.z;
+  }
+}
+
+// Pass 2: the nearest sample in each pixel wins. Samples that land nowhere go to the spare
+// pixel, so the only branch is the depth test, which is well predicted: along a ring, depth
+// changes smoothly. (A branch-free select measured slower: it chains each store to the next load.)
+void depth_test(const std::int32_t* __restrict pixels, const float* __restrict depths,
+                const float* __restrict lights, int length, float* __restrict raster_depth,
+                float* __restrict raster_light) {
+  for (int k = 0; k < length; ++k) {
+    const std::int32_t pixel = pixels[k];
+    if (depths[k] < raster_depth[pixel]) {
+      raster_depth[pixel] = depths[k];
+      raster_light[pixel] = lights[k];
+    }
+  }
+}
+
+// atan2 to within 1e-5 rad (Abramowitz and Stegun 4.4.49 on [0, 1], extended by symmetry);
+// about five times cheaper than the library's, and the runs are padded for the error.
+double fast_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double big = std::max(ax, ay);
+  if (big == 0.0) {
+    return 0.0;
+  }
+  const double t = std::min(ax, ay) / big;
+  const double t2 = t * t;
+  double angle =
+      t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
+  if (ay > ax) {
+    angle = kTwoPi / 4.0 - angle;
+  }
+  if (x < 0.0) {
+    angle = kTwoPi / 2.0 - angle;
+  }
+  return y < 0.0 ? -angle : angle;
+}
+
 }  // namespace
 
 SampleRuns front_facing_runs(double a, double b, double c, int count) {
   // Slack in the facing test, far above float rounding, so no sample the per-sample test would
-  // keep is left out; one more sample on each side covers the rounding of the arc's ends.
+  // keep is left out; two more samples on each side cover fast_atan2's error (at most 2e-5 rad
+  // for the two calls, less than one step of the finest circle, 2 pi / 100000).
   constexpr double kSlack = 1e-4;
   SampleRuns runs;
-  const double amplitude = std::hypot(a, b);
+  const double amplitude = std::sqrt(a * a + b * b);
   // a sin(phi) + b cos(phi) = amplitude sin(phi + delta); front-facing where
   // sin(phi + delta) <= -k.
   const double k = (c - kSlack) / std::max(amplitude, 1e-300);
@@ -37,13 +125,12 @@ SampleRuns front_facing_runs(double a, double b, double c, int count) {
   int first = 0;
   int length = count;
   if (k > -1.0) {
-    const double delta = std::atan2(b, a);
+    const double delta = fast_atan2(b, a);
+    const double asin_k = fast_atan2(k, std::sqrt(1.0 - k * k));
     const double pi = kTwoPi / 2.0;
-    const double low = pi + std::asin(k) - delta;
-    const double high = kTwoPi - std::asin(k) - delta;
-    const double step = kTwoPi / count;
-    const double begin = std::floor(low / step) - 1.0;
-    const double end = std::ceil(high / step) + 2.0;
+    const double per_radian = count / kTwoPi;
+    const double begin = std::floor((pi + asin_k - delta) * per_radian) - 2.0;
+    const double end = std::ceil((kTwoPi - asin_k - delta) * per_radian) + 3.0;
     if (end - begin < count) {
       first = static_cast<int>(begin - std::floor(begin / count) * count);
       length = static_cast<int>(end - begin);
@@ -66,78 +153,58 @@ void Rasterizer::draw(const PristineCloud& cloud, const EulerAngles& angles, con
   if (scene.mapping.empty()) {
     return;
   }
-  const auto phi_count = static_cast<std::size_t>(cloud.counts().phi);
-  if (pixel_.size() < phi_count) {
-    depth_.resize(phi_count);
-    illumination_.resize(phi_count);
-    pixel_.resize(phi_count);
+  const int phi_count = cloud.counts().phi;
+  const auto scratch = static_cast<std::size_t>(phi_count);
+  if (pixel_.size() < scratch) {
+    depth_.resize(scratch);
+    illumination_.resize(scratch);
+    pixel_.resize(scratch);
   }
   const Mat3 turn = rotation_zyx(angles);
   const Vec3d turned_x = turn.column(0);
   const Vec3d turned_y = turn.column(1);
   const Vec3d turned_axis = turn.column(2);
-  const Vec3f axis = to_float(turned_axis);
-  const Vec3f light = to_float(scene.toward_light);
   const double major_radius = cloud.major_radius();
   const bool perspective = scene.mapping.projection == Projection::Perspective;
   const double distance = perspective ? scene.mapping.camera_distance : 0.0;
-  const auto camera_distance = static_cast<float>(distance);
-  const auto center_x = static_cast<float>(scene.mapping.center_x);
-  const auto center_y = static_cast<float>(scene.mapping.center_y);
-  const auto scale_x = static_cast<float>(scene.mapping.scale_x);
-  const auto scale_y = static_cast<float>(scene.mapping.scale_y);
-  const auto width = static_cast<float>(raster.width());
-  const auto height = static_cast<float>(raster.height());
-  const std::int32_t stride = raster.width();
-  const float* sin_phi = cloud.sin_phi().data();
-  const float* cos_phi = cloud.cos_phi().data();
-  float* depths = depth_.data();
-  float* lights = illumination_.data();
-  std::int32_t* pixels = pixel_.data();
+  RingProjection ring_projection{};
+  ring_projection.axis = to_float(turned_axis);
+  ring_projection.light = to_float(scene.toward_light);
+  ring_projection.major_radius = static_cast<float>(major_radius);
+  ring_projection.camera_distance = static_cast<float>(distance);
+  ring_projection.center_x = static_cast<float>(scene.mapping.center_x);
+  ring_projection.center_y = static_cast<float>(scene.mapping.center_y);
+  ring_projection.scale_x = static_cast<float>(scene.mapping.scale_x);
+  ring_projection.scale_y = static_cast<float>(scene.mapping.scale_y);
+  ring_projection.width = static_cast<float>(raster.width());
+  ring_projection.height = static_cast<float>(raster.height());
+  ring_projection.stride = raster.width();
+  ring_projection.spare_pixel = static_cast<std::int32_t>(raster.spare_pixel());
 
   for (const PristineCloud::Ring& ring : cloud.rings()) {
     // T applied to the ring's radial direction: the only per-ring transform.
-    const Vec3d radial_exact = ring.cos_theta * turned_x + ring.sin_theta * turned_y;
-    const Vec3f radial = to_float(radial_exact);
-    const auto radius = static_cast<float>(major_radius);
+    const Vec3d radial = ring.cos_theta * turned_x + ring.sin_theta * turned_y;
+    ring_projection.radial = to_float(radial);
     // With normal n = s radial + c axis and point p = R radial + n, the facing test
     // n . (p - camera) = R s + 1 + D n.z (perspective) or n.z (orthographic) is linear in s, c.
     const SampleRuns runs =
-        perspective ? front_facing_runs(major_radius + distance * radial_exact.z,
-                                        distance * turned_axis.z, 1.0, cloud.counts().phi)
-                    : front_facing_runs(radial_exact.z, turned_axis.z, 0.0, cloud.counts().phi);
+        perspective ? front_facing_runs(major_radius + distance * radial.z,
+                                        distance * turned_axis.z, 1.0, phi_count)
+                    : front_facing_runs(radial.z, turned_axis.z, 0.0, phi_count);
     for (int run = 0; run < runs.runs; ++run) {
       const int begin = runs.begin[run];
       const int length = runs.end[run] - begin;
-      // Pass 1, branch-free: project every sample of the run.
-      for (int k = 0; k < length; ++k) {
-        const float s = sin_phi[begin + k];
-        const float c = cos_phi[begin + k];
-        const float nx = s * radial.x + c * axis.x;
-        const float ny = s * radial.y + c * axis.y;
-        const float nz = s * radial.z + c * axis.z;
-        const float px = radius * radial.x + nx;
-        const float py = radius * radial.y + ny;
-        const float pz = radius * radial.z + nz;
-        const float depth = pz + camera_distance;
-        const float facing = perspective ? nx * px + ny * py + nz * depth : nz;
-        const float shrink = perspective ? camera_distance / depth : 1.0F;
-        const float column = center_x + px * shrink * scale_x;
-        const float row = center_y - py * shrink * scale_y;
-        const bool inside = facing <= 0.0F && column >= 0.0F && row >= 0.0F && column < width &&
-                            row < height;
-        const std::int32_t pixel = static_cast<std::int32_t>(row) * stride +
-                                   static_cast<std::int32_t>(column);
-        pixels[k] = inside ? pixel : kNoPixel;
-        depths[k] = perspective ? depth : pz;
-        lights[k] = nx * light.x + ny * light.y + nz * light.z;
+      const float* sin_phi = cloud.sin_phi().data() + begin;
+      const float* cos_phi = cloud.cos_phi().data() + begin;
+      if (perspective) {
+        project_run<true>(ring_projection, sin_phi, cos_phi, length, depth_.data(),
+                          illumination_.data(), pixel_.data());
+      } else {
+        project_run<false>(ring_projection, sin_phi, cos_phi, length, depth_.data(),
+                           illumination_.data(), pixel_.data());
       }
-      // Pass 2: the depth test.
-      for (int k = 0; k < length; ++k) {
-        if (pixels[k] != kNoPixel) {
-          raster.plot(static_cast<std::size_t>(pixels[k]), depths[k], lights[k]);
-        }
-      }
+      depth_test(pixel_.data(), depth_.data(), illumination_.data(), length, raster.depth_data(),
+                 raster.illumination_data());
     }
   }
 }

@@ -144,8 +144,7 @@ class InteractiveLoop {
   // happened, so the change shows at once.
   void wait_and_handle_input(std::optional<Clock::time_point> deadline) {
     for (;;) {
-      terminal_.wait(deadline);
-      const bool changed = handle_pending_input();
+      const bool changed = terminal_.wait(deadline) && handle_pending_input();
       if (view_.quit || SignalHandlers::termination() != 0) {
         return;
       }

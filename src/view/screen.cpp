@@ -3,6 +3,8 @@
 #include <curses.h>
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 #include "donut/keys.hpp"
 
@@ -56,12 +58,29 @@ void draw_help_box(int columns, int rows) {
   }
 }
 
+// Writes one row of the picture over the whole screen row. An ASCII row goes in as chtypes,
+// which curses copies as they are; anything else goes through its multibyte conversion.
+void put_row(int row, const std::string& text, int width) {
+  static std::vector<chtype> cells;
+  if (static_cast<int>(text.size()) != width) {
+    move(row, 0);
+    clrtoeol();
+    mvaddstr(row, 0, text.c_str());
+    return;
+  }
+  cells.resize(static_cast<std::size_t>(width));
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    cells[i] = static_cast<unsigned char>(text[i]);
+  }
+  mvaddchnstr(row, 0, cells.data(), width);
+}
+
 }  // namespace
 
 void draw_frame(const TextFrame& frame, const std::string& status_line, bool help) {
-  erase();
+  // Every row is written whole, so there is nothing to erase first.
   for (int row = 0; row < frame.height; ++row) {
-    mvaddstr(row, 0, frame.rows[static_cast<std::size_t>(row)].c_str());
+    put_row(row, frame.rows[static_cast<std::size_t>(row)], frame.width);
   }
   if (!status_line.empty() && frame.height > 0) {
     mvaddnstr(frame.height - 1, 0, status_line.c_str(), frame.width);

@@ -71,6 +71,12 @@ TerminalSession::TerminalSession(SignalHandlers& signals) : signals_(signals) {
   keypad(stdscr, TRUE);
   nodelay(stdscr, TRUE);
   leaveok(stdscr, TRUE);
+  // No typeahead check during updates: it polls and flushes every few lines, and our frames are
+  // small enough to finish before a key needs an answer.
+  typeahead(-1);
+  // ncurses flushes after every cursor move until the first endwin() (its state is "initial"
+  // until then), which splits each frame into dozens of writes; one round trip ends that.
+  endwin();
   // Enter the alternate screen before hiding the cursor: tmux otherwise keeps it hidden on exit.
   refresh();
   curs_set(0);
@@ -90,7 +96,7 @@ TerminalSize TerminalSession::size() const {
   return {columns, rows};
 }
 
-void TerminalSession::wait(std::optional<Clock::time_point> deadline) {
+bool TerminalSession::wait(std::optional<Clock::time_point> deadline) {
   timespec timeout{};
   timespec* limit = nullptr;
   if (deadline) {
@@ -102,7 +108,11 @@ void TerminalSession::wait(std::optional<Clock::time_point> deadline) {
   }
   pollfd input{STDIN_FILENO, POLLIN, 0};
   const int ready = ::ppoll(&input, 1, limit, &signals_.wait_mask());
+  if (ready == 0) {
+    return false;  // a signal would have cut the wait short
+  }
   SignalHandlers::notice_pending(ready > 0 && (input.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0);
+  return true;
 }
 
 std::optional<KeyCode> TerminalSession::read_key() {

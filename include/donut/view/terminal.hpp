@@ -32,8 +32,9 @@ class TerminalSession {
 
   TerminalSize size() const;
 
-  // Sleeps until input, a signal or `deadline` (forever when empty). No busy loop.
-  void wait(std::optional<Clock::time_point> deadline);
+  // Sleeps until input, a signal or `deadline` (forever when empty). No busy loop. Returns
+  // false when only the deadline passed, so there is nothing to read.
+  bool wait(std::optional<Clock::time_point> deadline);
 
   // The next pending key, without waiting. A resize comes back as kResized, a key that has no
   // KeyCode as kUnknownKey.
