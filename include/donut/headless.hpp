@@ -12,7 +12,8 @@ namespace donut {
 void run_dump(const Options& options, const RampLibrary& ramps, std::ostream& out);
 
 // --benchmark N: renders N whole frames (transform, depth test, lighting, glyphs) and prints one
-// line with frames per second and the median and 99th percentile time per frame.
+// line with frames per second, the median and 99th percentile time per frame and the peak
+// resident memory of the process.
 void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostream& out);
 
 }  // namespace donut

@@ -34,6 +34,7 @@ struct Options {
   std::optional<int> benchmark_frames;
   int width = kDefaultDumpSize.width;  // --size, for --dump and --benchmark
   int height = kDefaultDumpSize.height;
+  std::string frame_log;  // --frame-log: when each frame was drawn, for pacing measurements
 };
 
 // Help, version or a bad command line: print this and exit.

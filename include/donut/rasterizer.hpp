@@ -32,8 +32,15 @@ class Rasterizer {
  public:
   void draw(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
             Raster& raster);
+  // The transform and projection without the depth test, for the per-stage benchmarks.
+  void transform_only(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
+                      Raster& raster);
 
  private:
+  template <bool kDepthTest>
+  void draw_rings(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
+                  Raster& raster);
+
   std::vector<float> depth_;
   std::vector<float> illumination_;
   std::vector<std::int32_t> pixel_;

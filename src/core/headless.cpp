@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "donut/frame_renderer.hpp"
@@ -13,6 +16,17 @@ namespace {
 
 Model headless_model(const Options& options) {
   return Model(options.start, {options.width, options.height, options.cell_aspect}, options.fps);
+}
+
+// The most resident memory this process has used, from /proc/self/status, in KiB (0 if unknown).
+long peak_resident_kib() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmHWM:", 0) == 0) {
+      return std::strtol(line.c_str() + 6, nullptr, 10);
+    }
+  }
+  return 0;
 }
 
 }  // namespace
@@ -51,9 +65,9 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   char line[256];
   std::snprintf(line, sizeof line,
                 "donut-tui benchmark: %dx%d, %dx%d samples, %d frames: %.0f fps, median %.3f ms, "
-                "p99 %.3f ms per frame\n",
+                "p99 %.3f ms per frame, peak RSS %.1f MiB\n",
                 options.width, options.height, counts.theta, counts.phi, frames, frames / total,
-                at(0.5), at(0.99));
+                at(0.5), at(0.99), static_cast<double>(peak_resident_kib()) / 1024.0);
   out << line;
 }
 

@@ -144,6 +144,9 @@ Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
     options.width = width;
     options.height = height;
   }
+  if (!options.frame_log.empty() && (options.dump || benchmark)) {
+    throw InputError("--frame-log records the interactive run; leave out --dump and --benchmark");
+  }
   if (benchmark) {
     options.benchmark_frames = parse_integer(raw.benchmark, "--benchmark");
     require_range(*options.benchmark_frames, 1, kMaxBenchmarkFrames, "--benchmark", raw.benchmark);
@@ -245,6 +248,9 @@ std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::strin
       ->type_name("WxH");
   app.add_option("--benchmark", raw.benchmark, "render N frames headless and print the speed")
       ->type_name("N");
+  app.add_option("--frame-log", options.frame_log,
+                 "write the time of every frame drawn to FILE, one per line, in seconds")
+      ->type_name("FILE");
 
   std::vector<const char*> argv;
   argv.reserve(args.size());

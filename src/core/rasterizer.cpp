@@ -149,6 +149,17 @@ SampleRuns front_facing_runs(double a, double b, double c, int count) {
 
 void Rasterizer::draw(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
                       Raster& raster) {
+  draw_rings<true>(cloud, angles, scene, raster);
+}
+
+void Rasterizer::transform_only(const PristineCloud& cloud, const EulerAngles& angles,
+                                const Scene& scene, Raster& raster) {
+  draw_rings<false>(cloud, angles, scene, raster);
+}
+
+template <bool kDepthTest>
+void Rasterizer::draw_rings(const PristineCloud& cloud, const EulerAngles& angles,
+                            const Scene& scene, Raster& raster) {
   raster.clear();
   if (scene.mapping.empty()) {
     return;
@@ -203,8 +214,10 @@ void Rasterizer::draw(const PristineCloud& cloud, const EulerAngles& angles, con
         project_run<false>(ring_projection, sin_phi, cos_phi, length, depth_.data(),
                            illumination_.data(), pixel_.data());
       }
-      depth_test(pixel_.data(), depth_.data(), illumination_.data(), length, raster.depth_data(),
-                 raster.illumination_data());
+      if constexpr (kDepthTest) {
+        depth_test(pixel_.data(), depth_.data(), illumination_.data(), length,
+                   raster.depth_data(), raster.illumination_data());
+      }
     }
   }
 }

@@ -2,6 +2,12 @@
 
 #include <langinfo.h>
 
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
 #include <algorithm>
 #include <chrono>
 #include <clocale>
@@ -84,10 +90,62 @@ bool too_small(TerminalSize size) {
   return size.columns < kSmallestPicture.columns || size.rows < kSmallestPicture.rows;
 }
 
+// --frame-log: one line per frame drawn, seconds since the loop started.
+class FrameLog {
+ public:
+  explicit FrameLog(const std::string& path) {
+    if (!path.empty()) {
+      file_ = std::fopen(path.c_str(), "w");
+      if (file_ == nullptr) {
+        throw InputError("--frame-log '" + path + "': " + std::strerror(errno));
+      }
+    }
+  }
+  FrameLog(const FrameLog&) = delete;
+  FrameLog& operator=(const FrameLog&) = delete;
+  ~FrameLog() {
+    if (file_ != nullptr) {
+      std::fclose(file_);
+    }
+  }
+  void record(Clock::time_point now) {
+    if (file_ != nullptr) {
+      std::fprintf(file_, "%.6f\n", std::chrono::duration<double>(now - start_).count());
+    }
+  }
+
+ private:
+  std::FILE* file_ = nullptr;
+  Clock::time_point start_ = Clock::now();
+};
+
+// DONUT_TUI_FAULT=exception|segv|abort|fpe|bus makes the first frame fail that way, so the
+// tests can check that every exit path restores the terminal.
+void inject_fault_if_asked() {
+  const char* fault = std::getenv("DONUT_TUI_FAULT");
+  if (fault == nullptr) {
+    return;
+  }
+  const std::string kind = fault;
+  if (kind == "exception") {
+    throw std::runtime_error("fault injected by DONUT_TUI_FAULT");
+  }
+  const int signal = kind == "segv"  ? SIGSEGV
+                     : kind == "abort" ? SIGABRT
+                     : kind == "fpe"   ? SIGFPE
+                     : kind == "bus"   ? SIGBUS
+                                       : 0;
+  if (signal != 0) {
+    std::raise(signal);
+  }
+}
+
 class InteractiveLoop {
  public:
-  InteractiveLoop(const Options& options, const RampLibrary& ramps, TerminalSession& terminal)
+  InteractiveLoop(const Options& options, const RampLibrary& ramps, TerminalSession& terminal,
+                  FrameLog& frame_log)
       : options_(options),
+        frame_log_(frame_log),
         ramps_(ramps),
         terminal_(terminal),
         model_(options.start, viewport_for(terminal.size(), options.cell_aspect), options.fps),
@@ -137,7 +195,13 @@ class InteractiveLoop {
                    ? status_line(model_, ramp.name(), frame.width, frame_rate_.measured())
                    : "",
                view_.help);
-    frame_rate_.count(Clock::now(), model_.paused());
+    const auto drawn = Clock::now();
+    frame_rate_.count(drawn, model_.paused());
+    frame_log_.record(drawn);
+    if (!fault_checked_) {
+      fault_checked_ = true;
+      inject_fault_if_asked();
+    }
   }
 
   // Handles keys and signals until the deadline; returns early when paused and something
@@ -178,6 +242,7 @@ class InteractiveLoop {
   }
 
   const Options& options_;
+  FrameLog& frame_log_;
   const RampLibrary& ramps_;
   TerminalSession& terminal_;
   Model model_;
@@ -185,6 +250,7 @@ class InteractiveLoop {
   ViewState view_;
   Clock::duration period_;
   FrameRateMeter frame_rate_;
+  bool fault_checked_ = false;
 };
 
 }  // namespace
@@ -194,12 +260,13 @@ int run_interactive(const Options& options, const RampLibrary& ramps) {
   for (const LuminanceRamp& ramp : ramps.ramps()) {
     require_displayable(ramp);
   }
+  FrameLog frame_log(options.frame_log);
   int signal = 0;
   {
     SignalHandlers signals;
     {
       TerminalSession terminal(signals);
-      InteractiveLoop loop(options, ramps, terminal);
+      InteractiveLoop loop(options, ramps, terminal, frame_log);
       loop.run();
     }
     signal = SignalHandlers::termination();

@@ -84,7 +84,7 @@ TEST(Options, HelpAndVersion) {
   for (const char* word : {"--rates", "--angles", "--radius", "--density", "--samples", "--ramp",
                            "--list-ramps", "--fps", "--cell-aspect", "--light", "--projection",
                            "--no-hud", "--paused", "--dump", "--frames", "--size", "--benchmark",
-                           "--version", "pause or resume"}) {
+                           "--frame-log", "--version", "pause or resume"}) {
     EXPECT_NE(help.out.find(word), std::string::npos) << word;
   }
   const auto version_exit = std::get<EarlyExit>(parse({"--version"}));
@@ -158,6 +158,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--size", "80x24"}, "only applies to --dump"},
         BadInput{{"--benchmark", "0"}, "out of range"},
         BadInput{{"--benchmark", "10", "--dump"}, "choose one"},
+        BadInput{{"--dump", "--frame-log", "f.txt"}, "--frame-log records the interactive"},
         BadInput{{"--no-such-option"}, "--no-such-option"},
         BadInput{{"stray"}, "stray"}, BadInput{{"--radius"}, "--radius"}));
 
