@@ -10,6 +10,7 @@ option(DONUT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(DONUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DONUT_BUILD_TESTS "Build the tests" ON)
 option(DONUT_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+option(DONUT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/CompilerWarnings.cmake)
@@ -96,6 +97,10 @@ install(FILES ${DONUT_RAMP_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/donut-tui
 if(DONUT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(DONUT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(DONUT_BUILD_BENCHMARKS)

@@ -17,3 +17,8 @@ gtest_discover_tests(donut_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS uni
 
 # End-to-end tests: the real program in tmux and through a pty.
 add_subdirectory(e2e)
+
+# Reliability: exit paths, hostile environments, bad input, soak (see tests/reliability/).
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt")
+  add_subdirectory(reliability)
+endif()

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "donut/model.hpp"
 
@@ -9,8 +10,12 @@ namespace donut {
 // The status line: pause state, rates (labelled by their keys x, y, z), R, sample counts,
 // projection, ramp, frame rate and the help hint. Fields that do not fit in `width` columns are
 // dropped, least useful first. `measured_fps` (0 when unknown) is shown next to the target when
-// the program cannot keep up.
-std::string status_line(const Model& model, const std::string& ramp_name, int width,
+// the program cannot keep up. Writes into `line`, reusing its storage, so that drawing a frame
+// does not allocate.
+void compose_status_line(const Model& model, std::string_view ramp_name, int width,
+                         double measured_fps, std::string& line);
+
+std::string status_line(const Model& model, std::string_view ramp_name, int width,
                         double measured_fps = 0.0);
 
 }  // namespace donut

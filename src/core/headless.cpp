@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -46,20 +48,31 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   FrameRenderer renderer(options.toward_light);
   const LuminanceRamp& ramp = ramps[model.state().ramp];
   const int frames = options.benchmark_frames.value_or(1);
-  std::vector<double> milliseconds;
-  milliseconds.reserve(static_cast<std::size_t>(frames));
+  // Frame times in microsecond buckets (the last takes anything slower): memory stays the same
+  // however many frames run.
+  constexpr std::size_t kBuckets = 100'000;
+  std::vector<std::uint32_t> histogram(kBuckets, 0);
   renderer.render(model, ramp);  // warm up: first-touch allocations
   const auto start = Clock::now();
   for (int frame = 0; frame < frames; ++frame) {
     const auto before = Clock::now();
     model.advance(1.0 / options.fps);
     renderer.render(model, ramp);
-    milliseconds.push_back(std::chrono::duration<double, std::milli>(Clock::now() - before).count());
+    const auto micros = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - before);
+    ++histogram[std::min(kBuckets - 1, static_cast<std::size_t>(micros.count()))];
   }
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
-  std::sort(milliseconds.begin(), milliseconds.end());
-  const auto at = [&milliseconds](double quantile) {
-    return milliseconds[static_cast<std::size_t>(quantile * static_cast<double>(milliseconds.size() - 1))];
+  // The time (ms, at the bucket's middle) below which `quantile` of the frames fall.
+  const auto at = [&histogram, frames](double quantile) {
+    const auto wanted = static_cast<std::uint64_t>(std::ceil(quantile * frames));
+    std::uint64_t seen = 0;
+    for (std::size_t bucket = 0; bucket < histogram.size(); ++bucket) {
+      seen += histogram[bucket];
+      if (seen >= std::max<std::uint64_t>(wanted, 1)) {
+        return (static_cast<double>(bucket) + 0.5) / 1000.0;
+      }
+    }
+    return static_cast<double>(histogram.size()) / 1000.0;
   };
   const SampleCounts counts = model.cloud().counts();
   char line[256];

@@ -1,64 +1,82 @@
 #include "donut/status_line.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cstdarg>
 #include <cstdio>
-#include <vector>
 
 namespace donut {
 namespace {
 
 struct Field {
-  int priority;  // lower is kept longer
-  std::string text;
+  int priority = 0;  // lower is kept longer
+  std::array<char, 96> text{};
+  int length = 0;
 };
 
-std::string fixed(double value, int decimals = 2) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
+__attribute__((format(printf, 3, 4))) void format(Field& field, int priority,
+                                                  const char* pattern, ...) {
+  field.priority = priority;
+  std::va_list values;
+  va_start(values, pattern);
+  const int written = std::vsnprintf(field.text.data(), field.text.size(), pattern, values);
+  va_end(values);
+  field.length = std::clamp(written, 0, static_cast<int>(field.text.size()) - 1);
 }
 
 }  // namespace
 
-std::string status_line(const Model& model, const std::string& ramp_name, int width,
-                        double measured_fps) {
+void compose_status_line(const Model& model, std::string_view ramp_name, int width,
+                         double measured_fps, std::string& line) {
   const DonutState& state = model.state();
   const SampleCounts counts = model.cloud().counts();
-  std::string samples = std::to_string(counts.theta) + "x" + std::to_string(counts.phi);
-  if (state.density != 1.0) {
-    samples += " x" + fixed(state.density);
-  }
   const bool lagging = measured_fps > 0.0 && measured_fps < 0.9 * model.fps();
-  const std::string fps =
-      (lagging ? fixed(measured_fps, 0) + "/" : "") + std::to_string(model.fps()) + " fps";
-  const std::vector<Field> fields = {
-      {0, state.paused ? "PAUSED" : ""},
-      {1, "x " + fixed(state.rates.alpha) + " y " + fixed(state.rates.beta) + " z " +
-              fixed(state.rates.gamma) + " rad/s"},
-      {2, "R " + fixed(state.major_radius)},
-      {5, samples},
-      {6, state.projection == Projection::Perspective ? "persp" : "ortho"},
-      {4, "ramp " + ramp_name},
-      {lagging ? 3 : 7, fps},
-      {3, "? help"},
-  };
+  std::array<Field, 8> fields;
+  format(fields[0], 0, "%s", state.paused ? "PAUSED" : "");
+  format(fields[1], 1, "x %.2f y %.2f z %.2f rad/s", state.rates.alpha, state.rates.beta,
+         state.rates.gamma);
+  format(fields[2], 2, "R %.2f", state.major_radius);
+  if (state.density != 1.0) {
+    format(fields[3], 5, "%dx%d x%.2f", counts.theta, counts.phi, state.density);
+  } else {
+    format(fields[3], 5, "%dx%d", counts.theta, counts.phi);
+  }
+  format(fields[4], 6, "%s", state.projection == Projection::Perspective ? "persp" : "ortho");
+  format(fields[5], 4, "ramp %.*s", static_cast<int>(ramp_name.size()), ramp_name.data());
+  if (lagging) {
+    format(fields[6], 3, "%.0f/%d fps", measured_fps, model.fps());
+  } else {
+    format(fields[6], 7, "%d fps", model.fps());
+  }
+  format(fields[7], 3, "%s", "? help");
+
   // Take fields by priority while they fit (two columns between fields), show them in order.
-  std::vector<bool> shown(fields.size(), false);
+  std::array<bool, fields.size()> shown{};
   int used = -2;
   for (int priority = 0; priority <= 7; ++priority) {
     for (std::size_t i = 0; i < fields.size(); ++i) {
-      const int cost = static_cast<int>(fields[i].text.size()) + 2;
-      if (fields[i].priority == priority && !fields[i].text.empty() && used + cost <= width) {
+      const int cost = fields[i].length + 2;
+      if (fields[i].priority == priority && fields[i].length > 0 && used + cost <= width) {
         shown[i] = true;
         used += cost;
       }
     }
   }
-  std::string line;
+  line.clear();
   for (std::size_t i = 0; i < fields.size(); ++i) {
     if (shown[i]) {
-      line += (line.empty() ? "" : "  ") + fields[i].text;
+      if (!line.empty()) {
+        line += "  ";
+      }
+      line.append(fields[i].text.data(), static_cast<std::size_t>(fields[i].length));
     }
   }
+}
+
+std::string status_line(const Model& model, std::string_view ramp_name, int width,
+                        double measured_fps) {
+  std::string line;
+  compose_status_line(model, ramp_name, width, measured_fps, line);
   return line;
 }
 

@@ -190,11 +190,11 @@ class InteractiveLoop {
     }
     const LuminanceRamp& ramp = ramps_[model_.state().ramp];
     const TextFrame& frame = renderer_.render(model_, ramp);
-    draw_frame(frame,
-               view_.status_line
-                   ? status_line(model_, ramp.name(), frame.width, frame_rate_.measured())
-                   : "",
-               view_.help);
+    status_.clear();
+    if (view_.status_line) {
+      compose_status_line(model_, ramp.name(), frame.width, frame_rate_.measured(), status_);
+    }
+    draw_frame(frame, status_, view_.help);
     const auto drawn = Clock::now();
     frame_rate_.count(drawn, model_.paused());
     frame_log_.record(drawn);
@@ -250,6 +250,7 @@ class InteractiveLoop {
   ViewState view_;
   Clock::duration period_;
   FrameRateMeter frame_rate_;
+  std::string status_;  // reused every frame
   bool fault_checked_ = false;
 };
 
