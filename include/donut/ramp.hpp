@@ -23,7 +23,9 @@ class LuminanceRamp {
 
   // [0, 1] spread evenly over the ramp; anything lit at or below 0 gets the dimmest glyph.
   std::size_t level_for(float illumination) const;
-  const std::string& glyph_for(float illumination) const { return glyphs_[level_for(illumination)]; }
+  const std::string& glyph_for(float illumination) const {
+    return glyphs_[level_for(illumination)];
+  }
 
  private:
   std::string name_;

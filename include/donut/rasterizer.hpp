@@ -52,8 +52,8 @@ void rasterize(const PristineCloud& cloud, const EulerAngles& angles, const Scen
 
 // The same picture by the seed's method, point by point: each sample's point and normal point go
 // through T and the illumination is their difference. Slower; kept to check Rasterizer.
-void rasterize_per_sample(const PristineCloud& cloud, const EulerAngles& angles,
-                          const Scene& scene, Raster& raster);
+void rasterize_per_sample(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
+                          Raster& raster);
 
 // The samples j of a circle of `count` that may face the viewer, as up to two runs [begin, end).
 struct SampleRuns {

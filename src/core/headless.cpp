@@ -58,7 +58,8 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
     const auto before = Clock::now();
     model.advance(1.0 / options.fps);
     renderer.render(model, ramp);
-    const auto micros = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - before);
+    const auto micros =
+        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - before);
     ++histogram[std::min(kBuckets - 1, static_cast<std::size_t>(micros.count()))];
   }
   const double total = std::chrono::duration<double>(Clock::now() - start).count();

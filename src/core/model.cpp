@@ -50,7 +50,9 @@ void Model::change_rate(Axis axis, double delta) {
   rate = std::clamp(rate + delta, -kMaxRate, kMaxRate);
 }
 
-void Model::stop_rotation() { state_.rates = {}; }
+void Model::stop_rotation() {
+  state_.rates = {};
+}
 
 void Model::nudge(const EulerAngles& delta) {
   state_.angles = wrapped({state_.angles.alpha + delta.alpha, state_.angles.beta + delta.beta,

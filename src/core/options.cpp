@@ -14,7 +14,9 @@
 namespace donut {
 namespace {
 
-std::string quoted(std::string_view text) { return "'" + std::string(text) + "'"; }
+std::string quoted(std::string_view text) {
+  return "'" + std::string(text) + "'";
+}
 
 std::string number_text(double value) {
   std::ostringstream out;
@@ -136,7 +138,8 @@ Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
   }
   if (given("--size")) {
     if (!options.dump && !benchmark) {
-      throw InputError("--size only applies to --dump and --benchmark (a terminal has its own size)");
+      throw InputError(
+          "--size only applies to --dump and --benchmark (a terminal has its own size)");
     }
     const auto [width, height] = parse_dimensions(raw.size, "--size");
     require_range(width, 1, kMaxFrameSide, "--size", raw.size);
@@ -156,7 +159,9 @@ Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
 
 }  // namespace
 
-std::string_view version() { return kVersion; }
+std::string_view version() {
+  return kVersion;
+}
 
 double parse_number(std::string_view text, const std::string& option) {
   double value = 0.0;
@@ -207,8 +212,7 @@ std::pair<int, int> parse_dimensions(std::string_view text, const std::string& o
 }
 
 std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::string>& args) {
-  CLI::App app{"donut-tui: a lit, spinning ASCII torus you steer from the keyboard.",
-               "donut-tui"};
+  CLI::App app{"donut-tui: a lit, spinning ASCII torus you steer from the keyboard.", "donut-tui"};
   app.set_version_flag("--version", std::string("donut-tui ") + std::string(kVersion));
   app.footer(footer());
   app.get_formatter()->column_width(28);
@@ -231,19 +235,18 @@ std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::strin
       ->type_name("NAME|PATH");
   app.add_flag("--list-ramps", options.list_ramps, "list the ramps and exit");
   app.add_option("--fps", raw.fps, "frames per second [30], 1 to 240")->type_name("N");
-  app.add_option("--cell-aspect", raw.cell_aspect,
-                 "terminal cell height / width [2], 0.25 to 4")
+  app.add_option("--cell-aspect", raw.cell_aspect, "terminal cell height / width [2], 0.25 to 4")
       ->type_name("H/W");
-  app.add_option("--light", raw.light, "direction towards the light, x right, y up, z away "
-                                       "from you [0,0,-1]")
+  app.add_option("--light", raw.light,
+                 "direction towards the light, x right, y up, z away "
+                 "from you [0,0,-1]")
       ->type_name("X,Y,Z");
   app.add_option("--projection", raw.projection, "perspective or orthographic [perspective]")
       ->type_name("KIND");
   app.add_flag("--no-hud", no_status_line, "start without the status line");
   app.add_flag("--paused", options.start.paused, "start paused");
   app.add_flag("--dump", options.dump, "print one frame as plain text instead of running");
-  app.add_option("--frames", raw.frames, "with --dump: print frame N-1 of N [1]")
-      ->type_name("N");
+  app.add_option("--frames", raw.frames, "with --dump: print frame N-1 of N [1]")->type_name("N");
   app.add_option("--size", raw.size, "with --dump or --benchmark: frame size [80x24]")
       ->type_name("WxH");
   app.add_option("--benchmark", raw.benchmark, "render N frames headless and print the speed")

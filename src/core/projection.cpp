@@ -7,7 +7,9 @@
 
 namespace donut {
 
-double bounding_radius(double major_radius) { return major_radius + kTubeRadius; }
+double bounding_radius(double major_radius) {
+  return major_radius + kTubeRadius;
+}
 
 double camera_distance(double major_radius) {
   return kCameraDistanceFactor * bounding_radius(major_radius);
@@ -19,7 +21,8 @@ double silhouette_radius(double major_radius, Projection projection) {
     return rho;
   }
   // The torus touches its bounding sphere along the outer equator, and some orientation puts that
-  // equator on the sphere's silhouette cone, whose radius on the plane z = 0 is rho D / sqrt(D^2 - rho^2).
+  // equator on the sphere's silhouette cone, whose radius on the plane z = 0 is rho D / sqrt(D^2 -
+  // rho^2).
   const double d = camera_distance(major_radius);
   return rho * d / std::sqrt(d * d - rho * rho);
 }

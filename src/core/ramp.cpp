@@ -19,8 +19,7 @@ std::string hex_byte(unsigned char byte) {
 }
 
 // Splits UTF-8 into one string per code point, or returns the offending byte's offset.
-std::optional<std::size_t> split_code_points(std::string_view text,
-                                             std::vector<std::string>& out) {
+std::optional<std::size_t> split_code_points(std::string_view text, std::vector<std::string>& out) {
   std::size_t i = 0;
   while (i < text.size()) {
     const auto lead = static_cast<unsigned char>(text[i]);
@@ -81,10 +80,9 @@ std::string_view trimmed(std::string_view text) {
 }
 
 bool valid_name(std::string_view name) {
-  return !name.empty() && name.size() <= 64 &&
-         std::all_of(name.begin(), name.end(), [](char c) {
-           return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
-         });
+  return !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+  });
 }
 
 }  // namespace
@@ -213,12 +211,13 @@ RampLibrary RampLibrary::load_directory(const std::filesystem::path& directory,
     ramps.push_back(load_ramp_file(file));
   }
   std::sort(ramps.begin(), ramps.end(), [first](const LuminanceRamp& a, const LuminanceRamp& b) {
-    return std::make_pair(a.name() != first, a.name()) < std::make_pair(b.name() != first, b.name());
+    return std::make_pair(a.name() != first, a.name()) <
+           std::make_pair(b.name() != first, b.name());
   });
   for (std::size_t i = 1; i < ramps.size(); ++i) {
     if (ramps[i].name() == ramps[i - 1].name()) {
-      throw InputError("two ramps are named '" + ramps[i].name() + "': '" +
-                       ramps[i - 1].source() + "' and '" + ramps[i].source() + "'");
+      throw InputError("two ramps are named '" + ramps[i].name() + "': '" + ramps[i - 1].source() +
+                       "' and '" + ramps[i].source() + "'");
     }
   }
   return RampLibrary(std::move(ramps));
@@ -227,8 +226,9 @@ RampLibrary RampLibrary::load_directory(const std::filesystem::path& directory,
 RampLibrary::RampLibrary(std::vector<LuminanceRamp> ramps) : ramps_(std::move(ramps)) {}
 
 std::size_t RampLibrary::find(std::string_view name) const {
-  const auto found = std::find_if(ramps_.begin(), ramps_.end(),
-                                  [name](const LuminanceRamp& ramp) { return ramp.name() == name; });
+  const auto found = std::find_if(ramps_.begin(), ramps_.end(), [name](const LuminanceRamp& ramp) {
+    return ramp.name() == name;
+  });
   return static_cast<std::size_t>(found - ramps_.begin());
 }
 

@@ -4,7 +4,9 @@
 
 namespace donut {
 
-Raster::Raster(RasterGeometry geometry) { resize(geometry); }
+Raster::Raster(RasterGeometry geometry) {
+  resize(geometry);
+}
 
 void Raster::resize(RasterGeometry geometry) {
   geometry_ = geometry;
@@ -14,6 +16,8 @@ void Raster::resize(RasterGeometry geometry) {
   illumination_.assign(pixels + 1, 0.0F);
 }
 
-void Raster::clear() { std::fill(depth_.begin(), depth_.end(), kEmpty); }
+void Raster::clear() {
+  std::fill(depth_.begin(), depth_.end(), kEmpty);
+}
 
 }  // namespace donut

@@ -60,8 +60,8 @@ void project_run(const RingProjection& ring, const float* __restrict sin_phi,
     }
     const float column = r.center_x + px * shrink * r.scale_x;
     const float row = r.center_y - py * shrink * r.scale_y;
-    const bool inside = (facing <= 0.0F) & (column >= 0.0F) & (row >= 0.0F) &
-                        (column < r.width) & (row < r.height);
+    const bool inside =
+        (facing <= 0.0F) & (column >= 0.0F) & (row >= 0.0F) & (column < r.width) & (row < r.height);
     // Clamped so that the conversion to int is defined whatever the sample.
     const auto x = static_cast<std::int32_t>(std::min(std::max(column, 0.0F), r.width - 1.0F));
     const auto y = static_cast<std::int32_t>(std::min(std::max(row, 0.0F), r.height - 1.0F));
@@ -198,10 +198,10 @@ void Rasterizer::draw_rings(const PristineCloud& cloud, const EulerAngles& angle
     ring_projection.radial = to_float(radial);
     // With normal n = s radial + c axis and point p = R radial + n, the facing test
     // n . (p - camera) = R s + 1 + D n.z (perspective) or n.z (orthographic) is linear in s, c.
-    const SampleRuns runs =
-        perspective ? front_facing_runs(major_radius + distance * radial.z,
-                                        distance * turned_axis.z, 1.0, phi_count)
-                    : front_facing_runs(radial.z, turned_axis.z, 0.0, phi_count);
+    const SampleRuns runs = perspective
+                                ? front_facing_runs(major_radius + distance * radial.z,
+                                                    distance * turned_axis.z, 1.0, phi_count)
+                                : front_facing_runs(radial.z, turned_axis.z, 0.0, phi_count);
     for (int run = 0; run < runs.runs; ++run) {
       const int begin = runs.begin[run];
       const int length = runs.end[run] - begin;
@@ -215,8 +215,8 @@ void Rasterizer::draw_rings(const PristineCloud& cloud, const EulerAngles& angle
                            illumination_.data(), pixel_.data());
       }
       if constexpr (kDepthTest) {
-        depth_test(pixel_.data(), depth_.data(), illumination_.data(), length,
-                   raster.depth_data(), raster.illumination_data());
+        depth_test(pixel_.data(), depth_.data(), illumination_.data(), length, raster.depth_data(),
+                   raster.illumination_data());
       }
     }
   }
@@ -227,8 +227,8 @@ void rasterize(const PristineCloud& cloud, const EulerAngles& angles, const Scen
   Rasterizer().draw(cloud, angles, scene, raster);
 }
 
-void rasterize_per_sample(const PristineCloud& cloud, const EulerAngles& angles,
-                          const Scene& scene, Raster& raster) {
+void rasterize_per_sample(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
+                          Raster& raster) {
   raster.clear();
   if (scene.mapping.empty()) {
     return;
@@ -248,8 +248,8 @@ void rasterize_per_sample(const PristineCloud& cloud, const EulerAngles& angles,
       const ProjectedPoint projected = scene.mapping.project(point);
       // With the default light (0, 0, -1) this is the seed's Ill = z - nz.
       const double illumination = dot(normal, scene.toward_light);
-      const std::int32_t pixel = pixel_at(raster, static_cast<float>(projected.x),
-                                          static_cast<float>(projected.y));
+      const std::int32_t pixel =
+          pixel_at(raster, static_cast<float>(projected.x), static_cast<float>(projected.y));
       if (pixel != kNoPixel) {
         raster.plot(static_cast<std::size_t>(pixel), static_cast<float>(projected.depth),
                     static_cast<float>(illumination));

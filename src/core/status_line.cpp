@@ -14,8 +14,8 @@ struct Field {
   int length = 0;
 };
 
-__attribute__((format(printf, 3, 4))) void format(Field& field, int priority,
-                                                  const char* pattern, ...) {
+__attribute__((format(printf, 3, 4))) void format(Field& field, int priority, const char* pattern,
+                                                  ...) {
   field.priority = priority;
   std::va_list values;
   va_start(values, pattern);

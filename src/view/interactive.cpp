@@ -33,7 +33,9 @@ using Clock = TerminalSession::Clock;
 // After a stall (a suspend, a slow terminal) the donut moves on by at most this much.
 constexpr double kLongestStepSeconds = 0.25;
 
-bool locale_is_utf8() { return std::strcmp(nl_langinfo(CODESET), "UTF-8") == 0; }
+bool locale_is_utf8() {
+  return std::strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
+}
 
 // Every glyph must take exactly one cell in this locale.
 void require_displayable(const LuminanceRamp& ramp) {
@@ -41,7 +43,8 @@ void require_displayable(const LuminanceRamp& ramp) {
     return;
   }
   if (!locale_is_utf8()) {
-    throw InputError("ramp '" + ramp.name() + "' has non-ASCII glyphs, which need a UTF-8 "
+    throw InputError("ramp '" + ramp.name() +
+                     "' has non-ASCII glyphs, which need a UTF-8 "
                      "locale; set LANG=C.UTF-8 or choose another ramp");
   }
   for (const std::string& glyph : ramp.glyphs()) {
@@ -130,7 +133,7 @@ void inject_fault_if_asked() {
   if (kind == "exception") {
     throw std::runtime_error("fault injected by DONUT_TUI_FAULT");
   }
-  const int signal = kind == "segv"  ? SIGSEGV
+  const int signal = kind == "segv"    ? SIGSEGV
                      : kind == "abort" ? SIGABRT
                      : kind == "fpe"   ? SIGFPE
                      : kind == "bus"   ? SIGBUS
@@ -160,8 +163,8 @@ class InteractiveLoop {
     auto next_frame = last;
     while (!view_.quit && SignalHandlers::termination() == 0) {
       const auto now = Clock::now();
-      model_.advance(std::min(std::chrono::duration<double>(now - last).count(),
-                              kLongestStepSeconds));
+      model_.advance(
+          std::min(std::chrono::duration<double>(now - last).count(), kLongestStepSeconds));
       last = now;
       draw();
 

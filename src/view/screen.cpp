@@ -52,8 +52,8 @@ void draw_help_box(int columns, int rows) {
   const int shown = box_height - 2;
   for (int i = 0; i < shown; ++i) {
     const bool cut = i == shown - 1 && shown < static_cast<int>(lines.size());
-    const char* text = cut ? "... (a taller terminal shows all)"
-                           : lines[static_cast<std::size_t>(i)].c_str();
+    const char* text =
+        cut ? "... (a taller terminal shows all)" : lines[static_cast<std::size_t>(i)].c_str();
     mvaddnstr(top + 1 + i, left + 2, text, box_width - 4);
   }
 }

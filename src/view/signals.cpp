@@ -23,14 +23,20 @@ volatile sig_atomic_t g_restore_length = 0;
 termios g_restore_modes{};
 volatile sig_atomic_t g_restore_armed = 0;
 
-extern "C" void on_termination(int signal) { g_termination = signal; }
-extern "C" void on_suspend(int /*signal*/) { g_suspend = 1; }
-extern "C" void on_continue(int /*signal*/) { g_continued = 1; }
+extern "C" void on_termination(int signal) {
+  g_termination = signal;
+}
+extern "C" void on_suspend(int /*signal*/) {
+  g_suspend = 1;
+}
+extern "C" void on_continue(int /*signal*/) {
+  g_continued = 1;
+}
 
 extern "C" void on_crash(int signal) {
   if (g_restore_armed != 0) {
-    ssize_t ignored = ::write(STDOUT_FILENO, g_restore_bytes,
-                              static_cast<std::size_t>(g_restore_length));
+    ssize_t ignored =
+        ::write(STDOUT_FILENO, g_restore_bytes, static_cast<std::size_t>(g_restore_length));
     (void)ignored;
     ::tcsetattr(STDIN_FILENO, TCSANOW, &g_restore_modes);
   }
@@ -106,7 +112,9 @@ SignalHandlers::~SignalHandlers() {
   ::sigprocmask(SIG_SETMASK, &restore, nullptr);
 }
 
-int SignalHandlers::termination() { return g_termination; }
+int SignalHandlers::termination() {
+  return g_termination;
+}
 
 void SignalHandlers::notice_pending(bool terminal_hung_up) {
   sigset_t pending;
@@ -155,7 +163,9 @@ void SignalHandlers::set_crash_restore(const std::string& sequence, const termio
   g_restore_armed = 1;
 }
 
-void SignalHandlers::clear_crash_restore() { g_restore_armed = 0; }
+void SignalHandlers::clear_crash_restore() {
+  g_restore_armed = 0;
+}
 
 void SignalHandlers::reraise(int signal) {
   install(signal, SIG_DFL, 0);

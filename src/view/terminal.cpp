@@ -20,28 +20,33 @@ constexpr int kEscapeDelayMs = 25;
 
 void check_terminal_usable() {
   if (::isatty(STDIN_FILENO) == 0) {
-    throw InputError("standard input is not a terminal; run donut-tui in a terminal, or use "
-                     "--dump to print a frame as text");
+    throw InputError(
+        "standard input is not a terminal; run donut-tui in a terminal, or use "
+        "--dump to print a frame as text");
   }
   if (::isatty(STDOUT_FILENO) == 0) {
-    throw InputError("standard output is not a terminal; use --dump to write frames to a file "
-                     "or pipe");
+    throw InputError(
+        "standard output is not a terminal; use --dump to write frames to a file "
+        "or pipe");
   }
   const char* term = std::getenv("TERM");
   if (term == nullptr || *term == '\0') {
-    throw InputError("TERM is not set; set it to your terminal's type (for example "
-                     "TERM=xterm-256color), or use --dump");
+    throw InputError(
+        "TERM is not set; set it to your terminal's type (for example "
+        "TERM=xterm-256color), or use --dump");
   }
   const std::string name = term;
   if (name == "dumb" || name == "unknown") {
-    throw InputError("TERM=" + name + " cannot draw a full-screen picture; use a terminal such "
+    throw InputError("TERM=" + name +
+                     " cannot draw a full-screen picture; use a terminal such "
                      "as xterm-256color, or --dump");
   }
   switch (probe_terminfo(term)) {
     case TerminfoProbe::NoDatabase:
       throw InputError("the terminfo database is missing; install ncurses-base, or use --dump");
     case TerminfoProbe::UnknownType:
-      throw InputError("TERM=" + name + " is not a terminal type this system knows; set TERM "
+      throw InputError("TERM=" + name +
+                       " is not a terminal type this system knows; set TERM "
                        "to one it does (for example xterm-256color), or use --dump");
     case TerminfoProbe::CannotMoveCursor:
       throw InputError("TERM=" + name + " cannot move the cursor; use a full terminal, or --dump");
@@ -61,10 +66,9 @@ TerminalSession::TerminalSession(SignalHandlers& signals) : signals_(signals) {
   }
   set_term(screen_);
   // What the crash handler writes: leave the alternate screen, normal cursor and attributes.
-  SignalHandlers::set_crash_restore(
-      terminfo_string("sgr0") + terminfo_string("cnorm") + terminfo_string("rmkx") +
-          terminfo_string("rmcup"),
-      modes);
+  SignalHandlers::set_crash_restore(terminfo_string("sgr0") + terminfo_string("cnorm") +
+                                        terminfo_string("rmkx") + terminfo_string("rmcup"),
+                                    modes);
   cbreak();
   noecho();
   nonl();
@@ -111,7 +115,8 @@ bool TerminalSession::wait(std::optional<Clock::time_point> deadline) {
   if (ready == 0) {
     return false;  // a signal would have cut the wait short
   }
-  SignalHandlers::notice_pending(ready > 0 && (input.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0);
+  SignalHandlers::notice_pending(ready > 0 &&
+                                 (input.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0);
   return true;
 }
 

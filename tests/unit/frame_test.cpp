@@ -10,8 +10,8 @@
 namespace donut {
 namespace {
 
-const LuminanceRamp kClassic("classic", {".", ",", "-", "~", ":", ";", "=", "!", "*", "#", "$", "@"},
-                             "test");
+const LuminanceRamp kClassic("classic",
+                             {".", ",", "-", "~", ":", ";", "=", "!", "*", "#", "$", "@"}, "test");
 
 Options dump_options(int width, int height) {
   Options options;
@@ -44,7 +44,8 @@ TEST(TextFrame, OneGlyphPerCoveredPixelAndBlankElsewhere) {
 
 TEST(Dump, PrintsExactlyHeightLinesOfWidthCharacters) {
   const RampLibrary ramps({kClassic});
-  for (auto [width, height] : {std::pair{80, 24}, std::pair{1, 1}, std::pair{200, 60}, std::pair{13, 7}}) {
+  for (auto [width, height] :
+       {std::pair{80, 24}, std::pair{1, 1}, std::pair{200, 60}, std::pair{13, 7}}) {
     std::ostringstream out;
     run_dump(dump_options(width, height), ramps, out);
     const std::string text = out.str();
@@ -98,10 +99,10 @@ TEST(StatusLine, ShowsTheStateAndFitsTheWidth) {
   const std::string wide = status_line(model, "classic", 200);
   const std::string counts = std::to_string(model.cloud().counts().theta) + "x" +
                              std::to_string(model.cloud().counts().phi);
-  for (const std::string& part : {std::string("PAUSED"), std::string("x 1.20 y 0.35 z 0.60 rad/s"),
-                                  std::string("R 2.00"), counts, std::string("persp"),
-                                  std::string("ramp classic"), std::string("30 fps"),
-                                  std::string("? help")}) {
+  for (const std::string& part :
+       {std::string("PAUSED"), std::string("x 1.20 y 0.35 z 0.60 rad/s"), std::string("R 2.00"),
+        counts, std::string("persp"), std::string("ramp classic"), std::string("30 fps"),
+        std::string("? help")}) {
     EXPECT_NE(wide.find(part), std::string::npos) << wide;
   }
   // Everything fits in 80 columns, paused or not (the frame rate gives way when paused).

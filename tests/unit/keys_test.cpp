@@ -120,7 +120,8 @@ TEST(KeyTable, EveryBindingReachesItsAction) {
   for (const KeyCommand& command : key_table()) {
     for (const KeyBinding& binding : command.bindings) {
       ASSERT_EQ(action_for(binding.key), binding.action);
-      EXPECT_TRUE(has_effect(binding.action)) << "keys '" << command.keys << "', key " << binding.key;
+      EXPECT_TRUE(has_effect(binding.action))
+          << "keys '" << command.keys << "', key " << binding.key;
     }
   }
 }

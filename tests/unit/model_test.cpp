@@ -35,7 +35,8 @@ TEST(Model, AMillionAdvancesMatchTheDirectAngleAndLeaveTheCloudUntouched) {
     model.advance(dt);
   }
   const double seconds = kSteps * dt;
-  const EulerAngles direct = wrapped({0.1 + 1.2 * seconds, 0.2 + 0.35 * seconds, 0.3 + 0.6 * seconds});
+  const EulerAngles direct =
+      wrapped({0.1 + 1.2 * seconds, 0.2 + 0.35 * seconds, 0.3 + 0.6 * seconds});
   EXPECT_NEAR(model.angles().alpha, direct.alpha, 1e-7);
   EXPECT_NEAR(model.angles().beta, direct.beta, 1e-7);
   EXPECT_NEAR(model.angles().gamma, direct.gamma, 1e-7);
@@ -44,7 +45,8 @@ TEST(Model, AMillionAdvancesMatchTheDirectAngleAndLeaveTheCloudUntouched) {
   DonutState at_direct = start;
   at_direct.angles = direct;
   const Model fresh(at_direct, kScreen);
-  const LuminanceRamp ramp("classic", {".", ",", "-", "~", ":", ";", "=", "!", "*", "#", "$", "@"}, "t");
+  const LuminanceRamp ramp("classic", {".", ",", "-", "~", ":", ";", "=", "!", "*", "#", "$", "@"},
+                           "t");
   FrameRenderer a, b;
   EXPECT_EQ(a.render(model, ramp).to_string(), b.render(fresh, ramp).to_string());
 }

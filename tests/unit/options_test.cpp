@@ -47,10 +47,28 @@ TEST(Options, Defaults) {
 }
 
 TEST(Options, EveryOptionIsRead) {
-  const Options options = parse_ok(
-      {"--rates", "0.5,-1,2", "--angles=-1,7,0.25", "--radius", "3.5", "--ramp", "smooth", "--fps",
-       "60", "--cell-aspect", "2.2", "--light", "0,3,-4", "--projection", "orthographic",
-       "--no-hud", "--paused", "--dump", "--frames", "7", "--size", "100x40"});
+  const Options options = parse_ok({"--rates",
+                                    "0.5,-1,2",
+                                    "--angles=-1,7,0.25",
+                                    "--radius",
+                                    "3.5",
+                                    "--ramp",
+                                    "smooth",
+                                    "--fps",
+                                    "60",
+                                    "--cell-aspect",
+                                    "2.2",
+                                    "--light",
+                                    "0,3,-4",
+                                    "--projection",
+                                    "orthographic",
+                                    "--no-hud",
+                                    "--paused",
+                                    "--dump",
+                                    "--frames",
+                                    "7",
+                                    "--size",
+                                    "100x40"});
   EXPECT_EQ(options.start.rates, (AngularRates{0.5, -1, 2}));
   EXPECT_NEAR(options.start.angles.alpha, kTwoPi - 1, 1e-12);
   EXPECT_NEAR(options.start.angles.beta, 7 - kTwoPi, 1e-12);
@@ -81,10 +99,11 @@ TEST(Options, SamplesDensityAndBenchmark) {
 TEST(Options, HelpAndVersion) {
   const auto help = std::get<EarlyExit>(parse({"--help"}));
   EXPECT_EQ(help.code, 0);
-  for (const char* word : {"--rates", "--angles", "--radius", "--density", "--samples", "--ramp",
-                           "--list-ramps", "--fps", "--cell-aspect", "--light", "--projection",
-                           "--no-hud", "--paused", "--dump", "--frames", "--size", "--benchmark",
-                           "--frame-log", "--version", "pause or resume"}) {
+  for (const char* word :
+       {"--rates",      "--angles",     "--radius",    "--density",     "--samples",
+        "--ramp",       "--list-ramps", "--fps",       "--cell-aspect", "--light",
+        "--projection", "--no-hud",     "--paused",    "--dump",        "--frames",
+        "--size",       "--benchmark",  "--frame-log", "--version",     "pause or resume"}) {
     EXPECT_NE(help.out.find(word), std::string::npos) << word;
   }
   const auto version_exit = std::get<EarlyExit>(parse({"--version"}));
@@ -147,7 +166,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--cell-aspect", "100"}, "out of range"},
         BadInput{{"--light", "0,0,0"}, "no direction"},
         BadInput{{"--light", "1e300,1e300,1e300"}, "no direction"},
-        BadInput{{"--light", "0,nan,1"}, "finite"}, BadInput{{"--light", "1,0"}, "3 comma-separated"},
+        BadInput{{"--light", "0,nan,1"}, "finite"},
+        BadInput{{"--light", "1,0"}, "3 comma-separated"},
         BadInput{{"--projection", "fisheye"}, "perspective or orthographic"},
         BadInput{{"--dump", "--size", "0x10"}, "out of range"},
         BadInput{{"--dump", "--size", "100000x100000"}, "out of range"},
@@ -159,8 +179,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--benchmark", "0"}, "out of range"},
         BadInput{{"--benchmark", "10", "--dump"}, "choose one"},
         BadInput{{"--dump", "--frame-log", "f.txt"}, "--frame-log records the interactive"},
-        BadInput{{"--no-such-option"}, "--no-such-option"},
-        BadInput{{"stray"}, "stray"}, BadInput{{"--radius"}, "--radius"}));
+        BadInput{{"--no-such-option"}, "--no-such-option"}, BadInput{{"stray"}, "stray"},
+        BadInput{{"--radius"}, "--radius"}));
 
 TEST(ValueParsers, AreStrict) {
   EXPECT_EQ(parse_number("2.5", "--x"), 2.5);

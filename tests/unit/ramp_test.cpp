@@ -90,21 +90,26 @@ TEST(Ramp, MapsIlluminationEvenlyOntoTheGlyphs) {
 TEST(Ramp, RefusesBadText) {
   EXPECT_NE(parse_error("").find("no 'glyphs"), std::string::npos);
   EXPECT_NE(parse_error("# only a comment\n").find("no 'glyphs"), std::string::npos);
-  EXPECT_NE(parse_error("glyphs = .\xff#\n").find("line 1: invalid UTF-8 (byte 0xff)"), std::string::npos);
-  EXPECT_NE(parse_error("name = a\nglyphs = \xC0\xAF\n").find("line 2: invalid UTF-8"), std::string::npos);
+  EXPECT_NE(parse_error("glyphs = .\xff#\n").find("line 1: invalid UTF-8 (byte 0xff)"),
+            std::string::npos);
+  EXPECT_NE(parse_error("name = a\nglyphs = \xC0\xAF\n").find("line 2: invalid UTF-8"),
+            std::string::npos);
   EXPECT_NE(parse_error("glyphs = .\x01#\n").find("control character 0x01"), std::string::npos);
   EXPECT_NE(parse_error("glyphs = .\x1b[31m#\n").find("control character 0x1b"), std::string::npos);
   EXPECT_NE(parse_error("glyphs = .\x7f#\n").find("control character 0x7f"), std::string::npos);
   EXPECT_NE(parse_error("glyphs = .\xC2\x9B#\n").find("control character 0x9b"), std::string::npos);
   EXPECT_NE(parse_error("glyphs = . #\n").find("spaces"), std::string::npos);
   EXPECT_NE(parse_error("glyphs = #\n").find("2 to 256 glyphs, got 1"), std::string::npos);
-  EXPECT_NE(parse_error("glyphs = " + std::string(300, '#') + "\n").find("got 300"), std::string::npos);
+  EXPECT_NE(parse_error("glyphs = " + std::string(300, '#') + "\n").find("got 300"),
+            std::string::npos);
   EXPECT_NE(parse_error("colour = red\n").find("unknown key 'colour'"), std::string::npos);
   EXPECT_NE(parse_error("just glyphs\n").find("expected 'name = ...'"), std::string::npos);
-  EXPECT_NE(parse_error("name = Bad Name\nglyphs = .#\n").find("name 'Bad Name'"), std::string::npos);
+  EXPECT_NE(parse_error("name = Bad Name\nglyphs = .#\n").find("name 'Bad Name'"),
+            std::string::npos);
   EXPECT_NE(parse_error("glyphs = .#\n").find(""), std::string::npos);  // "fallback" is a fine name
   // Every message names the file and fits on one line.
-  for (const std::string& text : {std::string(""), std::string("glyphs = .\x01#"), std::string("x")}) {
+  for (const std::string& text :
+       {std::string(""), std::string("glyphs = .\x01#"), std::string("x")}) {
     const std::string message = parse_error(text);
     EXPECT_NE(message.find("test.ramp"), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
@@ -113,7 +118,9 @@ TEST(Ramp, RefusesBadText) {
 
 TEST(Ramp, RefusesBadFiles) {
   const TempDir dir;
-  const auto load_error = [](const fs::path& path) { return error_of([&] { load_ramp_file(path); }); };
+  const auto load_error = [](const fs::path& path) {
+    return error_of([&] { load_ramp_file(path); });
+  };
   EXPECT_NE(load_error(dir.path() / "missing.ramp").find("No such file"), std::string::npos);
   EXPECT_NE(load_error(dir.path()).find("is a directory"), std::string::npos);
   EXPECT_NE(load_error(dir.write("empty.ramp", "")).find("no 'glyphs"), std::string::npos);
@@ -161,8 +168,9 @@ TEST(RampLibrary, RefusesTwoRampsOfOneName) {
   const TempDir dir;
   dir.write("a.ramp", "name = same\nglyphs = .a\n");
   dir.write("b.ramp", "name = same\nglyphs = .b\n");
-  EXPECT_NE(error_of([&] { RampLibrary::load_directory(dir.path()); }).find("two ramps are named 'same'"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { RampLibrary::load_directory(dir.path()); }).find("two ramps are named 'same'"),
+      std::string::npos);
 }
 
 TEST(RampLibrary, AddReplacesByName) {
@@ -174,7 +182,8 @@ TEST(RampLibrary, AddReplacesByName) {
 }
 
 TEST(Assets, ShippedRampsAreValidAndEnough) {
-  const RampLibrary library = RampLibrary::load_directory(fs::path(DONUT_SOURCE_DIR) / "assets" / "ramps");
+  const RampLibrary library =
+      RampLibrary::load_directory(fs::path(DONUT_SOURCE_DIR) / "assets" / "ramps");
   ASSERT_GE(library.size(), 5U);
   EXPECT_EQ(library[0].name(), "classic");
   EXPECT_EQ(library[0].joined(), ".,-~:;=!*#$@");  // donut.c's

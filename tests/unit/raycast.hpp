@@ -12,8 +12,8 @@
 namespace donut::testing {
 
 struct RayHit {
-  double depth;         // along the view axis, as the raster measures it
-  Vec3d normal;         // unit, in view coordinates
+  double depth;  // along the view axis, as the raster measures it
+  Vec3d normal;  // unit, in view coordinates
 };
 
 inline double torus_distance(Vec3d p, double major_radius) {

@@ -27,7 +27,8 @@ struct Picture {
 Picture draw(double major_radius, Projection projection, RasterGeometry geometry,
              const EulerAngles& angles, Vec3d light = kLightFromViewer) {
   const ScreenMapping mapping = fit_to_raster(major_radius, projection, geometry);
-  Picture picture{mapping, PristineCloud(major_radius, automatic_sample_counts(major_radius, mapping)),
+  Picture picture{mapping,
+                  PristineCloud(major_radius, automatic_sample_counts(major_radius, mapping)),
                   Raster(geometry)};
   rasterize(picture.cloud, angles, {mapping, light}, picture.raster);
   return picture;
@@ -73,7 +74,7 @@ TEST(Render, FaceOnRingHasRadiusRatioOfTorusInOrthographic) {
     const auto columns = covered_columns_right_of_centre(picture.raster, geometry.height / 2);
     ASSERT_FALSE(columns.empty());
     const double centre = picture.mapping.center_x;
-    const double inner = columns.front() - centre;  // first covered pixel's left edge
+    const double inner = columns.front() - centre;     // first covered pixel's left edge
     const double outer = columns.back() + 1 - centre;  // last covered pixel's right edge
     EXPECT_NEAR(inner, (major_radius - 1) * scale, 1.0) << "R=" << major_radius;
     EXPECT_NEAR(outer, (major_radius + 1) * scale, 1.0) << "R=" << major_radius;
@@ -276,13 +277,13 @@ TEST(Render, NoHolesAndRightDepthAndLightAgainstRayCasting) {
 
 TEST(Render, NoHolesAcrossRadiiAndCellAspects) {
   for (double major_radius : {kMinMajorRadius, 1.5, 3.0, 6.0, kMaxMajorRadius}) {
-    for (RasterGeometry geometry : {RasterGeometry{80, 24, 2.0}, RasterGeometry{80, 40, 1.0},
-                                    RasterGeometry{60, 24, 3.0}}) {
+    for (RasterGeometry geometry :
+         {RasterGeometry{80, 24, 2.0}, RasterGeometry{80, 40, 1.0}, RasterGeometry{60, 24, 3.0}}) {
       for (const EulerAngles& angles : test_orientations(8)) {
         const Picture picture = draw(major_radius, Projection::Perspective, geometry, angles);
         const auto result = compare_with_rays(picture, major_radius, angles, kLightFromViewer);
-        EXPECT_EQ(result.holes, 0) << describe(major_radius, Projection::Perspective, geometry,
-                                               angles);
+        EXPECT_EQ(result.holes, 0)
+            << describe(major_radius, Projection::Perspective, geometry, angles);
       }
     }
   }

@@ -52,8 +52,8 @@ TEST(Rotation, SeedSectionThreeFormulaForX) {
   // y2 = y1 cos(a) - z1 sin(a), z2 = y1 sin(a) + z1 cos(a).
   const double a = 0.4;
   const Vec3d p{0.3, -1.2, 2.5};
-  expect_near(rotation_x(a) * p, {p.x, p.y * std::cos(a) - p.z * std::sin(a),
-                                  p.y * std::sin(a) + p.z * std::cos(a)});
+  expect_near(rotation_x(a) * p,
+              {p.x, p.y * std::cos(a) - p.z * std::sin(a), p.y * std::sin(a) + p.z * std::cos(a)});
 }
 
 TEST(Rotation, ClosedFormEqualsProductZYX) {

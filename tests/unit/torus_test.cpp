@@ -27,8 +27,10 @@ TEST(Torus, NormalIsTheNormalisedCrossProductOfThePartials) {
   const double h = 1e-6;
   for (double theta : {0.0, 0.9, 2.5, 4.0}) {
     for (double phi : {0.3, 1.7, 3.3, 5.9}) {
-      const Vec3d d_phi = (1 / (2 * h)) * (torus_point(2, theta, phi + h) - torus_point(2, theta, phi - h));
-      const Vec3d d_theta = (1 / (2 * h)) * (torus_point(2, theta + h, phi) - torus_point(2, theta - h, phi));
+      const Vec3d d_phi =
+          (1 / (2 * h)) * (torus_point(2, theta, phi + h) - torus_point(2, theta, phi - h));
+      const Vec3d d_theta =
+          (1 / (2 * h)) * (torus_point(2, theta + h, phi) - torus_point(2, theta - h, phi));
       const Vec3d expected = normalized(cross(d_phi, d_theta));
       const Vec3d normal = torus_unit_normal(theta, phi);
       EXPECT_NEAR(normal.x, expected.x, 1e-8);
