@@ -11,9 +11,9 @@
 #include "donut/startup.hpp"
 #include "donut/view/interactive.hpp"
 
-int main(int argc, char** argv) {
-  std::setlocale(LC_ALL, "");
-  const std::vector<std::string> args(argv, argv + argc);
+namespace {
+
+int run(const std::vector<std::string>& args) {
   auto parsed = donut::parse_command_line(args);
   if (const auto* early = std::get_if<donut::EarlyExit>(&parsed)) {
     std::cout << early->out;
@@ -21,19 +21,26 @@ int main(int argc, char** argv) {
     return early->code;
   }
   auto& options = std::get<donut::Options>(parsed);
+  const auto ramps = donut::load_ramps(options, donut::current_executable(args.at(0)));
+  if (options.list_ramps) {
+    std::cout << donut::ramp_listing(ramps);
+  } else if (options.dump) {
+    donut::run_dump(options, ramps, std::cout);
+  } else if (options.benchmark_frames) {
+    donut::run_benchmark(options, ramps, std::cout);
+  } else {
+    return donut::view::run_interactive(options, ramps);
+  }
+  std::cout.flush();
+  return std::cout ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::setlocale(LC_ALL, "");
   try {
-    const auto ramps = donut::load_ramps(options, donut::current_executable(args.at(0)));
-    if (options.list_ramps) {
-      std::cout << donut::ramp_listing(ramps);
-    } else if (options.dump) {
-      donut::run_dump(options, ramps, std::cout);
-    } else if (options.benchmark_frames) {
-      donut::run_benchmark(options, ramps, std::cout);
-    } else {
-      return donut::view::run_interactive(options, ramps);
-    }
-    std::cout.flush();
-    return std::cout ? 0 : 1;
+    return run(std::vector<std::string>(argv, argv + argc));
   } catch (const donut::InputError& error) {
     std::cerr << "donut-tui: " << error.what() << '\n';
     return donut::kExitUsage;
