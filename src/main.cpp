@@ -32,7 +32,11 @@ int run(const std::vector<std::string>& args) {
     return donut::view::run_interactive(options, ramps);
   }
   std::cout.flush();
-  return std::cout ? 0 : 1;
+  if (!std::cout) {
+    std::cerr << "donut-tui: could not write to standard output (disk full or closed pipe?)\n";
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace
