@@ -22,3 +22,20 @@ add_subdirectory(e2e)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt")
   add_subdirectory(reliability)
 endif()
+
+# The command line itself.
+add_test(NAME cli.version COMMAND donut-tui --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^donut-tui ${PROJECT_VERSION}\n$")
+add_test(NAME cli.help COMMAND donut-tui --help)
+set_tests_properties(cli.help PROPERTIES
+  PASS_REGULAR_EXPRESSION "Usage: donut-tui.*--rates.*--dump.*Keys while it runs.*pause or resume")
+add_test(NAME cli.list_ramps COMMAND donut-tui --list-ramps)
+set_tests_properties(cli.list_ramps PROPERTIES
+  PASS_REGULAR_EXPRESSION "^classic +\\.,-~:;=!\\*#\\$@ +[^\n]*classic\\.ramp\n")
+add_test(NAME cli.bad_value_fails COMMAND donut-tui --radius nan)
+set_tests_properties(cli.bad_value_fails PROPERTIES WILL_FAIL TRUE)
+# Installed elsewhere and started from another directory, it still finds its ramps.
+add_test(NAME cli.installed_copy_finds_its_ramps
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
+set_tests_properties(cli.installed_copy_finds_its_ramps PROPERTIES LABELS cli)
+set_tests_properties(cli.version cli.help cli.list_ramps cli.bad_value_fails PROPERTIES LABELS cli)
