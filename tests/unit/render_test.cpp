@@ -368,3 +368,74 @@ TEST(Render, EmptyAndTinyRastersAreSafe) {
 
 }  // namespace
 }  // namespace donut
+
+namespace donut {
+namespace {
+
+bool in_runs(const SampleRuns& runs, int j) {
+  for (int run = 0; run < runs.runs; ++run) {
+    if (j >= runs.begin[run] && j < runs.end[run]) {
+      return true;
+    }
+  }
+  return false;
+}
+
+int run_length(const SampleRuns& runs) {
+  int length = 0;
+  for (int run = 0; run < runs.runs; ++run) {
+    length += runs.end[run] - runs.begin[run];
+  }
+  return length;
+}
+
+TEST(FrontFacingRuns, HoldEverySampleTheFloatTestKeepsAndLittleElse) {
+  // The rasterizer's per-sample test, in float as it runs there, for random rings of random
+  // orientations: every sample it keeps must be inside the runs.
+  std::mt19937 random(77);
+  std::uniform_real_distribution<double> angle(0.0, kTwoPi);
+  for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+    for (double major_radius : {kMinMajorRadius, 2.0, kMaxMajorRadius}) {
+      for (int count : {4, 7, 136, 1000, 4096}) {
+        const PristineCloud cloud(major_radius, {8, count});
+        const double distance =
+            projection == Projection::Perspective ? camera_distance(major_radius) : 0.0;
+        for (int trial = 0; trial < 300; ++trial) {
+          const Mat3 turn = rotation_zyx({angle(random), angle(random), angle(random)});
+          const double theta = angle(random);
+          const Vec3d radial =
+              std::cos(theta) * turn.column(0) + std::sin(theta) * turn.column(1);
+          const Vec3d axis = turn.column(2);
+          const SampleRuns runs =
+              projection == Projection::Perspective
+                  ? front_facing_runs(major_radius + distance * radial.z, distance * axis.z, 1.0,
+                                      count)
+                  : front_facing_runs(radial.z, axis.z, 0.0, count);
+          const Vec3f u = to_float(radial), v = to_float(axis);
+          const auto r = static_cast<float>(major_radius);
+          const auto d = static_cast<float>(distance);
+          int kept = 0;
+          for (int j = 0; j < count; ++j) {
+            const float s = cloud.sin_phi()[static_cast<std::size_t>(j)];
+            const float c = cloud.cos_phi()[static_cast<std::size_t>(j)];
+            const Vec3f n = s * u + c * v;
+            const Vec3f p = r * u + n;
+            const float facing = projection == Projection::Perspective
+                                     ? n.x * p.x + n.y * p.y + n.z * (p.z + d)
+                                     : n.z;
+            if (facing <= 0.0F) {
+              ++kept;
+              ASSERT_TRUE(in_runs(runs, j)) << "sample " << j << " of " << count;
+            }
+          }
+          // Padding is a few samples at each end, and the slack's share where the arc's ends are
+          // shallow; no more.
+          EXPECT_LE(run_length(runs), std::min(count, kept + 8 + count / 50));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace donut
