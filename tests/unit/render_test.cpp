@@ -55,6 +55,24 @@ std::vector<EulerAngles> test_orientations(int count) {
   return angles;
 }
 
+struct Bounds {
+  int top, bottom, left, right;
+};
+
+// The smallest box holding every covered pixel.
+Bounds covered_bounds(const Raster& raster) {
+  Bounds box{raster.height(), -1, raster.width(), -1};
+  for (int y = 0; y < raster.height(); ++y) {
+    for (int x = 0; x < raster.width(); ++x) {
+      if (raster.covered(x, y)) {
+        box = {std::min(box.top, y), std::max(box.bottom, y), std::min(box.left, x),
+               std::max(box.right, x)};
+      }
+    }
+  }
+  return box;
+}
+
 // The covered pixels on the row through the middle, as columns right of the centre.
 std::vector<int> covered_columns_right_of_centre(const Raster& raster, int row) {
   std::vector<int> columns;
@@ -88,19 +106,9 @@ TEST(Render, FaceOnIsRoundOnScreen) {
   // Cells twice as tall as wide: the vertical radius in rows is half the horizontal one in columns.
   const RasterGeometry geometry{300, 150, 2.0};
   const Picture picture = draw(2.0, Projection::Orthographic, geometry, {});
-  int top = geometry.height, bottom = -1, left = geometry.width, right = -1;
-  for (int y = 0; y < geometry.height; ++y) {
-    for (int x = 0; x < geometry.width; ++x) {
-      if (picture.raster.covered(x, y)) {
-        top = std::min(top, y);
-        bottom = std::max(bottom, y);
-        left = std::min(left, x);
-        right = std::max(right, x);
-      }
-    }
-  }
-  const double across = right - left + 1;
-  const double down = bottom - top + 1;
+  const Bounds box = covered_bounds(picture.raster);
+  const double across = box.right - box.left + 1;
+  const double down = box.bottom - box.top + 1;
   EXPECT_NEAR(across / down, 2.0, 0.05);
 }
 
@@ -173,20 +181,9 @@ TEST(Render, FillsMostOfTheScreenFaceOn) {
        {RasterGeometry{40, 12, 2.0}, RasterGeometry{80, 24, 2.0}, RasterGeometry{100, 30, 2.0},
         RasterGeometry{200, 60, 2.0}, RasterGeometry{400, 150, 2.0}, RasterGeometry{40, 60, 2.0}}) {
     for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
-      const Picture picture = draw(2.0, projection, geometry, {});
-      int top = geometry.height, bottom = -1, left = geometry.width, right = -1;
-      for (int y = 0; y < geometry.height; ++y) {
-        for (int x = 0; x < geometry.width; ++x) {
-          if (picture.raster.covered(x, y)) {
-            top = std::min(top, y);
-            bottom = std::max(bottom, y);
-            left = std::min(left, x);
-            right = std::max(right, x);
-          }
-        }
-      }
-      const double down = (bottom - top + 1.0) / geometry.height;
-      const double across = (right - left + 1.0) / geometry.width;
+      const Bounds box = covered_bounds(draw(2.0, projection, geometry, {}).raster);
+      const double down = (box.bottom - box.top + 1.0) / geometry.height;
+      const double across = (box.right - box.left + 1.0) / geometry.width;
       EXPECT_GE(std::max(down, across), 0.75) << describe(2.0, projection, geometry, {});
     }
   }
