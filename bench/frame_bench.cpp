@@ -1,0 +1,314 @@
+// Frame compute benchmarks (issue 3): per stage and whole, the baseline in the same harness, and
+// the scaling sweeps. Before any benchmark runs, the baseline is checked to draw the same picture
+// as the fast path, so that the ratio compares like with like; `--check-only` runs just that
+// check (CTest does).
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "baseline_renderer.hpp"
+#include "donut/frame_renderer.hpp"
+#include "donut/model.hpp"
+#include "donut/ramp.hpp"
+#include "donut/rasterizer.hpp"
+#include "donut/text_frame.hpp"
+
+namespace donut::bench {
+namespace {
+
+// Every benchmark turns the donut at the default rates, one 1/30 s frame per iteration, through
+// the same 10 s of spin (then starts it again), so each stage sees the same mix of orientations:
+// about two turns about x, one about z and half a turn about y.
+constexpr int kFps = 30;
+constexpr int kCycleFrames = 300;
+
+struct Setup {
+  std::string name;
+  int width;
+  int height;
+  std::optional<SampleCounts> samples;  // automatic density when empty
+  // Too few samples for the screen: the picture has holes, which show the back of the torus in
+  // donut.c's method (no back-face test) and nothing in the fast path.
+  bool grid_has_holes = false;
+};
+
+const std::vector<Setup>& stage_setups() {
+  static const std::vector<Setup> setups = {
+      {"80x24", 80, 24, std::nullopt},
+      {"200x60", 200, 60, std::nullopt},
+      {"400x150", 400, 150, std::nullopt},
+      // donut.c's own sampling: 90 steps around the tube (phi), ~315 around the ring (theta).
+      {"80x22_315x90", 80, 22, SampleCounts{315, 90}},
+      // The same counts the other way round, as `--samples 90x315` reads them.
+      // Only 90 rings across a ring some 150 cells round: gaps between the rings.
+      {"80x22_90x315", 80, 22, SampleCounts{90, 315}, true},
+  };
+  return setups;
+}
+
+Model make_model(int width, int height, std::optional<SampleCounts> samples) {
+  DonutState start;
+  start.samples = samples;
+  return Model(start, {width, height, 2.0}, kFps);
+}
+
+Model make_model(const Setup& setup) {
+  return make_model(setup.width, setup.height, setup.samples);
+}
+
+// One frame of spin; back to the start after kCycleFrames.
+class Spin {
+ public:
+  explicit Spin(Model& model) : model_(model) {}
+  void next() {
+    if (++frame_ == kCycleFrames) {
+      model_.reset();
+      frame_ = 0;
+    }
+    model_.advance(1.0 / kFps);
+  }
+
+ private:
+  Model& model_;
+  int frame_ = 0;
+};
+
+const LuminanceRamp& classic_ramp() {
+  static const LuminanceRamp ramp = load_ramp_file(DONUT_CLASSIC_RAMP);
+  return ramp;
+}
+
+void count_samples(benchmark::State& state, const Model& model) {
+  state.counters["samples"] = static_cast<double>(model.cloud().counts().total());
+  state.counters["theta"] = model.cloud().counts().theta;
+  state.counters["phi"] = model.cloud().counts().phi;
+}
+
+// transform = T per ring, the visible arc, the projection pass (Rasterizer::transform_only).
+void transform_stage(benchmark::State& state, const Setup& setup) {
+  Model model = make_model(setup);
+  Spin spin(model);
+  Rasterizer rasterizer;
+  Raster raster(model.viewport());
+  const Scene scene{model.mapping(), kLightFromViewer};
+  for (auto _ : state) {
+    spin.next();
+    rasterizer.transform_only(model.cloud(), model.angles(), scene, raster);
+    benchmark::ClobberMemory();
+  }
+  count_samples(state, model);
+}
+
+// rasterize = the same plus the depth test (Rasterizer::draw).
+void rasterize_stage(benchmark::State& state, const Setup& setup) {
+  Model model = make_model(setup);
+  Spin spin(model);
+  Rasterizer rasterizer;
+  Raster raster(model.viewport());
+  const Scene scene{model.mapping(), kLightFromViewer};
+  for (auto _ : state) {
+    spin.next();
+    rasterizer.draw(model.cloud(), model.angles(), scene, raster);
+    benchmark::ClobberMemory();
+  }
+  count_samples(state, model);
+}
+
+// glyphs = compose_text, over rasters drawn at eight orientations spread over the cycle.
+void glyphs_stage(benchmark::State& state, const Setup& setup) {
+  Model model = make_model(setup);
+  Spin spin(model);
+  FrameRenderer renderer;
+  std::vector<Raster> rasters;
+  for (int frame = 0; frame < kCycleFrames; ++frame) {
+    if (frame % (kCycleFrames / 8) == 0 && rasters.size() < 8) {
+      rasters.push_back(renderer.rasterize(model));
+    }
+    spin.next();
+  }
+  TextFrame text;
+  std::size_t next = 0;
+  for (auto _ : state) {
+    compose_text(rasters[next], classic_ramp(), text);
+    next = (next + 1) % rasters.size();
+    benchmark::DoNotOptimize(text.rows.data());
+    benchmark::ClobberMemory();
+  }
+  count_samples(state, model);
+}
+
+// frame = Model::advance + FrameRenderer::render, what every frame of the program costs.
+void whole_frame(benchmark::State& state, int width, int height,
+                 std::optional<SampleCounts> samples) {
+  Model model = make_model(width, height, samples);
+  Spin spin(model);
+  FrameRenderer renderer;
+  for (auto _ : state) {
+    spin.next();
+    benchmark::DoNotOptimize(renderer.render(model, classic_ramp()).rows.data());
+    benchmark::ClobberMemory();
+  }
+  count_samples(state, model);
+}
+
+// baseline = the same frame by donut.c's method (baseline_renderer.hpp), with or without the
+// per-sample back-face test.
+void baseline_frame(benchmark::State& state, const Setup& setup, BackFaces back_faces) {
+  Model model = make_model(setup);
+  Spin spin(model);
+  BaselineRenderer renderer(back_faces);
+  for (auto _ : state) {
+    spin.next();
+    benchmark::DoNotOptimize(renderer.render(model, classic_ramp()).rows.data());
+    benchmark::ClobberMemory();
+  }
+  count_samples(state, model);
+}
+
+// Time per frame against the sample count, into one 200x60 raster: theta = 3 phi, from 12 288
+// to 3.1 million samples.
+void sample_sweep(benchmark::State& state) {
+  const SampleCounts counts{static_cast<int>(state.range(0)), static_cast<int>(state.range(1))};
+  whole_frame(state, 200, 60, counts);
+}
+
+// Time per frame against the terminal size, automatic density.
+void size_sweep(benchmark::State& state) {
+  whole_frame(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+              std::nullopt);
+}
+
+// How closely the baseline's picture matches the fast path's over the cycle.
+struct Agreement {
+  double worst_cells = 1.0;    // the worst frame: equal cells / all cells
+  double worst_covered = 1.0;  // the worst frame: equal cells / cells either one covers
+  double mean_cells = 0.0;
+};
+
+Agreement compare_with_baseline(const Setup& setup, BackFaces back_faces) {
+  Model model = make_model(setup);
+  Spin spin(model);
+  FrameRenderer fast;
+  BaselineRenderer baseline(back_faces);
+  Agreement agreement;
+  int frames = 0;
+  for (int frame = 0; frame < kCycleFrames; ++frame, spin.next()) {
+    if (frame % 10 != 0) {
+      continue;
+    }
+    const TextFrame& a = fast.render(model, classic_ramp());
+    const TextFrame& b = baseline.render(model, classic_ramp());
+    long equal = 0, covered = 0, equal_covered = 0, cells = 0;
+    for (std::size_t row = 0; row < a.rows.size(); ++row) {
+      const std::string& ra = a.rows[row];
+      const std::string& rb = b.rows[row];
+      for (std::size_t x = 0; x < std::min(ra.size(), rb.size()); ++x) {
+        const bool same = ra[x] == rb[x];
+        const bool any = ra[x] != ' ' || rb[x] != ' ';
+        ++cells;
+        equal += same ? 1 : 0;
+        covered += any ? 1 : 0;
+        equal_covered += same && any ? 1 : 0;
+      }
+    }
+    const double share = cells > 0 ? static_cast<double>(equal) / static_cast<double>(cells) : 0.0;
+    const double share_covered =
+        covered > 0 ? static_cast<double>(equal_covered) / static_cast<double>(covered) : 1.0;
+    agreement.worst_cells = std::min(agreement.worst_cells, share);
+    agreement.worst_covered = std::min(agreement.worst_covered, share_covered);
+    agreement.mean_cells += share;
+    ++frames;
+  }
+  agreement.mean_cells /= frames;
+  return agreement;
+}
+
+// The fairness check: at least 99% of the cells equal in every compared frame. Where the grid
+// has holes only the baseline with the back-face test must agree; donut.c's is reported.
+constexpr double kRequiredAgreement = 0.99;
+
+bool check_baseline_agrees() {
+  bool all_agree = true;
+  for (const Setup& setup : stage_setups()) {
+    for (const BackFaces back_faces : {BackFaces::Draw, BackFaces::Skip}) {
+      const char* kind = back_faces == BackFaces::Draw ? "baseline" : "baseline_culled";
+      const Agreement agreement = compare_with_baseline(setup, back_faces);
+      const bool required = back_faces == BackFaces::Skip || !setup.grid_has_holes;
+      const bool agrees = agreement.worst_cells >= kRequiredAgreement;
+      all_agree = all_agree && (agrees || !required);
+      char summary[160];
+      std::snprintf(summary, sizeof summary, "%.4f %.4f %.4f %d", agreement.worst_cells,
+                    agreement.mean_cells, agreement.worst_covered, required ? 1 : 0);
+      // Read back by bench/run from the JSON context: worst and mean share of equal cells, worst
+      // share of the covered cells, whether it is required.
+      benchmark::AddCustomContext(std::string("agreement/") + kind + "/" + setup.name, summary);
+      std::fprintf(stderr,
+                   "%s vs fast path, %s: %.2f%% of cells equal in the worst frame (mean %.2f%%; "
+                   "%.2f%% of covered cells) %s\n",
+                   kind, setup.name.c_str(), 100.0 * agreement.worst_cells,
+                   100.0 * agreement.mean_cells, 100.0 * agreement.worst_covered,
+                   agrees ? "ok" : required ? "TOO DIFFERENT" : "differs (holes in the grid)");
+    }
+  }
+  return all_agree;
+}
+
+void register_benchmarks() {
+  for (const Setup& setup : stage_setups()) {
+    benchmark::RegisterBenchmark(("transform/" + setup.name).c_str(), transform_stage, setup)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("rasterize/" + setup.name).c_str(), rasterize_stage, setup)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("glyphs/" + setup.name).c_str(), glyphs_stage, setup)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("frame/" + setup.name).c_str(), whole_frame, setup.width,
+                                 setup.height, setup.samples)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("baseline/" + setup.name).c_str(), baseline_frame, setup,
+                                 BackFaces::Draw)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("baseline_culled/" + setup.name).c_str(), baseline_frame, setup,
+                                 BackFaces::Skip)
+        ->Unit(benchmark::kMicrosecond);
+  }
+  auto* samples = benchmark::RegisterBenchmark("sweep_samples", sample_sweep);
+  for (const int phi : {64, 128, 192, 256, 384, 512, 768, 1024}) {
+    samples->Args({3 * phi, phi});
+  }
+  samples->ArgNames({"theta", "phi"})->Unit(benchmark::kMicrosecond);
+  auto* sizes = benchmark::RegisterBenchmark("sweep_size", size_sweep);
+  for (const auto& [width, height] : std::array<std::array<int, 2>, 7>{
+           {{40, 12}, {80, 24}, {120, 36}, {160, 48}, {200, 60}, {300, 100}, {400, 150}}}) {
+    sizes->Args({width, height});
+  }
+  sizes->ArgNames({"w", "h"})->Unit(benchmark::kMicrosecond);
+}
+
+}  // namespace
+}  // namespace donut::bench
+
+int main(int argc, char** argv) {
+  const bool check_only = argc > 1 && std::strcmp(argv[1], "--check-only") == 0;
+  if (!donut::bench::check_baseline_agrees()) {
+    std::fprintf(stderr, "the baseline draws a different picture: the comparison is not fair\n");
+    return 1;
+  }
+  if (check_only) {
+    return 0;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
+    return 2;
+  }
+  donut::bench::register_benchmarks();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
