@@ -39,3 +39,9 @@ add_test(NAME cli.installed_copy_finds_its_ramps
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
 set_tests_properties(cli.installed_copy_finds_its_ramps PROPERTIES LABELS cli)
 set_tests_properties(cli.version cli.help cli.list_ramps cli.bad_value_fails PROPERTIES LABELS cli)
+
+# No allocation per frame in steady state: its own executable, since it replaces the global
+# operator new and delete.
+add_executable(donut_alloc_tests alloc/no_allocation_test.cpp)
+target_link_libraries(donut_alloc_tests PRIVATE donut_core GTest::gtest_main)
+gtest_discover_tests(donut_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
