@@ -260,35 +260,47 @@ bool check_baseline_agrees() {
   return all_agree;
 }
 
+// The least time of the repetitions: on a shared machine the best estimate of what the code
+// costs, since other processes only ever add to it.
+double least(const std::vector<double>& times) {
+  return *std::min_element(times.begin(), times.end());
+}
+
 void register_benchmarks() {
   for (const Setup& setup : stage_setups()) {
     benchmark::RegisterBenchmark(("transform/" + setup.name).c_str(), transform_stage, setup)
-        ->Unit(benchmark::kMicrosecond);
+        ->Unit(benchmark::kMicrosecond)
+        ->ComputeStatistics("min", least);
     benchmark::RegisterBenchmark(("rasterize/" + setup.name).c_str(), rasterize_stage, setup)
-        ->Unit(benchmark::kMicrosecond);
+        ->Unit(benchmark::kMicrosecond)
+        ->ComputeStatistics("min", least);
     benchmark::RegisterBenchmark(("glyphs/" + setup.name).c_str(), glyphs_stage, setup)
-        ->Unit(benchmark::kMicrosecond);
+        ->Unit(benchmark::kMicrosecond)
+        ->ComputeStatistics("min", least);
     benchmark::RegisterBenchmark(("frame/" + setup.name).c_str(), whole_frame, setup.width,
                                  setup.height, setup.samples)
-        ->Unit(benchmark::kMicrosecond);
+        ->Unit(benchmark::kMicrosecond)
+        ->ComputeStatistics("min", least);
     benchmark::RegisterBenchmark(("baseline/" + setup.name).c_str(), baseline_frame, setup,
                                  BackFaces::Draw)
-        ->Unit(benchmark::kMicrosecond);
+        ->Unit(benchmark::kMicrosecond)
+        ->ComputeStatistics("min", least);
     benchmark::RegisterBenchmark(("baseline_culled/" + setup.name).c_str(), baseline_frame, setup,
                                  BackFaces::Skip)
-        ->Unit(benchmark::kMicrosecond);
+        ->Unit(benchmark::kMicrosecond)
+        ->ComputeStatistics("min", least);
   }
   auto* samples = benchmark::RegisterBenchmark("sweep_samples", sample_sweep);
   for (const int phi : {64, 128, 192, 256, 384, 512, 768, 1024}) {
     samples->Args({3 * phi, phi});
   }
-  samples->ArgNames({"theta", "phi"})->Unit(benchmark::kMicrosecond);
+  samples->ArgNames({"theta", "phi"})->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", least);
   auto* sizes = benchmark::RegisterBenchmark("sweep_size", size_sweep);
   for (const auto& [width, height] : std::array<std::array<int, 2>, 7>{
            {{40, 12}, {80, 24}, {120, 36}, {160, 48}, {200, 60}, {300, 100}, {400, 150}}}) {
     sizes->Args({width, height});
   }
-  sizes->ArgNames({"w", "h"})->Unit(benchmark::kMicrosecond);
+  sizes->ArgNames({"w", "h"})->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", least);
 }
 
 }  // namespace
