@@ -1,0 +1,73 @@
+# Reliability tests (owned by tests/reliability/*.py): every exit path, resize storms, hostile
+# environments, bad input, valgrind. One CTest entry per case; each runs the real donut-tui in
+# a private tmux server or on a bare pty and takes a few seconds at most. Run them with
+#   ctest --test-dir <build> -L reliability --output-on-failure -j2
+# The soak runs (minutes long) are not registered unless -DDONUT_SOAK_TESTS=ON; then they carry
+# the label "soak", so `ctest -LE soak` leaves them out and `ctest -L soak` runs only them.
+# Sanitizers: scripts/test-sanitize. Fuzzing: fuzz/run.
+
+find_program(DONUT_REL_TMUX tmux REQUIRED)
+find_program(DONUT_REL_VALGRIND valgrind)
+# Debian's python3, the one with python3-pexpect and python3-pyte (a pyenv python may come first
+# on PATH without them). Only the standard library is needed here.
+set(DONUT_REL_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 for the reliability tests")
+option(DONUT_SOAK_TESTS "Register the soak runs (minutes each) with CTest, label soak" OFF)
+
+set(DONUT_REL_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# donut_reliability_tests(<group> <script> <case>...): reliability.<group>.<case> for each case.
+function(donut_reliability_tests group script)
+  foreach(case IN LISTS ARGN)
+    add_test(NAME reliability.${group}.${case}
+             COMMAND ${DONUT_REL_PYTHON} ${DONUT_REL_DIR}/${script} $<TARGET_FILE:donut-tui>
+                     ${case})
+    set_tests_properties(reliability.${group}.${case} PROPERTIES
+                         TIMEOUT 60 LABELS reliability
+                         ENVIRONMENT "DONUT_REL_TMUX=${DONUT_REL_TMUX}")
+  endforeach()
+endfunction()
+
+# 1. Exit paths: keys, signals from outside, injected faults (DONUT_TUI_FAULT).
+donut_reliability_tests(exit exit_paths.py
+  q esc q_paused ctrl_c ctrl_backslash
+  sigint sigterm sighup sigquit sigterm_paused sighup_paused sigterm_help
+  exception fault_segv fault_abort fault_fpe fault_bus
+  kill_segv kill_abort kill_fpe kill_bus kill_ill kill_segv_paused)
+
+# 2. Resize storms and tiny sizes.
+donut_reliability_tests(resize resize_storm.py burst paced tiny start_tiny help_storm)
+
+# 3. Terminals, locales, ESCDELAY.
+donut_reliability_tests(env environment.py
+  term_unset term_empty term_dumb term_unknown term_nocup
+  stdin_not_tty stdout_not_tty stdin_stdout_not_tty
+  lc_all_c lang_c unicode_ramp_in_c wide_glyph_ramp
+  escdelay_default escdelay_user other_terms)
+
+# 4. Bad command lines and ramp files, table-driven.
+donut_reliability_tests(bad_input bad_input.py
+  options combinations echoed_values empty_names allocation ramp_files accepted)
+
+# 7. valgrind on headless and interactive runs.
+if(DONUT_REL_VALGRIND AND NOT DONUT_SANITIZE)
+  donut_reliability_tests(valgrind valgrind_runs.py dump benchmark interactive one_column)
+  foreach(case dump benchmark interactive one_column)
+    set_property(TEST reliability.valgrind.${case} APPEND PROPERTY ENVIRONMENT
+                 "DONUT_REL_VALGRIND=${DONUT_REL_VALGRIND}")
+  endforeach()
+else()
+  message(STATUS "valgrind not found (or a sanitizer build): no reliability.valgrind tests")
+endif()
+
+# 8. Soak: a million headless frames, thousands of random keys and resizes (minutes each).
+if(DONUT_SOAK_TESTS)
+  add_test(NAME soak.headless
+           COMMAND ${DONUT_REL_PYTHON} ${DONUT_REL_DIR}/soak/soak.py $<TARGET_FILE:donut-tui>
+                   headless)
+  add_test(NAME soak.interactive
+           COMMAND ${DONUT_REL_PYTHON} ${DONUT_REL_DIR}/soak/soak.py $<TARGET_FILE:donut-tui>
+                   interactive)
+  set_tests_properties(soak.headless soak.interactive PROPERTIES
+                       TIMEOUT 1800 LABELS soak RUN_SERIAL TRUE
+                       ENVIRONMENT "DONUT_REL_TMUX=${DONUT_REL_TMUX}")
+endif()

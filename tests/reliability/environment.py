@@ -1,0 +1,236 @@
+#!/usr/bin/python3
+"""Hostile terminals and environments: TERM unset, empty, dumb, unknown or without cursor
+addressing; stdin or stdout not a terminal; a non-UTF-8 locale; ESCDELAY.
+
+Usage: environment.py BINARY CASE[,CASE...]|all|list
+
+Refusals run on a bare pty (stderr on a pipe): one line starting "donut-tui: " on stderr,
+nothing on stdout, exit status 2, the pty's modes untouched, within a second. The locale and
+ESCDELAY cases run in a private tmux pane.
+"""
+
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rel_lib import (SCALE, Tmux, TestFailure, alive, check, donut_problems,  # noqa: E402
+                     refusal_problems, run_cases, run_in_pty, wait_until)
+
+PRINTABLE_ASCII = {chr(c) for c in range(0x20, 0x7F)}
+BOX_DRAWING = {chr(c) for c in range(0x2500, 0x2580)}
+
+
+def base_env(**changes):
+    env = dict(os.environ)
+    for name in ("LINES", "COLUMNS", "ESCDELAY", "DONUT_TUI_FAULT", "TMUX"):
+        env.pop(name, None)
+    env.setdefault("TERM", "xterm-256color")
+    for name, value in changes.items():
+        if value is None:
+            env.pop(name, None)
+        else:
+            env[name] = value
+    return env
+
+
+def refusal(args=(), stdin_tty=True, stdout_tty=True, **env_changes):
+    def run(binary):
+        result = run_in_pty([binary, *args], base_env(**env_changes), stdin_tty, stdout_tty)
+        problems = refusal_problems(result, want_rc=2)
+        check(not problems, "\n  ".join(problems))
+        print("refused in %.2f s: %s" % (result["seconds"], result["err"].strip()))
+    return run
+
+
+def case_term_nocup(binary):
+    """A terminal type that exists but cannot move the cursor (compiled with tic)."""
+    with tempfile.TemporaryDirectory(prefix="donut-rel-terminfo-") as directory:
+        source = os.path.join(directory, "nocup.src")
+        with open(source, "w") as handle:
+            handle.write("rel-nocup|a printing terminal without cursor addressing,\n"
+                         "\tcols#80, lines#24, bel=^G, cr=\\r, cud1=\\n, ind=\\n,\n")
+        subprocess.run(["tic", "-o", directory, source], check=True, timeout=20,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        refusal(TERM="rel-nocup", TERMINFO=directory)(binary)
+
+
+def case_both_not_tty(binary):
+    result = run_in_pty([binary], base_env(), stdin_tty=False, stdout_tty=False)
+    problems = refusal_problems(result, want_rc=2)
+    check(not problems, "\n  ".join(problems))
+
+
+# -- locales
+
+
+def ramp_names(binary):
+    out = subprocess.run([binary, "--list-ramps"], stdout=subprocess.PIPE, text=True, timeout=20,
+                         check=True, env=base_env(LC_ALL="C")).stdout
+    return [line.split()[0] for line in out.splitlines() if line.strip()]
+
+
+def locale_pictures(binary, locale_prefix, what):
+    """Each shipped ramp, the help box and the status line in a non-UTF-8 locale: only printable
+    ASCII (and the help box's line drawing, which curses draws with the terminal's own line
+    characters)."""
+    problems = []
+    names = ramp_names(binary)
+    check(len(names) >= 2, "--list-ramps lists %r" % names)
+    for name in names:
+        with Tmux("locale-" + name, binary) as t:
+            before = t.start_wrapped(["--paused", "--ramp", name, "--angles", "0.9,0.3,0.4"],
+                                     100, 30, prefix=locale_prefix)
+            screen = t.wait_screen(lambda s: s.contains("ramp " + name), 5.0,
+                                   "the %s ramp under %s" % (name, what))
+            strange = screen.characters() - PRINTABLE_ASCII
+            if strange:
+                problems.append("ramp %s: %r\n%s" % (name, "".join(sorted(strange)),
+                                                     screen.text()))
+            if name == names[0]:
+                t.type("?")
+                helped = t.wait_screen(lambda s: s.contains("donut-tui keys"), 3.0, "the help")
+                strange = helped.characters() - PRINTABLE_ASCII - BOX_DRAWING
+                if strange:
+                    problems.append("help box: %r\n%s" % ("".join(sorted(strange)),
+                                                           helped.text()))
+            t.type("q")
+            rc, screen, after = t.restore_problems(0, before)
+            if after:
+                problems.append("ramp %s, after q: %s" % (name, "; ".join(after)))
+    check(not problems, "under %s:\n%s" % (what, "\n".join(problems)))
+    print("%s: %d shipped ramps and the help drawn in printable ASCII" % (what, len(names)))
+
+
+def case_lc_all_c(binary):
+    locale_pictures(binary, ["LC_ALL=C"], "LC_ALL=C")
+
+
+def case_lang_c(binary):
+    locale_pictures(binary, ["-u", "LC_ALL", "-u", "LC_CTYPE", "LANG=C"], "LANG=C")
+
+
+def write_ramp(directory, name, glyphs):
+    path = os.path.join(directory, name + ".ramp")
+    with open(path, "wb") as handle:
+        handle.write(b"name = " + name.encode() + b"\nglyphs = " + glyphs.encode("utf-8") + b"\n")
+    return path
+
+
+def case_unicode_ramp_refused_in_c(binary):
+    """A ramp file with non-ASCII glyphs under LC_ALL=C: refused with one clear line before the
+    terminal is touched; the same file under C.UTF-8 is drawn."""
+    with tempfile.TemporaryDirectory(prefix="donut-rel-ramp-") as directory:
+        path = write_ramp(directory, "shades", "\u2591\u2592\u2593\u2588")
+        for locale in ({"LC_ALL": "C"}, {"LC_ALL": None, "LC_CTYPE": None, "LANG": "C"},
+                       {"LC_ALL": "POSIX"}):
+            result = run_in_pty([binary, "--ramp", path], base_env(**locale))
+            problems = refusal_problems(result, want_rc=2)
+            if "UTF-8" not in result["err"] and not problems:
+                problems.append("the message does not say a UTF-8 locale is needed: %r"
+                                % result["err"])
+            check(not problems, "%s: %s" % (locale, "\n  ".join(problems)))
+            print("%s: %s" % (locale, result["err"].strip()))
+        # Accepted and drawn where the locale is UTF-8.
+        with Tmux("unicode-ok", binary) as t:
+            before = t.start_wrapped(["--paused", "--ramp", path], 100, 30,
+                                     prefix=["LC_ALL=C.UTF-8"])
+            t.wait_donut(glyphs=set("\u2591\u2592\u2593\u2588"))
+            t.type("q")
+            rc, screen, problems = t.restore_problems(0, before)
+            check(not problems, "the shades ramp under C.UTF-8: %s" % problems, screen)
+
+
+def case_wide_glyph_refused(binary):
+    """Glyphs two cells wide (CJK) cannot be one cell: refused with one line, even in UTF-8."""
+    with tempfile.TemporaryDirectory(prefix="donut-rel-ramp-") as directory:
+        path = write_ramp(directory, "wide", ".:\u4e2d\u6587")
+        result = run_in_pty([binary, "--ramp", path], base_env(LC_ALL="C.UTF-8"))
+        problems = refusal_problems(result, want_rc=2)
+        check(not problems, "\n  ".join(problems))
+        print(result["err"].strip())
+
+
+# -- ESCDELAY
+
+
+def escape_to_exit(binary, prefix, name):
+    """Seconds from sending Esc to the wrapper seeing the program's exit status."""
+    with Tmux(name, binary) as t:
+        t.start_wrapped([], 80, 24, prefix=prefix)
+        t.wait_donut()
+        time.sleep(0.2)
+        sent = time.monotonic()
+        t.keys("Escape")
+        while not t.has_exited():
+            if time.monotonic() - sent > 10 * SCALE:
+                raise TestFailure("Esc did not end donut-tui within 10 s (%s)" % prefix)
+            time.sleep(0.002)
+        elapsed = time.monotonic() - sent
+        check(t.exit_code() == 0, "Esc exited %d" % t.exit_code())
+        return elapsed
+
+
+def case_escdelay_default(binary):
+    """Without ESCDELAY, Esc quits at once: under 300 ms, three times out of three."""
+    times = [escape_to_exit(binary, ["-u", "ESCDELAY"], "esc%d" % i) for i in range(3)]
+    print("Esc to exit: %s ms" % ", ".join("%.0f" % (s * 1000) for s in times))
+    check(max(times) < 0.3, "Esc took %s ms to quit, want under 300 ms each"
+          % ", ".join("%.0f" % (s * 1000) for s in times))
+
+
+def case_escdelay_user(binary):
+    """ESCDELAY=1500 set by the user is honoured: Esc quits after about 1.5 s, not at once."""
+    elapsed = escape_to_exit(binary, ["ESCDELAY=1500"], "escuser")
+    print("ESCDELAY=1500: Esc to exit %.0f ms" % (elapsed * 1000))
+    check(1.2 <= elapsed <= 2.5 * SCALE, "with ESCDELAY=1500 Esc took %.0f ms, want about 1500"
+          % (elapsed * 1000))
+
+
+# -- other terminal types that can run it
+
+
+def case_other_terms(binary):
+    """Terminal types other than tmux's own: each starts, draws, and quits with the tty modes
+    and the cursor as before."""
+    problems = []
+    for term in ("xterm-256color", "xterm", "screen", "screen-256color", "tmux-256color",
+                 "vt100", "vt220", "linux", "ansi"):
+        with Tmux("term-" + term, binary) as t:
+            before = t.start_wrapped(["--paused"], 100, 30, prefix=["TERM=" + term])
+            try:
+                t.wait_screen(lambda s: s.contains("PAUSED"), 5.0, "the status line")
+            except TestFailure as failure:
+                problems.append("TERM=%s: %s" % (term, str(failure).splitlines()[0]))
+                continue
+            t.type("q")
+            # Without smcup/rmcup (vt100, linux, ansi) the picture stays on the screen, as it
+            # does for every curses program there; everything else must be as before.
+            rc, screen, after = t.restore_problems(0, before, contents=False)
+            if after:
+                problems.append("TERM=%s: %s" % (term, "; ".join(after)))
+    check(not problems, "\n".join(problems))
+
+
+CASES = {
+    "term_unset": refusal(TERM=None),
+    "term_empty": refusal(TERM=""),
+    "term_dumb": refusal(TERM="dumb"),
+    "term_unknown": refusal(TERM="no-such-terminal-type"),
+    "term_nocup": case_term_nocup,
+    "stdin_not_tty": refusal(stdin_tty=False),
+    "stdout_not_tty": refusal(stdout_tty=False),
+    "stdin_stdout_not_tty": case_both_not_tty,
+    "lc_all_c": case_lc_all_c,
+    "lang_c": case_lang_c,
+    "unicode_ramp_in_c": case_unicode_ramp_refused_in_c,
+    "wide_glyph_ramp": case_wide_glyph_refused,
+    "escdelay_default": case_escdelay_default,
+    "escdelay_user": case_escdelay_user,
+    "other_terms": case_other_terms,
+}
+
+if __name__ == "__main__":
+    sys.exit(run_cases(CASES, sys.argv, __doc__))
