@@ -2,19 +2,17 @@
 
 #include <langinfo.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <stdexcept>
-#include <string>
-
-#include <algorithm>
-#include <chrono>
-#include <clocale>
 #include <cstdlib>
 #include <cstring>
 #include <cwchar>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "donut/frame_renderer.hpp"
 #include "donut/input_error.hpp"
@@ -184,7 +182,7 @@ class InteractiveLoop {
   void draw() {
     const TerminalSize size = terminal_.size();
     if (view_.redraw) {
-      terminal_.repaint_all();
+      terminal_.repaint_next_update();
       view_.redraw = false;
     }
     if (too_small(size)) {
@@ -229,7 +227,7 @@ class InteractiveLoop {
       changed = true;
     }
     if (SignalHandlers::take_continued()) {
-      view_.redraw = true;
+      terminal_.resume_after_stop();
       changed = true;
     }
     while (const auto key = terminal_.read_key()) {

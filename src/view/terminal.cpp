@@ -145,13 +145,17 @@ void TerminalSession::suspend() {
   curs_set(1);
   endwin();
   signals_.stop_process();
-  repaint_all();
+  resume_after_stop();
 }
 
-void TerminalSession::repaint_all() {
+void TerminalSession::resume_after_stop() {
+  // A shell may have reset the tty while we were stopped.
+  reset_prog_mode();
   clearok(curscr, TRUE);
   refresh();
   curs_set(0);
 }
+
+void TerminalSession::repaint_next_update() { clearok(curscr, TRUE); }
 
 }  // namespace donut::view

@@ -44,7 +44,10 @@ class TerminalSession {
 
   // Ctrl-Z: leave full-screen mode, stop, and come back repainted when continued.
   void suspend();
-  void repaint_all();
+  // After SIGCONT (our own suspend, or a stop from outside): our tty modes back, all repainted.
+  void resume_after_stop();
+  // The next update repaints every cell (after a resize or Ctrl-L).
+  void repaint_next_update();
 
  private:
   SignalHandlers& signals_;
