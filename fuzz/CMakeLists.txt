@@ -1,0 +1,29 @@
+# libFuzzer targets (see fuzz/run). Configure a separate tree with clang:
+#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DDONUT_FUZZ=ON   (or: cmake --preset fuzz)
+#   cmake --build build-fuzz --target ramp_fuzz options_fuzz render_fuzz
+# The core sources are compiled again here, with coverage instrumentation for the fuzzer and
+# AddressSanitizer + UndefinedBehaviorSanitizer; the rest of the tree is left as it is.
+
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "DONUT_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+endif()
+
+set(DONUT_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all
+                          -fno-omit-frame-pointer)
+
+get_target_property(donut_core_sources donut_core SOURCES)
+list(TRANSFORM donut_core_sources PREPEND "${PROJECT_SOURCE_DIR}/")
+add_library(donut_core_fuzz STATIC ${donut_core_sources})
+target_include_directories(donut_core_fuzz PUBLIC "${PROJECT_SOURCE_DIR}/include"
+                                                  "${DONUT_GENERATED_DIR}")
+target_link_libraries(donut_core_fuzz PUBLIC donut_project_options PRIVATE CLI11::CLI11)
+target_compile_options(donut_core_fuzz PUBLIC -fsanitize=fuzzer-no-link ${DONUT_FUZZ_SANITIZERS})
+target_link_options(donut_core_fuzz PUBLIC ${DONUT_FUZZ_SANITIZERS})
+
+foreach(name ramp_fuzz options_fuzz render_fuzz)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE donut_core_fuzz)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/fuzz")
+endforeach()

@@ -1,0 +1,148 @@
+// libFuzzer target: the whole picture path with whatever the command line and the keys allow.
+//
+// Input: a command line (one argument per line, as in options_fuzz) up to the first NUL byte,
+// then one byte per event: a key from the key table, a resize (to any size from 0x0 to 96x48,
+// the too-small sizes included), or a time step. Each accepted command line is rendered, and
+// again after every few events. Checks: no crash or sanitizer report, the frame is exactly the
+// viewport's size, every cell is blank or a glyph of the ramp, and the model stays within the
+// limits the keys promise.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "donut/frame_renderer.hpp"
+#include "donut/keys.hpp"
+#include "donut/model.hpp"
+#include "donut/options.hpp"
+#include "donut/ramp.hpp"
+#include "donut/sampling.hpp"
+#include "fuzz_args.hpp"
+#include "fuzz_check.hpp"
+
+namespace {
+
+constexpr std::size_t kMaxEvents = 48;
+constexpr int kMaxSide = 96;
+
+const std::vector<donut::LuminanceRamp>& ramps() {
+  static const std::vector<donut::LuminanceRamp> library = {
+      {"classic", {".", ",", "-", "~", ":", ";", "=", "!", "*", "#", "$", "@"}, "fuzz"},
+      {"shades", {"\u2591", "\u2592", "\u2593", "\u2588"}, "fuzz"},
+      {"two", {".", "@"}, "fuzz"},
+  };
+  return library;
+}
+
+std::vector<donut::KeyCode> all_keys() {
+  std::vector<donut::KeyCode> keys;
+  for (const donut::KeyCommand& command : donut::key_table()) {
+    for (const donut::KeyBinding& binding : command.bindings) {
+      keys.push_back(binding.key);
+    }
+  }
+  return keys;
+}
+
+void check_frame(const donut::TextFrame& frame, const donut::Model& model,
+                 const donut::LuminanceRamp& ramp) {
+  const donut::RasterGeometry viewport = model.viewport();
+  DONUT_FUZZ_CHECK(frame.width == viewport.width && frame.height == viewport.height);
+  DONUT_FUZZ_CHECK(frame.rows.size() == static_cast<std::size_t>(std::max(0, frame.height)));
+  for (const std::string& row : frame.rows) {
+    std::size_t cells = 0;
+    for (std::size_t i = 0; i < row.size();) {
+      if (row[i] == ' ') {
+        ++i;
+      } else {
+        bool known = false;
+        for (const std::string& glyph : ramp.glyphs()) {
+          if (row.compare(i, glyph.size(), glyph) == 0) {
+            i += glyph.size();
+            known = true;
+            break;
+          }
+        }
+        DONUT_FUZZ_CHECK(known);
+      }
+      ++cells;
+    }
+    DONUT_FUZZ_CHECK(cells == static_cast<std::size_t>(frame.width));
+  }
+}
+
+void check_model(const donut::Model& model) {
+  const donut::DonutState& state = model.state();
+  for (double rate : {state.rates.alpha, state.rates.beta, state.rates.gamma}) {
+    DONUT_FUZZ_CHECK(std::isfinite(rate) && std::abs(rate) <= donut::kMaxRate + 1e-9);
+  }
+  for (double angle : {state.angles.alpha, state.angles.beta, state.angles.gamma}) {
+    DONUT_FUZZ_CHECK(angle >= 0.0 && angle < donut::kTwoPi);
+  }
+  DONUT_FUZZ_CHECK(state.major_radius >= donut::kMinMajorRadius - 1e-9 &&
+                   state.major_radius <= donut::kMaxMajorRadius + 1e-9);
+  DONUT_FUZZ_CHECK(state.density >= donut::kMinDensity && state.density <= donut::kMaxDensity);
+  DONUT_FUZZ_CHECK(state.ramp < ramps().size());
+  DONUT_FUZZ_CHECK(model.cloud().counts().total() <= donut::kMaxSamples);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view input(reinterpret_cast<const char*>(data), size);
+  const auto split = input.find('\0');
+  const std::string_view command_line = input.substr(0, split);
+  const std::string_view events =
+      split == std::string_view::npos ? std::string_view() : input.substr(split + 1);
+
+  const auto parsed = donut::parse_command_line(donut::fuzz::arguments_from(command_line));
+  const auto* options = std::get_if<donut::Options>(&parsed);
+  if (options == nullptr) {
+    return 0;
+  }
+  // Keep an execution in milliseconds: big explicit sample counts are the renderer benchmark's
+  // business, not the fuzzer's.
+  if (options->start.samples && options->start.samples->total() > 200'000) {
+    return 0;
+  }
+  donut::DonutState start = options->start;
+  start.ramp %= ramps().size();
+  donut::Model model(start, {std::min(options->width, 80), std::min(options->height, 40),
+                             options->cell_aspect},
+                     options->fps);
+  donut::FrameRenderer renderer(options->toward_light);
+  donut::ViewState view;
+  static const std::vector<donut::KeyCode> keys = all_keys();
+
+  const auto render = [&] {
+    check_model(model);
+    const donut::LuminanceRamp& ramp = ramps()[model.state().ramp];
+    check_frame(renderer.render(model, ramp), model, ramp);
+  };
+  render();
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < events.size() && count < kMaxEvents; ++i, ++count) {
+    const auto byte = static_cast<unsigned char>(events[i]);
+    if (byte < 0x80U) {
+      if (const auto action = donut::action_for(keys[byte % keys.size()])) {
+        donut::apply(*action, model, view, ramps().size());
+      }
+    } else if (byte < 0xC0U && i + 2 < events.size()) {
+      const int width = static_cast<unsigned char>(events[i + 1]) % (kMaxSide + 1);
+      const int height = static_cast<unsigned char>(events[i + 2]) % (kMaxSide / 2 + 1);
+      model.set_viewport({width, height, options->cell_aspect});
+      i += 2;
+    } else {
+      model.advance(static_cast<double>(byte - 0xC0U) / 16.0);
+    }
+    if (count % 4 == 3) {
+      render();
+    }
+  }
+  render();
+  return 0;
+}
