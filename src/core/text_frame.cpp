@@ -1,5 +1,7 @@
 #include "donut/text_frame.hpp"
 
+#include <algorithm>
+
 namespace donut {
 
 std::string TextFrame::to_string() const {
@@ -15,9 +17,15 @@ void compose_text(const Raster& raster, const LuminanceRamp& ramp, TextFrame& fr
   frame.width = raster.width();
   frame.height = raster.height();
   frame.rows.resize(static_cast<std::size_t>(frame.height));
+  std::size_t widest_glyph = 1;
+  for (const std::string& glyph : ramp.glyphs()) {
+    widest_glyph = std::max(widest_glyph, glyph.size());
+  }
   for (int y = 0; y < frame.height; ++y) {
     std::string& row = frame.rows[static_cast<std::size_t>(y)];
     row.clear();
+    // Room for a row of the widest glyph, so that no later frame has to grow it.
+    row.reserve(static_cast<std::size_t>(frame.width) * widest_glyph);
     for (int x = 0; x < frame.width; ++x) {
       if (raster.covered(x, y)) {
         row += ramp.glyph_for(raster.illumination(x, y));
