@@ -13,6 +13,8 @@ object. Standard library only (Debian's /usr/bin/python3).
           warm-up; /proc/PID/schedstat (nanoseconds on the CPU) over the same window as a finer
           second reading.
   pacing  --frame-log at 60 fps: the intervals between frames, their deviation from 1/60 s.
+  writes  write() calls to the terminal per frame, under strace (when it is installed), with the
+          same subtraction of a paused run as for the bytes.
 """
 
 import argparse
@@ -142,32 +144,49 @@ class Terminal:
             raise RuntimeError("tmux %s: %s" % (" ".join(args), result.stderr.strip()))
         return result.stdout
 
-    def start(self, argv, width, height, capture):
-        """Starts argv in a pane of width x height; everything it writes goes to `capture`."""
+    def start(self, argv, width, height, capture, wrapper=()):
+        """Starts argv (under `wrapper`, if any) in a pane of width x height; everything it
+        writes goes to `capture`. Sets self.pid to the program's process."""
         go = os.path.join(self.dir, "go")
         # The pane waits for the pipe to be attached before the program starts.
         script = 'while [ ! -e "$1" ]; do sleep 0.02; done; shift; exec "$@"'
         self.tmux("new-session", "-d", "-s", "bench", "-x", str(width), "-y", str(height),
-                  "sh", "-c", script, "sh", go, *argv)
+                  "sh", "-c", script, "sh", go, *wrapper, *argv)
         self.started = True
         size = self.tmux("display-message", "-p", "-t", "bench",
                          "#{pane_width}x#{pane_height} #{pane_pid}").split()
         if size[0] != "%dx%d" % (width, height):
             raise RuntimeError("the pane is %s, not %dx%d" % (size[0], width, height))
-        self.pid = int(size[1])
+        pane = int(size[1])
+        self.pid = pane  # until the program is found: the pane's process is ours to end
         self.tmux("pipe-pane", "-t", "bench", "-o", "cat >> '%s'" % capture)
         open(go, "w").close()
         deadline = time.monotonic() + 10
-        while not self.program_started(argv[0]):
+        while True:
+            program = self.find_program(pane, os.path.realpath(argv[0]))
+            if program is not None:
+                self.pid = program
+                return
             if time.monotonic() > deadline:
                 raise RuntimeError("%s did not start" % argv[0])
             time.sleep(0.02)
 
-    def program_started(self, binary):
+    @staticmethod
+    def find_program(pane, binary):
+        """The pane's process or one of its children, once it runs `binary`."""
+        candidates = [pane]
         try:
-            return os.readlink("/proc/%d/exe" % self.pid) == os.path.realpath(binary)
+            with open("/proc/%d/task/%d/children" % (pane, pane)) as children:
+                candidates += [int(pid) for pid in children.read().split()]
         except OSError:
-            return False
+            pass
+        for pid in candidates:
+            try:
+                if os.readlink("/proc/%d/exe" % pid) == binary:
+                    return pid
+            except OSError:
+                pass
+        return None
 
     def keys(self, *names):
         self.tmux("send-keys", "-t", "bench", *names)
@@ -203,18 +222,26 @@ def percentile(values, quantile):
     return ordered[min(len(ordered) - 1, max(0, math.ceil(quantile * len(ordered)) - 1))]
 
 
-def run(binary, tmux, args, width, height, scenario):
+def run(binary, tmux, args, width, height, scenario, strace=None):
     """Runs one scenario; returns what it measured."""
     with Terminal(scenario.__name__, tmux) as terminal:
         capture = os.path.join(terminal.dir, "capture")
         frame_log = os.path.join(terminal.dir, "frames")
+        trace = os.path.join(terminal.dir, "trace")
+        wrapper = [strace, "-e", "trace=write,writev", "-o", trace] if strace else []
         open(capture, "w").close()
-        terminal.start([binary, "--frame-log", frame_log, *args], width, height, capture)
+        terminal.start([binary, "--frame-log", frame_log, *args], width, height, capture,
+                       wrapper)
         result = scenario(terminal)
         terminal.quit(capture)
         result["bytes"] = os.path.getsize(capture)
         result["frames"] = len(frame_times(frame_log))
         result["frame_times"] = frame_times(frame_log)
+        if strace:
+            with open(trace) as calls:
+                # Writes to the terminal (stdout); the frame log goes to another descriptor.
+                result["writes"] = sum(1 for call in calls if call.startswith(("write(1,",
+                                                                               "writev(1,")))
         return result
 
 
@@ -243,6 +270,10 @@ def main():
 
     def reference(terminal):
         time.sleep(1.0)
+        return {}
+
+    def briefly(terminal):
+        time.sleep(4.0)
         return {}
 
     def paused(terminal):
@@ -288,6 +319,15 @@ def main():
         "max_deviation_ms": 1e3 * max(deviations),
         "cpu": d["cpu"],
     }
+    strace = shutil.which("strace")
+    if strace:
+        e = run(binary, options.tmux, spin, width, height, briefly, strace)
+        f = run(binary, options.tmux, ["--no-hud", "--paused"], width, height, reference, strace)
+        report["writes"] = {
+            "per_frame": (e["writes"] - f["writes"]) / (e["frames"] - f["frames"]),
+            "running_writes": e["writes"], "running_frames": e["frames"],
+            "reference_writes": f["writes"],
+        }
     json.dump(report, sys.stdout, indent=1)
     print()
 

@@ -186,6 +186,11 @@ def terminal(directory):
         "frame %d B, not counted)" % (b["per_frame"], share, full, b["running_frames"], b["fps"],
                                       b["first_frame_and_setup"]),
         "≤ %.1fx" % BYTES_TARGET, share <= BYTES_TARGET)
+    if "writes" in term:
+        w = term["writes"]
+        row("write() calls to the terminal per frame (strace, the same subtraction)",
+            "%.2f (%d calls for %d frames, %d of them in set-up, first frame and tear-down)"
+            % (w["per_frame"], w["running_writes"], w["running_frames"], w["reference_writes"]))
     row("bytes written per frame with colour", "not measurable: there is no colour mode yet",
         "≤ 1.5x a monochrome full repaint", None)
     rows[-1] = rows[-1][:3] + ("N/A",)
