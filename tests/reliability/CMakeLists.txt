@@ -44,6 +44,10 @@ donut_reliability_tests(env environment.py
   lc_all_c lang_c unicode_ramp_in_c wide_glyph_ramp
   escdelay_default escdelay_user other_terms)
 
+# 3b. The first key pressed, before curses has put the terminal in keypad transmit mode.
+donut_reliability_tests(first_key first_keys.py
+  up down left right right_xterm shift_tab f1 tab space)
+
 # 4. Bad command lines and ramp files, table-driven.
 donut_reliability_tests(bad_input bad_input.py
   options combinations echoed_values empty_names allocation ramp_files accepted)
