@@ -35,7 +35,8 @@ donut_reliability_tests(exit exit_paths.py
   kill_segv kill_abort kill_fpe kill_bus kill_ill kill_segv_paused)
 
 # 2. Resize storms and tiny sizes.
-donut_reliability_tests(resize resize_storm.py burst paced tiny start_tiny help_storm)
+donut_reliability_tests(resize resize_storm.py
+  burst paced paused_burst tiny start_tiny help_storm)
 
 # 3. Terminals, locales, ESCDELAY.
 donut_reliability_tests(env environment.py

@@ -68,10 +68,11 @@ def attribute_problems(t):
 
 def wait_picture(t, binary, width, height, context, args=ARGS, timeout=5.0):
     expected = dump(binary, width, height, args)
+    status = ("PAUSED  " if "--paused" in args else "") + STATUS_START
     try:
         screen = t.wait_screen(lambda s: (s.width, s.height) == (width, height)
                                and s.picture() == expected.picture()
-                               and s.last_row.startswith(STATUS_START), timeout,
+                               and s.last_row.startswith(status), timeout,
                                "the %dx%d picture, the same as --dump --size %dx%d"
                                % (width, height, width, height))
     except TestFailure as failure:
@@ -79,14 +80,14 @@ def wait_picture(t, binary, width, height, context, args=ARGS, timeout=5.0):
     return screen
 
 
-def storm(binary, name, sizes_for, final_sizes, paced):
+def storm(binary, name, sizes_for, final_sizes, paced, args=ARGS):
     """Runs the program, sends the sizes from sizes_for(rng) and checks each final size."""
     run_seed = seed()
     rng = random.Random(run_seed)
     sizes = sizes_for(rng)
     context = "(DONUT_REL_SEED=%d reproduces)" % run_seed
     with Tmux(name, binary) as t:
-        before = t.start_wrapped(ARGS, 80, 24)
+        before = t.start_wrapped(args, 80, 24)
         t.wait_donut()
         pid = t.program_pid()
         if paced:
@@ -110,7 +111,7 @@ def storm(binary, name, sizes_for, final_sizes, paced):
                               and not too_small_problems(s, width, height), 5.0,
                               "'too small' at %dx%d %s" % (width, height, context))
             else:
-                wait_picture(t, binary, width, height, context)
+                wait_picture(t, binary, width, height, context, args)
             check(alive(pid), "donut-tui died at %dx%d %s" % (width, height, context))
         t.type("q")
         rc, screen, problems = t.restore_problems(0, before, contents=False)
@@ -139,6 +140,12 @@ def case_burst(binary):
 def case_paced(binary):
     """120 resizes 0 to 50 ms apart, so some land mid-frame, then the correct picture."""
     storm(binary, "paced", random_sizes(120), [(137, 41), (5, 2), (400, 150)], paced=True)
+
+
+def case_paused_burst(binary):
+    """The same burst while paused, where the program sleeps until something happens."""
+    storm(binary, "pausedburst", random_sizes(200), [(400, 150), (3, 3), (90, 28)], paced=False,
+          args=ARGS + ["--paused"])
 
 
 def case_tiny(binary):
@@ -221,6 +228,7 @@ def case_help_storm(binary):
 CASES = {
     "burst": case_burst,
     "paced": case_paced,
+    "paused_burst": case_paused_burst,
     "tiny": case_tiny,
     "start_tiny": case_start_tiny,
     "help_storm": case_help_storm,
