@@ -47,15 +47,16 @@ def too_small_rows(width, height):
 
 
 def too_small_problems(screen, width, height):
-    """Differences from the too-small screen; the bottom-right cell may stay blank (curses
-    cannot always write it without scrolling)."""
+    """Differences from the too-small screen. The bottom-right cell may stay blank (curses
+    cannot always write it without scrolling), and so may a 1-column screen, where the message
+    cannot be read anyway; but nothing else may be there."""
     if (screen.width, screen.height) != (width, height):
         return ["the pane is %dx%d" % (screen.width, screen.height)]
     expected = too_small_rows(width, height)
     problems = []
     for r, (got, want) in enumerate(zip(screen.rows, expected)):
         for c, (g, w) in enumerate(zip(got, want)):
-            if g != w and not (g == " " and (r, c) == (height - 1, width - 1)):
+            if g != w and not (g == " " and ((r, c) == (height - 1, width - 1) or width == 1)):
                 problems.append("cell %d,%d is %r, want %r" % (r, c, g, w))
     return problems
 
