@@ -252,7 +252,7 @@ def main():
     parser.add_argument("--seconds", type=float, default=12.0, help="each CPU window (>= 10)")
     parser.add_argument("--width", type=int, default=80)
     parser.add_argument("--height", type=int, default=24)
-    parser.add_argument("--quiet-wait", type=float, default=60.0,
+    parser.add_argument("--quiet-wait", type=float, default=20.0,
                         help="wait up to this long for an idle machine before each CPU window")
     options = parser.parse_args()
     binary = os.path.realpath(options.binary)
