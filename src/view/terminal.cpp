@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <string>
+#include <utility>
 
 #include "donut/input_error.hpp"
 #include "donut/view/terminfo.hpp"
@@ -15,6 +16,21 @@ namespace donut::view {
 namespace {
 
 constexpr int kEscapeDelayMs = 25;
+
+// curses switches the terminal to keypad transmit mode (terminfo smkx) lazily, when it first
+// reads a key; until then the terminal sends cursor keys in their normal form, ESC [ A, which
+// would read as Esc (quit) and three letters. So switch now, after every entry into curses mode,
+// and recognise the normal forms too.
+void enter_keypad_mode() {
+  keypad(stdscr, TRUE);
+  static const std::pair<const char*, int> kNormalCursorKeys[] = {
+      {"\033[A", KEY_UP}, {"\033[B", KEY_DOWN}, {"\033[C", KEY_RIGHT}, {"\033[D", KEY_LEFT}};
+  for (const auto& [sequence, code] : kNormalCursorKeys) {
+    if (key_defined(sequence) == 0) {
+      define_key(sequence, code);
+    }
+  }
+}
 
 }  // namespace
 
@@ -72,7 +88,6 @@ TerminalSession::TerminalSession(SignalHandlers& signals) : signals_(signals) {
   cbreak();
   noecho();
   nonl();
-  keypad(stdscr, TRUE);
   nodelay(stdscr, TRUE);
   leaveok(stdscr, TRUE);
   // No typeahead check during updates: it polls and flushes every few lines, and our frames are
@@ -84,6 +99,7 @@ TerminalSession::TerminalSession(SignalHandlers& signals) : signals_(signals) {
   // Enter the alternate screen before hiding the cursor: tmux otherwise keeps it hidden on exit.
   refresh();
   curs_set(0);
+  enter_keypad_mode();
 }
 
 TerminalSession::~TerminalSession() {
@@ -154,6 +170,7 @@ void TerminalSession::resume_after_stop() {
   clearok(curscr, TRUE);
   refresh();
   curs_set(0);
+  enter_keypad_mode();
 }
 
 void TerminalSession::repaint_next_update() { clearok(curscr, TRUE); }
