@@ -94,6 +94,8 @@ class CpuWindow:
         own = (ticks1 - self.ticks0) / CLOCK_TICKS
         machine = os.cpu_count() * (busy1 - self.busy0) / max(1, total1 - self.total0)
         result = {
+            "start": self.t0,
+            "end": t1,
             "seconds": round(seconds, 3),
             "ticks": ticks1 - self.ticks0,
             "percent": 100.0 * own / seconds,
@@ -119,6 +121,7 @@ class Terminal:
         self.env.setdefault("TERM", "xterm-256color")  # for the tmux client side only
         self.pid = None
         self.started = False
+        self.started_at = None
 
     def __enter__(self):
         return self
@@ -166,6 +169,7 @@ class Terminal:
             program = self.find_program(pane, os.path.realpath(argv[0]))
             if program is not None:
                 self.pid = program
+                self.started_at = time.monotonic()  # its --frame-log clock starts about now
                 return
             if time.monotonic() > deadline:
                 raise RuntimeError("%s did not start" % argv[0])
@@ -286,10 +290,14 @@ def main():
         return {"cpu": window.close()}
 
     def pacing(terminal):
+        time.sleep(0.5)
         report["quiet_before_pacing"] = wait_for_quiet(options.quiet_wait)
         window = CpuWindow(terminal.pid)
         time.sleep(seconds)
-        return {"cpu": window.close()}
+        cpu = window.close()
+        # The window on the program's --frame-log clock.
+        return {"cpu": cpu, "window": (cpu["start"] - terminal.started_at,
+                                       cpu["end"] - terminal.started_at)}
 
     spin = ["--no-hud", "--fps", "30"]
     a = run(binary, options.tmux, spin, width, height, running)
@@ -308,7 +316,8 @@ def main():
     c = run(binary, options.tmux, spin, width, height, paused)
     report["cpu_paused"] = c["cpu"]
     d = run(binary, options.tmux, ["--no-hud", "--fps", "60"], width, height, pacing)
-    times = d["frame_times"][30:]  # after the first half second
+    first, last = d["window"]
+    times = [t for t in d["frame_times"] if first <= t <= last]
     intervals = [t1 - t0 for t0, t1 in zip(times, times[1:])]
     deviations = [abs(i - 1.0 / 60) for i in intervals]
     report["pacing"] = {
