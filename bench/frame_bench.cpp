@@ -254,7 +254,9 @@ bool check_baseline_agrees() {
                    "%.2f%% of covered cells) %s\n",
                    kind, setup.name.c_str(), 100.0 * agreement.worst_cells,
                    100.0 * agreement.mean_cells, 100.0 * agreement.worst_covered,
-                   agrees ? "ok" : required ? "TOO DIFFERENT" : "differs (holes in the grid)");
+                   agrees     ? "ok"
+                   : required ? "TOO DIFFERENT"
+                              : "differs (holes in the grid)");
     }
   }
   return all_agree;
@@ -294,7 +296,9 @@ void register_benchmarks() {
   for (const int phi : {64, 128, 192, 256, 384, 512, 768, 1024}) {
     samples->Args({3 * phi, phi});
   }
-  samples->ArgNames({"theta", "phi"})->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", least);
+  samples->ArgNames({"theta", "phi"})
+      ->Unit(benchmark::kMicrosecond)
+      ->ComputeStatistics("min", least);
   auto* sizes = benchmark::RegisterBenchmark("sweep_size", size_sweep);
   for (const auto& [width, height] : std::array<std::array<int, 2>, 7>{
            {{40, 12}, {80, 24}, {120, 36}, {160, 48}, {200, 60}, {300, 100}, {400, 150}}}) {
