@@ -27,3 +27,19 @@ foreach(name ramp_fuzz options_fuzz render_fuzz)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/fuzz")
 endforeach()
+
+# Source-based coverage of the corpora (fuzz/run --coverage): the same targets built with
+# clang's coverage mapping instead of the sanitizers. Not built by default.
+add_library(donut_core_fuzz_cov STATIC EXCLUDE_FROM_ALL ${donut_core_sources})
+target_include_directories(donut_core_fuzz_cov PUBLIC "${PROJECT_SOURCE_DIR}/include"
+                                                      "${DONUT_GENERATED_DIR}")
+target_link_libraries(donut_core_fuzz_cov PUBLIC donut_project_options PRIVATE CLI11::CLI11)
+target_compile_options(donut_core_fuzz_cov PUBLIC -fsanitize=fuzzer-no-link
+                       -fprofile-instr-generate -fcoverage-mapping)
+target_link_options(donut_core_fuzz_cov PUBLIC -fprofile-instr-generate)
+foreach(name ramp_fuzz options_fuzz render_fuzz)
+  add_executable(${name}_cov EXCLUDE_FROM_ALL ${name}.cpp)
+  target_link_libraries(${name}_cov PRIVATE donut_core_fuzz_cov)
+  target_link_options(${name}_cov PRIVATE -fsanitize=fuzzer)
+  set_target_properties(${name}_cov PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/fuzz")
+endforeach()
