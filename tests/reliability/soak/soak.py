@@ -23,8 +23,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from rel_lib import (Tmux, TestFailure, alive, check, donut_problems, rss_kib, run_cases,  # noqa: E402
-                     wait_until)
+from rel_lib import (Tmux, TestFailure, alive, check, donut_problems, rss_kib,  # noqa: E402
+                     run_cases)
 
 FRAMES = int(os.environ.get("DONUT_SOAK_FRAMES", "1000000"))
 KEYS = int(os.environ.get("DONUT_SOAK_KEYS", "10000"))
@@ -88,11 +88,6 @@ def case_interactive(binary):
         before = t.start_wrapped([], 120, 40)
         t.wait_donut()
         pid = t.program_pid()
-        # The first key is a plain one: an arrow first ends the program (see first_keys.py, a
-        # bug of its own), which would cut the soak short.
-        t.type(".")
-        wait_until(lambda: t.pane_flags()["keypad_cursor_flag"] == "1", 5.0,
-                   "keypad transmit mode after the first key")
         help_open = False
         sent = resizes = 0
         rss = [rss_kib(pid)]
@@ -107,6 +102,7 @@ def case_interactive(binary):
                                         (rng.randint(60, 250), rng.randint(20, 80))])
             t.resize(width, height)
             resizes += 1
+            time.sleep(rng.choice((0, 0, 0.01, 0.03)))  # some bursts land mid-frame
             if not alive(pid) or t.has_exited():
                 time.sleep(0.2)
                 raise TestFailure("donut-tui ended (exit status %s) after %d keys and %d resizes, "
