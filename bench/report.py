@@ -155,7 +155,8 @@ def memory(directory):
                 counted.append("%s: %s" % (test["name"].split("/")[-1], test["allocations"]))
     row("heap allocations in 1000 steady-state frames (advance + render + status line; "
         "tests/alloc)",
-        "%s (%s); also 0 after R/density/projection changes and while paused"
+        "%s (%s); also 0 after R/density/projection changes, while paused and with a "
+        "multibyte ramp"
         % ("0" if not failed else "see the test output", ", ".join(counted)),
         "0", not failed)
     with open(os.path.join(directory, "headless.txt")) as f:

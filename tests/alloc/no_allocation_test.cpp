@@ -185,11 +185,9 @@ TEST(SteadyStateWhilePaused, NoAllocation) {
   EXPECT_EQ(allocations_in_frames(model, ramp, 3, 1000), 0);
 }
 
-// Disabled: fails today (2 allocations in 1000 frames at 80x24). A ramp file may hold non-ASCII
-// glyphs; a row's length in bytes then depends on how many of its cells are covered, so a row
-// can outgrow the capacity earlier frames gave it. Enable it once compose_text reserves
-// width * (longest glyph in bytes) per row.
-TEST(SteadyStateWithMultibyteGlyphs, DISABLED_NoAllocation) {
+// A ramp file may hold non-ASCII glyphs; a row's length in bytes then depends on how many of its
+// cells are covered, so a row could outgrow the capacity earlier frames gave it.
+TEST(SteadyStateWithMultibyteGlyphs, NoAllocation) {
   Model model(DonutState{}, {80, 24, 2.0});
   const LuminanceRamp ramp("blocks", {"\u00b7", "\u2591", "\u2592", "\u2593", "\u2588"},
                            "no_allocation_test");
