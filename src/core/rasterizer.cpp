@@ -37,9 +37,11 @@ struct RingProjection {
 // stores its depth, light and pixel (the raster's spare pixel when it faces away or falls
 // outside). No branches, so the compiler vectorises it.
 template <bool kPerspective>
-void project_run(const RingProjection& ring, const float* __restrict sin_phi,
-                 const float* __restrict cos_phi, int length, float* __restrict depths,
-                 float* __restrict lights, std::int32_t* __restrict pixels) {
+[[gnu::always_inline]] inline void project_run(const RingProjection& ring,
+                                               const float* __restrict sin_phi,
+                                               const float* __restrict cos_phi, int length,
+                                               float* __restrict depths, float* __restrict lights,
+                                               std::int32_t* __restrict pixels) {
   const RingProjection r = ring;
   for (int k = 0; k < length; ++k) {
     const float s = sin_phi[k];
@@ -69,6 +71,20 @@ void project_run(const RingProjection& ring, const float* __restrict sin_phi,
     depths[k] = depth;
     lights[k] = nx * r.light.x + ny * r.light.y + nz * r.light.z;
   }
+}
+
+// Pass 1 built twice, for AVX2 and for any x86-64, picked when the program loads: twice the
+// lanes where the processor has them. (No FMA in either, so both give the same bits.)
+[[gnu::target_clones("avx2", "default")]] void project_run_perspective(
+    const RingProjection& ring, const float* sin_phi, const float* cos_phi, int length,
+    float* depths, float* lights, std::int32_t* pixels) {
+  project_run<true>(ring, sin_phi, cos_phi, length, depths, lights, pixels);
+}
+
+[[gnu::target_clones("avx2", "default")]] void project_run_orthographic(
+    const RingProjection& ring, const float* sin_phi, const float* cos_phi, int length,
+    float* depths, float* lights, std::int32_t* pixels) {
+  project_run<false>(ring, sin_phi, cos_phi, length, depths, lights, pixels);
 }
 
 // Pass 2: the nearest sample in each pixel wins. Samples that land nowhere go to the spare
@@ -207,13 +223,9 @@ void Rasterizer::draw_rings(const PristineCloud& cloud, const EulerAngles& angle
       const int length = runs.end[run] - begin;
       const float* sin_phi = cloud.sin_phi().data() + begin;
       const float* cos_phi = cloud.cos_phi().data() + begin;
-      if (perspective) {
-        project_run<true>(ring_projection, sin_phi, cos_phi, length, depth_.data(),
-                          illumination_.data(), pixel_.data());
-      } else {
-        project_run<false>(ring_projection, sin_phi, cos_phi, length, depth_.data(),
-                           illumination_.data(), pixel_.data());
-      }
+      (perspective ? project_run_perspective : project_run_orthographic)(
+          ring_projection, sin_phi, cos_phi, length, depth_.data(), illumination_.data(),
+          pixel_.data());
       if constexpr (kDepthTest) {
         depth_test(pixel_.data(), depth_.data(), illumination_.data(), length, raster.depth_data(),
                    raster.illumination_data());
