@@ -51,6 +51,7 @@ add_library(donut_core STATIC
   src/core/keys.cpp
   src/core/model.cpp
   src/core/options.cpp
+  src/core/printable.cpp
   src/core/projection.cpp
   src/core/ramp.cpp
   src/core/raster.cpp

@@ -8,6 +8,7 @@
 #include "donut/headless.hpp"
 #include "donut/input_error.hpp"
 #include "donut/options.hpp"
+#include "donut/printable.hpp"
 #include "donut/startup.hpp"
 #include "donut/view/interactive.hpp"
 
@@ -46,10 +47,10 @@ int main(int argc, char** argv) {
   try {
     return run(std::vector<std::string>(argv, argv + argc));
   } catch (const donut::InputError& error) {
-    std::cerr << "donut-tui: " << error.what() << '\n';
+    std::cerr << "donut-tui: " << donut::printable(error.what()) << '\n';
     return donut::kExitUsage;
   } catch (const std::exception& error) {
-    std::cerr << "donut-tui: internal error: " << error.what() << '\n';
+    std::cerr << "donut-tui: internal error: " << donut::printable(error.what()) << '\n';
     return 1;
   }
 }

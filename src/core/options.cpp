@@ -8,6 +8,7 @@
 
 #include "donut/input_error.hpp"
 #include "donut/keys.hpp"
+#include "donut/printable.hpp"
 #include "donut/sampling.hpp"
 #include "donut/version.hpp"
 
@@ -18,9 +19,14 @@ std::string quoted(std::string_view text) {
   return "'" + std::string(text) + "'";
 }
 
+// Whole numbers in full (10000000, not 1e+07), others as short as they go.
 std::string number_text(double value) {
   std::ostringstream out;
-  out << value;
+  if (value == std::floor(value) && std::abs(value) < 1e15) {
+    out << static_cast<long long>(value);
+  } else {
+    out << value;
+  }
   return out.str();
 }
 
@@ -147,6 +153,9 @@ Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
     options.width = width;
     options.height = height;
   }
+  if (given("--frame-log") && options.frame_log.empty()) {
+    throw InputError("--frame-log needs a file name");
+  }
   if (!options.frame_log.empty() && (options.dump || benchmark)) {
     throw InputError("--frame-log records the interactive run; leave out --dump and --benchmark");
   }
@@ -268,13 +277,13 @@ std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::strin
     return EarlyExit{0, std::string(version_request.what()) + "\n", ""};
   } catch (const CLI::ParseError& error) {
     return EarlyExit{kExitUsage, "",
-                     "donut-tui: " + std::string(error.what()) + "; see donut-tui --help\n"};
+                     "donut-tui: " + printable(error.what()) + "; see donut-tui --help\n"};
   }
   try {
     options.status_line = !no_status_line;
     return validated(raw, options, app);
   } catch (const InputError& error) {
-    return EarlyExit{kExitUsage, "", "donut-tui: " + std::string(error.what()) + "\n"};
+    return EarlyExit{kExitUsage, "", "donut-tui: " + printable(error.what()) + "\n"};
   }
 }
 

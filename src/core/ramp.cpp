@@ -111,6 +111,9 @@ std::size_t LuminanceRamp::level_for(float illumination) const {
   if (!(illumination > 0.0F)) {
     return 0;
   }
+  if (illumination >= 1.0F) {
+    return glyphs_.size() - 1;
+  }
   const auto level = static_cast<std::size_t>(illumination * static_cast<float>(glyphs_.size()));
   return std::min(level, glyphs_.size() - 1);
 }

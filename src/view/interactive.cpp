@@ -56,8 +56,11 @@ void require_displayable(const LuminanceRamp& ramp) {
   }
 }
 
+// The picture fills the terminal, up to the largest frame --size allows (a terminal can claim
+// any size through LINES and COLUMNS).
 RasterGeometry viewport_for(TerminalSize size, double cell_aspect) {
-  return {std::max(0, size.columns), std::max(0, size.rows), cell_aspect};
+  return {std::clamp(size.columns, 0, kMaxFrameSide), std::clamp(size.rows, 0, kMaxFrameSide),
+          cell_aspect};
 }
 
 // Frames drawn per second of spinning, over the last second or so.
@@ -193,7 +196,8 @@ class InteractiveLoop {
     const TextFrame& frame = renderer_.render(model_, ramp);
     status_.clear();
     if (view_.status_line) {
-      compose_status_line(model_, ramp.name(), frame.width, frame_rate_.measured(), status_);
+      // One column short: the bottom-right cell stays unwritten (see screen.cpp).
+      compose_status_line(model_, ramp.name(), frame.width - 1, frame_rate_.measured(), status_);
     }
     draw_frame(frame, status_, view_.help);
     const auto drawn = Clock::now();

@@ -11,9 +11,26 @@
 namespace donut::view {
 namespace {
 
+// How many cells of `length` can be written from (row, column) without touching the bottom-right
+// cell: writing there makes curses wrap past the end of the screen, which corrupts its buffers
+// on a one-column screen.
+int writable(int row, int column, int length) {
+  if (row == LINES - 1) {
+    length = std::min(length, COLS - 1 - column);
+  }
+  return std::max(0, length);
+}
+
+void put_text(int row, int column, const char* text, int length) {
+  const int cells = writable(row, column, length);
+  if (cells > 0) {
+    mvaddnstr(row, column, text, cells);
+  }
+}
+
 void put_centered(int row, const std::string& text, int columns) {
   const int length = std::min(static_cast<int>(text.size()), columns);
-  mvaddnstr(row, std::max(0, (columns - length) / 2), text.c_str(), length);
+  put_text(row, std::max(0, (columns - length) / 2), text.c_str(), length);
 }
 
 void draw_help_box(int columns, int rows) {
@@ -25,7 +42,8 @@ void draw_help_box(int columns, int rows) {
     inner = std::max(inner, static_cast<int>(line.size()));
   }
   const int box_width = std::min(inner + 4, columns);
-  const int box_height = std::min(static_cast<int>(lines.size()) + 2, rows);
+  // Off the bottom row: that is where the status line is.
+  const int box_height = std::min(static_cast<int>(lines.size()) + 2, rows - 1);
   if (box_width < 8 || box_height < 3) {
     return;
   }
@@ -78,12 +96,16 @@ void put_row(int row, const std::string& text, int width) {
 }  // namespace
 
 void draw_frame(const TextFrame& frame, const std::string& status_line, bool help) {
-  // Every row is written whole, so there is nothing to erase first.
+  // Every row is written whole, so there is nothing to erase first, unless the frame is smaller
+  // than the screen (a screen larger than the largest frame).
+  if (frame.width != COLS || frame.height != LINES) {
+    erase();
+  }
   for (int row = 0; row < frame.height; ++row) {
     put_row(row, frame.rows[static_cast<std::size_t>(row)], frame.width);
   }
   if (!status_line.empty() && frame.height > 0) {
-    mvaddnstr(frame.height - 1, 0, status_line.c_str(), frame.width);
+    put_text(frame.height - 1, 0, status_line.c_str(), static_cast<int>(status_line.size()));
   }
   if (help) {
     draw_help_box(frame.width, frame.height);

@@ -78,7 +78,8 @@ TerminalSession::TerminalSession(SignalHandlers& signals) : signals_(signals) {
   }
   screen_ = newterm(nullptr, stdout, stdin);
   if (screen_ == nullptr) {
-    throw InputError("cannot start curses on this terminal; check TERM, or use --dump");
+    throw InputError("cannot start curses on this terminal; check TERM (and LINES and COLUMNS, "
+                     "if set), or use --dump");
   }
   set_term(screen_);
   // What the crash handler writes: leave the alternate screen, normal cursor and attributes.

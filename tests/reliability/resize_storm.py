@@ -164,7 +164,7 @@ def case_tiny(binary):
             # Wait for the message (at 1 column only its corner may be missing), then let
             # curses finish and look at exactly what is there.
             screen = t.wait_screen(lambda s: (s.width, s.height) == (width, height)
-                                   and (s.contains("too small"[:width]) or width == 1), 5.0,
+                                   and (width == 1 or s.contains("too small"[:width - 1])), 5.0,
                                    "'too small' at %dx%d" % (width, height))
             time.sleep(0.3)
             screen = t.capture()

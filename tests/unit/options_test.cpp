@@ -6,6 +6,7 @@
 
 #include "donut/input_error.hpp"
 #include "donut/options.hpp"
+#include "donut/printable.hpp"
 #include "donut/sampling.hpp"
 
 namespace donut {
@@ -179,6 +180,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--benchmark", "0"}, "out of range"},
         BadInput{{"--benchmark", "10", "--dump"}, "choose one"},
         BadInput{{"--dump", "--frame-log", "f.txt"}, "--frame-log records the interactive"},
+        BadInput{{"--frame-log", ""}, "--frame-log needs a file name"},
         BadInput{{"--no-such-option"}, "--no-such-option"}, BadInput{{"stray"}, "stray"},
         BadInput{{"--radius"}, "--radius"}));
 
@@ -193,6 +195,38 @@ TEST(ValueParsers, AreStrict) {
   EXPECT_EQ(parse_numbers("1,2,3", 3, "--x"), (std::vector<double>{1, 2, 3}));
   EXPECT_EQ(parse_dimensions("80x24", "--x"), std::make_pair(80, 24));
   EXPECT_THROW(parse_dimensions("80x24x1", "--x"), InputError);
+}
+
+}  // namespace
+}  // namespace donut
+
+namespace donut {
+namespace {
+
+TEST(Printable, EscapesWhatWouldBreakTheLineOrReachTheTerminal) {
+  EXPECT_EQ(printable("plain text, 2.5"), "plain text, 2.5");
+  EXPECT_EQ(printable("2\n3"), "2\\x0a3");
+  EXPECT_EQ(printable("\x1b[2Jred\r"), "\\x1b[2Jred\\x0d");
+  EXPECT_EQ(printable("\x7f"), "\\x7f");
+  EXPECT_EQ(printable("caf\xc3\xa9 \xe2\x96\x91"), "caf\xc3\xa9 \xe2\x96\x91");  // UTF-8 kept
+  EXPECT_EQ(printable("\xc2\x9b"), "\\xc2\\x9b");                            // C1 CSI
+  EXPECT_EQ(printable("\xff\xc3"), "\\xff\\xc3");                            // not UTF-8
+}
+
+TEST(Options, EchoedValuesCannotBreakTheLine) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--radius", "2\n3"},
+        std::vector<std::string>{"--projection", "\x1b[2J\x1b[31mred"},
+        std::vector<std::string>{"--bogus\nx"}}) {
+    const auto early = std::get<EarlyExit>(parse(args));
+    EXPECT_EQ(early.err.find('\n'), early.err.size() - 1) << early.err;
+    EXPECT_EQ(early.err.find('\x1b'), std::string::npos) << early.err;
+  }
+}
+
+TEST(Options, RangesReadAsWholeNumbers) {
+  const auto early = std::get<EarlyExit>(parse({"--dump", "--frames", "0"}));
+  EXPECT_NE(early.err.find("use 1 to 10000000"), std::string::npos) << early.err;
 }
 
 }  // namespace

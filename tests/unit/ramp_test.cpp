@@ -85,6 +85,8 @@ TEST(Ramp, MapsIlluminationEvenlyOntoTheGlyphs) {
   EXPECT_EQ(ramp.glyph_for(1.0F), "d");
   EXPECT_EQ(ramp.glyph_for(1.5F), "d");
   EXPECT_EQ(ramp.level_for(std::numeric_limits<float>::quiet_NaN()), 0U);
+  EXPECT_EQ(ramp.level_for(std::numeric_limits<float>::infinity()), 3U);
+  EXPECT_EQ(ramp.level_for(3e38F), 3U);
 }
 
 TEST(Ramp, RefusesBadText) {

@@ -1,0 +1,13 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace donut {
+
+// `text` made safe to print in a one-line message: control characters (C0, DEL, C1) and bytes
+// that are not UTF-8 become \xNN, so a value echoed back can neither break the line nor send
+// escape sequences to the user's terminal.
+std::string printable(std::string_view text);
+
+}  // namespace donut
