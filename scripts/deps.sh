@@ -22,7 +22,7 @@ install_missing_packages() {
 }
 
 BUILD_PACKAGES=(cmake make g++ libncurses-dev ncurses-base libcli11-dev)
-TEST_PACKAGES=(libgtest-dev libbenchmark-dev tmux python3 python3-pexpect python3-pyte)
+TEST_PACKAGES=(libgtest-dev libbenchmark-dev tmux python3 python3-pexpect python3-pyte valgrind)
 
 # Configures (once) and builds the tree at $1 into $2 with the CMake arguments that follow.
 build_tree() {
