@@ -1,4 +1,9 @@
-find_package(GTest REQUIRED)
+find_package(GTest QUIET)
+if(NOT GTest_FOUND)
+  message(STATUS "GoogleTest not found (Debian: libgtest-dev): tests are not built; "
+                 "scripts/test installs it")
+  return()
+endif()
 include(GoogleTest)
 
 add_executable(donut_unit_tests
