@@ -17,6 +17,18 @@ namespace {
 
 constexpr int kEscapeDelayMs = 25;
 
+// Ctrl-S would stop the terminal's output (XON/XOFF) and with it the program, which then waits in
+// write() and no longer sees q. Turned off in the modes curses keeps as "program mode", so every
+// return to full screen brings it back off and endwin() restores the user's setting.
+void disable_flow_control() {
+  termios modes{};
+  if (::tcgetattr(STDIN_FILENO, &modes) == 0) {
+    modes.c_iflag &= ~static_cast<tcflag_t>(IXON);
+    ::tcsetattr(STDIN_FILENO, TCSANOW, &modes);
+    def_prog_mode();
+  }
+}
+
 // curses switches the terminal to keypad transmit mode (terminfo smkx) lazily, when it first
 // reads a key; until then the terminal sends cursor keys in their normal form, ESC [ A, which
 // would read as Esc (quit) and three letters. So switch now, after every entry into curses mode,
@@ -30,6 +42,25 @@ void enter_keypad_mode() {
       define_key(sequence, code);
     }
   }
+}
+
+// Reads the rest of an escape sequence curses did not know (Alt+key, Ctrl+arrow, ...), so that
+// neither its Esc nor its letters act as keys. Returns whether there was one.
+bool swallow_unknown_sequence() {
+  wint_t next = 0;
+  if (get_wch(&next) != OK) {
+    return false;  // nothing follows at once: a real Esc
+  }
+  if (next == '[') {  // CSI: parameters, then one final byte in @..~
+    for (int i = 0; i < 32 && get_wch(&next) == OK; ++i) {
+      if (next >= 0x40 && next <= 0x7E) {
+        break;
+      }
+    }
+  } else if (next == 'O') {  // SS3: one more byte
+    get_wch(&next);
+  }
+  return true;
 }
 
 }  // namespace
@@ -89,6 +120,7 @@ TerminalSession::TerminalSession(SignalHandlers& signals) : signals_(signals) {
   cbreak();
   noecho();
   nonl();
+  disable_flow_control();
   nodelay(stdscr, TRUE);
   leaveok(stdscr, TRUE);
   // No typeahead check during updates: it polls and flushes every few lines, and our frames are
@@ -142,6 +174,9 @@ std::optional<KeyCode> TerminalSession::read_key() {
   const int kind = get_wch(&code);
   if (kind == ERR) {
     return std::nullopt;
+  }
+  if (kind == OK && code == static_cast<wint_t>(key::kEscape) && swallow_unknown_sequence()) {
+    return kUnknownKey;
   }
   if (kind == OK) {
     return static_cast<KeyCode>(code);
