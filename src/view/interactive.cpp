@@ -63,13 +63,21 @@ RasterGeometry viewport_for(TerminalSize size, double cell_aspect) {
           cell_aspect};
 }
 
-// Frames drawn per second of spinning, over the last second or so.
+// Frames drawn per second of spinning, over the last second or so. A gap (paused, suspended,
+// the too-small screen) starts the count afresh rather than reading as a slow frame rate.
 class FrameRateMeter {
  public:
+  explicit FrameRateMeter(Clock::duration period)
+      : longest_gap_(std::max<Clock::duration>(std::chrono::milliseconds(500), 3 * period)) {}
+
   void count(Clock::time_point now, bool paused) {
-    if (paused) {
+    const bool gap = now - last_ > longest_gap_;
+    last_ = now;
+    if (paused || gap) {
       frames_ = 0;
       measured_ = 0.0;
+    }
+    if (paused) {
       return;
     }
     if (frames_ == 0) {
@@ -85,7 +93,9 @@ class FrameRateMeter {
   double measured() const { return measured_; }
 
  private:
+  Clock::duration longest_gap_;
   Clock::time_point since_;
+  Clock::time_point last_;
   int frames_ = 0;
   double measured_ = 0.0;
 };
@@ -155,7 +165,8 @@ class InteractiveLoop {
         model_(options.start, viewport_for(terminal.size(), options.cell_aspect), options.fps),
         renderer_(options.toward_light),
         period_(std::chrono::duration_cast<Clock::duration>(
-            std::chrono::duration<double>(1.0 / options.fps))) {
+            std::chrono::duration<double>(1.0 / options.fps))),
+        frame_rate_(period_) {
     view_.status_line = options.status_line;
   }
 
