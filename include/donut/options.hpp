@@ -52,6 +52,7 @@ double parse_number(std::string_view text, const std::string& option);
 int parse_integer(std::string_view text, const std::string& option);
 std::vector<double> parse_numbers(std::string_view text, std::size_t count,
                                   const std::string& option);
-std::pair<int, int> parse_dimensions(std::string_view text, const std::string& option);
+std::pair<int, int> parse_dimensions(std::string_view text, const std::string& option,
+                                     std::string_view example);
 
 }  // namespace donut

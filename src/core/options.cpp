@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -100,7 +101,7 @@ Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
     if (given("--density")) {
       throw InputError("--samples sets the counts exactly; leave out --density");
     }
-    const auto [theta, phi] = parse_dimensions(raw.samples, "--samples");
+    const auto [theta, phi] = parse_dimensions(raw.samples, "--samples", "400x136");
     require_range(theta, 4, kMaxSamplesPerCircle, "--samples", raw.samples);
     require_range(phi, 4, kMaxSamplesPerCircle, "--samples", raw.samples);
     const SampleCounts counts{theta, phi};
@@ -147,7 +148,7 @@ Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
       throw InputError(
           "--size only applies to --dump and --benchmark (a terminal has its own size)");
     }
-    const auto [width, height] = parse_dimensions(raw.size, "--size");
+    const auto [width, height] = parse_dimensions(raw.size, "--size", "80x24");
     require_range(width, 1, kMaxFrameSide, "--size", raw.size);
     require_range(height, 1, kMaxFrameSide, "--size", raw.size);
     options.width = width;
@@ -164,6 +165,47 @@ Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
     require_range(*options.benchmark_frames, 1, kMaxBenchmarkFrames, "--benchmark", raw.benchmark);
   }
   return options;
+}
+
+// Edits (insert, delete, replace) between two short strings.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) {
+    row[j] = j;
+  }
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// What to say about an argument CLI11 did not take: an unknown option (and the nearest known
+// one), or a stray value, most often the second part of a list written with spaces.
+std::string unexpected_argument(const std::string& argument, const CLI::App& app) {
+  if (argument.rfind('-', 0) != 0) {
+    return "unexpected argument '" + argument +
+           "'; each option takes one value, and lists take commas, like --rates 1,0.5,0";
+  }
+  const std::string name = argument.substr(0, argument.find('='));
+  std::string nearest;
+  std::size_t best = 3;  // suggest only close matches
+  for (const CLI::Option* option : app.get_options()) {
+    for (const std::string& known : option->get_lnames()) {
+      const std::size_t distance = edit_distance(name, "--" + known);
+      if (distance < best) {
+        best = distance;
+        nearest = "--" + known;
+      }
+    }
+  }
+  return "unknown option '" + name + "'" + (nearest.empty() ? "" : "; did you mean " + nearest + "?") +
+         " (donut-tui --help lists them)";
 }
 
 }  // namespace
@@ -212,10 +254,14 @@ std::vector<double> parse_numbers(std::string_view text, std::size_t count,
   return values;
 }
 
-std::pair<int, int> parse_dimensions(std::string_view text, const std::string& option) {
-  const auto parts = split(text, 'x');
+std::pair<int, int> parse_dimensions(std::string_view text, const std::string& option,
+                                     std::string_view example) {
+  std::string lower(text);
+  std::replace(lower.begin(), lower.end(), 'X', 'x');
+  const auto parts = split(lower, 'x');
   if (parts.size() != 2) {
-    throw InputError(option + " expects two whole numbers like 80x24, got " + quoted(text));
+    throw InputError(option + " expects two whole numbers like " + std::string(example) +
+                     ", got " + quoted(text));
   }
   return {parse_integer(parts[0], option), parse_integer(parts[1], option)};
 }
@@ -224,44 +270,44 @@ std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::strin
   CLI::App app{"donut-tui: a lit, spinning ASCII torus you steer from the keyboard.", "donut-tui"};
   app.set_version_flag("--version", std::string("donut-tui ") + std::string(kVersion));
   app.footer(footer());
-  app.get_formatter()->column_width(28);
+  app.get_formatter()->column_width(23);
+  // Unknown arguments are answered below, with a suggestion; a repeated option takes the last.
+  app.allow_extras();
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 
   Options options;
   RawOptions raw;
   bool no_status_line = false;
-  app.add_option("--rates", raw.rates, "rotation rates about x,y,z in rad/s [1.2,0.35,0.6]")
+  app.add_option("--rates", raw.rates, "rad/s about x,y,z, each -10 to 10 [1.2,0.35,0.6]")
       ->type_name("A,B,G");
   app.add_option("--angles", raw.angles, "start angles about x,y,z in radians [0,0,0]")
       ->type_name("A,B,G");
-  app.add_option("--radius", raw.radius, "major radius R, tube radius 1 [2], 1 to 10")
+  app.add_option("--radius", raw.radius, "major radius, 1 to 10; the tube's is 1 [2]")
       ->type_name("R");
-  app.add_option("--density", raw.density, "sampling density, times automatic [1], 0.01 to 8")
+  app.add_option("--density", raw.density, "sampling density times automatic, 0.01 to 8 [1]")
       ->type_name("D");
-  app.add_option("--samples", raw.samples, "exact theta x phi sample counts, e.g. 90x315")
+  app.add_option("--samples", raw.samples, "exact samples: ring x tube, each 4 to 100000")
       ->type_name("TxP");
-  app.add_option("--ramp", options.ramp,
-                 "luminance ramp: a name from --list-ramps or a file [classic]")
+  app.add_option("--ramp", options.ramp, "a ramp from --list-ramps, or a ramp file [classic]")
       ->type_name("NAME|PATH");
   app.add_flag("--list-ramps", options.list_ramps, "list the ramps and exit");
-  app.add_option("--fps", raw.fps, "frames per second [30], 1 to 240")->type_name("N");
-  app.add_option("--cell-aspect", raw.cell_aspect, "terminal cell height / width [2], 0.25 to 4")
-      ->type_name("H/W");
-  app.add_option("--light", raw.light,
-                 "direction towards the light, x right, y up, z away "
-                 "from you [0,0,-1]")
+  app.add_option("--fps", raw.fps, "frames per second, 1 to 240 [30]")->type_name("N");
+  app.add_option("--cell-aspect", raw.cell_aspect, "cell height / width, 0.25 to 4 [2]")
+      ->type_name("RATIO");
+  app.add_option("--light", raw.light, "towards the light: x right, y up, z away [0,0,-1]")
       ->type_name("X,Y,Z");
   app.add_option("--projection", raw.projection, "perspective or orthographic [perspective]")
       ->type_name("KIND");
   app.add_flag("--no-hud", no_status_line, "start without the status line");
   app.add_flag("--paused", options.start.paused, "start paused");
-  app.add_flag("--dump", options.dump, "print one frame as plain text instead of running");
-  app.add_option("--frames", raw.frames, "with --dump: print frame N-1 of N [1]")->type_name("N");
+  app.add_flag("--dump", options.dump, "print a frame as text instead of running");
+  app.add_option("--frames", raw.frames, "with --dump: print the Nth frame, 1 to 10000000 [1]")
+      ->type_name("N");
   app.add_option("--size", raw.size, "with --dump or --benchmark: frame size [80x24]")
       ->type_name("WxH");
-  app.add_option("--benchmark", raw.benchmark, "render N frames headless and print the speed")
+  app.add_option("--benchmark", raw.benchmark, "time N frames headless, 1 to 1000000")
       ->type_name("N");
-  app.add_option("--frame-log", options.frame_log,
-                 "write the time of every frame drawn to FILE, one per line, in seconds")
+  app.add_option("--frame-log", options.frame_log, "write when each frame was drawn, in seconds")
       ->type_name("FILE");
 
   std::vector<const char*> argv;
@@ -269,6 +315,9 @@ std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::strin
   for (const std::string& arg : args) {
     argv.push_back(arg.c_str());
   }
+  const auto refuse = [](const std::string& message) {
+    return EarlyExit{kExitUsage, "", "donut-tui: " + printable(message) + "\n"};
+  };
   try {
     app.parse(static_cast<int>(argv.size()), argv.data());
   } catch (const CLI::CallForHelp&) {
@@ -276,14 +325,16 @@ std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::strin
   } catch (const CLI::CallForVersion& version_request) {
     return EarlyExit{0, std::string(version_request.what()) + "\n", ""};
   } catch (const CLI::ParseError& error) {
-    return EarlyExit{kExitUsage, "",
-                     "donut-tui: " + printable(error.what()) + "; see donut-tui --help\n"};
+    return refuse(std::string(error.what()) + "; see donut-tui --help");
+  }
+  if (!app.remaining().empty()) {
+    return refuse(unexpected_argument(app.remaining().front(), app));
   }
   try {
     options.status_line = !no_status_line;
     return validated(raw, options, app);
   } catch (const InputError& error) {
-    return EarlyExit{kExitUsage, "", "donut-tui: " + printable(error.what()) + "\n"};
+    return refuse(error.what());
   }
 }
 

@@ -71,7 +71,6 @@ OPTIONS = [
     (["--samples", "100001x4"], "--samples"),
     (["--samples", "90x"], "--samples"),
     (["--samples", "x90"], "--samples"),
-    (["--samples", "90X90"], "--samples"),
     (["--samples", "90.5x90"], "--samples"),
     (["--samples", "90x90x90"], "--samples"),
     (["--samples", "nanxnan"], "--samples"),
@@ -136,7 +135,6 @@ OPTIONS = [
     (["--bogus"], "--bogus"),
     (["-x"], "-x"),
     (["stray"], "stray"),
-    (["--radius", "2", "--radius", "3"], "--radius"),
     (["--paused=maybe"], "--paused"),
 ]
 

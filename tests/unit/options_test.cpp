@@ -193,8 +193,9 @@ TEST(ValueParsers, AreStrict) {
   EXPECT_EQ(parse_integer("42", "--x"), 42);
   EXPECT_THROW(parse_integer("+", "--x"), InputError);
   EXPECT_EQ(parse_numbers("1,2,3", 3, "--x"), (std::vector<double>{1, 2, 3}));
-  EXPECT_EQ(parse_dimensions("80x24", "--x"), std::make_pair(80, 24));
-  EXPECT_THROW(parse_dimensions("80x24x1", "--x"), InputError);
+  EXPECT_EQ(parse_dimensions("80x24", "--x", "1x2"), std::make_pair(80, 24));
+  EXPECT_EQ(parse_dimensions("80X24", "--x", "1x2"), std::make_pair(80, 24));
+  EXPECT_THROW(parse_dimensions("80x24x1", "--x", "1x2"), InputError);
 }
 
 }  // namespace
@@ -227,6 +228,31 @@ TEST(Options, EchoedValuesCannotBreakTheLine) {
 TEST(Options, RangesReadAsWholeNumbers) {
   const auto early = std::get<EarlyExit>(parse({"--dump", "--frames", "0"}));
   EXPECT_NE(early.err.find("use 1 to 10000000"), std::string::npos) << early.err;
+}
+
+}  // namespace
+}  // namespace donut
+
+namespace donut {
+namespace {
+
+TEST(Options, AMistypedOptionGetsASuggestion) {
+  const auto early = std::get<EarlyExit>(parse({"--rate", "1,2,3"}));
+  EXPECT_NE(early.err.find("unknown option '--rate'; did you mean --rates?"), std::string::npos)
+      << early.err;
+  const auto far = std::get<EarlyExit>(parse({"--frobnicate"}));
+  EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << far.err;
+}
+
+TEST(Options, AListWrittenWithSpacesIsExplained) {
+  const auto early = std::get<EarlyExit>(parse({"--rates", "1", "2", "3"}));
+  EXPECT_NE(early.err.find("unexpected argument '2'"), std::string::npos) << early.err;
+  EXPECT_NE(early.err.find("lists take commas"), std::string::npos) << early.err;
+}
+
+TEST(Options, ARepeatedOptionTakesTheLastValue) {
+  EXPECT_EQ(parse_ok({"--radius", "2", "--radius", "3"}).start.major_radius, 3.0);
+  EXPECT_EQ(parse_ok({"--samples", "90X315"}).start.samples, (SampleCounts{90, 315}));
 }
 
 }  // namespace
