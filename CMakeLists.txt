@@ -49,6 +49,7 @@ add_library(donut_core STATIC
   src/core/frame_renderer.cpp
   src/core/headless.cpp
   src/core/keys.cpp
+  src/core/lighting.cpp
   src/core/model.cpp
   src/core/options.cpp
   src/core/printable.cpp

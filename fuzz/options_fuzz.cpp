@@ -47,9 +47,8 @@ void check_options(const donut::Options& options) {
   }
   DONUT_FUZZ_CHECK(options.fps >= donut::kMinFps && options.fps <= donut::kMaxFps);
   DONUT_FUZZ_CHECK(within(options.cell_aspect, donut::kMinCellAspect, donut::kMaxCellAspect));
-  const double light = std::sqrt(options.toward_light.x * options.toward_light.x +
-                                 options.toward_light.y * options.toward_light.y +
-                                 options.toward_light.z * options.toward_light.z);
+  const donut::Vec3d& toward = options.start.toward_light;
+  const double light = std::sqrt(toward.x * toward.x + toward.y * toward.y + toward.z * toward.z);
   DONUT_FUZZ_CHECK(std::isfinite(light) && std::abs(light - 1.0) < 1e-9);
   DONUT_FUZZ_CHECK(options.frames >= 1 && options.frames <= donut::kMaxFrames);
   DONUT_FUZZ_CHECK(options.frames == 1 || options.dump);

@@ -114,7 +114,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   donut::Model model(start, {std::min(options->width, 80), std::min(options->height, 40),
                              options->cell_aspect},
                      options->fps);
-  donut::FrameRenderer renderer(options->toward_light);
+  donut::FrameRenderer renderer;
   donut::ViewState view;
   static const std::vector<donut::KeyCode> keys = all_keys();
 

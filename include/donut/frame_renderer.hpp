@@ -12,8 +12,6 @@ namespace donut {
 // model -> raster (transform, depth test, lighting) -> text frame (glyphs).
 class FrameRenderer {
  public:
-  explicit FrameRenderer(Vec3d toward_light = kLightFromViewer) : toward_light_(toward_light) {}
-
   const Raster& rasterize(const Model& model);
   const TextFrame& render(const Model& model, const LuminanceRamp& ramp);
 
@@ -21,7 +19,6 @@ class FrameRenderer {
   const TextFrame& frame() const { return frame_; }
 
  private:
-  Vec3d toward_light_;
   Rasterizer rasterizer_;
   Raster raster_;
   TextFrame frame_;

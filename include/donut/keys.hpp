@@ -43,6 +43,7 @@ enum class Action {
   NextRamp,
   PreviousRamp,
   ToggleProjection,
+  NextLight,
   NudgeUp,
   NudgeDown,
   NudgeLeft,

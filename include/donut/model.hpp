@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "donut/angles.hpp"
+#include "donut/lighting.hpp"
 #include "donut/projection.hpp"
 #include "donut/torus.hpp"
 
@@ -31,6 +32,8 @@ struct DonutState {
   double density = 1.0;                 // linear sampling density, times the base counts
   std::optional<SampleCounts> samples;  // base counts; automatic from the viewport when empty
   Projection projection = Projection::Perspective;
+  Vec3d toward_light = kLightFromViewer;  // unit vector from the surface towards the light
+  int light = 0;  // index into light_presets(), or -1 for a direction from --light
   std::size_t ramp = 0;  // index into the ramp library
   bool paused = false;
 };
@@ -55,6 +58,7 @@ class Model {
   void change_major_radius(double delta);
   void scale_density(double factor);
   void toggle_projection();
+  void next_light();
   void cycle_ramp(int delta, std::size_t ramp_count);
   void set_viewport(RasterGeometry viewport);
 

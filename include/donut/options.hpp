@@ -26,7 +26,6 @@ struct Options {
   std::string ramp = "classic";  // a name from the library or a file path
   int fps = kDefaultFps;
   double cell_aspect = 2.0;
-  Vec3d toward_light = kLightFromViewer;  // normalised
   bool status_line = true;
   bool list_ramps = false;
   bool dump = false;

@@ -4,15 +4,13 @@
 #include <vector>
 
 #include "donut/angles.hpp"
+#include "donut/lighting.hpp"
 #include "donut/projection.hpp"
 #include "donut/raster.hpp"
 #include "donut/torus.hpp"
 #include "donut/vec3.hpp"
 
 namespace donut {
-
-// The seed's light: from the viewer, so Ill = z - nz (section 5).
-inline constexpr Vec3d kLightFromViewer{0.0, 0.0, -1.0};
 
 struct Scene {
   ScreenMapping mapping;

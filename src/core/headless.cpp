@@ -38,14 +38,14 @@ void run_dump(const Options& options, const RampLibrary& ramps, std::ostream& ou
   for (int frame = 1; frame < options.frames; ++frame) {
     model.advance(1.0 / options.fps);
   }
-  FrameRenderer renderer(options.toward_light);
+  FrameRenderer renderer;
   out << renderer.render(model, ramps[model.state().ramp]).to_string();
 }
 
 void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostream& out) {
   using Clock = std::chrono::steady_clock;
   Model model = headless_model(options);
-  FrameRenderer renderer(options.toward_light);
+  FrameRenderer renderer;
   const LuminanceRamp& ramp = ramps[model.state().ramp];
   const int frames = options.benchmark_frames.value_or(1);
   // Frame times in microsecond buckets (the last takes anything slower): memory stays the same

@@ -75,6 +75,12 @@ void Model::toggle_projection() {
   refit();
 }
 
+void Model::next_light() {
+  const auto& presets = light_presets();
+  state_.light = (state_.light + 1) % static_cast<int>(presets.size());
+  state_.toward_light = presets[static_cast<std::size_t>(state_.light)].toward;
+}
+
 void Model::cycle_ramp(int delta, std::size_t ramp_count) {
   if (ramp_count == 0) {
     return;

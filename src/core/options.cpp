@@ -127,7 +127,8 @@ Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
     if (!(norm > 1e-9) || !std::isfinite(norm)) {
       throw InputError("--light " + raw.light + " has no direction; give a non-zero X,Y,Z");
     }
-    options.toward_light = (1.0 / norm) * direction;
+    start.toward_light = (1.0 / norm) * direction;
+    start.light = -1;
   }
   if (given("--projection")) {
     start.projection = parse_projection(raw.projection);

@@ -163,7 +163,6 @@ class InteractiveLoop {
         ramps_(ramps),
         terminal_(terminal),
         model_(options.start, viewport_for(terminal.size(), options.cell_aspect), options.fps),
-        renderer_(options.toward_light),
         period_(std::chrono::duration_cast<Clock::duration>(
             std::chrono::duration<double>(1.0 / options.fps))),
         frame_rate_(period_) {

@@ -98,6 +98,7 @@ bool has_effect(Action action) {
     case Action::NextRamp: return b.ramp == 2;
     case Action::PreviousRamp: return b.ramp == 0;
     case Action::ToggleProjection: return b.projection != a.projection;
+    case Action::NextLight: return b.light == 1 && b.toward_light != a.toward_light;
     case Action::NudgeUp: return b.angles.alpha > a.angles.alpha;
     case Action::NudgeDown: return b.angles.alpha < a.angles.alpha;
     case Action::NudgeLeft: return b.angles.beta > a.angles.beta;

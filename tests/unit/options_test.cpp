@@ -38,7 +38,8 @@ TEST(Options, Defaults) {
   EXPECT_EQ(options.ramp, "classic");
   EXPECT_EQ(options.fps, 30);
   EXPECT_EQ(options.cell_aspect, 2.0);
-  EXPECT_EQ(options.toward_light, kLightFromViewer);
+  EXPECT_EQ(options.start.toward_light, kLightFromViewer);
+  EXPECT_EQ(options.start.light, 0);
   EXPECT_TRUE(options.status_line);
   EXPECT_FALSE(options.dump);
   EXPECT_EQ(options.frames, 1);
@@ -77,8 +78,9 @@ TEST(Options, EveryOptionIsRead) {
   EXPECT_EQ(options.ramp, "smooth");
   EXPECT_EQ(options.fps, 60);
   EXPECT_EQ(options.cell_aspect, 2.2);
-  EXPECT_NEAR(options.toward_light.y, 0.6, 1e-15);
-  EXPECT_NEAR(options.toward_light.z, -0.8, 1e-15);
+  EXPECT_NEAR(options.start.toward_light.y, 0.6, 1e-15);
+  EXPECT_NEAR(options.start.toward_light.z, -0.8, 1e-15);
+  EXPECT_EQ(options.start.light, -1);
   EXPECT_EQ(options.start.projection, Projection::Orthographic);
   EXPECT_FALSE(options.status_line);
   EXPECT_TRUE(options.start.paused);

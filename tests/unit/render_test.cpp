@@ -436,3 +436,62 @@ TEST(FrontFacingRuns, HoldEverySampleTheFloatTestKeepsAndLittleElse) {
 
 }  // namespace
 }  // namespace donut
+
+namespace donut {
+namespace {
+
+// The brightest covered pixel among those `at(i)` gives for i in [0, count), as its index i.
+template <typename At>
+int brightest(const Raster& raster, int count, At at) {
+  int best = -1;
+  float light = -2.0F;
+  for (int i = 0; i < count; ++i) {
+    const auto [x, y] = at(i);
+    if (raster.covered(x, y) && raster.illumination(x, y) > light) {
+      light = raster.illumination(x, y);
+      best = i;
+    }
+  }
+  return best;
+}
+
+TEST(Render, ScreenXIsRightAndYIsUpAndTheHighlightFollowsTheLight) {
+  // Face-on, lit from the front, each arm of the ring is brightest along its middle. Light from
+  // above moves the highlight of both the upper and the lower arm up the screen (to smaller
+  // rows); light from the right moves the highlight of both side arms right.
+  const RasterGeometry geometry{160, 80, 2.0};
+  const int cx = geometry.width / 2;
+  const int cy = geometry.height / 2;
+  const auto column = [&](int offset) {
+    return [=](int i) { return std::pair{cx, offset + i}; };
+  };
+  const auto row = [&](int offset) {
+    return [=](int i) { return std::pair{offset + i, cy}; };
+  };
+  for (Projection projection : {Projection::Orthographic, Projection::Perspective}) {
+    const Raster front = draw(2.0, projection, geometry, {}).raster;
+    const Raster above = draw(2.0, projection, geometry, {}, normalized(Vec3d{0, 1, -1})).raster;
+    const Raster right = draw(2.0, projection, geometry, {}, normalized(Vec3d{1, 0, -1})).raster;
+    for (int start : {0, cy}) {  // upper arm, lower arm
+      EXPECT_LT(brightest(above, cy, column(start)), brightest(front, cy, column(start)) - 1);
+    }
+    for (int start : {0, cx}) {  // left arm, right arm
+      EXPECT_GT(brightest(right, cx, row(start)), brightest(front, cx, row(start)) + 1);
+    }
+  }
+  // A quarter turn about x stands the ring on its edge for the viewer: a band wider than tall.
+  const Bounds band =
+      covered_bounds(draw(2.0, Projection::Orthographic, geometry, {kPi / 2, 0, 0}).raster);
+  EXPECT_GT(band.right - band.left, 2 * 2 * (band.bottom - band.top));
+}
+
+TEST(Lighting, PresetsAreUnitAndTheFirstIsTheSeeds) {
+  ASSERT_GE(light_presets().size(), 4U);
+  EXPECT_EQ(light_presets().front().toward, kLightFromViewer);
+  for (const LightPreset& preset : light_presets()) {
+    EXPECT_NEAR(length(preset.toward), 1.0, 1e-12) << preset.name;
+  }
+}
+
+}  // namespace
+}  // namespace donut
