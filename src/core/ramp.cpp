@@ -79,6 +79,43 @@ std::string_view trimmed(std::string_view text) {
   return text.substr(first, last - first + 1);
 }
 
+// The code point of one UTF-8 encoded character (already checked by split_code_points).
+char32_t code_point(std::string_view glyph) {
+  const auto lead = static_cast<unsigned char>(glyph[0]);
+  if (glyph.size() == 1) {
+    return lead;
+  }
+  char32_t code = lead & (0xFFU >> (glyph.size() + 1));
+  for (std::size_t k = 1; k < glyph.size(); ++k) {
+    code = (code << 6U) | (static_cast<unsigned char>(glyph[k]) & 0x3FU);
+  }
+  return code;
+}
+
+// Unicode's double-width (East Asian wide and fullwidth, emoji) and zero-width (combining marks,
+// format characters) blocks: a ramp glyph must take exactly one terminal cell.
+bool one_cell_wide(char32_t code) {
+  struct Range {
+    char32_t first, last;
+  };
+  static constexpr Range kNotOneCell[] = {
+      {0x0300, 0x036F},   {0x0483, 0x0489},   {0x0591, 0x05BD},   {0x0610, 0x061A},
+      {0x064B, 0x065F},   {0x1100, 0x115F},   {0x1AB0, 0x1AFF},   {0x1DC0, 0x1DFF},
+      {0x200B, 0x200F},   {0x2028, 0x202E},   {0x2060, 0x206F},   {0x20D0, 0x20FF},
+      {0x2E80, 0x303E},   {0x3041, 0x33FF},   {0x3400, 0x4DBF},   {0x4E00, 0x9FFF},
+      {0xA000, 0xA4CF},   {0xAC00, 0xD7A3},   {0xF900, 0xFAFF},   {0xFE00, 0xFE0F},
+      {0xFE20, 0xFE2F},   {0xFE30, 0xFE4F},   {0xFEFF, 0xFEFF},   {0xFF00, 0xFF60},
+      {0xFFE0, 0xFFE6},   {0x1F300, 0x1F64F}, {0x1F900, 0x1F9FF}, {0x20000, 0x3FFFD},
+      {0xE0000, 0xE0FFF},
+  };
+  for (const Range& range : kNotOneCell) {
+    if (code >= range.first && code <= range.last) {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool valid_name(std::string_view name) {
   return !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
@@ -127,6 +164,8 @@ LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
   std::string name = default_name;
   std::optional<std::vector<std::string>> glyphs;
   std::size_t line_number = 0;
+  std::size_t name_line = 0;
+  std::size_t glyphs_line = 0;
   while (!text.empty()) {
     ++line_number;
     const auto end = text.find('\n');
@@ -161,18 +200,35 @@ LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
     }
     const std::string_view key = trimmed(content.substr(0, equals));
     const std::string_view value = trimmed(content.substr(equals + 1));
+    const auto once = [&at, &key, line_number](std::size_t& seen) {
+      if (seen != 0) {
+        throw InputError(at + "'" + std::string(key) + "' is given twice (first on line " +
+                         std::to_string(seen) + "); keep one");
+      }
+      seen = line_number;
+    };
     if (key == "name") {
+      once(name_line);
       if (!valid_name(value)) {
         throw InputError(at + "name '" + std::string(value) +
                          "' must be 1 to 64 of a-z, 0-9, '-' and '_'");
       }
       name = value;
     } else if (key == "glyphs") {
+      once(glyphs_line);
       std::vector<std::string> list;
       split_code_points(value, list);
       if (std::any_of(list.begin(), list.end(),
                       [](const std::string& glyph) { return glyph == " " || glyph == "\t"; })) {
-        throw InputError(at + "glyphs must not include spaces (blank is the background)");
+        throw InputError(at + "glyphs must not include spaces or tabs (blank is the background; "
+                              "a comment must start its own line)");
+      }
+      for (const std::string& glyph : list) {
+        if (!one_cell_wide(code_point(glyph))) {
+          throw InputError(at + "glyph '" + glyph +
+                           "' does not take exactly one terminal cell; use single-width "
+                           "characters");
+        }
       }
       if (list.size() < 2 || list.size() > kMaxRampGlyphs) {
         throw InputError(at + "a ramp needs 2 to " + std::to_string(kMaxRampGlyphs) +

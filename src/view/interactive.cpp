@@ -42,8 +42,8 @@ void require_displayable(const LuminanceRamp& ramp) {
   }
   if (!locale_is_utf8()) {
     throw InputError("ramp '" + ramp.name() +
-                     "' has non-ASCII glyphs, which need a UTF-8 "
-                     "locale; set LANG=C.UTF-8 or choose another ramp");
+                     "' has non-ASCII glyphs, which need a UTF-8 locale (for example "
+                     "LC_ALL=C.UTF-8), or choose another ramp");
   }
   for (const std::string& glyph : ramp.glyphs()) {
     wchar_t wide = 0;

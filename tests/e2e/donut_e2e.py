@@ -6,364 +6,45 @@ Usage: donut_e2e.py BINARY SCENARIO     run one scenario (exit 0 = pass, 1 = fai
        donut_e2e.py BINARY list         print the scenario names
 
 Only the Python standard library, pexpect and pyte (Debian's python3-pexpect, python3-pyte).
-Every tmux command goes to a private server (-L <unique socket>, -f /dev/null, its own
-TMUX_TMPDIR) that is killed when the scenario ends, so scenarios can run in parallel and never
-touch a user's tmux. Screens are polled with a deadline rather than read after fixed sleeps; the
-only fixed waits are the ones a property needs ("stays still for 0.5 s").
+The tmux servers, screens, waits and processes come from the harness both test suites share,
+tests/harness/tmux_harness.py: every tmux command goes to a private server (-L <unique
+socket>, -f /dev/null, its own TMUX_TMPDIR) that is killed when the scenario ends, so scenarios
+can run in parallel and never touch a user's tmux. Screens are polled with a deadline rather
+than read after fixed sleeps; the only fixed waits are the ones a property needs ("stays still
+for 0.5 s"). DONUT_E2E_TIMEOUT_SCALE=3 stretches the waits on a very slow or loaded machine;
+DONUT_E2E_SEED=N replays the random sizes of resize_storm; DONUT_E2E_TMUX names the tmux.
 """
 
 import contextlib
 import os
 import random
-import re
-import select
-import shutil
 import signal
-import subprocess
 import sys
-import tempfile
 import time
-import traceback
 
-CLASSIC_GLYPHS = set(".,-~:;=!*#$@")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "harness"))
+import tmux_harness as harness  # noqa: E402
+from tmux_harness import (CLASSIC_GLYPHS, STATUS_START, Screen, TestFailure,  # noqa: E402
+                          alive, bounding_rows, check, cpu_ticks, message_problems,
+                          nonblank_cells, parse_status, process_state, read_file, run_cases,
+                          session_of, stat_fields, wait_gone)
+
 BINARY = None  # set in main()
-# Stretches every wait for a screen or a process (not the fixed "stays still" intervals), for a
-# very slow or loaded machine: DONUT_E2E_TIMEOUT_SCALE=3.
-SCALE = float(os.environ.get("DONUT_E2E_TIMEOUT_SCALE", "1"))
-TMUX = os.environ.get("DONUT_E2E_TMUX", "tmux")  # CTest passes the tmux it found
+# The e2e suite's settings: DONUT_E2E_TIMEOUT_SCALE stretches every wait for a screen or a
+# process (not the fixed "stays still" intervals); every donut must span 3/4 of the rows unless
+# a check says otherwise.
+SUITE = harness.Suite("e2e", scale_variable="DONUT_E2E_TIMEOUT_SCALE",
+                      tmux_variable="DONUT_E2E_TMUX", seed_variable="DONUT_E2E_SEED",
+                      command_timeout=10, start_timeout=3.0, min_height=0.75)
+wait_until = SUITE.wait_until
+donut_problems = SUITE.donut_problems
 
 
-class TestFailure(Exception):
-    pass
-
-
-def check(condition, message, screen=None):
-    if not condition:
-        if screen is not None:
-            message += "\n--- screen ---\n" + screen.text() + "\n--------------"
-        raise TestFailure(message)
-
-
-# ---------------------------------------------------------------------------------------------
-# Screens
-
-
-class Screen:
-    """A captured grid: rows padded to the full width."""
-
-    def __init__(self, rows, width):
-        self.width = width
-        self.rows = [row.ljust(width)[:width] for row in rows]
-        self.height = len(self.rows)
-
-    def __eq__(self, other):
-        return isinstance(other, Screen) and self.rows == other.rows
-
-    def __ne__(self, other):
-        return not self == other
-
-    def text(self):
-        return "\n".join("%2d|%s|" % (i, row) for i, row in enumerate(self.rows))
-
-    @property
-    def last_row(self):
-        return self.rows[-1].rstrip() if self.rows else ""
-
-    def picture(self, status_row=True):
-        """The rows the donut may use: all but the last when a status line is expected."""
-        return self.rows[:-1] if status_row else self.rows
-
-    def contains(self, text):
-        return any(text in row for row in self.rows)
-
-
-def nonblank_cells(rows):
-    return [(r, c, ch) for r, row in enumerate(rows) for c, ch in enumerate(row) if ch != " "]
-
-
-def bounding_rows(rows):
-    used = [r for r, row in enumerate(rows) if row.strip()]
-    return (used[0], used[-1]) if used else None
-
-
-def donut_problems(screen, status_row=True, glyphs=CLASSIC_GLYPHS, min_fill=0.10,
-                   min_height=0.75):
-    """What is wrong with the donut picture on `screen`; empty when it looks right.
-
-    The picture is the grid without the status row. It must have at least `min_fill` of its
-    cells non-blank, use only `glyphs`, keep a blank margin (row 0, the first and the last
-    column), and its bounding box must span at least `min_height` of all the rows.
-    """
-    problems = []
-    rows = screen.picture(status_row)
-    cells = nonblank_cells(rows)
-    total = screen.width * screen.height
-    if len(cells) < min_fill * total:
-        problems.append("only %d non-blank cells of %d (want at least %d%%)"
-                        % (len(cells), total, round(min_fill * 100)))
-    strange = sorted({ch for _, _, ch in cells if ch not in glyphs})
-    if strange:
-        problems.append("glyphs outside the ramp %r: %r" % ("".join(sorted(glyphs)),
-                                                             "".join(strange)))
-    if rows and rows[0].strip():
-        problems.append("row 0 is not blank")
-    left = [r for r, row in enumerate(rows) if row[:1].strip()]
-    if left:
-        problems.append("column 0 is not blank in rows %s" % left)
-    right = [r for r, row in enumerate(rows) if row[-1:].strip()]
-    if right:
-        problems.append("the last column is not blank in rows %s" % right)
-    box = bounding_rows(rows)
-    if min_height and box:
-        spanned = box[1] - box[0] + 1
-        if spanned < min_height * screen.height:
-            problems.append("the picture spans rows %d..%d, %d of %d rows (want >= %d%%)"
-                            % (box[0], box[1], spanned, screen.height, round(min_height * 100)))
-    return problems
-
-
-STATUS_START = "x "  # the status line starts with the x (alpha) rate, after PAUSED if paused
-STATUS_RE = re.compile(
-    r"x (?P<alpha>-?\d+\.\d\d) y (?P<beta>-?\d+\.\d\d) z (?P<gamma>-?\d+\.\d\d) rad/s"
-    r"(?:  R (?P<R>\d+\.\d\d))?"
-    r"(?:  (?P<theta>\d+)x(?P<phi>\d+)(?: x(?P<density>\d+\.\d\d))?)?"
-    r"(?:  (?P<projection>persp|ortho))?"
-    r"(?:  ramp (?P<ramp>\S+))?")
-
-
-def parse_status(line):
-    match = STATUS_RE.search(line)
-    if not match:
-        return None
-    fields = match.groupdict()
-    fields["paused"] = line.startswith("PAUSED")
-    return fields
-
-
-# ---------------------------------------------------------------------------------------------
-# Processes
-
-
-def children_of(pid):
-    kids = []
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open("/proc/%s/stat" % entry) as stat:
-                fields = stat.read().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        if int(fields[1]) == pid:
-            kids.append(int(entry))
-    return kids
-
-
-def process_state(pid):
-    """The /proc state letter (R, S, T, Z, ...) or None when the process is gone."""
-    try:
-        with open("/proc/%d/stat" % pid) as stat:
-            return stat.read().rsplit(")", 1)[1].split()[0]
-    except OSError:
-        return None
-
-
-def stat_fields(pid):
-    """/proc/PID/stat after the command: state, ppid, pgrp, session, ...; None when gone."""
-    try:
-        with open("/proc/%d/stat" % pid) as stat:
-            return stat.read().rsplit(")", 1)[1].split()
-    except OSError:
-        return None
-
-
-def session_of(pid):
-    fields = stat_fields(pid)
-    return int(fields[3]) if fields else None
-
-
-def session_members(sid):
-    return [int(entry) for entry in os.listdir("/proc")
-            if entry.isdigit() and session_of(int(entry)) == sid]
-
-
-def cpu_ticks(pid):
-    fields = stat_fields(pid)
-    return int(fields[11]) + int(fields[12]) if fields else 0
-
-
-def command_of(pid):
-    try:
-        with open("/proc/%d/cmdline" % pid, "rb") as cmdline:
-            return cmdline.read().replace(b"\0", b" ").decode(errors="replace").strip()
-    except OSError:
-        return "?"
-
-
-def wait_gone(pids, timeout):
-    """Waits until none of pids is alive (zombies count as gone); returns the survivors."""
-    deadline = time.monotonic() + timeout
-    while True:
-        alive = [pid for pid in pids if process_state(pid) not in (None, "Z")]
-        if not alive or time.monotonic() > deadline:
-            return alive
-        time.sleep(0.05)
-
-
-def is_binary(pid):
-    try:
-        return os.path.samefile("/proc/%d/exe" % pid, BINARY)
-    except OSError:
-        return False
-
-
-def wait_until(predicate, timeout, what, interval=0.05):
-    deadline = time.monotonic() + timeout * SCALE
-    while True:
-        value = predicate()
-        if value:
-            return value
-        if time.monotonic() > deadline:
-            raise TestFailure("timed out after %.1f s waiting for %s" % (timeout, what))
-        time.sleep(interval)
-
-
-def read_file(path):
-    try:
-        with open(path) as handle:
-            return handle.read()
-    except OSError:
-        return None
-
-
-# ---------------------------------------------------------------------------------------------
-# tmux
-
-
-WRAPPER = r'''
-dir=$1; shift
-trap : INT TERM
-echo E2E-MARKER-BEFORE-START
-stty -g > "$dir/before"
-"$@"
-rc=$?
-stty -g > "$dir/after"
-echo "$rc" > "$dir/rc.tmp" && mv "$dir/rc.tmp" "$dir/rc"
-echo E2E-WRAPPER-DONE
-exec sleep 300
-'''
-
-
-class Tmux:
+class Tmux(harness.Tmux):
     """A private tmux server holding one session, "e2e", with one pane."""
 
     def __init__(self, name):
-        self.dir = tempfile.mkdtemp(prefix="donut-e2e-")
-        self.socket = "e2e-%s-%d-%s" % (name, os.getpid(), os.urandom(3).hex())
-        self.env = dict(os.environ, TMUX_TMPDIR=self.dir)
-        self.env.pop("TMUX", None)
-        self.env.pop("TMUX_PANE", None)
-        self.env.setdefault("TERM", "xterm-256color")  # for the tmux client, not the pane
-        self.started = False
-        self.wrapped = False
-        self.sessions = set()  # the pane processes' session ids
-        self.members = set()   # every process seen in those sessions
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        # End donut-tui the ordinary way first: closing the terminal alone does not always end
-        # it (see the hangup scenario). Whatever still outlives the terminal is killed, so no
-        # test leaves a process behind.
-        if self.started:
-            self.remember_members()
-            programs = [pid for pid in self.members if is_binary(pid)]
-            for pid in programs:
-                if process_state(pid) not in (None, "Z"):
-                    os.kill(pid, signal.SIGTERM)
-            wait_gone(programs, 2.0)
-        self.kill_server()
-        survivors = wait_gone(self.members, 1.0)
-        for pid in survivors:
-            if session_of(pid) in self.sessions:
-                os.kill(pid, signal.SIGKILL)
-        if survivors:
-            print("note: %s outlived the terminal; killed with SIGKILL"
-                  % ", ".join("%d (%s)" % (pid, command_of(pid)) for pid in survivors))
-        shutil.rmtree(self.dir, ignore_errors=True)
-        return False
-
-    def kill_server(self):
-        """Closes the terminal: kills the tmux server and with it every pane's pty."""
-        if not self.started:
-            return
-        self.remember_members()
-        subprocess.run([TMUX, "-L", self.socket, "-f", "/dev/null", "kill-server"],
-                       env=self.env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                       timeout=10)
-        self.started = False
-
-    def remember_members(self):
-        """Each pane's process leads a session; remembers everything in those sessions."""
-        panes = self.tmux("list-panes", "-a", "-F", "#{pane_pid}", check_rc=False).split()
-        self.sessions |= {int(pid) for pid in panes if pid.isdigit()}
-        self.members |= {pid for sid in self.sessions for pid in session_members(sid)}
-
-    def tmux(self, *args, check_rc=True):
-        result = subprocess.run([TMUX, "-L", self.socket, "-f", "/dev/null", *args],
-                                env=self.env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                text=True, timeout=10)
-        if check_rc and result.returncode != 0:
-            raise TestFailure("tmux %s failed: %s" % (" ".join(args), result.stderr.strip()))
-        return result.stdout
-
-    def start(self, argv, width, height, env=None):
-        extra = []
-        for key, value in (env or {}).items():
-            extra += ["-e", "%s=%s" % (key, value)]
-        self.tmux("new-session", "-d", "-s", "e2e", "-x", str(width), "-y", str(height),
-                  *extra, *argv, ";", "set-option", "-g", "remain-on-exit", "on")
-        self.started = True
-
-    def start_program(self, args, width=80, height=24):
-        """Runs BINARY args inside the wrapper shell, which records rc and stty modes."""
-        self.start(["bash", "--norc", "--noprofile", "-c", WRAPPER, "wrapper", self.dir,
-                    BINARY, *args], width, height)
-        self.wrapped = True
-
-    # -- looking
-
-    def display(self, fmt):
-        return self.tmux("display-message", "-p", "-t", "e2e", fmt).rstrip("\n")
-
-    def capture(self):
-        # One tmux call for the size and the contents, so they belong together.
-        out = self.tmux("display-message", "-p", "-t", "e2e", "#{pane_width} #{pane_height}",
-                        ";", "capture-pane", "-p", "-t", "e2e")
-        size, _, text = out.partition("\n")
-        width, height = (int(n) for n in size.split())
-        lines = text.split("\n")
-        if lines and lines[-1] == "":
-            lines.pop()
-        lines = (lines + [""] * height)[:height]
-        return Screen(lines, width)
-
-    def wait_screen(self, predicate, timeout, what):
-        """Polls captures until predicate(screen) is true; returns that screen."""
-        deadline = time.monotonic() + timeout * SCALE
-        while True:
-            screen = self.capture()
-            if predicate(screen):
-                return screen
-            if time.monotonic() > deadline:
-                raise TestFailure("timed out after %.1f s waiting for %s\n--- last screen ---\n%s"
-                                  % (timeout, what, screen.text()))
-            time.sleep(0.05)
-
-    def wait_donut(self, timeout=3.0, status_row=True, **kwargs):
-        return self.wait_screen(lambda s: not donut_problems(s, status_row, **kwargs), timeout,
-                                "a donut with a margin")
+        super().__init__(SUITE, name, BINARY)
 
     def wait_status(self, predicate, timeout=2.0, what="a status line"):
         def ok(screen):
@@ -372,77 +53,20 @@ class Tmux:
         screen = self.wait_screen(ok, timeout, what)
         return screen, parse_status(screen.last_row)
 
-    def pane_pid(self):
-        return int(self.display("#{pane_pid}"))
-
-    def program_pid(self, timeout=3.0):
-        """The pid of the donut-tui process in the pane (the pane itself or a child of it)."""
-        def find():
-            top = self.pane_pid()
-            if is_binary(top):
-                return top
-            for kid in children_of(top):
-                if is_binary(kid):
-                    return kid
-            return None
-        return wait_until(find, timeout, "the donut-tui process")
-
-    # -- typing
-
-    def keys(self, *names):
-        """tmux key names: Tab, BTab, Escape, C-c, Up, Enter, ..."""
-        self.tmux("send-keys", "-t", "e2e", *names)
-
-    def type(self, text):
-        self.tmux("send-keys", "-t", "e2e", "-l", text)
-
-    def resize(self, width, height):
-        self.tmux("resize-window", "-t", "e2e", "-x", str(width), "-y", str(height))
-
-    # -- the wrapper's records
-
-    def exit_code(self, timeout=5.0):
-        assert self.wrapped
-        text = wait_until(lambda: read_file(os.path.join(self.dir, "rc")), timeout,
-                          "donut-tui to exit (the wrapper's rc file)")
-        return int(text.strip())
-
-    def has_exited(self):
-        return os.path.exists(os.path.join(self.dir, "rc"))
-
     def check_restored(self, expected_rc, how, wrapper_lines=()):
         """After the program ended: exit code, tty modes, normal screen, visible cursor.
 
         wrapper_lines: other lines the wrapper shell itself may print (bash reports a child
         killed by SIGTERM with "Terminated").
         """
-        rc = self.exit_code()
-        width, height = (int(n) for n in self.display("#{pane_width} #{pane_height}").split())
-        if width < 40 or height < 10:
-            self.resize(80, 24)  # tmux reflows the wrapped lines and pulls them back in view
-        screen = self.wait_screen(lambda s: s.contains("E2E-WRAPPER-DONE"), 3.0,
-                                  "the wrapper to finish")
-        before = read_file(os.path.join(self.dir, "before"))
-        after = read_file(os.path.join(self.dir, "after"))
+        rc, screen, problems = self.exit_problems(expected_rc,
+                                                  may_remain=lambda row: row in wrapper_lines)
         alternate = self.display("#{alternate_on}")
         cursor = self.display("#{cursor_flag}")
-        problems = []
-        if rc != expected_rc:
-            problems.append("exit code %d after %s, want %d" % (rc, how, expected_rc))
-        if before != after:
-            problems.append("tty modes changed: stty -g before %r, after %r"
-                            % ((before or "").strip(), (after or "").strip()))
         if alternate != "0":
             problems.append("still on the alternate screen (alternate_on=%s)" % alternate)
         if cursor != "1":
             problems.append("the cursor is still hidden (cursor_flag=%s)" % cursor)
-        if not screen.contains("E2E-MARKER-BEFORE-START"):
-            problems.append("the wrapper's output from before the program is gone: the normal "
-                            "screen was not given back")
-        leftovers = [r for r, row in enumerate(screen.rows)
-                     if row.strip() and "E2E-" not in row and row.strip() not in wrapper_lines]
-        if leftovers:
-            problems.append("the normal screen has other text in rows %s" % leftovers)
         check(not problems, "after %s:\n  " % how + "\n  ".join(problems), screen)
 
 
@@ -461,10 +85,8 @@ def scenario(name):
 
 
 def list_ramps():
-    """(name, glyphs) pairs from --list-ramps: name, glyphs, source per line."""
-    out = subprocess.run([BINARY, "--list-ramps"], stdout=subprocess.PIPE, text=True,
-                         timeout=10, check=True).stdout
-    return [tuple(line.split()[:2]) for line in out.splitlines() if line.strip()]
+    """(name, glyphs) pairs from --list-ramps."""
+    return SUITE.list_ramps(BINARY)
 
 
 def ramp_names():
@@ -478,7 +100,7 @@ def all_ramp_glyphs():
 @scenario("launch")
 def launch():
     with Tmux("launch") as t:
-        t.start_program([], 80, 24)
+        t.start_wrapped([], 80, 24)
         started = time.monotonic()
         screen = t.wait_donut(timeout=2.0)
         elapsed = time.monotonic() - started
@@ -495,7 +117,7 @@ def launch():
 @scenario("spins")
 def spins():
     with Tmux("spins") as t:
-        t.start_program([], 80, 24)
+        t.start_wrapped([], 80, 24)
         first = t.wait_donut(min_height=0)
         time.sleep(0.3)
         second = t.capture()
@@ -519,7 +141,7 @@ def picture_moves(t, within=2.0):
 @scenario("pause")
 def pause():
     with Tmux("pause") as t:
-        t.start_program([], 80, 24)
+        t.start_wrapped([], 80, 24)
         t.wait_donut(min_height=0)
         t.type(" ")
         t.wait_status(lambda s: s["paused"], what="PAUSED in the status line")
@@ -541,7 +163,7 @@ def pause():
 @scenario("step")
 def step():
     with Tmux("step") as t:
-        t.start_program(["--paused"], 80, 24)
+        t.start_wrapped(["--paused"], 80, 24)
         before = t.wait_donut()
         time.sleep(0.3)
         check(t.capture() == before, "--paused: the picture moves", t.capture())
@@ -587,7 +209,7 @@ def tab_ramps():
     check(len(names) >= 2, "need at least two ramps to test Tab; --list-ramps shows only %s"
           % (names or "none"))
     with Tmux("tab") as t:
-        t.start_program(["--paused"], 100, 30)
+        t.start_wrapped(["--paused"], 100, 30)
         t.wait_donut(glyphs=all_ramp_glyphs())
         tab_cycle(t, names)
 
@@ -600,7 +222,7 @@ def tab_ramp_file():
         with open(path, "w") as ramp:
             ramp.write("name = e2e-letters\nglyphs = abcdefghijkl\n")
         names = ramp_names() + ["e2e-letters"]
-        t.start_program(["--paused", "--ramp", path], 100, 30)
+        t.start_wrapped(["--paused", "--ramp", path], 100, 30)
         letters = set("abcdefghijkl")
         screen = t.wait_donut(glyphs=letters)
         check(parse_status(screen.last_row)["ramp"] == "e2e-letters",
@@ -615,7 +237,7 @@ def tab_ramp_file():
 @scenario("help")
 def help_box():
     with Tmux("help") as t:
-        t.start_program([], 100, 30)
+        t.start_wrapped([], 100, 30)
         t.wait_donut(min_height=0)
         t.type("?")
         screen = t.wait_screen(lambda s: s.contains("donut-tui keys"), 2.0,
@@ -643,7 +265,7 @@ def help_box():
 @scenario("hud")
 def hud():
     with Tmux("hud") as t:
-        t.start_program(["--paused"], 100, 30)
+        t.start_wrapped(["--paused"], 100, 30)
         t.wait_status(lambda s: True, what="the status line")
         t.type("i")
         hidden = t.wait_screen(lambda s: s.last_row == "", 2.0, "'i' to hide the status line")
@@ -652,7 +274,7 @@ def hud():
         t.type("i")
         t.wait_status(lambda s: s["paused"], what="'i' to show the status line again")
     with Tmux("nohud") as t:
-        t.start_program(["--no-hud", "--paused"], 100, 30)
+        t.start_wrapped(["--no-hud", "--paused"], 100, 30)
         screen = t.wait_donut(status_row=False)
         time.sleep(0.3)
         screen = t.capture()
@@ -665,7 +287,7 @@ def hud():
 @scenario("resize")
 def resize():
     with Tmux("resize") as t:
-        t.start_program(["--rates", "0,0,0"], 80, 24)
+        t.start_wrapped(["--rates", "0,0,0"], 80, 24)
         t.wait_donut()
         t.resize(10, 4)
         t.wait_screen(lambda s: s.width == 10 and s.contains("too small"), 2.0,
@@ -680,29 +302,22 @@ def resize():
         t.check_restored(0, "q while 'too small'")
 
 
-def dump(args, width, height):
-    out = subprocess.run([BINARY, "--dump", "--size", "%dx%d" % (width, height), *args],
-                         stdout=subprocess.PIPE, text=True, timeout=10, check=True).stdout
-    return Screen(out.split("\n")[:height], width)
-
-
 @scenario("resize_storm")
 def resize_storm():
-    seed = int(os.environ.get("DONUT_E2E_SEED", random.randrange(1 << 30)))
+    seed = SUITE.seed()
     rng = random.Random(seed)
     sizes = [(rng.randint(1, 250), rng.randint(1, 80)) for _ in range(30)]
     args = ["--rates", "0,0,0"]
     with Tmux("storm") as t:
-        t.start_program(args, 80, 24)
+        t.start_wrapped(args, 80, 24)
         t.wait_donut()
         pid = t.program_pid()
         for width, height in sizes:
             t.resize(width, height)
         t.resize(100, 30)
-        expected = dump(args, 100, 30)
+        expected = SUITE.dump(BINARY, 100, 30, args)
         context = "(seed %d, DONUT_E2E_SEED=%d reproduces; sizes %s)" % (seed, seed, sizes)
-        state = process_state(pid)
-        check(state not in (None, "Z") and not t.has_exited(),
+        check(alive(pid) and not t.has_exited(),
               "donut-tui died in the resize storm %s" % context)
         try:
             screen = t.wait_screen(lambda s: s.width == 100 and s.picture() == expected.picture(),
@@ -713,12 +328,12 @@ def resize_storm():
               % (donut_problems(screen), context), screen)
         check(screen.last_row.startswith(STATUS_START), "no status line after the storm", screen)
         time.sleep(0.2)
-        check(process_state(pid) not in (None, "Z"), "donut-tui died after the storm")
+        check(alive(pid), "donut-tui died after the storm")
 
 
 def quit_test(name, action, expected_rc):
     with Tmux(name) as t:
-        t.start_program([], 80, 24)
+        t.start_wrapped([], 80, 24)
         t.wait_donut(min_height=0)
         check(t.display("#{alternate_on}") == "1", "not on the alternate screen while running")
         if action == "TERM":
@@ -849,7 +464,7 @@ def settled_change(t, before, what, timeout=2.0):
 @scenario("keys")
 def keys():
     with Tmux("keys") as t:
-        t.start_program(["--paused"], 140, 40)
+        t.start_wrapped(["--paused"], 140, 40)
         start_screen, start = t.wait_status(
             lambda s: s["ramp"] and s["projection"] and s["theta"] and s["R"],
             what="the full status line at 140 columns")
@@ -942,57 +557,14 @@ def run_refusing(stdin_tty, stdout_tty, term, what):
         env.pop("TERM", None)
     else:
         env["TERM"] = term
-    master, slave = os.openpty()
-    out_path = tempfile.mktemp(prefix="donut-e2e-out-")
-    try:
-        stdin = slave if stdin_tty else subprocess.DEVNULL
-        stdout = slave if stdout_tty else open(out_path, "wb")
-        try:
-            child = subprocess.Popen([BINARY], stdin=stdin, stdout=stdout,
-                                     stderr=subprocess.PIPE, env=env, start_new_session=True)
-        finally:
-            if not stdout_tty:
-                stdout.close()
-        os.close(slave)
-        slave = None
-        output = b""
-        deadline = time.monotonic() + 5 * SCALE
-        while True:
-            ready, _, _ = select.select([master], [], [], 0.1)
-            if ready:
-                try:
-                    chunk = os.read(master, 65536)
-                except OSError:
-                    chunk = b""
-                if not chunk and child.poll() is not None:
-                    break
-                output += chunk
-            elif child.poll() is not None:
-                break
-            if time.monotonic() > deadline:
-                child.kill()
-                child.wait()
-                raise TestFailure("%s: donut-tui did not exit within 5 s" % what)
-        err = child.stderr.read().decode("utf-8", "replace")
-        child.stderr.close()
-        rc = child.wait()
-        if not stdout_tty:
-            with open(out_path, "rb") as handle:
-                output += handle.read()
-    finally:
-        os.close(master)
-        if slave is not None:
-            os.close(slave)
-        if os.path.exists(out_path):
-            os.unlink(out_path)
+    result = SUITE.run_in_pty([BINARY], env, stdin_tty, stdout_tty, timeout=5.0)
+    if result["timed_out"]:
+        raise TestFailure("%s: donut-tui did not exit within 5 s" % what)
+    rc, err, output = result["rc"], result["err"], result["out"]
     problems = []
     if rc == 0:
         problems.append("exit code 0, want non-zero")
-    lines = err.splitlines()
-    if len(lines) != 1 or not err.endswith("\n"):
-        problems.append("stderr has %d lines, want exactly one: %r" % (len(lines), err))
-    elif not lines[0].startswith("donut-tui: "):
-        problems.append("stderr does not start with 'donut-tui: ': %r" % err)
+    problems += message_problems(err)
     if b"\x1b" in output:
         problems.append("escape bytes on stdout: %r" % output[:200])
     check(not problems, "%s:\n  %s" % (what, "\n  ".join(problems)))
@@ -1038,14 +610,10 @@ class PyteSession:
         return Screen(list(self.screen.display), self.screen.columns)
 
     def wait(self, predicate, timeout, what):
-        deadline = time.monotonic() + timeout * SCALE
-        while True:
+        def grab():
             self.pump(quiet=0.05, limit=0.2)
-            screen = self.grab()
-            if predicate(screen):
-                return screen
-            if time.monotonic() > deadline:
-                raise TestFailure("pyte: timed out waiting for %s\n%s" % (what, screen.text()))
+            return self.grab()
+        return SUITE.wait_for_screen(grab, predicate, timeout, what + " (pyte)", interval=0)
 
     def quit(self):
         self.child.send("q")
@@ -1092,7 +660,7 @@ def pyte_grid():
         second = session.grab()
         check(first == second, "--paused: two screens 0.5 s apart differ\n" + first.text(),
               second)
-        expected = dump(args, 80, 24)
+        expected = SUITE.dump(BINARY, 80, 24, args)
         check(second.picture() == expected.picture(),
               "--paused grid differs from --dump --size 80x24 --paused\n--- dump ---\n"
               + expected.text(), second)
@@ -1107,33 +675,10 @@ def pyte_grid():
 
 def main(argv):
     global BINARY
-    if len(argv) != 3:
-        print(__doc__, file=sys.stderr)
-        return 2
-    BINARY = os.path.abspath(argv[1])
-    if argv[2] == "list":
-        print("\n".join(SCENARIOS))
-        return 0
-    names = list(SCENARIOS) if argv[2] == "all" else [argv[2]]
-    unknown = [n for n in names if n not in SCENARIOS]
-    if unknown:
-        print("unknown scenario %s; known: %s" % (unknown, ", ".join(SCENARIOS)),
-              file=sys.stderr)
-        return 2
-    failed = []
-    for name in names:
-        started = time.monotonic()
-        try:
-            SCENARIOS[name]()
-        except TestFailure as failure:
-            print("FAIL %s (%.1f s): %s" % (name, time.monotonic() - started, failure))
-            failed.append(name)
-        except Exception:
-            print("ERROR %s:\n%s" % (name, traceback.format_exc()))
-            failed.append(name)
-        else:
-            print("PASS %s (%.1f s)" % (name, time.monotonic() - started))
-    return 1 if failed else 0
+    if len(argv) == 3:
+        BINARY = os.path.abspath(argv[1])
+    return run_cases({name: lambda _binary, run=run: run() for name, run in SCENARIOS.items()},
+                     argv, __doc__)
 
 
 if __name__ == "__main__":

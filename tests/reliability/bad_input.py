@@ -254,7 +254,7 @@ def accepted_files(directory):
         ("exactly 64 KiB", make("exact.ramp", b"glyphs = .:o@\n" + b"#" * (64 * 1024 - 15)
                                 + b"\n"), ".:o@"),
         ("256 glyphs", make("max.ramp", ("glyphs = " + "".join(
-            chr(c) for c in range(0x4E00, 0x4E00 + 256)) + "\n").encode()), None),
+            chr(c) for c in range(0x0100, 0x0100 + 256)) + "\n").encode()), None),
         ("two glyphs", make("two.ramp", b"glyphs = .@\n"), ".@"),
         ("UTF-8 glyphs", make("shades.ramp", "glyphs = \u2591\u2592\u2593\u2588\n".encode()),
          "\u2591\u2592\u2593\u2588"),

@@ -16,8 +16,8 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rel_lib import (SCALE, Tmux, TestFailure, alive, check, donut_problems,  # noqa: E402
-                     refusal_problems, run_cases, run_in_pty, wait_until)
+from rel_lib import (SCALE, SUITE, Tmux, TestFailure, check, refusal_problems,  # noqa: E402
+                     run_cases, run_in_pty)
 
 PRINTABLE_ASCII = {chr(c) for c in range(0x20, 0x7F)}
 BOX_DRAWING = {chr(c) for c in range(0x2500, 0x2580)}
@@ -67,9 +67,7 @@ def case_both_not_tty(binary):
 
 
 def ramp_names(binary):
-    out = subprocess.run([binary, "--list-ramps"], stdout=subprocess.PIPE, text=True, timeout=20,
-                         check=True, env=base_env(LC_ALL="C")).stdout
-    return [line.split()[0] for line in out.splitlines() if line.strip()]
+    return [ramp[0] for ramp in SUITE.list_ramps(binary, env=base_env(LC_ALL="C"))]
 
 
 def locale_pictures(binary, locale_prefix, what):

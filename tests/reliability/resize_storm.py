@@ -11,27 +11,16 @@ The donut does not spin (--rates 0,0,0), so the picture at the end must equal
 
 import os
 import random
-import subprocess
 import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rel_lib import (Screen, Tmux, TestFailure, alive, check, donut_problems,  # noqa: E402
-                     run_cases, STATUS_START)
+from rel_lib import (SUITE, STATUS_START, Tmux, TestFailure, alive, check,  # noqa: E402
+                     run_cases, seed)
 
 ARGS = ["--rates", "0,0,0", "--angles", "0.9,0.3,0.4"]
 EXTREMES = [(1, 1), (400, 150), (1, 150), (400, 1), (2, 2), (12, 5), (11, 5), (12, 4), (399, 149)]
 TOO_SMALL_TEXT = set("too small") | set("q quits") | {" "}
-
-
-def seed():
-    return int(os.environ.get("DONUT_REL_SEED", random.randrange(1 << 30)))
-
-
-def dump(binary, width, height, args=ARGS):
-    out = subprocess.run([binary, "--dump", "--size", "%dx%d" % (width, height), *args],
-                         stdout=subprocess.PIPE, text=True, timeout=20, check=True).stdout
-    return Screen(out.split("\n")[:height], width)
 
 
 def too_small_rows(width, height):
@@ -68,7 +57,7 @@ def attribute_problems(t):
 
 
 def wait_picture(t, binary, width, height, context, args=ARGS, timeout=5.0):
-    expected = dump(binary, width, height, args)
+    expected = SUITE.dump(binary, width, height, args)
     status = ("PAUSED  " if "--paused" in args else "") + STATUS_START
     try:
         screen = t.wait_screen(lambda s: (s.width, s.height) == (width, height)
@@ -96,13 +85,7 @@ def storm(binary, name, sizes_for, final_sizes, paced, args=ARGS):
                 t.resize(width, height)
                 time.sleep(rng.choice((0, 0, 0.005, 0.02, 0.05)))
         else:
-            # One tmux command line: the pane changes size as fast as tmux can do it.
-            for start in range(0, len(sizes), 50):
-                commands = []
-                for width, height in sizes[start:start + 50]:
-                    commands += ["resize-window", "-t", "rel", "-x", str(width), "-y",
-                                 str(height), ";"]
-                t.tmux(*commands[:-1])
+            t.resize_burst(sizes)
         check(alive(pid) and not t.has_exited(), "donut-tui died in the storm of %d resizes %s"
               % (len(sizes), context))
         for width, height in final_sizes:
@@ -210,11 +193,8 @@ def case_help_storm(binary):
         t.type("?")
         t.wait_screen(lambda s: s.contains("donut-tui keys"), 3.0, "the help box")
         rng = random.Random(seed())
-        commands = []
-        for width, height in EXTREMES + [(rng.randint(1, 60), rng.randint(1, 30))
-                                         for _ in range(100)]:
-            commands += ["resize-window", "-t", "rel", "-x", str(width), "-y", str(height), ";"]
-        t.tmux(*commands[:-1])
+        t.resize_burst(EXTREMES + [(rng.randint(1, 60), rng.randint(1, 30)) for _ in range(100)],
+                       per_command=None)
         t.resize(120, 40)
         t.wait_screen(lambda s: s.width == 120 and s.contains("donut-tui keys"), 5.0,
                       "the help box at 120x40")

@@ -197,3 +197,33 @@ TEST(Assets, ShippedRampsAreValidAndEnough) {
 
 }  // namespace
 }  // namespace donut
+
+namespace donut {
+namespace {
+
+TEST(Ramp, RefusesGlyphsThatAreNotOneCellWide) {
+  EXPECT_NE(parse_error("glyphs = .\xe6\xbc\xa2#\n").find("glyph '\xe6\xbc\xa2' does not take exactly one"),
+            std::string::npos);                                                    // CJK, wide
+  EXPECT_NE(parse_error("glyphs = .\xcc\x81#\n").find("does not take exactly one"),
+            std::string::npos);                                                    // combining
+  EXPECT_NE(parse_error("glyphs = .\xf0\x9f\x8d\xa9#\n").find("does not take exactly one"),
+            std::string::npos);                                                    // emoji donut
+  EXPECT_EQ(parse_ramp("glyphs = \xc2\xb7\xe2\x96\x91\xe2\x96\x88\n", "ok", "t").size(), 3U);
+}
+
+TEST(Ramp, RefusesAKeyGivenTwice) {
+  EXPECT_NE(parse_error("glyphs = .#\nname = a\nglyphs = .o\n")
+                .find("line 3: 'glyphs' is given twice (first on line 1)"),
+            std::string::npos);
+  EXPECT_NE(parse_error("name = a\nname = b\nglyphs = .o\n").find("'name' is given twice"),
+            std::string::npos);
+}
+
+TEST(Ramp, SaysWhatToDoWithATabOrAnInlineComment) {
+  EXPECT_NE(parse_error("glyphs = .o\t#\n").find("spaces or tabs"), std::string::npos);
+  EXPECT_NE(parse_error("glyphs = .o# # brighter\n").find("comment must start its own line"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace donut

@@ -24,7 +24,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from rel_lib import (Tmux, TestFailure, alive, check, donut_problems, rss_kib,  # noqa: E402
-                     run_cases)
+                     run_cases, seed)
 
 FRAMES = int(os.environ.get("DONUT_SOAK_FRAMES", "1000000"))
 KEYS = int(os.environ.get("DONUT_SOAK_KEYS", "10000"))
@@ -81,9 +81,9 @@ TOGGLE_HELP = {"?", "h", "F1"}
 
 
 def case_interactive(binary):
-    seed = int(os.environ.get("DONUT_REL_SEED", random.randrange(1 << 30)))
-    rng = random.Random(seed)
-    context = "(DONUT_REL_SEED=%d reproduces)" % seed
+    run_seed = seed()
+    rng = random.Random(run_seed)
+    context = "(DONUT_REL_SEED=%d reproduces)" % run_seed
     with Tmux("soak", binary) as t:
         before = t.start_wrapped([], 120, 40)
         t.wait_donut()
@@ -124,7 +124,7 @@ def case_interactive(binary):
               screen)
         print("interactive: %d keys and %d resizes in %.0f s, alive; VmRSS min %d KiB, max %d "
               "KiB; q restored the terminal (seed %d)" % (sent, resizes, seconds, min(rss),
-                                                         max(rss), seed))
+                                                         max(rss), run_seed))
 
 
 CASES = {"headless": case_headless, "interactive": case_interactive}
