@@ -68,11 +68,18 @@ void draw_help_box(int columns, int rows) {
              footer.c_str());
   }
   const int shown = box_height - 2;
+  const int room = box_width - 4;
   for (int i = 0; i < shown; ++i) {
     const bool cut = i == shown - 1 && shown < static_cast<int>(lines.size());
-    const char* text =
-        cut ? "... (a taller terminal shows all)" : lines[static_cast<std::size_t>(i)].c_str();
-    mvaddnstr(top + 1 + i, left + 2, text, box_width - 4);
+    const std::string& line = lines[static_cast<std::size_t>(i)];
+    if (cut) {
+      mvaddnstr(top + 1 + i, left + 2, "... (a larger terminal shows all)", room);
+    } else if (static_cast<int>(line.size()) > room && room > 3) {
+      mvaddnstr(top + 1 + i, left + 2, line.c_str(), room - 3);  // a cut line says so
+      addstr("...");
+    } else {
+      mvaddnstr(top + 1 + i, left + 2, line.c_str(), room);
+    }
   }
 }
 
