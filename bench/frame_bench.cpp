@@ -91,23 +91,14 @@ void count_samples(benchmark::State& state, const Model& model) {
   state.counters["phi"] = model.cloud().counts().phi;
 }
 
-// transform = T per ring, the visible arc, the projection pass (Rasterizer::transform_only).
-void transform_stage(benchmark::State& state, const Setup& setup) {
-  Model model = make_model(setup);
-  Spin spin(model);
-  Rasterizer rasterizer;
-  Raster raster(model.viewport());
-  const Scene scene{model.mapping(), kLightFromViewer};
-  for (auto _ : state) {
-    spin.next();
-    rasterizer.transform_only(model.cloud(), model.angles(), scene, raster);
-    benchmark::ClobberMemory();
-  }
-  count_samples(state, model);
-}
-
+// One pass of the rasterizer per iteration, chosen at compile time so the call is direct:
+// transform = T per ring, the visible arc, the projection pass (Rasterizer::transform_only);
 // rasterize = the same plus the depth test (Rasterizer::draw).
-void rasterize_stage(benchmark::State& state, const Setup& setup) {
+using RasterPass = void (Rasterizer::*)(const PristineCloud&, const EulerAngles&, const Scene&,
+                                        Raster&);
+
+template <RasterPass kPass>
+void raster_stage(benchmark::State& state, const Setup& setup) {
   Model model = make_model(setup);
   Spin spin(model);
   Rasterizer rasterizer;
@@ -115,7 +106,7 @@ void rasterize_stage(benchmark::State& state, const Setup& setup) {
   const Scene scene{model.mapping(), kLightFromViewer};
   for (auto _ : state) {
     spin.next();
-    rasterizer.draw(model.cloud(), model.angles(), scene, raster);
+    (rasterizer.*kPass)(model.cloud(), model.angles(), scene, raster);
     benchmark::ClobberMemory();
   }
   count_samples(state, model);
@@ -270,10 +261,12 @@ double least(const std::vector<double>& times) {
 
 void register_benchmarks() {
   for (const Setup& setup : stage_setups()) {
-    benchmark::RegisterBenchmark(("transform/" + setup.name).c_str(), transform_stage, setup)
+    benchmark::RegisterBenchmark(("transform/" + setup.name).c_str(),
+                                 raster_stage<&Rasterizer::transform_only>, setup)
         ->Unit(benchmark::kMicrosecond)
         ->ComputeStatistics("min", least);
-    benchmark::RegisterBenchmark(("rasterize/" + setup.name).c_str(), rasterize_stage, setup)
+    benchmark::RegisterBenchmark(("rasterize/" + setup.name).c_str(),
+                                 raster_stage<&Rasterizer::draw>, setup)
         ->Unit(benchmark::kMicrosecond)
         ->ComputeStatistics("min", least);
     benchmark::RegisterBenchmark(("glyphs/" + setup.name).c_str(), glyphs_stage, setup)
