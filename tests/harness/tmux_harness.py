@@ -597,8 +597,8 @@ class Tmux:
         Always the exit status and `stty -g`; with flags_before (what start_wrapped returned)
         every pane flag; with contents the normal screen: the wrapper's line from before must
         be back, and nothing else but rows (stripped) for which may_remain is true.
-        A pane made smaller than 40x24 is first made 80x24 again: tmux reflows the wrapped
-        lines and pulls them back in view.
+        A pane narrower than 40 or shorter than 10 rows is first made 80x24 again: tmux
+        reflows the wrapped lines and pulls them back in view.
         """
         rc = self.exit_code(rc_timeout)
         width, height = self.pane_size()
