@@ -31,7 +31,7 @@ const std::vector<KeyCommand>& key_table() {
        "next / previous ramp",
        {{key::kTab, Action::NextRamp}, {key::kBackTab, Action::PreviousRamp}}},
       {"o", "perspective / orthographic projection", {{'o', Action::ToggleProjection}}},
-      {"l", "light: front, above, upper left, right, behind", {{'l', Action::NextLight}}},
+      {"l", "light: front, above, upper-left, right, behind", {{'l', Action::NextLight}}},
       {"arrows",
        "nudge alpha (up, down) or beta (left, right)",
        {{key::kUp, Action::NudgeUp},

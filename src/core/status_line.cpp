@@ -1,5 +1,7 @@
 #include "donut/status_line.hpp"
 
+#include "donut/lighting.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdarg>
@@ -31,29 +33,36 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
   const DonutState& state = model.state();
   const SampleCounts counts = model.cloud().counts();
   const bool lagging = measured_fps > 0.0 && measured_fps < 0.9 * model.fps();
-  std::array<Field, 8> fields;
+  const std::string_view light =
+      state.light < 0 ? std::string_view("custom")
+                      : light_presets()[static_cast<std::size_t>(state.light)].name;
+  // In the order shown; the priority says what stays when the line is short (lower stays).
+  std::array<Field, 9> fields;
   format(fields[0], 0, "%s", state.paused ? "PAUSED" : "");
-  format(fields[1], 1, "x %.2f y %.2f z %.2f rad/s", state.rates.alpha, state.rates.beta,
+  format(fields[1], 1, "x %.2f y %.2f z %.2f", state.rates.alpha, state.rates.beta,
          state.rates.gamma);
   format(fields[2], 2, "R %.2f", state.major_radius);
   if (state.density != 1.0) {
-    format(fields[3], 5, "%dx%d x%.2f", counts.theta, counts.phi, state.density);
+    format(fields[3], 7, "samples %dx%d (density %.2f)", counts.theta, counts.phi, state.density);
   } else {
-    format(fields[3], 5, "%dx%d", counts.theta, counts.phi);
+    format(fields[3], 7, "samples %dx%d", counts.theta, counts.phi);
   }
-  format(fields[4], 6, "%s", state.projection == Projection::Perspective ? "persp" : "ortho");
-  format(fields[5], 4, "ramp %.*s", static_cast<int>(ramp_name.size()), ramp_name.data());
-  if (lagging) {
-    format(fields[6], 3, "%.0f/%d fps", measured_fps, model.fps());
+  format(fields[4], 5, "%s", state.projection == Projection::Perspective ? "persp" : "ortho");
+  format(fields[5], 6, "light %.*s", static_cast<int>(light.size()), light.data());
+  format(fields[6], 4, "ramp %.*s", static_cast<int>(ramp_name.size()), ramp_name.data());
+  if (state.paused) {
+    format(fields[7], 8, "%s", "");
+  } else if (lagging) {
+    format(fields[7], 3, "%.0f/%d fps", measured_fps, model.fps());
   } else {
-    format(fields[6], 7, "%d fps", model.fps());
+    format(fields[7], 8, "%d fps", model.fps());
   }
-  format(fields[7], 3, "%s", "? help");
+  format(fields[8], 3, "%s", "? help");
 
   // Take fields by priority while they fit (two columns between fields), show them in order.
   std::array<bool, fields.size()> shown{};
   int used = -2;
-  for (int priority = 0; priority <= 7; ++priority) {
+  for (int priority = 0; priority <= 8; ++priority) {
     for (std::size_t i = 0; i < fields.size(); ++i) {
       const int cost = fields[i].length + 2;
       if (fields[i].priority == priority && fields[i].length > 0 && used + cost <= width) {

@@ -279,7 +279,7 @@ def hud():
         time.sleep(0.3)
         screen = t.capture()
         check(screen.last_row == "", "--no-hud shows a last row %r" % screen.last_row, screen)
-        check(not screen.contains("rad/s"), "--no-hud shows the status text", screen)
+        check(not screen.contains("? help"), "--no-hud shows the status text", screen)
         t.type("i")
         t.wait_status(lambda s: True, what="'i' to show the status line under --no-hud")
 
@@ -389,7 +389,7 @@ def hangup():
 def suspend():
     def at_prompt(screen):
         text = [row.rstrip() for row in screen.rows if row.strip()]
-        return bool(text) and text[-1] == "e2e$" and not screen.contains("rad/s")
+        return bool(text) and text[-1] == "e2e$" and not screen.contains("? help")
 
     def prompt_back(screen):
         return at_prompt(screen) and screen.contains("Stopped")

@@ -52,10 +52,11 @@ def read_file(path):
 CLASSIC_GLYPHS = set(".,-~:;=!*#$@")
 STATUS_START = "x "  # the status line starts with the x (alpha) rate, after PAUSED if paused
 STATUS_RE = re.compile(
-    r"x (?P<alpha>-?\d+\.\d\d) y (?P<beta>-?\d+\.\d\d) z (?P<gamma>-?\d+\.\d\d) rad/s"
+    r"x (?P<alpha>-?\d+\.\d\d) y (?P<beta>-?\d+\.\d\d) z (?P<gamma>-?\d+\.\d\d)"
     r"(?:  R (?P<R>\d+\.\d\d))?"
-    r"(?:  (?P<theta>\d+)x(?P<phi>\d+)(?: x(?P<density>\d+\.\d\d))?)?"
+    r"(?:  samples (?P<theta>\d+)x(?P<phi>\d+)(?: \(density (?P<density>\d+\.\d\d)\))?)?"
     r"(?:  (?P<projection>persp|ortho))?"
+    r"(?:  light (?P<light>\S+))?"
     r"(?:  ramp (?P<ramp>\S+))?")
 
 
@@ -90,7 +91,7 @@ class Screen:
 
 def parse_status(line):
     """The fields of a status line (alpha, beta, gamma, R, theta, phi, density, projection,
-    ramp, paused), or None when `line` is not one."""
+    light, ramp, paused), or None when `line` is not one."""
     match = STATUS_RE.search(line)
     if not match:
         return None

@@ -97,26 +97,32 @@ TEST(StatusLine, ShowsTheStateAndFitsTheWidth) {
   state.paused = true;
   Model model(state, {120, 30, 2.0});
   const std::string wide = status_line(model, "classic", 200);
-  const std::string counts = std::to_string(model.cloud().counts().theta) + "x" +
+  const std::string counts = "samples " + std::to_string(model.cloud().counts().theta) + "x" +
                              std::to_string(model.cloud().counts().phi);
   for (const std::string& part :
-       {std::string("PAUSED"), std::string("x 1.20 y 0.35 z 0.60 rad/s"), std::string("R 2.00"),
-        counts, std::string("persp"), std::string("ramp classic"), std::string("30 fps"),
-        std::string("? help")}) {
+       {std::string("PAUSED  x 1.20 y 0.35 z 0.60  R 2.00  "), counts, std::string("persp"),
+        std::string("light front"), std::string("ramp classic"), std::string("? help")}) {
     EXPECT_NE(wide.find(part), std::string::npos) << wide;
   }
-  // Everything fits in 80 columns, paused or not (the frame rate gives way when paused).
-  EXPECT_NE(status_line(model, "letters", 80).find("persp"), std::string::npos);
+  EXPECT_EQ(wide.find("fps"), std::string::npos) << "paused: no frame rate";
   model.toggle_pause();
-  EXPECT_NE(status_line(model, "letters", 80).find("30 fps"), std::string::npos);
-  model.toggle_pause();
-  for (int width : {0, 5, 20, 40, 60, 80}) {
-    const std::string narrow = status_line(model, "classic", width);
-    EXPECT_LE(static_cast<int>(narrow.size()), width);
+  EXPECT_NE(status_line(model, "classic", 200).find("  30 fps  "), std::string::npos);
+  // At 80 columns (79 usable) the frame rate and the sample counts give way first.
+  for (bool paused : {false, true}) {
+    if (model.paused() != paused) {
+      model.toggle_pause();
+    }
+    const std::string line = status_line(model, "letters", 79);
+    for (const char* part : {"x 1.20", "R 2.00", "persp", "light front", "ramp letters", "? help"}) {
+      EXPECT_NE(line.find(part), std::string::npos) << line;
+    }
   }
-  EXPECT_NE(status_line(model, "classic", 80).find("PAUSED"), std::string::npos);
-  EXPECT_NE(status_line(model, "classic", 80).find("ramp classic"), std::string::npos);
+  for (int width : {0, 5, 20, 40, 60, 80}) {
+    EXPECT_LE(static_cast<int>(status_line(model, "classic", width).size()), width);
+  }
   EXPECT_NE(status_line(model, "classic", 50).find("? help"), std::string::npos);
+  model.scale_density(1.25);
+  EXPECT_NE(status_line(model, "classic", 200).find(" (density 1.25)"), std::string::npos);
 }
 
 TEST(StatusLine, ShowsTheMeasuredRateOnlyWhenItLags) {
