@@ -74,6 +74,7 @@ class Model {
  private:
   // Refits to the viewport and rebuilds the cloud when R, the density or the viewport changed.
   void refit();
+  double density_limit() const;
 
   DonutState start_;
   DonutState state_;

@@ -18,6 +18,9 @@ inline constexpr int kMaxSamplesPerCircle = 100'000;
 // The fewest samples that cover the torus as `mapping` draws it without holes.
 SampleCounts automatic_sample_counts(double major_radius, const ScreenMapping& mapping);
 
+// The largest density `base` can take within kMaxSamples and kMaxSamplesPerCircle.
+double max_density(SampleCounts base);
+
 // Scales both counts by a linear density, keeping at least a few samples each way and at most
 // kMaxSamples in all.
 SampleCounts scaled_counts(SampleCounts base, double density);

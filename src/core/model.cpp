@@ -7,10 +7,12 @@
 namespace donut {
 namespace {
 
+SampleCounts base_counts(const DonutState& state, const ScreenMapping& mapping) {
+  return state.samples.value_or(automatic_sample_counts(state.major_radius, mapping));
+}
+
 SampleCounts counts_for(const DonutState& state, const ScreenMapping& mapping) {
-  const SampleCounts base =
-      state.samples.value_or(automatic_sample_counts(state.major_radius, mapping));
-  return scaled_counts(base, state.density);
+  return scaled_counts(base_counts(state, mapping), state.density);
 }
 
 }  // namespace
@@ -24,6 +26,7 @@ Model::Model(const DonutState& start, RasterGeometry viewport, int fps)
       cloud_(start.major_radius, counts_for(start, mapping_)) {
   start_.angles = wrapped(start_.angles);
   state_.angles = start_.angles;
+  refit();
 }
 
 void Model::advance(double seconds) {
@@ -69,6 +72,10 @@ void Model::scale_density(double factor) {
   refit();
 }
 
+double Model::density_limit() const {
+  return std::max(kMinDensity, std::min(kMaxDensity, max_density(base_counts(state_, mapping_))));
+}
+
 void Model::toggle_projection() {
   state_.projection = state_.projection == Projection::Perspective ? Projection::Orthographic
                                                                    : Projection::Perspective;
@@ -99,6 +106,8 @@ void Model::set_viewport(RasterGeometry viewport) {
 
 void Model::refit() {
   mapping_ = fit_to_raster(state_.major_radius, state_.projection, viewport_);
+  // The density shown is the density drawn: no more than the sample limit allows here.
+  state_.density = std::min(state_.density, density_limit());
   const SampleCounts counts = counts_for(state_, mapping_);
   if (counts != cloud_.counts() || state_.major_radius != cloud_.major_radius()) {
     cloud_ = PristineCloud(state_.major_radius, counts);

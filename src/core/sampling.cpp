@@ -25,6 +25,13 @@ SampleCounts automatic_sample_counts(double major_radius, const ScreenMapping& m
           circle_samples(kTwoPi * kTubeRadius * pixels_per_unit)};
 }
 
+double max_density(SampleCounts base) {
+  const double total = std::max(1.0, static_cast<double>(base.total()));
+  const double longest = std::max(1, std::max(base.theta, base.phi));
+  return std::min(std::sqrt(static_cast<double>(kMaxSamples) / total),
+                  kMaxSamplesPerCircle / longest);
+}
+
 SampleCounts scaled_counts(SampleCounts base, double density) {
   double theta = std::max(double{kMinSamplesPerCircle}, std::round(base.theta * density));
   double phi = std::max(double{kMinSamplesPerCircle}, std::round(base.phi * density));

@@ -174,3 +174,29 @@ TEST(Model, RampCyclesBothWays) {
 
 }  // namespace
 }  // namespace donut
+
+namespace donut {
+namespace {
+
+TEST(Model, TheDensityShownIsTheDensityDrawn) {
+  // A big terminal at the highest density would pass the sample limit: the density stops where
+  // the limit is, so the status line tells the truth.
+  Model model(DonutState{}, {400, 150, 2.0});
+  const SampleCounts base = model.cloud().counts();
+  for (int i = 0; i < 20; ++i) {
+    model.scale_density(1.25);
+  }
+  const double density = model.state().density;
+  EXPECT_LT(density, kMaxDensity);
+  EXPECT_LE(model.cloud().counts().total(), kMaxSamples);
+  EXPECT_NEAR(model.cloud().counts().theta, base.theta * density, 2.0);  // rounding
+  EXPECT_NEAR(model.cloud().counts().phi, base.phi * density, 2.0);
+
+  DonutState dense;
+  dense.density = kMaxDensity;
+  const Model from_the_start(dense, {400, 150, 2.0});
+  EXPECT_EQ(from_the_start.state().density, density);
+}
+
+}  // namespace
+}  // namespace donut
