@@ -265,12 +265,16 @@ def main():
     report = {"width": width, "height": height, "term": "screen (tmux's default)",
               "full_repaint_bytes": width * height + height + 3}
 
-    def running(terminal):
-        time.sleep(2.0)  # warm-up: first frames, page faults, curses set-up
-        report["quiet_before_running"] = wait_for_quiet(options.quiet_wait)
+    def cpu_window(terminal, label):
+        """The program's CPU over `seconds`, once the rest of the machine is quiet."""
+        report["quiet_before_" + label] = wait_for_quiet(options.quiet_wait)
         window = CpuWindow(terminal.pid)
         time.sleep(seconds)
-        return {"cpu": window.close()}
+        return window.close()
+
+    def running(terminal):
+        time.sleep(2.0)  # warm-up: first frames, page faults, curses set-up
+        return {"cpu": cpu_window(terminal, "running")}
 
     def reference(terminal):
         time.sleep(1.0)
@@ -284,17 +288,11 @@ def main():
         time.sleep(2.0)
         terminal.keys("Space")
         time.sleep(1.0)
-        report["quiet_before_paused"] = wait_for_quiet(options.quiet_wait)
-        window = CpuWindow(terminal.pid)
-        time.sleep(seconds)
-        return {"cpu": window.close()}
+        return {"cpu": cpu_window(terminal, "paused")}
 
     def pacing(terminal):
         time.sleep(0.5)
-        report["quiet_before_pacing"] = wait_for_quiet(options.quiet_wait)
-        window = CpuWindow(terminal.pid)
-        time.sleep(seconds)
-        cpu = window.close()
+        cpu = cpu_window(terminal, "pacing")
         # The window on the program's --frame-log clock.
         return {"cpu": cpu, "window": (cpu["start"] - terminal.started_at,
                                        cpu["end"] - terminal.started_at)}
