@@ -24,6 +24,9 @@ RampLibrary load_ramps(Options& options, const std::filesystem::path& executable
                      "); reinstall donut-tui or run it from its build directory");
   }
   RampLibrary ramps = RampLibrary::load_directory(*directory);
+  if (ramps.size() == 0) {
+    throw InputError("no ramp files in '" + directory->string() + "'; reinstall donut-tui");
+  }
   const std::size_t by_name = ramps.find(options.ramp);
   if (by_name < ramps.size() && !looks_like_path(options.ramp)) {
     options.start.ramp = by_name;
@@ -32,9 +35,6 @@ RampLibrary load_ramps(Options& options, const std::filesystem::path& executable
   } else {
     throw InputError("--ramp '" + options.ramp +
                      "' is neither a ramp name nor a file; --list-ramps shows the names");
-  }
-  if (ramps.size() == 0) {
-    throw InputError("no ramp files in '" + directory->string() + "'; reinstall donut-tui");
   }
   return ramps;
 }
