@@ -52,6 +52,7 @@ add_library(donut_core STATIC
   src/core/lighting.cpp
   src/core/model.cpp
   src/core/options.cpp
+  src/core/palette.cpp
   src/core/printable.cpp
   src/core/projection.cpp
   src/core/ramp.cpp

@@ -9,6 +9,8 @@ object. Standard library only (Debian's /usr/bin/python3).
           the program starts until it exits. A second run that starts paused and quits at once
           (set-up, one frame, tear-down) is subtracted, and the rest divided by the frames the
           program logged beyond its first (--frame-log), so set-up and tear-down do not count.
+          The same with --colour ice (13 colours) with TERM=screen (8 colours) and
+          TERM=screen-256color.
   cpu     utime + stime from /proc/PID/stat (clock ticks) over a window of at least 10 s, after a
           warm-up; /proc/PID/schedstat (nanoseconds on the CPU) over the same window as a finer
           second reading.
@@ -226,13 +228,15 @@ def percentile(values, quantile):
     return ordered[min(len(ordered) - 1, max(0, math.ceil(quantile * len(ordered)) - 1))]
 
 
-def run(binary, tmux, args, width, height, scenario, strace=None):
-    """Runs one scenario; returns what it measured."""
+def run(binary, tmux, args, width, height, scenario, strace=None, term=None):
+    """Runs one scenario (with TERM=term, if given); returns what it measured."""
     with Terminal(scenario.__name__, tmux) as terminal:
         capture = os.path.join(terminal.dir, "capture")
         frame_log = os.path.join(terminal.dir, "frames")
         trace = os.path.join(terminal.dir, "trace")
-        wrapper = [strace, "-e", "trace=write,writev", "-o", trace] if strace else []
+        wrapper = ["env", "TERM=" + term] if term else []
+        if strace:
+            wrapper += [strace, "-e", "trace=write,writev", "-o", trace]
         open(capture, "w").close()
         terminal.start([binary, "--frame-log", frame_log, *args], width, height, capture,
                        wrapper)
@@ -297,20 +301,31 @@ def main():
         return {"cpu": cpu, "window": (cpu["start"] - terminal.started_at,
                                        cpu["end"] - terminal.started_at)}
 
+    def bytes_per_frame(a, b):
+        """From a spinning run `a` and a paused reference run `b` with the same options."""
+        if b["frames"] != 1:
+            raise RuntimeError("the paused reference run drew %d frames, not 1" % b["frames"])
+        return {
+            "running_bytes": a["bytes"], "running_frames": a["frames"],
+            "reference_bytes": b["bytes"],
+            "per_frame": (a["bytes"] - b["bytes"]) / (a["frames"] - b["frames"]),
+            "first_frame_and_setup": b["bytes"],
+            "fps": (a["frames"] - 1) / (a["frame_times"][-1] - a["frame_times"][0]),
+        }
+
     spin = ["--no-hud", "--fps", "30"]
+    still = ["--no-hud", "--paused"]
     a = run(binary, options.tmux, spin, width, height, running)
-    b = run(binary, options.tmux, ["--no-hud", "--paused"], width, height, reference)
-    if b["frames"] != 1:
-        raise RuntimeError("the paused reference run drew %d frames, not 1" % b["frames"])
-    steady_frames = a["frames"] - b["frames"]
-    report["bytes"] = {
-        "running_bytes": a["bytes"], "running_frames": a["frames"],
-        "reference_bytes": b["bytes"],
-        "per_frame": (a["bytes"] - b["bytes"]) / steady_frames,
-        "first_frame_and_setup": b["bytes"],
-        "fps": (a["frames"] - 1) / (a["frame_times"][-1] - a["frame_times"][0]),
-    }
+    b = run(binary, options.tmux, still, width, height, reference)
+    report["bytes"] = bytes_per_frame(a, b)
     report["cpu_running"] = a["cpu"]
+    # Colour: the palette with the most colours, in tmux's 8-colour default and with 256.
+    colour = ["--colour", "ice"]
+    report["colour_bytes"] = {}
+    for term in ("screen", "screen-256color"):
+        report["colour_bytes"][term] = bytes_per_frame(
+            run(binary, options.tmux, spin + colour, width, height, briefly, term=term),
+            run(binary, options.tmux, still + colour, width, height, reference, term=term))
     c = run(binary, options.tmux, spin, width, height, paused)
     report["cpu_paused"] = c["cpu"]
     d = run(binary, options.tmux, ["--no-hud", "--fps", "60"], width, height, pacing)
@@ -329,7 +344,7 @@ def main():
     strace = shutil.which("strace")
     if strace:
         e = run(binary, options.tmux, spin, width, height, briefly, strace)
-        f = run(binary, options.tmux, ["--no-hud", "--paused"], width, height, reference, strace)
+        f = run(binary, options.tmux, still, width, height, reference, strace)
         report["writes"] = {
             "per_frame": (e["writes"] - f["writes"]) / (e["frames"] - f["frames"]),
             "running_writes": e["writes"], "running_frames": e["frames"],

@@ -16,6 +16,7 @@ AGREEMENT_TARGET = 0.99
 RSS_TARGET_MIB = 8.0
 LINEAR_R2_TARGET = 0.99
 BYTES_TARGET = 0.6
+COLOUR_BYTES_TARGET = 1.5
 CPU_RUNNING_TARGET = 1.0
 CPU_PAUSED_TARGET = 0.3
 PACING_TARGET_MS = 2.0
@@ -192,9 +193,12 @@ def terminal(directory):
         row("write() calls to the terminal per frame (strace, the same subtraction)",
             "%.2f (%d calls for %d frames, %d of them in set-up, first frame and tear-down)"
             % (w["per_frame"], w["running_writes"], w["running_frames"], w["reference_writes"]))
-    row("bytes written per frame with colour", "not measurable: there is no colour mode yet",
-        "≤ 1.5x a monochrome full repaint", None)
-    rows[-1] = rows[-1][:3] + ("N/A",)
+    for term_name, c in sorted(term["colour_bytes"].items()):
+        share = c["per_frame"] / full
+        row("bytes written per frame with colour (`--colour ice`, TERM=%s)" % term_name,
+            "**%.0f B = %.2fx** a monochrome full repaint (%d frames at %.1f fps)"
+            % (c["per_frame"], share, c["running_frames"], c["fps"]),
+            "≤ %.1fx" % COLOUR_BYTES_TARGET, share <= COLOUR_BYTES_TARGET)
 
     def cpu(label, window, target):
         detail = "%.2f%% (%d ticks in %.1f s; schedstat %.2f%%); meanwhile the rest of the " \

@@ -44,6 +44,7 @@ enum class Action {
   PreviousRamp,
   ToggleProjection,
   NextLight,
+  NextPalette,
   NudgeUp,
   NudgeDown,
   NudgeLeft,

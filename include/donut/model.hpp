@@ -34,7 +34,8 @@ struct DonutState {
   Projection projection = Projection::Perspective;
   Vec3d toward_light = kLightFromViewer;  // unit vector from the surface towards the light
   int light = 0;  // index into light_presets(), or -1 for a direction from --light
-  std::size_t ramp = 0;  // index into the ramp library
+  std::size_t ramp = 0;     // index into the ramp library
+  std::size_t palette = 0;  // index into colour_palettes(); 0 is off
   bool paused = false;
 };
 
@@ -59,6 +60,7 @@ class Model {
   void scale_density(double factor);
   void toggle_projection();
   void next_light();
+  void next_palette();
   void cycle_ramp(int delta, std::size_t ramp_count);
   void set_viewport(RasterGeometry viewport);
 

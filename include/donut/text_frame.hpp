@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -8,11 +9,18 @@
 
 namespace donut {
 
-// A picture in terminal cells: one UTF-8 string per row, one glyph per cell, blank where empty.
+// A picture in terminal cells: one UTF-8 string per row, one glyph per cell, blank where empty,
+// and each cell's brightness (0 to 255), for colour.
 struct TextFrame {
   int width = 0;
   int height = 0;
   std::vector<std::string> rows;
+  std::vector<std::uint8_t> shades;  // row by row; 0 where blank
+
+  std::uint8_t shade(int x, int y) const {
+    return shades[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                  static_cast<std::size_t>(x)];
+  }
 
   std::string to_string() const;  // rows joined by newlines, one after the last
 };

@@ -32,6 +32,7 @@ const std::vector<KeyCommand>& key_table() {
        {{key::kTab, Action::NextRamp}, {key::kBackTab, Action::PreviousRamp}}},
       {"o", "perspective / orthographic projection", {{'o', Action::ToggleProjection}}},
       {"l", "light: front, above, upper-left, right, behind", {{'l', Action::NextLight}}},
+      {"c", "colour: off, gray, amber, ice", {{'c', Action::NextPalette}}},
       {"arrows",
        "nudge alpha (up, down) or beta (left, right)",
        {{key::kUp, Action::NudgeUp},
@@ -86,6 +87,7 @@ void apply(Action action, Model& model, ViewState& view, std::size_t ramp_count)
     case Action::PreviousRamp: model.cycle_ramp(-1, ramp_count); break;
     case Action::ToggleProjection: model.toggle_projection(); break;
     case Action::NextLight: model.next_light(); break;
+    case Action::NextPalette: model.next_palette(); break;
     // Seen face-on, the near side of the donut moves the way the arrow points.
     case Action::NudgeUp: model.nudge({kNudgeStep, 0.0, 0.0}); break;
     case Action::NudgeDown: model.nudge({-kNudgeStep, 0.0, 0.0}); break;

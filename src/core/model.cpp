@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "donut/palette.hpp"
 #include "donut/sampling.hpp"
 
 namespace donut {
@@ -86,6 +87,10 @@ void Model::next_light() {
   const auto& presets = light_presets();
   state_.light = (state_.light + 1) % static_cast<int>(presets.size());
   state_.toward_light = presets[static_cast<std::size_t>(state_.light)].toward;
+}
+
+void Model::next_palette() {
+  state_.palette = (state_.palette + 1) % colour_palettes().size();
 }
 
 void Model::cycle_ramp(int delta, std::size_t ramp_count) {

@@ -9,6 +9,7 @@
 
 #include "donut/input_error.hpp"
 #include "donut/keys.hpp"
+#include "donut/palette.hpp"
 #include "donut/printable.hpp"
 #include "donut/sampling.hpp"
 #include "donut/version.hpp"
@@ -16,7 +17,7 @@
 namespace donut {
 namespace {
 
-std::string quoted(std::string_view text) {
+std::string in_quotes(std::string_view text) {
   return "'" + std::string(text) + "'";
 }
 
@@ -58,7 +59,8 @@ Projection parse_projection(std::string_view text) {
   if (text == "orthographic") {
     return Projection::Orthographic;
   }
-  throw InputError("--projection " + quoted(text) + " is unknown; use perspective or orthographic");
+  throw InputError("--projection " + in_quotes(text) +
+                   " is unknown; use perspective or orthographic");
 }
 
 std::string footer() {
@@ -71,7 +73,7 @@ std::string footer() {
 
 // The raw strings CLI11 collects; turned into Options after parsing.
 struct RawOptions {
-  std::string rates, angles, radius, density, samples, fps, cell_aspect, light, projection;
+  std::string rates, angles, radius, density, samples, fps, cell_aspect, light, projection, colour;
   std::string frames, size, benchmark;
 };
 
@@ -132,6 +134,16 @@ Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
   }
   if (given("--projection")) {
     start.projection = parse_projection(raw.projection);
+  }
+  if (given("--colour")) {
+    start.palette = find_palette(raw.colour);
+    if (start.palette == colour_palettes().size()) {
+      std::string names;
+      for (const ColourPalette& palette : colour_palettes()) {
+        names += (names.empty() ? "" : ", ") + std::string(palette.name);
+      }
+      throw InputError("--colour " + in_quotes(raw.colour) + " is unknown; use one of " + names);
+    }
   }
   const bool benchmark = given("--benchmark");
   if (options.dump && benchmark) {
@@ -220,10 +232,10 @@ double parse_number(std::string_view text, const std::string& option) {
   const char* end = text.data() + text.size();
   const auto [stop, error] = std::from_chars(text.data(), end, value);
   if (text.empty() || error != std::errc() || stop != end) {
-    throw InputError(option + " expects a number, got " + quoted(text));
+    throw InputError(option + " expects a number, got " + in_quotes(text));
   }
   if (!std::isfinite(value)) {
-    throw InputError(option + " expects a finite number, got " + quoted(text));
+    throw InputError(option + " expects a finite number, got " + in_quotes(text));
   }
   return value;
 }
@@ -233,10 +245,10 @@ int parse_integer(std::string_view text, const std::string& option) {
   const char* end = text.data() + text.size();
   const auto [stop, error] = std::from_chars(text.data(), end, value);
   if (error == std::errc::result_out_of_range) {
-    throw InputError(option + " " + quoted(text) + " is far too large");
+    throw InputError(option + " " + in_quotes(text) + " is far too large");
   }
   if (text.empty() || error != std::errc() || stop != end) {
-    throw InputError(option + " expects a whole number, got " + quoted(text));
+    throw InputError(option + " expects a whole number, got " + in_quotes(text));
   }
   return value;
 }
@@ -246,7 +258,7 @@ std::vector<double> parse_numbers(std::string_view text, std::size_t count,
   const auto parts = split(text, ',');
   if (parts.size() != count) {
     throw InputError(option + " expects " + std::to_string(count) +
-                     " comma-separated numbers like 1,0.5,0, got " + quoted(text));
+                     " comma-separated numbers like 1,0.5,0, got " + in_quotes(text));
   }
   std::vector<double> values;
   for (std::string_view part : parts) {
@@ -261,8 +273,8 @@ std::pair<int, int> parse_dimensions(std::string_view text, const std::string& o
   std::replace(lower.begin(), lower.end(), 'X', 'x');
   const auto parts = split(lower, 'x');
   if (parts.size() != 2) {
-    throw InputError(option + " expects two whole numbers like " + std::string(example) +
-                     ", got " + quoted(text));
+    throw InputError(option + " expects two whole numbers like " + std::string(example) + ", got " +
+                     in_quotes(text));
   }
   return {parse_integer(parts[0], option), parse_integer(parts[1], option)};
 }
@@ -271,7 +283,7 @@ std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::strin
   CLI::App app{"donut-tui: a lit, spinning ASCII torus you steer from the keyboard.", "donut-tui"};
   app.set_version_flag("--version", std::string("donut-tui ") + std::string(kVersion));
   app.footer(footer());
-  app.get_formatter()->column_width(23);
+  app.get_formatter()->column_width(25);
   // Unknown arguments are answered below, with a suggestion; a repeated option takes the last.
   app.allow_extras();
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
@@ -299,6 +311,8 @@ std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::strin
       ->type_name("X,Y,Z");
   app.add_option("--projection", raw.projection, "perspective or orthographic [perspective]")
       ->type_name("KIND");
+  app.add_option("--colour,--color", raw.colour, "off, gray, amber or ice [off]")
+      ->type_name("NAME");
   app.add_flag("--no-hud", no_status_line, "start without the status line");
   app.add_flag("--paused", options.start.paused, "start paused");
   app.add_flag("--dump", options.dump, "print a frame as text instead of running");

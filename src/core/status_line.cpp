@@ -1,6 +1,7 @@
 #include "donut/status_line.hpp"
 
 #include "donut/lighting.hpp"
+#include "donut/palette.hpp"
 
 #include <algorithm>
 #include <array>
@@ -36,8 +37,9 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
   const std::string_view light =
       state.light < 0 ? std::string_view("custom")
                       : light_presets()[static_cast<std::size_t>(state.light)].name;
+  const std::string_view colour = colour_palettes()[state.palette].name;
   // In the order shown; the priority says what stays when the line is short (lower stays).
-  std::array<Field, 9> fields;
+  std::array<Field, 10> fields;
   format(fields[0], 0, "%s", state.paused ? "PAUSED" : "");
   format(fields[1], 1, "x %.2f y %.2f z %.2f", state.rates.alpha, state.rates.beta,
          state.rates.gamma);
@@ -50,14 +52,19 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
   format(fields[4], 5, "%s", state.projection == Projection::Perspective ? "persp" : "ortho");
   format(fields[5], 6, "light %.*s", static_cast<int>(light.size()), light.data());
   format(fields[6], 4, "ramp %.*s", static_cast<int>(ramp_name.size()), ramp_name.data());
-  if (state.paused) {
-    format(fields[7], 8, "%s", "");
-  } else if (lagging) {
-    format(fields[7], 3, "%.0f/%d fps", measured_fps, model.fps());
+  if (state.palette == 0) {
+    format(fields[7], 6, "%s", "");  // colour off: nothing to say
   } else {
-    format(fields[7], 8, "%d fps", model.fps());
+    format(fields[7], 6, "colour %.*s", static_cast<int>(colour.size()), colour.data());
   }
-  format(fields[8], 3, "%s", "? help");
+  if (state.paused) {
+    format(fields[8], 8, "%s", "");
+  } else if (lagging) {
+    format(fields[8], 3, "%.0f/%d fps", measured_fps, model.fps());
+  } else {
+    format(fields[8], 8, "%d fps", model.fps());
+  }
+  format(fields[9], 3, "%s", "? help");
 
   // Take fields by priority while they fit (two columns between fields), show them in order.
   std::array<bool, fields.size()> shown{};

@@ -209,7 +209,7 @@ class InteractiveLoop {
       // One column short: the bottom-right cell stays unwritten (see screen.cpp).
       compose_status_line(model_, ramp.name(), frame.width - 1, frame_rate_.measured(), status_);
     }
-    draw_frame(frame, status_, view_.help);
+    draw_frame(frame, model_.state().palette, status_, view_.help);
     const auto drawn = Clock::now();
     frame_rate_.count(drawn, model_.paused());
     frame_log_.record(drawn);

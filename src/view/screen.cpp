@@ -3,10 +3,13 @@
 #include <curses.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cwchar>
 #include <string>
 #include <vector>
 
 #include "donut/keys.hpp"
+#include "donut/palette.hpp"
 
 namespace donut::view {
 namespace {
@@ -83,33 +86,91 @@ void draw_help_box(int columns, int rows) {
   }
 }
 
+// Per palette, the attributes (colour pair, bold) of each of its colours, for this terminal.
+std::vector<std::vector<chtype>>& palette_attributes() {
+  static std::vector<std::vector<chtype>> attributes;
+  return attributes;
+}
+
+// The attribute for a cell of brightness `shade` under `palette`; none when colour is off.
+chtype colour_of(std::size_t palette, std::uint8_t shade) {
+  const auto& all = palette_attributes();
+  if (palette >= all.size() || all[palette].empty()) {
+    return 0;
+  }
+  const std::vector<chtype>& colours = all[palette];
+  return colours[palette_level(shade, colours.size())];
+}
+
 // Writes one row of the picture over the whole screen row. An ASCII row goes in as chtypes,
-// which curses copies as they are; anything else goes through its multibyte conversion.
-void put_row(int row, const std::string& text, int width) {
-  static std::vector<chtype> cells;
-  if (static_cast<int>(text.size()) != width) {
-    move(row, 0);
-    clrtoeol();
-    mvaddstr(row, 0, text.c_str());
+// which curses copies as they are; anything else goes through its wide-character calls.
+void put_row(const TextFrame& frame, int row, std::size_t palette) {
+  const std::string& text = frame.rows[static_cast<std::size_t>(row)];
+  const int width = frame.width;
+  if (static_cast<int>(text.size()) == width) {
+    static std::vector<chtype> cells;
+    cells.resize(static_cast<std::size_t>(width));
+    for (int x = 0; x < width; ++x) {
+      const auto glyph = static_cast<unsigned char>(text[static_cast<std::size_t>(x)]);
+      cells[static_cast<std::size_t>(x)] =
+          glyph | (glyph == ' ' ? 0 : colour_of(palette, frame.shade(x, row)));
+    }
+    mvaddchnstr(row, 0, cells.data(), width);
     return;
   }
+  // One code point per cell (ramp glyphs are single code points, one cell wide).
+  static std::vector<cchar_t> cells;
   cells.resize(static_cast<std::size_t>(width));
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    cells[i] = static_cast<unsigned char>(text[i]);
+  std::mbstate_t state{};
+  std::size_t at = 0;
+  for (int x = 0; x < width && at < text.size(); ++x) {
+    wchar_t glyph[2] = {L' ', L'\0'};
+    std::size_t used = std::mbrtowc(glyph, text.c_str() + at, text.size() - at, &state);
+    if (used == 0 || used > text.size()) {  // a NUL or a broken sequence: one byte, a blank
+      glyph[0] = L' ';
+      state = std::mbstate_t{};
+      used = 1;
+    }
+    at += used;
+    const chtype colour = glyph[0] == L' ' ? 0 : colour_of(palette, frame.shade(x, row));
+    setcchar(&cells[static_cast<std::size_t>(x)], glyph, colour & A_ATTRIBUTES & ~A_COLOR,
+             static_cast<short>(PAIR_NUMBER(static_cast<int>(colour))), nullptr);
   }
-  mvaddchnstr(row, 0, cells.data(), width);
+  mvadd_wchnstr(row, 0, cells.data(), width);
 }
 
 }  // namespace
 
-void draw_frame(const TextFrame& frame, const std::string& status_line, bool help) {
+void start_colours() {
+  auto& all = palette_attributes();
+  all.clear();
+  if (!has_colors() || start_color() == ERR) {
+    return;
+  }
+  use_default_colors();  // blank cells keep the terminal's own background
+  const bool rich = COLORS >= 256;
+  short pair = 1;
+  for (const ColourPalette& palette : colour_palettes()) {
+    std::vector<chtype>& attributes = all.emplace_back();
+    const std::size_t count = rich ? palette.colours256.size() : palette.colours8.size();
+    for (std::size_t i = 0; i < count && pair < COLOR_PAIRS; ++i, ++pair) {
+      const short colour = rich ? palette.colours256[i] : palette.colours8[i].colour;
+      const bool bold = !rich && palette.colours8[i].bold;
+      init_pair(pair, colour, -1);
+      attributes.push_back(COLOR_PAIR(pair) | (bold ? A_BOLD : A_NORMAL));
+    }
+  }
+}
+
+void draw_frame(const TextFrame& frame, std::size_t palette, const std::string& status_line,
+                bool help) {
   // Every row is written whole, so there is nothing to erase first, unless the frame is smaller
   // than the screen (a screen larger than the largest frame).
   if (frame.width != COLS || frame.height != LINES) {
     erase();
   }
   for (int row = 0; row < frame.height; ++row) {
-    put_row(row, frame.rows[static_cast<std::size_t>(row)], frame.width);
+    put_row(frame, row, palette);
   }
   if (!status_line.empty() && frame.height > 0) {
     put_text(frame.height - 1, 0, status_line.c_str(), static_cast<int>(status_line.size()));

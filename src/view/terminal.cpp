@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "donut/input_error.hpp"
+#include "donut/view/screen.hpp"
 #include "donut/view/terminfo.hpp"
 
 namespace donut::view {
@@ -109,13 +110,15 @@ TerminalSession::TerminalSession(SignalHandlers& signals) : signals_(signals) {
   }
   screen_ = newterm(nullptr, stdout, stdin);
   if (screen_ == nullptr) {
-    throw InputError("cannot start curses on this terminal; check TERM (and LINES and COLUMNS, "
-                     "if set), or use --dump");
+    throw InputError(
+        "cannot start curses on this terminal; check TERM (and LINES and COLUMNS, "
+        "if set), or use --dump");
   }
   set_term(screen_);
   // What the crash handler writes: leave the alternate screen, normal cursor and attributes.
-  SignalHandlers::set_crash_restore(terminfo_string("sgr0") + terminfo_string("cnorm") +
-                                        terminfo_string("rmkx") + terminfo_string("rmcup"),
+  SignalHandlers::set_crash_restore(terminfo_string("sgr0") + terminfo_string("op") +
+                                        terminfo_string("cnorm") + terminfo_string("rmkx") +
+                                        terminfo_string("rmcup"),
                                     modes);
   cbreak();
   noecho();
@@ -133,6 +136,7 @@ TerminalSession::TerminalSession(SignalHandlers& signals) : signals_(signals) {
   refresh();
   curs_set(0);
   enter_keypad_mode();
+  start_colours();
 }
 
 TerminalSession::~TerminalSession() {
@@ -207,8 +211,11 @@ void TerminalSession::resume_after_stop() {
   refresh();
   curs_set(0);
   enter_keypad_mode();
+  start_colours();
 }
 
-void TerminalSession::repaint_next_update() { clearok(curscr, TRUE); }
+void TerminalSession::repaint_next_update() {
+  clearok(curscr, TRUE);
+}
 
 }  // namespace donut::view

@@ -26,6 +26,7 @@ set(DONUT_E2E_SCENARIOS
   hangup                 # 9b. the terminal goes away: the program must end
   suspend                # 10. Ctrl-Z, fg (also after a resize while stopped), q
   keys                   # 11. the keys reach their actions
+  colour                 # 11b. 'c' and --colour, in 256 and 8 colours
   refuse_stdin_not_tty   # 12. refusing to start, cleanly
   refuse_stdout_not_tty
   refuse_term_dumb

@@ -284,6 +284,104 @@ def hud():
         t.wait_status(lambda s: True, what="'i' to show the status line under --no-hud")
 
 
+def styled_cells(line):
+    """(glyph, foreground, bold) per cell of a line captured with escapes (tmux capture -e).
+
+    foreground: None for the terminal's own, 0-255 otherwise (30-37 and 90-97 as 0-15)."""
+    cells, foreground, bold, at = [], None, False, 0
+    while at < len(line):
+        if line.startswith("\x1b[", at):
+            end = line.index("m", at)
+            codes = [int(c) if c else 0 for c in line[at + 2:end].split(";")]
+            at = end + 1
+            while codes:
+                code = codes.pop(0)
+                if code == 0:
+                    foreground, bold = None, False
+                elif code == 1:
+                    bold = True
+                elif code == 22:
+                    bold = False
+                elif 30 <= code <= 37:
+                    foreground = code - 30
+                elif 90 <= code <= 97:
+                    foreground = code - 90 + 8
+                elif code == 39:
+                    foreground = None
+                elif code == 38 and codes[:1] == [5]:
+                    foreground = codes[1]
+                    del codes[:2]
+            continue
+        cells.append((line[at], foreground, bold))
+        at += 1
+    return cells
+
+
+def colour_problems(lines, brightness):
+    """What is wrong with the colours of a picture: every glyph coloured, by a colour whose
+    `brightness` (a number, or None for a colour that must not appear) rises with the glyph's
+    place on the classic ramp, using at least three colours."""
+    ramp = ".,-~:;=!*#$@"
+    seen = {}
+    for line in lines[:-1]:  # the last row is the status line
+        for glyph, foreground, bold in styled_cells(line):
+            if glyph == " ":
+                continue
+            level = brightness(foreground, bold)
+            if level is None:
+                return ["%r drawn in colour %s%s" % (glyph, foreground, " bold" if bold else "")]
+            seen.setdefault(ramp.index(glyph), set()).add(level)
+    if len({level for levels in seen.values() for level in levels}) < 3:
+        return ["fewer than three colours: %s" % seen]
+    ranks = sorted(seen)
+    return ["glyph %r is brighter than %r but has a dimmer colour (%s vs %s)"
+            % (ramp[b], ramp[a], seen[b], seen[a])
+            for a, b in zip(ranks, ranks[1:]) if min(seen[b]) < max(seen[a])]
+
+
+def xterm_gray(foreground, bold):
+    """The brightness of one of xterm's 24 grays (232-255), None for anything else."""
+    return foreground - 232 if foreground is not None and 232 <= foreground <= 255 else None
+
+
+def eight_colour_gray(foreground, bold):
+    """Bright black, white, bright white: the 8-colour grays, dimmest first."""
+    return {(0, True): 0, (7, False): 1, (7, True): 2}.get((foreground, bold))
+
+
+@scenario("colour")
+def colour():
+    with Tmux("colour") as t:
+        t.start_wrapped(["--paused"], 100, 30, prefix=["TERM=screen-256color"])
+        t.wait_donut()
+        plain = t.capture(escapes=True)
+        check(all(foreground is None for line in plain[:-1]
+                  for _, foreground, _ in styled_cells(line)),
+              "colour is off by default, but the picture is coloured:\n" + "\n".join(plain))
+        t.type("c")
+        t.wait_status(lambda s: s["colour"] == "gray", what="'c' to show colour gray")
+        lines = t.capture(escapes=True)
+        problems = colour_problems(lines, xterm_gray)
+        check(not problems, "gray in 256 colours: %s\n%s" % (problems, "\n".join(lines)))
+        for name in ("amber", "ice"):
+            t.type("c")
+            t.wait_status(lambda s, name=name: s["colour"] == name, what="'c' to reach " + name)
+        t.type("c")
+        t.wait_status(lambda s: s["colour"] is None, what="'c' to turn colour off again")
+        lines = t.capture(escapes=True)
+        check(all(foreground is None for line in lines[:-1]
+                  for _, foreground, _ in styled_cells(line)),
+              "colour off again, but the picture is coloured:\n" + "\n".join(lines))
+    with Tmux("colour8") as t:
+        t.start_wrapped(["--paused", "--colour", "gray"], 100, 30, prefix=["TERM=screen"])
+        t.wait_status(lambda s: s["colour"] == "gray", what="--colour gray in the status line")
+        lines = t.capture(escapes=True)
+        problems = colour_problems(lines, eight_colour_gray)
+        check(not problems, "gray in 8 colours: %s\n%s" % (problems, "\n".join(lines)))
+        t.type("q")
+        t.check_restored(0, "q with colour on")
+
+
 @scenario("resize")
 def resize():
     with Tmux("resize") as t:

@@ -57,7 +57,8 @@ STATUS_RE = re.compile(
     r"(?:  samples (?P<theta>\d+)x(?P<phi>\d+)(?: \(density (?P<density>\d+\.\d\d)\))?)?"
     r"(?:  (?P<projection>persp|ortho))?"
     r"(?:  light (?P<light>\S+))?"
-    r"(?:  ramp (?P<ramp>\S+))?")
+    r"(?:  ramp (?P<ramp>\S+))?"
+    r"(?:  colour (?P<colour>\S+))?")
 
 
 class Screen:
@@ -91,7 +92,7 @@ class Screen:
 
 def parse_status(line):
     """The fields of a status line (alpha, beta, gamma, R, theta, phi, density, projection,
-    light, ramp, paused), or None when `line` is not one."""
+    light, ramp, colour, paused), or None when `line` is not one."""
     match = STATUS_RE.search(line)
     if not match:
         return None

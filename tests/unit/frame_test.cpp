@@ -1,9 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <sstream>
+#include <vector>
 
 #include "donut/frame_renderer.hpp"
 #include "donut/headless.hpp"
+#include "donut/palette.hpp"
 #include "donut/status_line.hpp"
 #include "donut/text_frame.hpp"
 
@@ -40,6 +45,63 @@ TEST(TextFrame, OneGlyphPerCoveredPixelAndBlankElsewhere) {
   raster.clear();
   compose_text(raster, kClassic, frame);
   EXPECT_EQ(frame.to_string(), "   \n   \n");
+}
+
+TEST(TextFrame, ShadesFollowTheIlluminationAndAreZeroWhereBlank) {
+  Raster raster({4, 1, 2.0});
+  raster.plot(raster.index(0, 0), 1.0F, 1.0F);
+  raster.plot(raster.index(1, 0), 1.0F, 0.5F);
+  raster.plot(raster.index(2, 0), 1.0F, std::numeric_limits<float>::quiet_NaN());
+  TextFrame frame;
+  compose_text(raster, kClassic, frame);
+  ASSERT_EQ(frame.shades.size(), 4U);
+  EXPECT_EQ(frame.shade(0, 0), 255);
+  EXPECT_EQ(frame.shade(1, 0), 128);
+  EXPECT_EQ(frame.shade(2, 0), 0) << "not a number is the dimmest, as for the glyph";
+  EXPECT_EQ(frame.shade(3, 0), 0) << "blank";
+  raster.clear();
+  raster.plot(raster.index(3, 0), 1.0F, std::numeric_limits<float>::infinity());
+  compose_text(raster, kClassic, frame);
+  EXPECT_EQ(frame.shade(0, 0), 0) << "a cleared cell loses its shade";
+  EXPECT_EQ(frame.shade(3, 0), 255);
+}
+
+TEST(Palette, LevelsSpreadTheShadesEvenlyDimmestFirst) {
+  for (std::size_t levels : {1U, 3U, 4U, 11U, 13U}) {
+    EXPECT_EQ(palette_level(0, levels), 0U);
+    EXPECT_EQ(palette_level(255, levels), levels - 1);
+    std::vector<int> per_level(levels);
+    for (int shade = 0; shade < 256; ++shade) {
+      const std::size_t level = palette_level(static_cast<std::uint8_t>(shade), levels);
+      ASSERT_LT(level, levels);
+      if (shade > 0) {
+        EXPECT_GE(level, palette_level(static_cast<std::uint8_t>(shade - 1), levels));
+      }
+      ++per_level[level];
+    }
+    const auto [fewest, most] = std::minmax_element(per_level.begin(), per_level.end());
+    EXPECT_LE(*most - *fewest, 1) << levels << " levels";
+  }
+  EXPECT_EQ(palette_level(200, 0), 0U);
+}
+
+TEST(Palette, OffComesFirstAndEveryOtherHasBothColourSets) {
+  const auto& palettes = colour_palettes();
+  ASSERT_GE(palettes.size(), 2U);
+  EXPECT_EQ(palettes[0].name, "off");
+  EXPECT_TRUE(palettes[0].colours256.empty());
+  for (std::size_t i = 1; i < palettes.size(); ++i) {
+    EXPECT_EQ(find_palette(palettes[i].name), i);
+    EXPECT_GE(palettes[i].colours256.size(), 2U) << palettes[i].name;
+    EXPECT_GE(palettes[i].colours8.size(), 2U) << palettes[i].name;
+    for (short colour : palettes[i].colours256) {
+      EXPECT_TRUE(colour >= 16 && colour < 256) << "xterm's fixed colours, not the themeable 0-15";
+    }
+    for (const PaletteColour8& colour : palettes[i].colours8) {
+      EXPECT_TRUE(colour.colour >= 0 && colour.colour < 8);
+    }
+  }
+  EXPECT_EQ(find_palette("plaid"), palettes.size());
 }
 
 TEST(Dump, PrintsExactlyHeightLinesOfWidthCharacters) {
@@ -123,6 +185,9 @@ TEST(StatusLine, ShowsTheStateAndFitsTheWidth) {
   EXPECT_NE(status_line(model, "classic", 50).find("? help"), std::string::npos);
   model.scale_density(1.25);
   EXPECT_NE(status_line(model, "classic", 200).find(" (density 1.25)"), std::string::npos);
+  EXPECT_EQ(status_line(model, "classic", 200).find("colour"), std::string::npos) << "off";
+  model.next_palette();
+  EXPECT_NE(status_line(model, "classic", 200).find("  colour gray  "), std::string::npos);
 }
 
 TEST(StatusLine, ShowsTheMeasuredRateOnlyWhenItLags) {

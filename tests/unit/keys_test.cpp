@@ -99,6 +99,7 @@ bool has_effect(Action action) {
     case Action::PreviousRamp: return b.ramp == 0;
     case Action::ToggleProjection: return b.projection != a.projection;
     case Action::NextLight: return b.light == 1 && b.toward_light != a.toward_light;
+    case Action::NextPalette: return b.palette == 1;
     case Action::NudgeUp: return b.angles.alpha > a.angles.alpha;
     case Action::NudgeDown: return b.angles.alpha < a.angles.alpha;
     case Action::NudgeLeft: return b.angles.beta > a.angles.beta;

@@ -6,6 +6,7 @@
 
 #include "donut/input_error.hpp"
 #include "donut/options.hpp"
+#include "donut/palette.hpp"
 #include "donut/printable.hpp"
 #include "donut/sampling.hpp"
 
@@ -97,16 +98,19 @@ TEST(Options, SamplesDensityAndBenchmark) {
   EXPECT_EQ(bench.benchmark_frames, 500);
   EXPECT_EQ(bench.width, 200);
   EXPECT_TRUE(parse_ok({"--list-ramps"}).list_ramps);
+  EXPECT_EQ(parse_ok({"--colour", "amber"}).start.palette, find_palette("amber"));
+  EXPECT_EQ(parse_ok({"--color", "ice"}).start.palette, find_palette("ice"));
+  EXPECT_EQ(parse_ok({}).start.palette, 0U);
 }
 
 TEST(Options, HelpAndVersion) {
   const auto help = std::get<EarlyExit>(parse({"--help"}));
   EXPECT_EQ(help.code, 0);
   for (const char* word :
-       {"--rates",      "--angles",     "--radius",    "--density",     "--samples",
-        "--ramp",       "--list-ramps", "--fps",       "--cell-aspect", "--light",
-        "--projection", "--no-hud",     "--paused",    "--dump",        "--frames",
-        "--size",       "--benchmark",  "--frame-log", "--version",     "pause or resume"}) {
+       {"--rates",      "--angles",  "--radius",       "--density", "--samples",    "--ramp",
+        "--list-ramps", "--fps",     "--cell-aspect",  "--light",   "--projection", "--no-hud",
+        "--paused",     "--dump",    "--frames",       "--size",    "--benchmark",  "--frame-log",
+        "--colour",     "--version", "pause or resume"}) {
     EXPECT_NE(help.out.find(word), std::string::npos) << word;
   }
   const auto version_exit = std::get<EarlyExit>(parse({"--version"}));
@@ -172,6 +176,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--light", "0,nan,1"}, "finite"},
         BadInput{{"--light", "1,0"}, "3 comma-separated"},
         BadInput{{"--projection", "fisheye"}, "perspective or orthographic"},
+        BadInput{{"--colour", "plaid"}, "use one of off, gray, amber, ice"},
         BadInput{{"--dump", "--size", "0x10"}, "out of range"},
         BadInput{{"--dump", "--size", "100000x100000"}, "out of range"},
         BadInput{{"--dump", "--size", "80-24"}, "two whole numbers"},

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "donut/text_frame.hpp"
@@ -10,9 +11,15 @@ namespace donut::view {
 // Below this the donut is not drawn; a short message is shown instead.
 inline constexpr TerminalSize kSmallestPicture{12, 5};
 
-// Puts one finished frame on the screen: the picture, the status line over its empty bottom
-// margin, and the help box on top. One erase and one doupdate; curses sends only what changed.
-void draw_frame(const TextFrame& frame, const std::string& status_line, bool help);
+// Sets up a colour pair for every colour of every palette (see palette.hpp), when the terminal
+// has colours. Call once curses runs.
+void start_colours();
+
+// Puts one finished frame on the screen: the picture (coloured by `palette`, an index into
+// colour_palettes()), the status line over its empty bottom margin, and the help box on top.
+// One doupdate; curses sends only what changed.
+void draw_frame(const TextFrame& frame, std::size_t palette, const std::string& status_line,
+                bool help);
 void draw_too_small(TerminalSize size);
 
 }  // namespace donut::view
