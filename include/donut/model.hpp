@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 
@@ -29,13 +30,13 @@ struct DonutState {
   EulerAngles angles;  // the running totals, wrapped to [0, 2pi)
   AngularRates rates = kDefaultRates;
   double major_radius = kDefaultMajorRadius;
-  double density = 1.0;                 // linear sampling density, times the base counts
+  double density = 1.0;                 // linear sampling density asked for, times the base counts
   std::optional<SampleCounts> samples;  // base counts; automatic from the viewport when empty
   Projection projection = Projection::Perspective;
   Vec3d toward_light = kLightFromViewer;  // unit vector from the surface towards the light
   int light = 0;  // index into light_presets(), or -1 for a direction from --light
   std::size_t ramp = 0;     // index into the ramp library
-  std::size_t palette = 0;  // index into colour_palettes(); 0 is off
+  std::size_t palette = 0;  // index into colour_palettes(); kPaletteOff (0) is off
   bool paused = false;
 };
 
@@ -72,6 +73,9 @@ class Model {
   RasterGeometry viewport() const { return viewport_; }
   const ScreenMapping& mapping() const { return mapping_; }
   const PristineCloud& cloud() const { return cloud_; }
+  // The density drawn: the one asked for, or less where the sample limit stops it. A resize to
+  // a huge terminal and back does not lose what was asked for.
+  double density() const { return std::min(state_.density, density_limit()); }
 
  private:
   // Refits to the viewport and rebuilds the cloud when R, the density or the viewport changed.

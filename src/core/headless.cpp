@@ -36,7 +36,7 @@ long peak_resident_kib() {
 void run_dump(const Options& options, const RampLibrary& ramps, std::ostream& out) {
   Model model = headless_model(options);
   for (int frame = 1; frame < options.frames; ++frame) {
-    model.advance(1.0 / options.fps);
+    model.step();  // 1 / fps, paused or not
   }
   FrameRenderer renderer;
   out << renderer.render(model, ramps[model.state().ramp]).to_string();
@@ -56,7 +56,7 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   const auto start = Clock::now();
   for (int frame = 0; frame < frames; ++frame) {
     const auto before = Clock::now();
-    model.advance(1.0 / options.fps);
+    model.step();
     renderer.render(model, ramp);
     const auto micros =
         std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - before);

@@ -12,10 +12,6 @@ SampleCounts base_counts(const DonutState& state, const ScreenMapping& mapping) 
   return state.samples.value_or(automatic_sample_counts(state.major_radius, mapping));
 }
 
-SampleCounts counts_for(const DonutState& state, const ScreenMapping& mapping) {
-  return scaled_counts(base_counts(state, mapping), state.density);
-}
-
 }  // namespace
 
 Model::Model(const DonutState& start, RasterGeometry viewport, int fps)
@@ -24,7 +20,7 @@ Model::Model(const DonutState& start, RasterGeometry viewport, int fps)
       viewport_(viewport),
       fps_(std::clamp(fps, kMinFps, kMaxFps)),
       mapping_(fit_to_raster(start.major_radius, start.projection, viewport)),
-      cloud_(start.major_radius, counts_for(start, mapping_)) {
+      cloud_(start.major_radius, scaled_counts(base_counts(start, mapping_), start.density)) {
   start_.angles = wrapped(start_.angles);
   state_.angles = start_.angles;
   refit();
@@ -69,7 +65,10 @@ void Model::change_major_radius(double delta) {
 }
 
 void Model::scale_density(double factor) {
-  state_.density = std::clamp(state_.density * factor, kMinDensity, kMaxDensity);
+  // From the density drawn, so that a press always shows; a step across 1 stops at 1.
+  const double from = density();
+  const double to = std::clamp(from * factor, kMinDensity, density_limit());
+  state_.density = (from - 1.0) * (to - 1.0) < 0.0 ? 1.0 : to;
   refit();
 }
 
@@ -111,9 +110,7 @@ void Model::set_viewport(RasterGeometry viewport) {
 
 void Model::refit() {
   mapping_ = fit_to_raster(state_.major_radius, state_.projection, viewport_);
-  // The density shown is the density drawn: no more than the sample limit allows here.
-  state_.density = std::min(state_.density, density_limit());
-  const SampleCounts counts = counts_for(state_, mapping_);
+  const SampleCounts counts = scaled_counts(base_counts(state_, mapping_), density());
   if (counts != cloud_.counts() || state_.major_radius != cloud_.major_radius()) {
     cloud_ = PristineCloud(state_.major_radius, counts);
   }

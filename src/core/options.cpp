@@ -75,7 +75,20 @@ std::string footer() {
 struct RawOptions {
   std::string rates, angles, radius, density, samples, fps, cell_aspect, light, projection, colour;
   std::string frames, size, benchmark;
+  std::string colour_option = "--colour";  // as the user spelled it: --colour or --color
 };
+
+// The spelling of the last --colour / --color in `args`, for messages about its value.
+std::string colour_spelling(const std::vector<std::string>& args) {
+  for (auto arg = args.rbegin(); arg != args.rend(); ++arg) {
+    for (const char* name : {"--colour", "--color"}) {
+      if (*arg == name || arg->rfind(std::string(name) + "=", 0) == 0) {
+        return name;
+      }
+    }
+  }
+  return "--colour";
+}
 
 Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
   const auto given = [&app](const char* name) { return app.count(name) > 0; };
@@ -124,12 +137,13 @@ Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
   }
   if (given("--light")) {
     const auto light = parse_numbers(raw.light, 3, "--light");
-    const Vec3d direction{light[0], light[1], light[2]};
-    const double norm = length(direction);
-    if (!(norm > 1e-9) || !std::isfinite(norm)) {
+    // Scaled by the largest component first, so that neither 1e300 nor 1e-300 overflows.
+    const double largest = std::max({std::abs(light[0]), std::abs(light[1]), std::abs(light[2])});
+    if (largest == 0.0) {
       throw InputError("--light " + raw.light + " has no direction; give a non-zero X,Y,Z");
     }
-    start.toward_light = (1.0 / norm) * direction;
+    const Vec3d direction{light[0] / largest, light[1] / largest, light[2] / largest};
+    start.toward_light = (1.0 / length(direction)) * direction;
     start.light = -1;
   }
   if (given("--projection")) {
@@ -142,7 +156,8 @@ Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
       for (const ColourPalette& palette : colour_palettes()) {
         names += (names.empty() ? "" : ", ") + std::string(palette.name);
       }
-      throw InputError("--colour " + in_quotes(raw.colour) + " is unknown; use one of " + names);
+      throw InputError(raw.colour_option + " " + in_quotes(raw.colour) +
+                       " is unknown; use one of " + names);
     }
   }
   const bool benchmark = given("--benchmark");
@@ -347,6 +362,7 @@ std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::strin
   }
   try {
     options.status_line = !no_status_line;
+    raw.colour_option = colour_spelling(args);
     return validated(raw, options, app);
   } catch (const InputError& error) {
     return refuse(error.what());

@@ -5,6 +5,9 @@
 #include <optional>
 #include <system_error>
 
+#include <locale.h>
+#include <wchar.h>
+
 #include "donut/input_error.hpp"
 #include "donut/text_file.hpp"
 
@@ -92,28 +95,18 @@ char32_t code_point(std::string_view glyph) {
   return code;
 }
 
-// Unicode's double-width (East Asian wide and fullwidth, emoji) and zero-width (combining marks,
-// format characters) blocks: a ramp glyph must take exactly one terminal cell.
+// A ramp glyph must take exactly one terminal cell: not wide (East Asian, emoji) and not zero
+// width (combining marks, format characters). The C library's width table decides, read under
+// C.UTF-8 whatever the program's locale, so every mode (--dump too) agrees with the terminal.
 bool one_cell_wide(char32_t code) {
-  struct Range {
-    char32_t first, last;
-  };
-  static constexpr Range kNotOneCell[] = {
-      {0x0300, 0x036F},   {0x0483, 0x0489},   {0x0591, 0x05BD},   {0x0610, 0x061A},
-      {0x064B, 0x065F},   {0x1100, 0x115F},   {0x1AB0, 0x1AFF},   {0x1DC0, 0x1DFF},
-      {0x200B, 0x200F},   {0x2028, 0x202E},   {0x2060, 0x206F},   {0x20D0, 0x20FF},
-      {0x2E80, 0x303E},   {0x3041, 0x33FF},   {0x3400, 0x4DBF},   {0x4E00, 0x9FFF},
-      {0xA000, 0xA4CF},   {0xAC00, 0xD7A3},   {0xF900, 0xFAFF},   {0xFE00, 0xFE0F},
-      {0xFE20, 0xFE2F},   {0xFE30, 0xFE4F},   {0xFEFF, 0xFEFF},   {0xFF00, 0xFF60},
-      {0xFFE0, 0xFFE6},   {0x1F300, 0x1F64F}, {0x1F900, 0x1F9FF}, {0x20000, 0x3FFFD},
-      {0xE0000, 0xE0FFF},
-  };
-  for (const Range& range : kNotOneCell) {
-    if (code >= range.first && code <= range.last) {
-      return false;
-    }
+  static const locale_t utf8 = newlocale(LC_CTYPE_MASK, "C.UTF-8", locale_t{});
+  if (utf8 == locale_t{}) {
+    return code < 0x80;  // no table to read: only ASCII is certain
   }
-  return true;
+  const locale_t previous = uselocale(utf8);
+  const int width = ::wcwidth(static_cast<wchar_t>(code));
+  uselocale(previous);
+  return width == 1;
 }
 
 bool valid_name(std::string_view name) {

@@ -15,13 +15,20 @@ bool looks_like_path(const std::string& text) {
 
 RampLibrary load_ramps(Options& options, const std::filesystem::path& executable) {
   const auto directory = find_ramp_directory(executable);
+  if (!directory && looks_like_path(options.ramp)) {
+    // A binary on its own (copied out of the build tree) still runs with a ramp file.
+    RampLibrary ramps({load_ramp_file(options.ramp)});
+    options.start.ramp = 0;
+    return ramps;
+  }
   if (!directory) {
     std::string looked;
     for (const auto& candidate : ramp_search_path(executable)) {
       looked += (looked.empty() ? "" : ", ") + candidate.string();
     }
     throw InputError("cannot find the ramp files (looked in " + looked +
-                     "); reinstall donut-tui or run it from its build directory");
+                     "); reinstall donut-tui, run it from its build directory or give "
+                     "--ramp FILE");
   }
   RampLibrary ramps = RampLibrary::load_directory(*directory);
   if (ramps.size() == 0) {

@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <cwchar>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -35,24 +34,12 @@ bool locale_is_utf8() {
   return std::strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
 }
 
-// Every glyph must take exactly one cell in this locale.
+// Non-ASCII glyphs need a UTF-8 locale (their width was checked when the ramp was read).
 void require_displayable(const LuminanceRamp& ramp) {
-  if (ramp.ascii_only()) {
-    return;
-  }
-  if (!locale_is_utf8()) {
+  if (!ramp.ascii_only() && !locale_is_utf8()) {
     throw InputError("ramp '" + ramp.name() +
                      "' has non-ASCII glyphs, which need a UTF-8 locale (for example "
                      "LC_ALL=C.UTF-8), or choose another ramp");
-  }
-  for (const std::string& glyph : ramp.glyphs()) {
-    wchar_t wide = 0;
-    std::mbstate_t state{};
-    if (std::mbrtowc(&wide, glyph.c_str(), glyph.size(), &state) != glyph.size() ||
-        ::wcwidth(wide) != 1) {
-      throw InputError("ramp '" + ramp.name() + "' glyph '" + glyph +
-                       "' is not one terminal cell wide; choose single-width characters");
-    }
   }
 }
 

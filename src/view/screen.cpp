@@ -147,17 +147,26 @@ void start_colours() {
   if (!has_colors() || start_color() == ERR) {
     return;
   }
-  use_default_colors();  // blank cells keep the terminal's own background
+  // Blank cells keep the terminal's own background, where it lets us say so.
+  const int background = use_default_colors() == OK ? -1 : COLOR_BLACK;
+  const bool direct = COLORS > 256;  // colour numbers are 0xRRGGBB (TERM=xterm-direct)
   const bool rich = COLORS >= 256;
-  short pair = 1;
+  int pair = 1;
   for (const ColourPalette& palette : colour_palettes()) {
     std::vector<chtype>& attributes = all.emplace_back();
     const std::size_t count = rich ? palette.colours256.size() : palette.colours8.size();
     for (std::size_t i = 0; i < count && pair < COLOR_PAIRS; ++i, ++pair) {
-      const short colour = rich ? palette.colours256[i] : palette.colours8[i].colour;
-      const bool bold = !rich && palette.colours8[i].bold;
-      init_pair(pair, colour, -1);
-      attributes.push_back(COLOR_PAIR(pair) | (bold ? A_BOLD : A_NORMAL));
+      const int colour = direct ? xterm_rgb(palette.colours256[i])
+                         : rich ? palette.colours256[i]
+                                : palette.colours8[i].colour;
+      if (init_extended_pair(pair, colour, background) == ERR) {
+        attributes.clear();  // this palette stays plain rather than half set up
+        break;
+      }
+      const Intensity intensity = rich ? Intensity::Normal : palette.colours8[i].intensity;
+      attributes.push_back(COLOR_PAIR(pair) | (intensity == Intensity::Dim    ? A_DIM
+                                               : intensity == Intensity::Bold ? A_BOLD
+                                                                              : A_NORMAL));
     }
   }
 }

@@ -19,6 +19,7 @@ import contextlib
 import os
 import random
 import signal
+import subprocess
 import sys
 import time
 
@@ -285,10 +286,12 @@ def hud():
 
 
 def styled_cells(line):
-    """(glyph, foreground, bold) per cell of a line captured with escapes (tmux capture -e).
+    """(glyph, foreground, intensity, background) per cell of a line captured with escapes
+    (tmux capture -e).
 
-    foreground: None for the terminal's own, 0-255 otherwise (30-37 and 90-97 as 0-15)."""
-    cells, foreground, bold, at = [], None, False, 0
+    foreground and background: None for the terminal's own, 0-255 otherwise (30-37 and 90-97
+    as 0-15), or (red, green, blue) for direct colour; intensity: False, True (bold) or "dim"."""
+    cells, colours, bold, at = [], [None, None], False, 0  # colours: foreground, background
     while at < len(line):
         if line.startswith("\x1b[", at):
             end = line.index("m", at)
@@ -296,41 +299,53 @@ def styled_cells(line):
             at = end + 1
             while codes:
                 code = codes.pop(0)
+                bright = 8 if code >= 90 else 0
+                layer, kind = divmod(code - (90 if bright else 30), 10)  # 30-39 fg, 40-49 bg
                 if code == 0:
-                    foreground, bold = None, False
-                elif code == 1:
-                    bold = True
-                elif code == 22:
-                    bold = False
-                elif 30 <= code <= 37:
-                    foreground = code - 30
-                elif 90 <= code <= 97:
-                    foreground = code - 90 + 8
-                elif code == 39:
-                    foreground = None
-                elif code == 38 and codes[:1] == [5]:
-                    foreground = codes[1]
-                    del codes[:2]
+                    colours, bold = [None, None], False
+                elif code in (1, 2, 22):
+                    bold = {1: True, 2: "dim", 22: False}[code]
+                elif layer not in (0, 1) or (bright and kind > 7):
+                    continue
+                elif kind <= 7:
+                    colours[layer] = kind + bright
+                elif kind == 9:
+                    colours[layer] = None
+                elif kind == 8 and codes[:1] in ([5], [2]):
+                    # 5;N: a colour number; 2;R;G;B: direct colour.
+                    colours[layer] = codes[1] if codes[0] == 5 else tuple(codes[1:4])
+                    del codes[:2 if codes[0] == 5 else 4]
             continue
-        cells.append((line[at], foreground, bold))
+        cells.append((line[at], colours[0], bold, colours[1]))
         at += 1
     return cells
 
 
+def picture_cells(lines):
+    """The styled cells of a capture's picture (the last row is the status line)."""
+    return [cell for line in lines[:-1] for cell in styled_cells(line)]
+
+
+def uncoloured(lines):
+    return all(foreground is None and background is None
+               for _, foreground, _, background in picture_cells(lines))
+
+
 def colour_problems(lines, brightness):
-    """What is wrong with the colours of a picture: every glyph coloured, by a colour whose
-    `brightness` (a number, or None for a colour that must not appear) rises with the glyph's
-    place on the classic ramp, using at least three colours."""
+    """What is wrong with the colours of a picture: every glyph coloured, on the terminal's
+    own background, by a colour whose `brightness` (a number, or None for a colour that must not
+    appear) rises with the glyph's place on the classic ramp, using at least three colours."""
     ramp = ".,-~:;=!*#$@"
     seen = {}
-    for line in lines[:-1]:  # the last row is the status line
-        for glyph, foreground, bold in styled_cells(line):
-            if glyph == " ":
-                continue
-            level = brightness(foreground, bold)
-            if level is None:
-                return ["%r drawn in colour %s%s" % (glyph, foreground, " bold" if bold else "")]
-            seen.setdefault(ramp.index(glyph), set()).add(level)
+    for glyph, foreground, intensity, background in picture_cells(lines):
+        if background is not None:
+            return ["%r drawn on background %s" % (glyph, background)]
+        if glyph == " ":
+            continue
+        level = brightness(foreground, intensity)
+        if level is None:
+            return ["%r drawn in colour %s %s" % (glyph, foreground, intensity)]
+        seen.setdefault(ramp.index(glyph), set()).add(level)
     if len({level for levels in seen.values() for level in levels}) < 3:
         return ["fewer than three colours: %s" % seen]
     ranks = sorted(seen)
@@ -339,14 +354,48 @@ def colour_problems(lines, brightness):
             for a, b in zip(ranks, ranks[1:]) if min(seen[b]) < max(seen[a])]
 
 
-def xterm_gray(foreground, bold):
-    """The brightness of one of xterm's 24 grays (232-255), None for anything else."""
-    return foreground - 232 if foreground is not None and 232 <= foreground <= 255 else None
+def luma(red, green, blue):
+    return 0.2126 * red + 0.7152 * green + 0.0722 * blue  # Rec. 709 weights
 
 
-def eight_colour_gray(foreground, bold):
-    """Bright black, white, bright white: the 8-colour grays, dimmest first."""
-    return {(0, True): 0, (7, False): 1, (7, True): 2}.get((foreground, bold))
+def xterm_luma(foreground, intensity):
+    """The luma of xterm colour 16-255, None for anything else."""
+    if not isinstance(foreground, int) or not 16 <= foreground <= 255 or intensity:
+        return None
+    if foreground >= 232:
+        return luma(*[8 + 10 * (foreground - 232)] * 3)
+    steps = [0, 95, 135, 175, 215, 255]
+    cube = foreground - 16
+    return luma(steps[cube // 36], steps[cube // 6 % 6], steps[cube % 6])
+
+
+def direct_amber(foreground, intensity):
+    """The luma of a direct (24-bit) colour that is warm (red >= green >= blue, as amber is),
+    None for anything else."""
+    if not isinstance(foreground, tuple) or intensity:
+        return None
+    red, green, blue = foreground
+    return luma(red, green, blue) if red >= green >= blue and red > blue else None
+
+
+# A direct-colour terminal (as ncurses-term's xterm-direct): colour numbers are 0xRRGGBB.
+DIRECT_TERMINFO = r"""donut-direct|xterm with direct colour,
+	colors#0x1000000, pairs#0x10000, RGB,
+	setaf=\E[%?%p1%{8}%<%t3%p1%d%e38\:2\:\:%p1%{65536}%/%d\:%p1%{256}%/%{255}%&%d\:%p1%{255}%&%d%;m,
+	setab=\E[%?%p1%{8}%<%t4%p1%d%e48\:2\:\:%p1%{65536}%/%d\:%p1%{256}%/%{255}%&%d\:%p1%{255}%&%d%;m,
+	use=xterm-256color,
+"""
+
+
+def eight_colour_gray(foreground, intensity):
+    """Dim, normal and bold white: the 8-colour grays that show on any dark background."""
+    return {(7, "dim"): 0, (7, False): 1, (7, True): 2}.get((foreground, intensity))
+
+
+def eight_colour_hues(lines, hues):
+    """Problems when a picture in 8 colours uses colours outside `hues` (by number)."""
+    used = {foreground for glyph, foreground, _, _ in picture_cells(lines) if glyph != " "}
+    return [] if used and used <= set(hues) else ["colours %s, not within %s" % (used, hues)]
 
 
 @scenario("colour")
@@ -355,31 +404,46 @@ def colour():
         t.start_wrapped(["--paused"], 100, 30, prefix=["TERM=screen-256color"])
         t.wait_donut()
         plain = t.capture(escapes=True)
-        check(all(foreground is None for line in plain[:-1]
-                  for _, foreground, _ in styled_cells(line)),
-              "colour is off by default, but the picture is coloured:\n" + "\n".join(plain))
-        t.type("c")
-        t.wait_status(lambda s: s["colour"] == "gray", what="'c' to show colour gray")
-        lines = t.capture(escapes=True)
-        problems = colour_problems(lines, xterm_gray)
-        check(not problems, "gray in 256 colours: %s\n%s" % (problems, "\n".join(lines)))
-        for name in ("amber", "ice"):
+        check(uncoloured(plain), "colour is off by default, but the picture is coloured:\n"
+              + "\n".join(plain))
+        for name in ("gray", "amber", "ice"):
             t.type("c")
             t.wait_status(lambda s, name=name: s["colour"] == name, what="'c' to reach " + name)
+            lines = t.capture(escapes=True)
+            problems = colour_problems(lines, xterm_luma)
+            check(not problems, "%s in 256 colours: %s\n%s" % (name, problems, "\n".join(lines)))
         t.type("c")
         t.wait_status(lambda s: s["colour"] is None, what="'c' to turn colour off again")
         lines = t.capture(escapes=True)
-        check(all(foreground is None for line in lines[:-1]
-                  for _, foreground, _ in styled_cells(line)),
-              "colour off again, but the picture is coloured:\n" + "\n".join(lines))
+        check(uncoloured(lines), "colour off again, but the picture is coloured:\n"
+              + "\n".join(lines))
     with Tmux("colour8") as t:
         t.start_wrapped(["--paused", "--colour", "gray"], 100, 30, prefix=["TERM=screen"])
         t.wait_status(lambda s: s["colour"] == "gray", what="--colour gray in the status line")
         lines = t.capture(escapes=True)
         problems = colour_problems(lines, eight_colour_gray)
         check(not problems, "gray in 8 colours: %s\n%s" % (problems, "\n".join(lines)))
+        # Amber is red and yellow, ice blue and cyan.
+        for name, hues in (("amber", (1, 3)), ("ice", (4, 6))):
+            t.type("c")
+            t.wait_status(lambda s, name=name: s["colour"] == name, what="'c' to reach " + name)
+            lines = t.capture(escapes=True)
+            problems = eight_colour_hues(lines, hues)
+            check(not problems, "%s in 8 colours: %s\n%s" % (name, problems, "\n".join(lines)))
         t.type("q")
         t.check_restored(0, "q with colour on")
+    with Tmux("colour_direct") as t:
+        terminfo = os.path.join(t.dir, "terminfo")
+        source = os.path.join(t.dir, "direct.src")
+        with open(source, "w") as f:
+            f.write(DIRECT_TERMINFO)
+        subprocess.run(["tic", "-x", "-o", terminfo, source], check=True)
+        t.start_wrapped(["--paused", "--colour", "amber"], 100, 30,
+                        prefix=["TERMINFO=" + terminfo, "TERM=donut-direct"])
+        t.wait_status(lambda s: s["colour"] == "amber", what="--colour amber in the status line")
+        lines = t.capture(escapes=True)
+        problems = colour_problems(lines, direct_amber)
+        check(not problems, "amber in direct colour: %s\n%s" % (problems, "\n".join(lines)))
 
 
 @scenario("resize")

@@ -95,13 +95,19 @@ OPTIONS = [
     (["--light", "0,0,0"], "--light"),
     (["--light", "nan,0,1"], "--light"),
     (["--light=-inf,0,0"], "--light"),
-    (["--light", "1e308,1e308,1e308"], "--light"),
+    (["--light", "-0,0,-0"], "--light"),
     (["--light", "1,0"], "--light"),
     (["--light", "x,y,z"], "--light"),
     # --projection KIND
     (["--projection", "fisheye"], "--projection"),
     (["--projection", "Perspective"], "--projection"),
     (["--projection", ""], "--projection"),
+    # --colour NAME / --color NAME
+    (["--colour", "plaid"], "--colour"),
+    (["--color", "GRAY"], "--color"),
+    (["--colour="], "--colour"),
+    (["--color", "nan"], "--color"),
+    (["--colour", "a" * 5000], "--colour"),
     # --frames N (with --dump): 1 to 10 million
     (["--dump", "--frames", "0"], "--frames"),
     (["--dump", "--frames=-1"], "--frames"),

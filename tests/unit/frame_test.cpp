@@ -85,6 +85,17 @@ TEST(Palette, LevelsSpreadTheShadesEvenlyDimmestFirst) {
   EXPECT_EQ(palette_level(200, 0), 0U);
 }
 
+TEST(Palette, XtermColoursAsRgb) {
+  EXPECT_EQ(xterm_rgb(16), 0x000000);  // the cube's corners
+  EXPECT_EQ(xterm_rgb(21), 0x0000FF);
+  EXPECT_EQ(xterm_rgb(196), 0xFF0000);
+  EXPECT_EQ(xterm_rgb(231), 0xFFFFFF);
+  EXPECT_EQ(xterm_rgb(52), 0x5F0000);  // the first step is 95, then 40 a step
+  EXPECT_EQ(xterm_rgb(110), 0x87AFD7);
+  EXPECT_EQ(xterm_rgb(232), 0x080808);  // the gray ramp: 8 to 238 by 10
+  EXPECT_EQ(xterm_rgb(255), 0xEEEEEE);
+}
+
 TEST(Palette, OffComesFirstAndEveryOtherHasBothColourSets) {
   const auto& palettes = colour_palettes();
   ASSERT_GE(palettes.size(), 2U);
@@ -121,6 +132,25 @@ TEST(Dump, PrintsExactlyHeightLinesOfWidthCharacters) {
   }
 }
 
+TEST(Dump, AMultibyteRampStillGivesWidthCellsALine) {
+  // Shading blocks: three bytes each in UTF-8, one cell each on a terminal.
+  const RampLibrary ramps({parse_ramp("glyphs = \xe2\x96\x91\xe2\x96\x92\xe2\x96\x93\xe2\x96\x88\n",
+                                      "blocks", "test")});
+  std::ostringstream out;
+  run_dump(dump_options(60, 20), ramps, out);
+  const auto lines = lines_of(out.str());
+  ASSERT_EQ(lines.size(), 20U);
+  bool multibyte = false;
+  for (const std::string& line : lines) {
+    const auto code_points = std::count_if(line.begin(), line.end(), [](char byte) {
+      return (static_cast<unsigned char>(byte) & 0xC0U) != 0x80U;
+    });
+    EXPECT_EQ(code_points, 60) << line;
+    multibyte = multibyte || line.size() > 60;
+  }
+  EXPECT_TRUE(multibyte) << "the picture should use the ramp";
+}
+
 TEST(Dump, FrameKIsAtStartPlusKOverFpsSeconds) {
   const RampLibrary ramps({kClassic});
   Options options = dump_options(80, 24);
@@ -138,6 +168,12 @@ TEST(Dump, FrameKIsAtStartPlusKOverFpsSeconds) {
   std::ostringstream first;
   run_dump(dump_options(80, 24), ramps, first);
   EXPECT_NE(first.str(), dumped.str());
+
+  // --paused is where the interactive program starts; a dump's frames are times all the same.
+  options.start.paused = true;
+  std::ostringstream paused;
+  run_dump(options, ramps, paused);
+  EXPECT_EQ(paused.str(), dumped.str());
 }
 
 TEST(Benchmark, PrintsOneLineWithTheFigures) {
@@ -184,10 +220,50 @@ TEST(StatusLine, ShowsTheStateAndFitsTheWidth) {
   }
   EXPECT_NE(status_line(model, "classic", 50).find("? help"), std::string::npos);
   model.scale_density(1.25);
-  EXPECT_NE(status_line(model, "classic", 200).find(" (density 1.25)"), std::string::npos);
+  EXPECT_NE(status_line(model, "classic", 200).find("  density 1.25  "), std::string::npos);
   EXPECT_EQ(status_line(model, "classic", 200).find("colour"), std::string::npos) << "off";
   model.next_palette();
   EXPECT_NE(status_line(model, "classic", 200).find("  colour gray  "), std::string::npos);
+}
+
+TEST(StatusLine, ShortLinesDropTheFieldsInTheReadmeOrder) {
+  // The README: the frame rate goes first, then the sample counts, the light, the colour, the
+  // projection, the ramp, the density and the help hint; the rates and R stay longest.
+  DonutState state;
+  state.palette = find_palette("amber");
+  state.density = 0.8;
+  Model model(state, {120, 30, 2.0});
+  const std::vector<std::string> order = {"fps",   "samples", "light",   "colour",
+                                          "persp", "ramp",    "density", "? help"};
+  std::size_t dropped = 0;
+  for (int width = 200; width >= 35; --width) {
+    const std::string line = status_line(model, "classic", width);
+    ASSERT_LE(static_cast<int>(line.size()), width);
+    std::size_t gone = 0;
+    while (gone < order.size() && line.find(order[gone]) == std::string::npos) {
+      ++gone;
+    }
+    for (std::size_t later = gone; later < order.size(); ++later) {
+      EXPECT_NE(line.find(order[later]), std::string::npos)
+          << order[later] << " dropped before " << order[gone] << " at " << width << ": " << line;
+    }
+    EXPECT_GE(gone, dropped) << "a narrower line shows a field again at " << width;
+    dropped = gone;
+    for (const char* kept : {"x 1.20", "R 2.00"}) {
+      EXPECT_NE(line.find(kept), std::string::npos) << width << ": " << line;
+    }
+  }
+  EXPECT_EQ(dropped, order.size()) << "at 35 columns only the rates and R are left";
+  state.density = 1.0;
+  const std::string at_80 = status_line(Model(state, {120, 30, 2.0}), "classic", 79);
+  EXPECT_NE(at_80.find("colour amber"), std::string::npos) << "colour fits at 80 columns";
+}
+
+TEST(StatusLine, ARateBackAtZeroReadsZero) {
+  DonutState state;
+  state.rates = {0.6 - 3 * 0.2, -0.004, 0.0};
+  const std::string line = status_line(Model(state, {200, 50, 2.0}), "classic", 200);
+  EXPECT_NE(line.find("x 0.00 y 0.00 z 0.00"), std::string::npos) << line;
 }
 
 TEST(StatusLine, ShowsTheMeasuredRateOnlyWhenItLags) {

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "donut/keys.hpp"
+#include "donut/lighting.hpp"
+#include "donut/palette.hpp"
 
 namespace donut {
 namespace {
@@ -125,6 +127,29 @@ TEST(KeyTable, EveryBindingReachesItsAction) {
       EXPECT_TRUE(has_effect(binding.action))
           << "keys '" << command.keys << "', key " << binding.key;
     }
+  }
+}
+
+// The descriptions that list what a key cycles through name every choice there is.
+TEST(KeyTable, CyclingKeysNameEveryChoice) {
+  const auto description = [](Action action) {
+    for (const KeyCommand& command : key_table()) {
+      for (const KeyBinding& binding : command.bindings) {
+        if (binding.action == action) {
+          return std::string(command.description);
+        }
+      }
+    }
+    return std::string();
+  };
+  const std::string lights = description(Action::NextLight);
+  for (const LightPreset& preset : light_presets()) {
+    EXPECT_NE(lights.find(preset.name), std::string::npos) << lights << " lacks " << preset.name;
+  }
+  const std::string palettes = description(Action::NextPalette);
+  for (const ColourPalette& palette : colour_palettes()) {
+    EXPECT_NE(palettes.find(palette.name), std::string::npos)
+        << palettes << " lacks " << palette.name;
   }
 }
 

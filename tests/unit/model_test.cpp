@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <set>
 
 #include "donut/frame_renderer.hpp"
 #include "donut/model.hpp"
+#include "donut/palette.hpp"
 #include "donut/sampling.hpp"
 
 namespace donut {
@@ -92,6 +94,9 @@ TEST(Model, ResetReturnsToTheStart) {
   model.toggle_projection();
   model.toggle_pause();
   model.cycle_ramp(1, 3);
+  model.next_light();
+  model.next_palette();
+  model.nudge({0.3, 0.0, 0.0});
   model.reset();
   EXPECT_EQ(model.state().angles, start.angles);
   EXPECT_EQ(model.state().rates, start.rates);
@@ -100,6 +105,9 @@ TEST(Model, ResetReturnsToTheStart) {
   EXPECT_EQ(model.state().projection, Projection::Perspective);
   EXPECT_TRUE(model.paused());  // pausing is the user's, not part of the picture
   EXPECT_EQ(model.state().ramp, 0U);
+  EXPECT_EQ(model.state().light, start.light);
+  EXPECT_EQ(model.state().toward_light, start.toward_light);
+  EXPECT_EQ(model.state().palette, start.palette);
   EXPECT_EQ(model.cloud().counts(), counts);
   EXPECT_EQ(model.cloud().major_radius(), 3.0);
 }
@@ -161,6 +169,23 @@ TEST(Model, AutomaticSamplesFollowTheViewport) {
   EXPECT_EQ(model.mapping().center_x, 200.0);
 }
 
+TEST(Model, LightsAndPalettesGoRoundAndComeBack) {
+  Model model(DonutState{}, kScreen);
+  for (std::size_t i = 0; i < light_presets().size(); ++i) {
+    model.next_light();
+    EXPECT_EQ(model.state().toward_light,
+              light_presets()[static_cast<std::size_t>(model.state().light)].toward);
+  }
+  EXPECT_EQ(model.state().light, 0);
+  std::set<std::size_t> palettes;
+  for (std::size_t i = 0; i < colour_palettes().size(); ++i) {
+    model.next_palette();
+    palettes.insert(model.state().palette);
+  }
+  EXPECT_EQ(model.state().palette, kPaletteOff);
+  EXPECT_EQ(palettes.size(), colour_palettes().size()) << "every palette on the way";
+}
+
 TEST(Model, RampCyclesBothWays) {
   Model model(DonutState{}, kScreen);
   model.cycle_ramp(-1, 5);
@@ -186,8 +211,9 @@ TEST(Model, TheDensityShownIsTheDensityDrawn) {
   for (int i = 0; i < 20; ++i) {
     model.scale_density(1.25);
   }
-  const double density = model.state().density;
+  const double density = model.density();
   EXPECT_LT(density, kMaxDensity);
+  EXPECT_EQ(model.state().density, density) << "a press past the limit asks for no more";
   EXPECT_LE(model.cloud().counts().total(), kMaxSamples);
   EXPECT_NEAR(model.cloud().counts().theta, base.theta * density, 2.0);  // rounding
   EXPECT_NEAR(model.cloud().counts().phi, base.phi * density, 2.0);
@@ -195,7 +221,43 @@ TEST(Model, TheDensityShownIsTheDensityDrawn) {
   DonutState dense;
   dense.density = kMaxDensity;
   const Model from_the_start(dense, {400, 150, 2.0});
-  EXPECT_EQ(from_the_start.state().density, density);
+  EXPECT_EQ(from_the_start.density(), density);
+}
+
+TEST(Model, DensityStepsComeBackToOne) {
+  Model model(DonutState{}, {160, 30, 2.0});
+  for (int i = 0; i < 30; ++i) {
+    model.scale_density(1.25);  // up to the sample limit, off the 1.25 grid
+  }
+  ASSERT_GT(model.density(), 2.0);
+  int presses = 0;
+  while (model.density() > 1.0 && presses < 30) {
+    model.scale_density(0.8);
+    ++presses;
+  }
+  EXPECT_EQ(model.density(), 1.0);
+  model.scale_density(0.8);
+  EXPECT_EQ(model.density(), 0.8);
+  model.scale_density(1.25);
+  EXPECT_EQ(model.density(), 1.0);
+}
+
+TEST(Model, TheDensityAskedForSurvivesAHugeTerminal) {
+  DonutState dense;
+  dense.density = 4.0;
+  Model model(dense, {80, 24, 2.0});
+  const SampleCounts counts = model.cloud().counts();
+  model.set_viewport({400, 150, 2.0});
+  EXPECT_LT(model.density(), 4.0) << "the sample limit stops it here";
+  EXPECT_LE(model.cloud().counts().total(), kMaxSamples);
+  model.set_viewport({80, 24, 2.0});
+  EXPECT_EQ(model.density(), 4.0);
+  EXPECT_EQ(model.cloud().counts(), counts);
+  // A press acts on what is drawn: down from the limit, not from an unseen 4.
+  model.set_viewport({400, 150, 2.0});
+  const double limited = model.density();
+  model.scale_density(0.8);
+  EXPECT_NEAR(model.density(), limited * 0.8, 1e-12);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <variant>
 #include <vector>
@@ -82,6 +83,12 @@ TEST(Options, EveryOptionIsRead) {
   EXPECT_NEAR(options.start.toward_light.y, 0.6, 1e-15);
   EXPECT_NEAR(options.start.toward_light.z, -0.8, 1e-15);
   EXPECT_EQ(options.start.light, -1);
+  // Huge and tiny components are directions too.
+  for (const char* light : {"0,1e308,1e308", "1e-310,0,0"}) {
+    const Vec3d toward = parse_ok({"--light", light}).start.toward_light;
+    EXPECT_NEAR(length(toward), 1.0, 1e-15) << light;
+  }
+  EXPECT_NEAR(parse_ok({"--light", "0,1e308,1e308"}).start.toward_light.y, std::sqrt(0.5), 1e-15);
   EXPECT_EQ(options.start.projection, Projection::Orthographic);
   EXPECT_FALSE(options.status_line);
   EXPECT_TRUE(options.start.paused);
@@ -112,6 +119,9 @@ TEST(Options, HelpAndVersion) {
         "--paused",     "--dump",    "--frames",       "--size",    "--benchmark",  "--frame-log",
         "--colour",     "--version", "pause or resume"}) {
     EXPECT_NE(help.out.find(word), std::string::npos) << word;
+  }
+  for (const ColourPalette& palette : colour_palettes()) {
+    EXPECT_NE(help.out.find(std::string(palette.name)), std::string::npos) << palette.name;
   }
   const auto version_exit = std::get<EarlyExit>(parse({"--version"}));
   EXPECT_EQ(version_exit.code, 0);
@@ -172,11 +182,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--cell-aspect", "nan"}, "finite"},
         BadInput{{"--cell-aspect", "100"}, "out of range"},
         BadInput{{"--light", "0,0,0"}, "no direction"},
-        BadInput{{"--light", "1e300,1e300,1e300"}, "no direction"},
-        BadInput{{"--light", "0,nan,1"}, "finite"},
+        BadInput{{"--light", "0,-0,0"}, "no direction"}, BadInput{{"--light", "0,nan,1"}, "finite"},
         BadInput{{"--light", "1,0"}, "3 comma-separated"},
         BadInput{{"--projection", "fisheye"}, "perspective or orthographic"},
-        BadInput{{"--colour", "plaid"}, "use one of off, gray, amber, ice"},
+        BadInput{{"--colour", "plaid"},
+                 "--colour 'plaid' is unknown; use one of off, gray, amber, ice"},
+        BadInput{{"--color=ICE"}, "--color 'ICE' is unknown"},
+        BadInput{{"--colour", "ice", "--color", ""}, "--color '' is unknown"},
         BadInput{{"--dump", "--size", "0x10"}, "out of range"},
         BadInput{{"--dump", "--size", "100000x100000"}, "out of range"},
         BadInput{{"--dump", "--size", "80-24"}, "two whole numbers"},

@@ -7,7 +7,10 @@
 #include <string>
 
 #include "donut/input_error.hpp"
+#include "donut/install_paths.hpp"
+#include "donut/options.hpp"
 #include "donut/ramp.hpp"
+#include "donut/startup.hpp"
 
 namespace donut {
 namespace {
@@ -208,7 +211,19 @@ TEST(Ramp, RefusesGlyphsThatAreNotOneCellWide) {
             std::string::npos);                                                    // combining
   EXPECT_NE(parse_error("glyphs = .\xf0\x9f\x8d\xa9#\n").find("does not take exactly one"),
             std::string::npos);                                                    // emoji donut
+  // Emoji outside the usual blocks, wide symbols among narrow ones, a Devanagari mark, a
+  // zero-width joiner: all wide or zero width in Unicode's tables.
+  for (const char* glyph : {"\xf0\x9f\x9a\x80", "\xf0\x9f\xaa\x90", "\xe2\x8c\x9a", "\xe2\x98\x95",
+                            "\xe0\xa4\x81", "\xe2\x80\x8d"}) {
+    EXPECT_NE(
+        parse_error(std::string("glyphs = .") + glyph + "#\n").find("does not take exactly one"),
+        std::string::npos)
+        << glyph;
+  }
   EXPECT_EQ(parse_ramp("glyphs = \xc2\xb7\xe2\x96\x91\xe2\x96\x88\n", "ok", "t").size(), 3U);
+  // Narrow symbols next to those wide ones stay accepted: box drawing, arrows, Greek.
+  EXPECT_EQ(parse_ramp("glyphs = \xe2\x94\x80\xe2\x86\x90\xce\xb1\xe2\x97\x8f\n", "ok", "t").size(),
+            4U);
 }
 
 TEST(Ramp, RefusesAKeyGivenTwice) {
@@ -223,6 +238,35 @@ TEST(Ramp, SaysWhatToDoWithATabOrAnInlineComment) {
   EXPECT_NE(parse_error("glyphs = .o\t#\n").find("spaces or tabs"), std::string::npos);
   EXPECT_NE(parse_error("glyphs = .o# # brighter\n").find("comment must start its own line"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace donut
+
+namespace donut {
+namespace {
+
+TEST(Startup, ABinaryWithoutItsRampsRunsWithARampFileOrSaysWhatIsMissing) {
+  if (fs::is_directory(fs::path(kInstalledDataDir) / "ramps")) {
+    GTEST_SKIP() << "donut-tui is installed here: its ramps would be found";
+  }
+  const TempDir dir;
+  const fs::path alone = dir.path() / "bin" / "donut-tui";  // no assets/ beside it
+  Options options;
+  options.ramp = dir.write("mine.ramp", "name = mine\nglyphs = .o@\n").string();
+  const RampLibrary ramps = load_ramps(options, alone);
+  ASSERT_EQ(ramps.size(), 1U);
+  EXPECT_EQ(ramps[options.start.ramp].name(), "mine");
+
+  Options by_name;  // --ramp classic, the default: needs the library
+  try {
+    load_ramps(by_name, alone);
+    ADD_FAILURE() << "found ramps that are not there";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("cannot find the ramp files"), std::string::npos) << message;
+    EXPECT_NE(message.find("--ramp FILE"), std::string::npos) << message;
+  }
 }
 
 }  // namespace

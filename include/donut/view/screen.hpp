@@ -12,7 +12,7 @@ namespace donut::view {
 inline constexpr TerminalSize kSmallestPicture{12, 5};
 
 // Sets up a colour pair for every colour of every palette (see palette.hpp), when the terminal
-// has colours. Call once curses runs.
+// has colours: 8, 256 or direct. Call on every entry into curses mode.
 void start_colours();
 
 // Puts one finished frame on the screen: the picture (coloured by `palette`, an index into
