@@ -5,12 +5,12 @@
 #include <string_view>
 
 // A property a fuzz target checks: on failure, say which and abort, so libFuzzer keeps the input.
-#define DONUT_FUZZ_CHECK(condition)                                                      \
-  do {                                                                                   \
-    if (!(condition)) {                                                                  \
+#define DONUT_FUZZ_CHECK(condition)                                                         \
+  do {                                                                                      \
+    if (!(condition)) {                                                                     \
       std::fprintf(stderr, "%s:%d: property failed: %s\n", __FILE__, __LINE__, #condition); \
-      std::abort();                                                                      \
-    }                                                                                    \
+      std::abort();                                                                         \
+    }                                                                                       \
   } while (false)
 
 namespace donut::fuzz {

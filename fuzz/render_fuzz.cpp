@@ -111,9 +111,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   donut::DonutState start = options->start;
   start.ramp %= ramps().size();
-  donut::Model model(start, {std::min(options->width, 80), std::min(options->height, 40),
-                             options->cell_aspect},
-                     options->fps);
+  donut::Model model(
+      start, {std::min(options->width, 80), std::min(options->height, 40), options->cell_aspect},
+      options->fps);
   donut::FrameRenderer renderer;
   donut::ViewState view;
   static const std::vector<donut::KeyCode> keys = all_keys();

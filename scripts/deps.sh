@@ -22,7 +22,8 @@ install_missing_packages() {
 }
 
 BUILD_PACKAGES=(cmake make g++ libncurses-dev ncurses-base libcli11-dev)
-TEST_PACKAGES=(libgtest-dev libbenchmark-dev tmux python3 python3-pexpect python3-pyte valgrind)
+TEST_PACKAGES=(libgtest-dev libbenchmark-dev tmux python3 python3-pexpect python3-pyte valgrind
+  clang-format)
 
 # Configures and builds the tree at $1 into $2 with the CMake arguments that follow. Configuring
 # every time is cheap, picks up packages installed since, and mends a configure that failed.

@@ -45,6 +45,17 @@ add_test(NAME cli.installed_copy_finds_its_ramps
 set_tests_properties(cli.installed_copy_finds_its_ramps PROPERTIES LABELS cli)
 set_tests_properties(cli.version cli.help cli.list_ramps cli.bad_value_fails PROPERTIES LABELS cli)
 
+# The C++ sources are as clang-format writes them (scripts/test installs it).
+find_program(DONUT_CLANG_FORMAT clang-format)
+if(DONUT_CLANG_FORMAT)
+  add_test(NAME style.clang_format
+    COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${DONUT_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
+  set_tests_properties(style.clang_format PROPERTIES LABELS style)
+else()
+  message(STATUS "clang-format not found: no style.clang_format test (apt-get install clang-format)")
+endif()
+
 # No allocation per frame in steady state: its own executable, since it replaces the global
 # operator new and delete.
 add_executable(donut_alloc_tests alloc/no_allocation_test.cpp)

@@ -34,7 +34,7 @@ struct DonutState {
   std::optional<SampleCounts> samples;  // base counts; automatic from the viewport when empty
   Projection projection = Projection::Perspective;
   Vec3d toward_light = kLightFromViewer;  // unit vector from the surface towards the light
-  int light = 0;  // index into light_presets(), or -1 for a direction from --light
+  int light = 0;            // index into light_presets(), or -1 for a direction from --light
   std::size_t ramp = 0;     // index into the ramp library
   std::size_t palette = 0;  // index into colour_palettes(); kPaletteOff (0) is off
   bool paused = false;

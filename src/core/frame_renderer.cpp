@@ -6,7 +6,8 @@ const Raster& FrameRenderer::rasterize(const Model& model) {
   if (raster_.geometry() != model.viewport()) {
     raster_.resize(model.viewport());
   }
-  rasterizer_.draw(model.cloud(), model.angles(), {model.mapping(), model.state().toward_light}, raster_);
+  rasterizer_.draw(model.cloud(), model.angles(), {model.mapping(), model.state().toward_light},
+                   raster_);
   return raster_;
 }
 

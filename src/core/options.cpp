@@ -232,7 +232,8 @@ std::string unexpected_argument(const std::string& argument, const CLI::App& app
       }
     }
   }
-  return "unknown option '" + name + "'" + (nearest.empty() ? "" : "; did you mean " + nearest + "?") +
+  return "unknown option '" + name + "'" +
+         (nearest.empty() ? "" : "; did you mean " + nearest + "?") +
          " (donut-tui --help lists them)";
 }
 

@@ -213,8 +213,9 @@ LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
       split_code_points(value, list);
       if (std::any_of(list.begin(), list.end(),
                       [](const std::string& glyph) { return glyph == " " || glyph == "\t"; })) {
-        throw InputError(at + "glyphs must not include spaces or tabs (blank is the background; "
-                              "a comment must start its own line)");
+        throw InputError(at +
+                         "glyphs must not include spaces or tabs (blank is the background; "
+                         "a comment must start its own line)");
       }
       for (const std::string& glyph : list) {
         if (!one_cell_wide(code_point(glyph))) {

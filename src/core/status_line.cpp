@@ -40,9 +40,9 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
   const DonutState& state = model.state();
   const SampleCounts counts = model.cloud().counts();
   const bool lagging = measured_fps > 0.0 && measured_fps < 0.9 * model.fps();
-  const std::string_view light =
-      state.light < 0 ? std::string_view("custom")
-                      : light_presets()[static_cast<std::size_t>(state.light)].name;
+  const std::string_view light = state.light < 0
+                                     ? std::string_view("custom")
+                                     : light_presets()[static_cast<std::size_t>(state.light)].name;
   const std::string_view colour = colour_palettes()[state.palette].name;
   // In the order shown; the priority says what stays when the line is short (lower stays).
   std::array<Field, 11> fields;

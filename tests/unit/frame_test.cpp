@@ -211,7 +211,8 @@ TEST(StatusLine, ShowsTheStateAndFitsTheWidth) {
       model.toggle_pause();
     }
     const std::string line = status_line(model, "letters", 79);
-    for (const char* part : {"x 1.20", "R 2.00", "persp", "light front", "ramp letters", "? help"}) {
+    for (const char* part :
+         {"x 1.20", "R 2.00", "persp", "light front", "ramp letters", "? help"}) {
       EXPECT_NE(line.find(part), std::string::npos) << line;
     }
   }

@@ -229,8 +229,8 @@ TEST(Printable, EscapesWhatWouldBreakTheLineOrReachTheTerminal) {
   EXPECT_EQ(printable("\x1b[2Jred\r"), "\\x1b[2Jred\\x0d");
   EXPECT_EQ(printable("\x7f"), "\\x7f");
   EXPECT_EQ(printable("caf\xc3\xa9 \xe2\x96\x91"), "caf\xc3\xa9 \xe2\x96\x91");  // UTF-8 kept
-  EXPECT_EQ(printable("\xc2\x9b"), "\\xc2\\x9b");                            // C1 CSI
-  EXPECT_EQ(printable("\xff\xc3"), "\\xff\\xc3");                            // not UTF-8
+  EXPECT_EQ(printable("\xc2\x9b"), "\\xc2\\x9b");                                // C1 CSI
+  EXPECT_EQ(printable("\xff\xc3"), "\\xff\\xc3");                                // not UTF-8
 }
 
 TEST(Options, EchoedValuesCannotBreakTheLine) {

@@ -205,12 +205,13 @@ namespace donut {
 namespace {
 
 TEST(Ramp, RefusesGlyphsThatAreNotOneCellWide) {
-  EXPECT_NE(parse_error("glyphs = .\xe6\xbc\xa2#\n").find("glyph '\xe6\xbc\xa2' does not take exactly one"),
-            std::string::npos);                                                    // CJK, wide
+  EXPECT_NE(parse_error("glyphs = .\xe6\xbc\xa2#\n")
+                .find("glyph '\xe6\xbc\xa2' does not take exactly one"),
+            std::string::npos);  // CJK, wide
   EXPECT_NE(parse_error("glyphs = .\xcc\x81#\n").find("does not take exactly one"),
-            std::string::npos);                                                    // combining
+            std::string::npos);  // combining
   EXPECT_NE(parse_error("glyphs = .\xf0\x9f\x8d\xa9#\n").find("does not take exactly one"),
-            std::string::npos);                                                    // emoji donut
+            std::string::npos);  // emoji donut
   // Emoji outside the usual blocks, wide symbols among narrow ones, a Devanagari mark, a
   // zero-width joiner: all wide or zero width in Unicode's tables.
   for (const char* glyph : {"\xf0\x9f\x9a\x80", "\xf0\x9f\xaa\x90", "\xe2\x8c\x9a", "\xe2\x98\x95",

@@ -400,14 +400,12 @@ TEST(FrontFacingRuns, HoldEverySampleTheFloatTestKeepsAndLittleElse) {
         for (int trial = 0; trial < 300; ++trial) {
           const Mat3 turn = rotation_zyx({angle(random), angle(random), angle(random)});
           const double theta = angle(random);
-          const Vec3d radial =
-              std::cos(theta) * turn.column(0) + std::sin(theta) * turn.column(1);
+          const Vec3d radial = std::cos(theta) * turn.column(0) + std::sin(theta) * turn.column(1);
           const Vec3d axis = turn.column(2);
-          const SampleRuns runs =
-              projection == Projection::Perspective
-                  ? front_facing_runs(major_radius + distance * radial.z, distance * axis.z, 1.0,
-                                      count)
-                  : front_facing_runs(radial.z, axis.z, 0.0, count);
+          const SampleRuns runs = projection == Projection::Perspective
+                                      ? front_facing_runs(major_radius + distance * radial.z,
+                                                          distance * axis.z, 1.0, count)
+                                      : front_facing_runs(radial.z, axis.z, 0.0, count);
           const Vec3f u = to_float(radial), v = to_float(axis);
           const auto r = static_cast<float>(major_radius);
           const auto d = static_cast<float>(distance);
@@ -462,12 +460,8 @@ TEST(Render, ScreenXIsRightAndYIsUpAndTheHighlightFollowsTheLight) {
   const RasterGeometry geometry{160, 80, 2.0};
   const int cx = geometry.width / 2;
   const int cy = geometry.height / 2;
-  const auto column = [&](int offset) {
-    return [=](int i) { return std::pair{cx, offset + i}; };
-  };
-  const auto row = [&](int offset) {
-    return [=](int i) { return std::pair{offset + i, cy}; };
-  };
+  const auto column = [&](int offset) { return [=](int i) { return std::pair{cx, offset + i}; }; };
+  const auto row = [&](int offset) { return [=](int i) { return std::pair{offset + i, cy}; }; };
   for (Projection projection : {Projection::Orthographic, Projection::Perspective}) {
     const Raster front = draw(2.0, projection, geometry, {}).raster;
     const Raster above = draw(2.0, projection, geometry, {}, normalized(Vec3d{0, 1, -1})).raster;
