@@ -9,7 +9,7 @@ object. Standard library only (Debian's /usr/bin/python3).
           the program starts until it exits. A second run that starts paused and quits at once
           (set-up, one frame, tear-down) is subtracted, and the rest divided by the frames the
           program logged beyond its first (--frame-log), so set-up and tear-down do not count.
-          The same with --colour ice (13 colours) with TERM=screen (8 colours) and
+          The same with --colour ice (11 colours) with TERM=screen (8 colours) and
           TERM=screen-256color.
   cpu     utime + stime from /proc/PID/stat (clock ticks) over a window of at least 10 s, after a
           warm-up; /proc/PID/schedstat (nanoseconds on the CPU) over the same window as a finer
@@ -266,7 +266,11 @@ def main():
     binary = os.path.realpath(options.binary)
     width, height = options.width, options.height
     seconds = max(10.0, options.seconds)
-    report = {"width": width, "height": height, "term": "screen (tmux's default)",
+    default_term = subprocess.run(
+        [options.tmux, "-L", "donut-bench-term-%d" % os.getpid(), "-f", "/dev/null",
+         "start-server", ";", "show-options", "-gv", "default-terminal"],
+        capture_output=True, text=True).stdout.strip() or "unknown"
+    report = {"width": width, "height": height, "term": "%s (tmux's default)" % default_term,
               "full_repaint_bytes": width * height + height + 3}
 
     def cpu_window(terminal, label):

@@ -11,9 +11,11 @@ add_executable(donut_unit_tests
   unit/keys_test.cpp
   unit/model_test.cpp
   unit/options_test.cpp
+  unit/palette_test.cpp
   unit/ramp_test.cpp
   unit/render_test.cpp
   unit/rotation_test.cpp
+  unit/startup_test.cpp
   unit/torus_test.cpp)
 target_link_libraries(donut_unit_tests PRIVATE donut_core GTest::gtest_main)
 target_compile_definitions(donut_unit_tests PRIVATE
@@ -46,7 +48,17 @@ set_tests_properties(cli.installed_copy_finds_its_ramps PROPERTIES LABELS cli)
 set_tests_properties(cli.version cli.help cli.list_ramps cli.bad_value_fails PROPERTIES LABELS cli)
 
 # The C++ sources are as clang-format writes them (scripts/test installs it).
+# Other major versions format differently: the check runs with the one .clang-format was
+# written for (Debian 12's).
 find_program(DONUT_CLANG_FORMAT clang-format)
+if(DONUT_CLANG_FORMAT)
+  execute_process(COMMAND ${DONUT_CLANG_FORMAT} --version OUTPUT_VARIABLE clang_format_version)
+  string(REGEX MATCH "version ([0-9]+)" clang_format_version "${clang_format_version}")
+  if(NOT CMAKE_MATCH_1 STREQUAL "14")
+    message(STATUS "clang-format ${CMAKE_MATCH_1}, not 14: no style.clang_format test")
+    unset(DONUT_CLANG_FORMAT)
+  endif()
+endif()
 if(DONUT_CLANG_FORMAT)
   add_test(NAME style.clang_format
     COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${DONUT_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

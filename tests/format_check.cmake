@@ -7,10 +7,11 @@ file(GLOB_RECURSE sources LIST_DIRECTORIES false
 set(unformatted "")
 foreach(source IN LISTS sources)
   execute_process(COMMAND "${CLANG_FORMAT}" --dry-run -Werror "${source}"
-                  RESULT_VARIABLE result OUTPUT_QUIET ERROR_QUIET)
+                  RESULT_VARIABLE result OUTPUT_QUIET ERROR_VARIABLE differences)
   if(NOT result EQUAL 0)
     file(RELATIVE_PATH name "${SOURCE_DIR}" "${source}")
     string(APPEND unformatted " ${name}")
+    message("${differences}")
   endif()
 endforeach()
 list(LENGTH sources count)

@@ -76,6 +76,7 @@ class Model {
   // The density drawn: the one asked for, or less where the sample limit stops it. A resize to
   // a huge terminal and back does not lose what was asked for.
   double density() const { return std::min(state_.density, density_limit()); }
+  bool density_at_limit() const { return state_.density >= density_limit(); }
 
  private:
   // Refits to the viewport and rebuilds the cloud when R, the density or the viewport changed.

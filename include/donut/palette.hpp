@@ -26,7 +26,7 @@ struct ColourPalette {
 const std::vector<ColourPalette>& colour_palettes();
 inline constexpr std::size_t kPaletteOff = 0;  // the first palette: no colours
 
-// The palette called `name`, or colour_palettes().size() when there is none.
+// The palette called `name` ("grey" is gray), or colour_palettes().size() when there is none.
 std::size_t find_palette(std::string_view name);
 
 // xterm's colour `index` (16 to 255) as 0xRRGGBB, for terminals that take direct colours:

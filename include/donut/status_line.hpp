@@ -3,20 +3,33 @@
 #include <string>
 #include <string_view>
 
+#include "donut/keys.hpp"
 #include "donut/model.hpp"
 
 namespace donut {
 
-// The status line: pause state (or the frame rate), rates in rad/s (labelled by their keys x, y,
-// z), R, sample counts and density, projection, light, ramp, colour (when on) and the help hint.
-// Fields that do not fit in `width` columns are dropped, least useful first: frame rate, samples,
-// light and colour, projection. `measured_fps` (0 when unknown) is shown next to the target when
-// the program cannot keep up. Writes into `line`, reusing its storage, so that drawing a frame
-// does not allocate.
+// A setting the user has just changed: the status line shows it right after the rates for a
+// while, so that the key gets a visible answer even when the line is short.
+enum class StatusField { None, Radius, Density, Projection, Light, Ramp, Colour };
+StatusField field_changed_by(Action action);
+
+struct StatusExtras {
+  double measured_fps = 0.0;  // 0 when unknown
+  StatusField featured = StatusField::None;
+  bool colour_unavailable = false;  // the terminal cannot show the palette
+};
+
+// The status line: PAUSED (or the frame rate), the rates in rad/s (labelled by their keys x, y,
+// z), R, the sample counts, the density (when not 1), projection, light, ramp, colour (when on)
+// and the help hint. When `width` columns are too few, fields give way in a fixed order (see
+// Keep in status_line.cpp): frame rate, samples, light, colour, projection, ramp, density, help,
+// R, rates; a measured rate below the target stays until R goes, and the featured field until
+// the rates go. Writes into `line`, reusing its storage, so that drawing a frame does not
+// allocate.
 void compose_status_line(const Model& model, std::string_view ramp_name, int width,
-                         double measured_fps, std::string& line);
+                         const StatusExtras& extras, std::string& line);
 
 std::string status_line(const Model& model, std::string_view ramp_name, int width,
-                        double measured_fps = 0.0);
+                        const StatusExtras& extras = {});
 
 }  // namespace donut

@@ -22,7 +22,11 @@ Model::Model(const DonutState& start, RasterGeometry viewport, int fps)
       mapping_(fit_to_raster(start.major_radius, start.projection, viewport)),
       cloud_(start.major_radius, scaled_counts(base_counts(start, mapping_), start.density)) {
   start_.angles = wrapped(start_.angles);
+  if (start_.palette >= colour_palettes().size()) {
+    start_.palette = kPaletteOff;
+  }
   state_.angles = start_.angles;
+  state_.palette = start_.palette;
   refit();
 }
 
@@ -65,10 +69,13 @@ void Model::change_major_radius(double delta) {
 }
 
 void Model::scale_density(double factor) {
-  // From the density drawn, so that a press always shows; a step across 1 stops at 1.
+  // From the density drawn, so that a press always shows; a step across 1 stops at 1. A press
+  // that cannot change it (up at the sample limit) leaves what was asked for.
   const double from = density();
   const double to = std::clamp(from * factor, kMinDensity, density_limit());
-  state_.density = (from - 1.0) * (to - 1.0) < 0.0 ? 1.0 : to;
+  if (to != from) {
+    state_.density = (from - 1.0) * (to - 1.0) < 0.0 ? 1.0 : to;
+  }
   refit();
 }
 

@@ -9,6 +9,7 @@
 
 #include "donut/input_error.hpp"
 #include "donut/keys.hpp"
+#include "donut/lighting.hpp"
 #include "donut/palette.hpp"
 #include "donut/printable.hpp"
 #include "donut/sampling.hpp"
@@ -144,7 +145,12 @@ Options validated(const RawOptions& raw, Options options, const CLI::App& app) {
     }
     const Vec3d direction{light[0] / largest, light[1] / largest, light[2] / largest};
     start.toward_light = (1.0 / length(direction)) * direction;
-    start.light = -1;
+    // A preset's direction is that preset, so that `l` goes on from it.
+    const auto& presets = light_presets();
+    const auto preset = std::find_if(presets.begin(), presets.end(), [&](const LightPreset& p) {
+      return length(p.toward - start.toward_light) < 1e-9;
+    });
+    start.light = preset == presets.end() ? -1 : static_cast<int>(preset - presets.begin());
   }
   if (given("--projection")) {
     start.projection = parse_projection(raw.projection);
@@ -247,6 +253,9 @@ double parse_number(std::string_view text, const std::string& option) {
   double value = 0.0;
   const char* end = text.data() + text.size();
   const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (error == std::errc::result_out_of_range && stop == end) {
+    throw InputError(option + " " + in_quotes(text) + " is beyond what a double holds");
+  }
   if (text.empty() || error != std::errc() || stop != end) {
     throw InputError(option + " expects a number, got " + in_quotes(text));
   }
@@ -356,7 +365,12 @@ std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::strin
   } catch (const CLI::CallForVersion& version_request) {
     return EarlyExit{0, std::string(version_request.what()) + "\n", ""};
   } catch (const CLI::ParseError& error) {
-    return refuse(std::string(error.what()) + "; see donut-tui --help");
+    std::string message = error.what();
+    // CLI11 names an option by its first name: say --color to whoever wrote --color.
+    if (const auto at = message.find("--colour"); at != std::string::npos) {
+      message.replace(at, 8, colour_spelling(args));
+    }
+    return refuse(message + "; see donut-tui --help");
   }
   if (!app.remaining().empty()) {
     return refuse(unexpected_argument(app.remaining().front(), app));

@@ -9,14 +9,13 @@ const std::vector<ColourPalette>& colour_palettes() {
   // 8-colour numbers: 1 red, 3 yellow, 4 blue, 6 cyan, 7 white.
   static const std::vector<ColourPalette> palettes = {
       {"off", {}, {}},
-      {"gray",
-       {237, 239, 241, 243, 245, 247, 249, 251, 253, 255},
-       {{7, Dim}, {7, Normal}, {7, Bold}}},
+      // The dimmest of each still shows on black: unlit surfaces stay visible.
+      {"gray", {239, 241, 243, 245, 247, 249, 251, 253, 255}, {{7, Dim}, {7, Normal}, {7, Bold}}},
       {"amber",
-       {52, 88, 124, 160, 166, 202, 208, 214, 220, 226, 229},
+       {88, 124, 160, 166, 202, 208, 214, 220, 226, 229},
        {{1, Normal}, {1, Bold}, {3, Normal}, {3, Bold}}},
       {"ice",
-       {17, 18, 19, 20, 26, 32, 38, 44, 45, 87, 123, 159, 195},
+       {25, 26, 32, 38, 44, 45, 51, 87, 123, 159, 195},
        {{4, Normal}, {4, Bold}, {6, Normal}, {6, Bold}}},
   };
   return palettes;
@@ -33,6 +32,9 @@ int xterm_rgb(short index) {
 }
 
 std::size_t find_palette(std::string_view name) {
+  if (name == "grey") {
+    name = "gray";
+  }
   const auto& palettes = colour_palettes();
   const auto found = std::find_if(palettes.begin(), palettes.end(),
                                   [name](const ColourPalette& p) { return p.name == name; });

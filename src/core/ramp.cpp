@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <system_error>
 
@@ -98,15 +99,31 @@ char32_t code_point(std::string_view glyph) {
 // A ramp glyph must take exactly one terminal cell: not wide (East Asian, emoji) and not zero
 // width (combining marks, format characters). The C library's width table decides, read under
 // C.UTF-8 whatever the program's locale, so every mode (--dump too) agrees with the terminal.
-bool one_cell_wide(char32_t code) {
+// The cells `code` takes (-1 for a character that is not printable), or nullopt when this
+// system has no C.UTF-8 width table to read.
+std::optional<int> cell_width(char32_t code) {
   static const locale_t utf8 = newlocale(LC_CTYPE_MASK, "C.UTF-8", locale_t{});
   if (utf8 == locale_t{}) {
-    return code < 0x80;  // no table to read: only ASCII is certain
+    return std::nullopt;
   }
   const locale_t previous = uselocale(utf8);
   const int width = ::wcwidth(static_cast<wchar_t>(code));
   uselocale(previous);
-  return width == 1;
+  return width;
+}
+
+// A glyph refused for its width, named by its code point (and shown, when it is wide: a
+// zero-width or direction character would garble the message).
+std::string width_problem(const std::string& glyph, char32_t code, int width) {
+  char name[16];
+  std::snprintf(name, sizeof name, "U+%04X", static_cast<unsigned>(code));
+  if (width == 2) {
+    return "glyph " + std::string(name) + " '" + glyph +
+           "' takes two terminal cells; use single-width characters";
+  }
+  return "glyph " + std::string(name) +
+         " takes no terminal cell of its own (a combining, format or invisible character); use "
+         "single-width characters";
 }
 
 bool valid_name(std::string_view name) {
@@ -218,10 +235,18 @@ LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
                          "a comment must start its own line)");
       }
       for (const std::string& glyph : list) {
-        if (!one_cell_wide(code_point(glyph))) {
-          throw InputError(at + "glyph '" + glyph +
-                           "' does not take exactly one terminal cell; use single-width "
-                           "characters");
+        if (glyph.size() == 1) {
+          continue;  // ASCII, control characters already refused
+        }
+        const char32_t code = code_point(glyph);
+        const std::optional<int> width = cell_width(code);
+        if (!width) {
+          throw InputError(at +
+                           "cannot check how wide non-ASCII glyphs are: this system has no "
+                           "C.UTF-8 locale; use an ASCII ramp");
+        }
+        if (*width != 1) {
+          throw InputError(at + width_problem(glyph, code, *width));
         }
       }
       if (list.size() < 2 || list.size() > kMaxRampGlyphs) {

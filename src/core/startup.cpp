@@ -1,5 +1,7 @@
 #include "donut/startup.hpp"
 
+#include <system_error>
+
 #include "donut/assets.hpp"
 #include "donut/input_error.hpp"
 
@@ -11,11 +13,18 @@ bool looks_like_path(const std::string& text) {
          std::filesystem::path(text).extension() == kRampFileExtension;
 }
 
+// --ramp names a file rather than a ramp of the library (which wins a tie).
+bool names_a_file(const std::string& text, const RampLibrary* library) {
+  std::error_code error;
+  return looks_like_path(text) || ((library == nullptr || library->find(text) == library->size()) &&
+                                   std::filesystem::exists(text, error));
+}
+
 }  // namespace
 
 RampLibrary load_ramps(Options& options, const std::filesystem::path& executable) {
   const auto directory = find_ramp_directory(executable);
-  if (!directory && looks_like_path(options.ramp)) {
+  if (!directory && names_a_file(options.ramp, nullptr)) {
     // A binary on its own (copied out of the build tree) still runs with a ramp file.
     RampLibrary ramps({load_ramp_file(options.ramp)});
     options.start.ramp = 0;
@@ -34,11 +43,10 @@ RampLibrary load_ramps(Options& options, const std::filesystem::path& executable
   if (ramps.size() == 0) {
     throw InputError("no ramp files in '" + directory->string() + "'; reinstall donut-tui");
   }
-  const std::size_t by_name = ramps.find(options.ramp);
-  if (by_name < ramps.size() && !looks_like_path(options.ramp)) {
-    options.start.ramp = by_name;
-  } else if (looks_like_path(options.ramp) || std::filesystem::exists(options.ramp)) {
+  if (names_a_file(options.ramp, &ramps)) {
     options.start.ramp = ramps.add(load_ramp_file(options.ramp));
+  } else if (const std::size_t by_name = ramps.find(options.ramp); by_name < ramps.size()) {
+    options.start.ramp = by_name;
   } else {
     throw InputError("--ramp '" + options.ramp +
                      "' is neither a ramp name nor a file; --list-ramps shows the names");

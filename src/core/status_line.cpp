@@ -8,12 +8,13 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <utility>
 
 namespace donut {
 namespace {
 
 struct Field {
-  int priority = 0;  // lower is kept longer
+  int priority = 0;  // a Keep: lower is kept longer
   std::array<char, 96> text{};
   int length = 0;
 };
@@ -29,14 +30,49 @@ __attribute__((format(printf, 3, 4))) void format(Field& field, int priority, co
 }
 
 // Rounded as printed, without a minus sign on zero (0.6 - 3 * 0.2 is -1e-16).
-double shown(double value) {
+double as_printed(double value) {
   return std::round(value * 100.0) / 100.0 + 0.0;
 }
 
+// What stays when the line is short, most useful first: a field shows only when every field
+// before it here does. (The line itself shows them in another order.)
+enum Keep : int {
+  kKeepPaused,
+  kKeepRates,
+  kKeepFeatured,  // what the user has just changed
+  kKeepRadius,
+  kKeepLaggingRate,  // the program cannot keep up: worth saying
+  kKeepHelp,
+  kKeepDensity,
+  kKeepRamp,
+  kKeepProjection,
+  kKeepColour,
+  kKeepLight,
+  kKeepSamples,
+  kKeepFrameRate,
+  kKeepCount
+};
+
 }  // namespace
 
+StatusField field_changed_by(Action action) {
+  switch (action) {
+    case Action::RadiusSmaller:
+    case Action::RadiusBigger: return StatusField::Radius;
+    case Action::DensityDown:
+    case Action::DensityUp: return StatusField::Density;
+    case Action::ToggleProjection: return StatusField::Projection;
+    case Action::NextLight: return StatusField::Light;
+    case Action::NextRamp:
+    case Action::PreviousRamp: return StatusField::Ramp;
+    case Action::NextPalette: return StatusField::Colour;
+    default: return StatusField::None;
+  }
+}
+
 void compose_status_line(const Model& model, std::string_view ramp_name, int width,
-                         double measured_fps, std::string& line) {
+                         const StatusExtras& extras, std::string& line) {
+  const double measured_fps = extras.measured_fps;
   const DonutState& state = model.state();
   const SampleCounts counts = model.cloud().counts();
   const bool lagging = measured_fps > 0.0 && measured_fps < 0.9 * model.fps();
@@ -44,54 +80,74 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
                                      ? std::string_view("custom")
                                      : light_presets()[static_cast<std::size_t>(state.light)].name;
   const std::string_view colour = colour_palettes()[state.palette].name;
-  // In the order shown; the priority says what stays when the line is short (lower stays).
+  // In the order shown, each with its place in Keep.
   std::array<Field, 11> fields;
-  format(fields[0], 0, "%s", state.paused ? "PAUSED" : "");
-  format(fields[1], 1, "x %.2f y %.2f z %.2f", shown(state.rates.alpha), shown(state.rates.beta),
-         shown(state.rates.gamma));
-  format(fields[2], 2, "R %.2f", state.major_radius);
-  format(fields[3], 7, "samples %dx%d", counts.theta, counts.phi);
+  format(fields[0], kKeepPaused, "%s", state.paused ? "PAUSED" : "");
+  format(fields[1], kKeepRates, "x %.2f y %.2f z %.2f", as_printed(state.rates.alpha),
+         as_printed(state.rates.beta), as_printed(state.rates.gamma));
+  format(fields[2], kKeepRadius, "R %.2f", state.major_radius);
+  format(fields[3], kKeepSamples, "samples %dx%d", counts.theta, counts.phi);
   if (model.density() == 1.0) {
-    format(fields[4], 4, "%s", "");
+    format(fields[4], kKeepDensity, "%s", "");
   } else {
-    format(fields[4], 4, "density %.2f", model.density());
+    format(fields[4], kKeepDensity, "density %.2f%s", model.density(),
+           model.density_at_limit() ? " max" : "");
   }
-  format(fields[5], 5, "%s", state.projection == Projection::Perspective ? "persp" : "ortho");
-  format(fields[6], 6, "light %.*s", static_cast<int>(light.size()), light.data());
-  format(fields[7], 4, "ramp %.*s", static_cast<int>(ramp_name.size()), ramp_name.data());
-  if (state.palette == kPaletteOff) {
-    format(fields[8], 5, "%s", "");
+  format(fields[5], kKeepProjection, "%s",
+         state.projection == Projection::Perspective ? "persp" : "ortho");
+  format(fields[6], kKeepLight, "light %.*s", static_cast<int>(light.size()), light.data());
+  format(fields[7], kKeepRamp, "ramp %.*s", static_cast<int>(ramp_name.size()), ramp_name.data());
+  if (state.palette == kPaletteOff && extras.featured != StatusField::Colour) {
+    format(fields[8], kKeepColour, "%s", "");
   } else {
-    format(fields[8], 5, "colour %.*s", static_cast<int>(colour.size()), colour.data());
+    format(fields[8], kKeepColour, "colour %.*s%s", static_cast<int>(colour.size()), colour.data(),
+           extras.colour_unavailable ? " (not in this terminal)" : "");
   }
-  if (state.paused) {
-    format(fields[9], 8, "%s", "");
-  } else if (lagging) {
-    format(fields[9], 3, "%.0f/%d fps", measured_fps, model.fps());
-  } else {
-    format(fields[9], 8, "%d fps", model.fps());
+  if (extras.featured == StatusField::Density && model.density() == 1.0) {
+    format(fields[4], kKeepDensity, "density 1.00%s", model.density_at_limit() ? " max" : "");
   }
-  format(fields[10], 3, "%s", "? help");
-
-  // Take fields by priority until one does not fit (two columns between fields), so that a
-  // field never shows while a more useful one is left out; show them in order.
-  std::array<bool, fields.size()> shown{};
-  int used = -2;
-  bool full = false;
-  for (int priority = 0; priority <= 8 && !full; ++priority) {
-    for (std::size_t i = 0; i < fields.size() && !full; ++i) {
-      const int cost = fields[i].length + 2;
-      if (fields[i].priority != priority || fields[i].length == 0) {
-        continue;
-      }
-      full = used + cost > width;
-      shown[i] = !full;
-      used += full ? 0 : cost;
+  // The featured field moves up to just after the rates.
+  const std::array<std::pair<StatusField, std::size_t>, 6> field_of = {
+      {{StatusField::Radius, 2},
+       {StatusField::Density, 4},
+       {StatusField::Projection, 5},
+       {StatusField::Light, 6},
+       {StatusField::Ramp, 7},
+       {StatusField::Colour, 8}}};
+  for (const auto& [featured, index] : field_of) {
+    if (featured == extras.featured) {
+      fields[index].priority = kKeepFeatured;
     }
   }
+  if (state.paused) {
+    format(fields[9], kKeepFrameRate, "%s", "");
+  } else if (lagging) {
+    format(fields[9], kKeepLaggingRate, "%.0f/%d fps", measured_fps, model.fps());
+  } else {
+    format(fields[9], kKeepFrameRate, "%d fps", model.fps());
+  }
+  format(fields[10], kKeepHelp, "%s", "? help");
+
+  // Take fields in Keep's order until one does not fit (two columns between fields).
+  std::array<bool, fields.size()> kept{};
+  int used = -2;
+  for (int keep = 0; keep < kKeepCount; ++keep) {
+    const auto field = std::find_if(fields.begin(), fields.end(),
+                                    [keep](const Field& f) { return f.priority == keep; });
+    if (field == fields.end() || field->length == 0) {
+      continue;
+    }
+    const int cost = field->length + 2;
+    if (used + cost > width) {
+      break;
+    }
+    kept[static_cast<std::size_t>(field - fields.begin())] = true;
+    used += cost;
+  }
   line.clear();
+  line.reserve(static_cast<std::size_t>(std::max(width, 0)));  // once: no line is longer
   for (std::size_t i = 0; i < fields.size(); ++i) {
-    if (shown[i]) {
+    if (kept[i]) {
       if (!line.empty()) {
         line += "  ";
       }
@@ -101,9 +157,9 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
 }
 
 std::string status_line(const Model& model, std::string_view ramp_name, int width,
-                        double measured_fps) {
+                        const StatusExtras& extras) {
   std::string line;
-  compose_status_line(model, ramp_name, width, measured_fps, line);
+  compose_status_line(model, ramp_name, width, extras, line);
   return line;
 }
 

@@ -17,6 +17,7 @@
 #include "donut/input_error.hpp"
 #include "donut/keys.hpp"
 #include "donut/model.hpp"
+#include "donut/palette.hpp"
 #include "donut/status_line.hpp"
 #include "donut/view/screen.hpp"
 #include "donut/view/signals.hpp"
@@ -29,6 +30,8 @@ using Clock = TerminalSession::Clock;
 
 // After a stall (a suspend, a slow terminal) the donut moves on by at most this much.
 constexpr double kLongestStepSeconds = 0.25;
+// How long the setting a key has just changed stays at the front of the status line.
+constexpr auto kFeaturedFor = std::chrono::seconds(3);
 
 bool locale_is_utf8() {
   return std::strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
@@ -173,6 +176,8 @@ class InteractiveLoop {
           next_frame = now + period_;
         }
         deadline = next_frame;
+      } else if (featured_.field != StatusField::None) {
+        deadline = featured_.until;  // paused: one more frame, without the featured field
       }
       wait_and_handle_input(deadline);
     }
@@ -194,7 +199,13 @@ class InteractiveLoop {
     status_.clear();
     if (view_.status_line) {
       // One column short: the bottom-right cell stays unwritten (see screen.cpp).
-      compose_status_line(model_, ramp.name(), frame.width - 1, frame_rate_.measured(), status_);
+      if (featured_.field != StatusField::None && Clock::now() >= featured_.until) {
+        featured_.field = StatusField::None;
+      }
+      const std::size_t palette = model_.state().palette;
+      const StatusExtras extras{frame_rate_.measured(), featured_.field,
+                                palette != kPaletteOff && !palette_shown(palette)};
+      compose_status_line(model_, ramp.name(), frame.width - 1, extras, status_);
     }
     draw_frame(frame, model_.state().palette, status_, view_.help);
     const auto drawn = Clock::now();
@@ -238,6 +249,9 @@ class InteractiveLoop {
         view_.redraw = true;
       } else if (const auto action = action_for(*key)) {
         apply(*action, model_, view_, ramps_.size());
+        if (const StatusField field = field_changed_by(*action); field != StatusField::None) {
+          featured_ = {field, Clock::now() + kFeaturedFor};
+        }
       }
     }
     return changed;
@@ -253,6 +267,10 @@ class InteractiveLoop {
   Clock::duration period_;
   FrameRateMeter frame_rate_;
   std::string status_;  // reused every frame
+  struct {
+    StatusField field = StatusField::None;
+    Clock::time_point until;
+  } featured_;  // the setting a key just changed, shown first in the status line for a while
   bool fault_checked_ = false;
 };
 

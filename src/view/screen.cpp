@@ -10,6 +10,7 @@
 
 #include "donut/keys.hpp"
 #include "donut/palette.hpp"
+#include "donut/view/terminfo.hpp"
 
 namespace donut::view {
 namespace {
@@ -39,7 +40,16 @@ void put_centered(int row, const std::string& text, int columns) {
 void draw_help_box(int columns, int rows) {
   static const std::vector<std::string> lines = help_lines();
   const std::string title = " donut-tui keys ";
-  const std::string footer = " ? or Esc closes ";
+  static const std::string footer = [] {
+    for (const KeyCommand& command : key_table()) {
+      if (command.bindings.front().action == Action::ToggleHelp) {
+        std::string text = " ";
+        text.append(command.keys).append(" or Esc closes ");
+        return text;
+      }
+    }
+    return std::string(" Esc closes ");
+  }();
   int inner = static_cast<int>(title.size());
   for (const std::string& line : lines) {
     inner = std::max(inner, static_cast<int>(line.size()));
@@ -76,7 +86,9 @@ void draw_help_box(int columns, int rows) {
     const bool cut = i == shown - 1 && shown < static_cast<int>(lines.size());
     const std::string& line = lines[static_cast<std::size_t>(i)];
     if (cut) {
-      mvaddnstr(top + 1 + i, left + 2, "... (a larger terminal shows all)", room);
+      const std::string more = "... (a larger terminal shows all)";
+      mvaddnstr(top + 1 + i, left + 2, room >= static_cast<int>(more.size()) ? more.c_str() : "...",
+                room);
     } else if (static_cast<int>(line.size()) > room && room > 3) {
       mvaddnstr(top + 1 + i, left + 2, line.c_str(), room - 3);  // a cut line says so
       addstr("...");
@@ -90,6 +102,15 @@ void draw_help_box(int columns, int rows) {
 std::vector<std::vector<chtype>>& palette_attributes() {
   static std::vector<std::vector<chtype>> attributes;
   return attributes;
+}
+
+chtype attribute_of(Intensity intensity) {
+  switch (intensity) {
+    case Intensity::Dim: return A_DIM;
+    case Intensity::Bold: return A_BOLD;
+    case Intensity::Normal: break;
+  }
+  return A_NORMAL;
 }
 
 // The attribute for a cell of brightness `shade` under `palette`; none when colour is off.
@@ -123,15 +144,17 @@ void put_row(const TextFrame& frame, int row, std::size_t palette) {
   cells.resize(static_cast<std::size_t>(width));
   std::mbstate_t state{};
   std::size_t at = 0;
-  for (int x = 0; x < width && at < text.size(); ++x) {
-    wchar_t glyph[2] = {L' ', L'\0'};
-    std::size_t used = std::mbrtowc(glyph, text.c_str() + at, text.size() - at, &state);
-    if (used == 0 || used > text.size()) {  // a NUL or a broken sequence: one byte, a blank
-      glyph[0] = L' ';
-      state = std::mbstate_t{};
-      used = 1;
+  for (int x = 0; x < width; ++x) {
+    wchar_t glyph[2] = {L' ', L'\0'};  // blank past the end of the text, too
+    if (at < text.size()) {
+      std::size_t used = std::mbrtowc(glyph, text.c_str() + at, text.size() - at, &state);
+      if (used == 0 || used > text.size()) {  // a NUL or a broken sequence: one byte, a blank
+        glyph[0] = L' ';
+        state = std::mbstate_t{};
+        used = 1;
+      }
+      at += used;
     }
-    at += used;
     const chtype colour = glyph[0] == L' ' ? 0 : colour_of(palette, frame.shade(x, row));
     setcchar(&cells[static_cast<std::size_t>(x)], glyph, colour & A_ATTRIBUTES & ~A_COLOR,
              static_cast<short>(PAIR_NUMBER(static_cast<int>(colour))), nullptr);
@@ -140,6 +163,11 @@ void put_row(const TextFrame& frame, int row, std::size_t palette) {
 }
 
 }  // namespace
+
+bool palette_shown(std::size_t palette) {
+  const auto& all = palette_attributes();
+  return palette < all.size() && !all[palette].empty();
+}
 
 void start_colours() {
   auto& all = palette_attributes();
@@ -151,22 +179,42 @@ void start_colours() {
   const int background = use_default_colors() == OK ? -1 : COLOR_BLACK;
   const bool direct = COLORS > 256;  // colour numbers are 0xRRGGBB (TERM=xterm-direct)
   const bool rich = COLORS >= 256;
+  // Some terminals drop dim or bold next to a colour (terminfo's ncv bits 16 and 32) or have
+  // none: those levels go.
+  const int no_colour_with = terminfo_number("ncv");
+  const auto shows = [no_colour_with](Intensity intensity) {
+    if (intensity == Intensity::Normal) {
+      return true;
+    }
+    const int ncv_bit = intensity == Intensity::Dim ? 16 : 32;
+    return (term_attrs() & attribute_of(intensity)) != 0 &&
+           (no_colour_with < 0 || (no_colour_with & ncv_bit) == 0);
+  };
   int pair = 1;
   for (const ColourPalette& palette : colour_palettes()) {
     std::vector<chtype>& attributes = all.emplace_back();
     const std::size_t count = rich ? palette.colours256.size() : palette.colours8.size();
-    for (std::size_t i = 0; i < count && pair < COLOR_PAIRS; ++i, ++pair) {
-      const int colour = direct ? xterm_rgb(palette.colours256[i])
-                         : rich ? palette.colours256[i]
-                                : palette.colours8[i].colour;
+    if (pair + static_cast<int>(count) > COLOR_PAIRS) {
+      continue;  // not enough colour pairs left: this palette stays plain, not half done
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      const Intensity intensity = rich ? Intensity::Normal : palette.colours8[i].intensity;
+      if (!shows(intensity)) {
+        continue;
+      }
+      int colour = rich ? palette.colours256[i] : palette.colours8[i].colour;
+      if (direct) {
+        // Below 0x100 some direct terminals (xterm-direct256) read a palette index: one step
+        // of green more keeps it a colour.
+        colour = xterm_rgb(palette.colours256[i]);
+        colour |= colour < 0x100 ? 0x100 : 0x0;
+      }
       if (init_extended_pair(pair, colour, background) == ERR) {
         attributes.clear();  // this palette stays plain rather than half set up
         break;
       }
-      const Intensity intensity = rich ? Intensity::Normal : palette.colours8[i].intensity;
-      attributes.push_back(COLOR_PAIR(pair) | (intensity == Intensity::Dim    ? A_DIM
-                                               : intensity == Intensity::Bold ? A_BOLD
-                                                                              : A_NORMAL));
+      attributes.push_back(COLOR_PAIR(pair) | attribute_of(intensity));
+      ++pair;
     }
   }
 }

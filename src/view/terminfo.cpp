@@ -25,4 +25,9 @@ std::string terminfo_string(const char* name) {
   return value;
 }
 
+int terminfo_number(const char* name) {
+  const int value = tigetnum(name);
+  return value < 0 ? -1 : value;  // -2: not a number capability
+}
+
 }  // namespace donut::view

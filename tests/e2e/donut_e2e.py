@@ -21,6 +21,7 @@ import random
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "harness"))
@@ -378,12 +379,24 @@ def direct_amber(foreground, intensity):
     return luma(red, green, blue) if red >= green >= blue and red > blue else None
 
 
-# A direct-colour terminal (as ncurses-term's xterm-direct): colour numbers are 0xRRGGBB.
-DIRECT_TERMINFO = r"""donut-direct|xterm with direct colour,
+def direct_cool(foreground, intensity):
+    """The luma of a direct colour that is cool (blue and green at least red, as ice is), None
+    for anything else."""
+    if not isinstance(foreground, tuple) or intensity:
+        return None
+    red, green, blue = foreground
+    return luma(red, green, blue) if blue >= red and green >= red and blue > red else None
+
+
+# Test terminals: direct colour as ncurses-term's xterm-direct256 has it (below 256 a colour
+# number is a palette index, above it 0xRRGGBB), and one with only 8 colour pairs.
+TEST_TERMINFO = r"""donut-direct|xterm with direct colour,
 	colors#0x1000000, pairs#0x10000, RGB,
-	setaf=\E[%?%p1%{8}%<%t3%p1%d%e38\:2\:\:%p1%{65536}%/%d\:%p1%{256}%/%{255}%&%d\:%p1%{255}%&%d%;m,
-	setab=\E[%?%p1%{8}%<%t4%p1%d%e48\:2\:\:%p1%{65536}%/%d\:%p1%{256}%/%{255}%&%d\:%p1%{255}%&%d%;m,
+	setaf=\E[%?%p1%{256}%<%t38;5;%p1%d%e38\:2\:\:%p1%{65536}%/%d\:%p1%{256}%/%{255}%&%d\:%p1%{255}%&%d%;m,
+	setab=\E[%?%p1%{256}%<%t48;5;%p1%d%e48\:2\:\:%p1%{65536}%/%d\:%p1%{256}%/%{255}%&%d\:%p1%{255}%&%d%;m,
 	use=xterm-256color,
+donut-8pairs|screen with 8 colour pairs,
+	pairs#8, use=screen,
 """
 
 
@@ -413,7 +426,8 @@ def colour():
             problems = colour_problems(lines, xterm_luma)
             check(not problems, "%s in 256 colours: %s\n%s" % (name, problems, "\n".join(lines)))
         t.type("c")
-        t.wait_status(lambda s: s["colour"] is None, what="'c' to turn colour off again")
+        t.wait_status(lambda s: s["colour"] == "off", what="'c' to say colour off")
+        t.wait_status(lambda s: s["colour"] is None, 5.0, "'colour off' to go after a while")
         lines = t.capture(escapes=True)
         check(uncoloured(lines), "colour off again, but the picture is coloured:\n"
               + "\n".join(lines))
@@ -432,18 +446,38 @@ def colour():
             check(not problems, "%s in 8 colours: %s\n%s" % (name, problems, "\n".join(lines)))
         t.type("q")
         t.check_restored(0, "q with colour on")
-    with Tmux("colour_direct") as t:
-        terminfo = os.path.join(t.dir, "terminfo")
-        source = os.path.join(t.dir, "direct.src")
+    with tempfile.TemporaryDirectory(prefix="donut-terminfo-") as terminfo:
+        source = os.path.join(terminfo, "test.src")
         with open(source, "w") as f:
-            f.write(DIRECT_TERMINFO)
+            f.write(TEST_TERMINFO)
         subprocess.run(["tic", "-x", "-o", terminfo, source], check=True)
-        t.start_wrapped(["--paused", "--colour", "amber"], 100, 30,
-                        prefix=["TERMINFO=" + terminfo, "TERM=donut-direct"])
-        t.wait_status(lambda s: s["colour"] == "amber", what="--colour amber in the status line")
-        lines = t.capture(escapes=True)
-        problems = colour_problems(lines, direct_amber)
-        check(not problems, "amber in direct colour: %s\n%s" % (problems, "\n".join(lines)))
+        colour_test_terminals(terminfo)
+
+
+def colour_test_terminals(terminfo):
+    """Direct colour and a terminal short of colour pairs, from the entries in `terminfo`."""
+    for term, args, checks in (
+            ("donut-direct", ["--colour", "amber"], [("amber", direct_amber), ("ice", direct_cool)]),
+            ("donut-8pairs", ["--colour", "amber"], [("amber", None), ("ice", None)])):
+        with Tmux("colour_" + term) as t:
+            t.start_wrapped(["--paused", *args], 100, 30,
+                            prefix=["TERMINFO=" + terminfo, "TERM=" + term])
+            for name, brightness in checks:
+                if name != args[1]:
+                    t.type("c")
+                t.wait_status(lambda s, name=name: s["colour"] == name, what="colour " + name)
+                screen = t.capture()
+                lines = t.capture(escapes=True)
+                if brightness:
+                    problems = colour_problems(lines, brightness)
+                else:
+                    # 8 pairs: amber (4 colours) fits after gray (3); ice finds none left and
+                    # stays plain, saying so.
+                    problems = [] if (name == "amber") != uncoloured(lines) else ["coloured?"]
+                    if name == "ice" and not screen.contains("(not in this terminal)"):
+                        problems.append("the status line does not say ice cannot show")
+                check(not problems, "%s with TERM=%s: %s\n%s"
+                      % (name, term, problems, "\n".join(lines)))
 
 
 @scenario("resize")
@@ -562,7 +596,7 @@ def suspend():
         t.wait_screen(lambda s: s.last_row == "" and s.rows[0].startswith("e2e$"), 5.0,
                       "the shell prompt")
         before = os.path.join(t.dir, "before")
-        t.type("stty -g > %s; %s" % (before, BINARY))
+        t.type("stty -g > %s; %s --colour gray" % (before, BINARY))
         t.keys("Enter")
         t.wait_donut(min_height=0)
         pid = t.program_pid()
@@ -589,6 +623,10 @@ def suspend():
         check(t.display("#{alternate_on}") == "1", "resumed, but not on the alternate screen")
         check(t.display("#{cursor_flag}") == "0", "resumed, but the cursor is visible")
         check(picture_moves(t), "after fg the donut does not spin", t.capture())
+        lines = t.capture(escapes=True)
+        problems = colour_problems(lines, xterm_luma)
+        check(not problems, "after fg the colours are wrong (TERM=%s): %s\n%s"
+              % (t.display("#{client_termname}"), problems, "\n".join(lines)))
 
         # The terminal changes size while the program is stopped: fg must use the new size.
         t.keys("C-z")
@@ -627,11 +665,16 @@ def settled_change(t, before, what, timeout=2.0):
 def keys():
     with Tmux("keys") as t:
         t.start_wrapped(["--paused"], 140, 40)
+        def settled(status):
+            """A density of 1 is shown only just after a key changed it."""
+            return dict(status, density=status["density"] or "1.00")
+
         start_screen, start = t.wait_status(
             lambda s: s["ramp"] and s["projection"] and s["theta"] and s["R"],
             what="the full status line at 140 columns")
         t.wait_donut()
         start_screen = t.capture()
+        start = settled(start)
         state = dict(start)
 
         # The fields each key must leave alone unless it means to change them. The sample
@@ -648,9 +691,9 @@ def keys():
             else:
                 t.keys(key)
             screen, now = t.wait_status(
-                lambda s: all(s[k] == v for k, v in expected.items()), 2.0,
+                lambda s: all(settled(s)[k] == v for k, v in expected.items()), 2.0,
                 "%r: %s" % (key, {k: v for k, v in expected.items() if state.get(k) != v}))
-            state = now
+            state = settled(now)
             return screen
 
         def plus(field, delta):
@@ -681,7 +724,7 @@ def keys():
         fewer = (int(down["theta"]), int(down["phi"]))
         check(fewer[0] <= more[0] and fewer[1] <= more[1] and fewer != more,
               "'[' did not lower the sample counts: %s -> %s" % (more, fewer))
-        state = down
+        state = settled(down)
 
         before = t.capture()
         press("o", lambda s: {"projection": "ortho"})

@@ -66,55 +66,6 @@ TEST(TextFrame, ShadesFollowTheIlluminationAndAreZeroWhereBlank) {
   EXPECT_EQ(frame.shade(3, 0), 255);
 }
 
-TEST(Palette, LevelsSpreadTheShadesEvenlyDimmestFirst) {
-  for (std::size_t levels : {1U, 3U, 4U, 11U, 13U}) {
-    EXPECT_EQ(palette_level(0, levels), 0U);
-    EXPECT_EQ(palette_level(255, levels), levels - 1);
-    std::vector<int> per_level(levels);
-    for (int shade = 0; shade < 256; ++shade) {
-      const std::size_t level = palette_level(static_cast<std::uint8_t>(shade), levels);
-      ASSERT_LT(level, levels);
-      if (shade > 0) {
-        EXPECT_GE(level, palette_level(static_cast<std::uint8_t>(shade - 1), levels));
-      }
-      ++per_level[level];
-    }
-    const auto [fewest, most] = std::minmax_element(per_level.begin(), per_level.end());
-    EXPECT_LE(*most - *fewest, 1) << levels << " levels";
-  }
-  EXPECT_EQ(palette_level(200, 0), 0U);
-}
-
-TEST(Palette, XtermColoursAsRgb) {
-  EXPECT_EQ(xterm_rgb(16), 0x000000);  // the cube's corners
-  EXPECT_EQ(xterm_rgb(21), 0x0000FF);
-  EXPECT_EQ(xterm_rgb(196), 0xFF0000);
-  EXPECT_EQ(xterm_rgb(231), 0xFFFFFF);
-  EXPECT_EQ(xterm_rgb(52), 0x5F0000);  // the first step is 95, then 40 a step
-  EXPECT_EQ(xterm_rgb(110), 0x87AFD7);
-  EXPECT_EQ(xterm_rgb(232), 0x080808);  // the gray ramp: 8 to 238 by 10
-  EXPECT_EQ(xterm_rgb(255), 0xEEEEEE);
-}
-
-TEST(Palette, OffComesFirstAndEveryOtherHasBothColourSets) {
-  const auto& palettes = colour_palettes();
-  ASSERT_GE(palettes.size(), 2U);
-  EXPECT_EQ(palettes[0].name, "off");
-  EXPECT_TRUE(palettes[0].colours256.empty());
-  for (std::size_t i = 1; i < palettes.size(); ++i) {
-    EXPECT_EQ(find_palette(palettes[i].name), i);
-    EXPECT_GE(palettes[i].colours256.size(), 2U) << palettes[i].name;
-    EXPECT_GE(palettes[i].colours8.size(), 2U) << palettes[i].name;
-    for (short colour : palettes[i].colours256) {
-      EXPECT_TRUE(colour >= 16 && colour < 256) << "xterm's fixed colours, not the themeable 0-15";
-    }
-    for (const PaletteColour8& colour : palettes[i].colours8) {
-      EXPECT_TRUE(colour.colour >= 0 && colour.colour < 8);
-    }
-  }
-  EXPECT_EQ(find_palette("plaid"), palettes.size());
-}
-
 TEST(Dump, PrintsExactlyHeightLinesOfWidthCharacters) {
   const RampLibrary ramps({kClassic});
   for (auto [width, height] :
@@ -222,6 +173,11 @@ TEST(StatusLine, ShowsTheStateAndFitsTheWidth) {
   EXPECT_NE(status_line(model, "classic", 50).find("? help"), std::string::npos);
   model.scale_density(1.25);
   EXPECT_NE(status_line(model, "classic", 200).find("  density 1.25  "), std::string::npos);
+  for (int i = 0; i < 30; ++i) {
+    model.scale_density(1.25);
+  }
+  EXPECT_NE(status_line(model, "classic", 200).find(" max  "), std::string::npos)
+      << "at the limit, ']' says so";
   EXPECT_EQ(status_line(model, "classic", 200).find("colour"), std::string::npos) << "off";
   model.next_palette();
   EXPECT_NE(status_line(model, "classic", 200).find("  colour gray  "), std::string::npos);
@@ -258,6 +214,46 @@ TEST(StatusLine, ShortLinesDropTheFieldsInTheReadmeOrder) {
   state.density = 1.0;
   const std::string at_80 = status_line(Model(state, {120, 30, 2.0}), "classic", 79);
   EXPECT_NE(at_80.find("colour amber"), std::string::npos) << "colour fits at 80 columns";
+  // Too narrow for the rates: nothing but PAUSED, never a field that matters less.
+  EXPECT_EQ(status_line(model, "classic", 19), "");
+  model.toggle_pause();
+  EXPECT_EQ(status_line(model, "classic", 19), "PAUSED");
+}
+
+TEST(StatusLine, ARateThatCannotKeepUpStaysAfterR) {
+  Model model(DonutState{}, {120, 30, 2.0}, 30);
+  const std::string line = status_line(model, "classic", 40, {12.0});
+  EXPECT_EQ(line, "x 1.20 y 0.35 z 0.60  R 2.00  12/30 fps") << line;
+}
+
+TEST(StatusLine, TheFieldJustChangedShowsRightAfterTheRates) {
+  DonutState state;
+  state.palette = find_palette("amber");
+  state.density = 2.0;
+  const Model model(state, {120, 30, 2.0});
+  // At 80 columns the light, colour and projection have given way...
+  const std::string plain = status_line(model, "classic", 79);
+  EXPECT_EQ(plain.find("light"), std::string::npos) << plain;
+  // ...but the one a key just changed is kept right after the rates: at 34 columns the rates
+  // and that one field.
+  EXPECT_EQ(status_line(model, "classic", 34), "x 1.20 y 0.35 z 0.60  R 2.00");
+  for (const auto& [action, text] :
+       {std::pair{Action::NextLight, "light front"}, std::pair{Action::NextPalette, "colour amber"},
+        std::pair{Action::ToggleProjection, "persp"}, std::pair{Action::DensityUp, "density 2.00"},
+        std::pair{Action::NextRamp, "ramp classic"}, std::pair{Action::RadiusBigger, "R 2.00"}}) {
+    const std::string line =
+        status_line(model, "classic", 34, {0.0, field_changed_by(action), false});
+    EXPECT_NE(line.find(text), std::string::npos) << line;
+  }
+  EXPECT_EQ(field_changed_by(Action::TogglePause), StatusField::None);
+  // Turning colour off says so too, and a palette the terminal cannot show says that.
+  const Model off(DonutState{}, {120, 30, 2.0});
+  EXPECT_NE(status_line(off, "classic", 79, {0.0, StatusField::Colour, false}).find("colour off"),
+            std::string::npos);
+  EXPECT_EQ(status_line(off, "classic", 200).find("colour"), std::string::npos);
+  EXPECT_NE(status_line(model, "classic", 200, {0.0, StatusField::None, true})
+                .find("colour amber (not in this terminal)"),
+            std::string::npos);
 }
 
 TEST(StatusLine, ARateBackAtZeroReadsZero) {
@@ -269,9 +265,9 @@ TEST(StatusLine, ARateBackAtZeroReadsZero) {
 
 TEST(StatusLine, ShowsTheMeasuredRateOnlyWhenItLags) {
   Model model(DonutState{}, {200, 50, 2.0}, 30);
-  EXPECT_NE(status_line(model, "classic", 200, 29.5).find("  30 fps"), std::string::npos);
-  EXPECT_NE(status_line(model, "classic", 200, 12.2).find("12/30 fps"), std::string::npos);
-  EXPECT_NE(status_line(model, "classic", 60, 12.2).find("12/30 fps"), std::string::npos);
+  EXPECT_NE(status_line(model, "classic", 200, {29.5}).find("  30 fps"), std::string::npos);
+  EXPECT_NE(status_line(model, "classic", 200, {12.2}).find("12/30 fps"), std::string::npos);
+  EXPECT_NE(status_line(model, "classic", 60, {12.2}).find("12/30 fps"), std::string::npos);
 }
 
 }  // namespace

@@ -169,6 +169,15 @@ TEST(Model, AutomaticSamplesFollowTheViewport) {
   EXPECT_EQ(model.mapping().center_x, 200.0);
 }
 
+TEST(Model, AStartPaletteOutOfRangeIsOff) {
+  DonutState start;
+  start.palette = colour_palettes().size();
+  Model model(start, kScreen);
+  EXPECT_EQ(model.state().palette, kPaletteOff);
+  model.reset();
+  EXPECT_EQ(model.state().palette, kPaletteOff);
+}
+
 TEST(Model, LightsAndPalettesGoRoundAndComeBack) {
   Model model(DonutState{}, kScreen);
   for (std::size_t i = 0; i < light_presets().size(); ++i) {
@@ -253,9 +262,15 @@ TEST(Model, TheDensityAskedForSurvivesAHugeTerminal) {
   model.set_viewport({80, 24, 2.0});
   EXPECT_EQ(model.density(), 4.0);
   EXPECT_EQ(model.cloud().counts(), counts);
-  // A press acts on what is drawn: down from the limit, not from an unseen 4.
+  // Up at the limit changes nothing, and forgets nothing.
   model.set_viewport({400, 150, 2.0});
   const double limited = model.density();
+  model.scale_density(1.25);
+  EXPECT_EQ(model.density(), limited);
+  model.set_viewport({80, 24, 2.0});
+  EXPECT_EQ(model.density(), 4.0);
+  // A press acts on what is drawn: down from the limit, not from an unseen 4.
+  model.set_viewport({400, 150, 2.0});
   model.scale_density(0.8);
   EXPECT_NEAR(model.density(), limited * 0.8, 1e-12);
 }

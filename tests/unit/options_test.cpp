@@ -83,6 +83,9 @@ TEST(Options, EveryOptionIsRead) {
   EXPECT_NEAR(options.start.toward_light.y, 0.6, 1e-15);
   EXPECT_NEAR(options.start.toward_light.z, -0.8, 1e-15);
   EXPECT_EQ(options.start.light, -1);
+  // A preset's direction, however written, is that preset.
+  EXPECT_EQ(parse_ok({"--light", "0,1,-1"}).start.light, 1) << "above, donut.c's";
+  EXPECT_EQ(parse_ok({"--light", "0,0,-3"}).start.light, 0) << "front, the default";
   // Huge and tiny components are directions too.
   for (const char* light : {"0,1e308,1e308", "1e-310,0,0"}) {
     const Vec3d toward = parse_ok({"--light", light}).start.toward_light;
@@ -162,7 +165,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--rates", "11,0,0"}, "out of range"},
         BadInput{{"--rates=-10.5,0,0"}, "out of range"},
         BadInput{{"--rates", "1,,0"}, "expects a number"},
-        BadInput{{"--angles", "0,0,-inf"}, "finite"}, BadInput{{"--angles", "1e999,0,0"}, "number"},
+        BadInput{{"--angles", "0,0,-inf"}, "finite"},
+        BadInput{{"--angles", "1e999,0,0"}, "beyond what a double holds"},
         BadInput{{"--radius", "0"}, "out of range"}, BadInput{{"--radius", "-2"}, "out of range"},
         BadInput{{"--radius", "0.5"}, "out of range"}, BadInput{{"--radius", "11"}, "out of range"},
         BadInput{{"--radius", "nan"}, "finite"}, BadInput{{"--radius", "2x"}, "expects a number"},
@@ -188,6 +192,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--colour", "plaid"},
                  "--colour 'plaid' is unknown; use one of off, gray, amber, ice"},
         BadInput{{"--color=ICE"}, "--color 'ICE' is unknown"},
+        BadInput{{"--color"}, "--color: 1 required NAME missing"},
+        BadInput{{"--light", "1e-400,0,0"}, "--light '1e-400' is beyond what a double holds"},
+        BadInput{{"--radius", "1e309"}, "--radius '1e309' is beyond what a double holds"},
         BadInput{{"--colour", "ice", "--color", ""}, "--color '' is unknown"},
         BadInput{{"--dump", "--size", "0x10"}, "out of range"},
         BadInput{{"--dump", "--size", "100000x100000"}, "out of range"},

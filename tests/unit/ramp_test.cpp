@@ -7,35 +7,15 @@
 #include <string>
 
 #include "donut/input_error.hpp"
-#include "donut/install_paths.hpp"
-#include "donut/options.hpp"
 #include "donut/ramp.hpp"
-#include "donut/startup.hpp"
+#include "temp_dir.hpp"
 
 namespace donut {
 namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "donut-ramp-XXXXXX").string();
-    path_ = ::mkdtemp(pattern.data());
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  fs::path write(const std::string& name, const std::string& content) const {
-    std::ofstream(path_ / name, std::ios::binary) << content;
-    return path_ / name;
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using testing::TempDir;
 
 std::string error_of(const std::function<void()>& action) {
   try {
@@ -205,21 +185,28 @@ namespace donut {
 namespace {
 
 TEST(Ramp, RefusesGlyphsThatAreNotOneCellWide) {
-  EXPECT_NE(parse_error("glyphs = .\xe6\xbc\xa2#\n")
-                .find("glyph '\xe6\xbc\xa2' does not take exactly one"),
-            std::string::npos);  // CJK, wide
-  EXPECT_NE(parse_error("glyphs = .\xcc\x81#\n").find("does not take exactly one"),
-            std::string::npos);  // combining
-  EXPECT_NE(parse_error("glyphs = .\xf0\x9f\x8d\xa9#\n").find("does not take exactly one"),
-            std::string::npos);  // emoji donut
-  // Emoji outside the usual blocks, wide symbols among narrow ones, a Devanagari mark, a
-  // zero-width joiner: all wide or zero width in Unicode's tables.
-  for (const char* glyph : {"\xf0\x9f\x9a\x80", "\xf0\x9f\xaa\x90", "\xe2\x8c\x9a", "\xe2\x98\x95",
-                            "\xe0\xa4\x81", "\xe2\x80\x8d"}) {
+  // Wide ones are named and shown: CJK, the emoji donut, a rocket, a ringed planet, a watch, a
+  // hot drink (wide symbols among narrow ones).
+  for (const auto& [glyph, code] :
+       {std::pair{"\xe6\xbc\xa2", "U+6F22"}, std::pair{"\xf0\x9f\x8d\xa9", "U+1F369"},
+        std::pair{"\xf0\x9f\x9a\x80", "U+1F680"}, std::pair{"\xf0\x9f\xaa\x90", "U+1FA90"},
+        std::pair{"\xe2\x8c\x9a", "U+231A"}, std::pair{"\xe2\x98\x95", "U+2615"}}) {
+    const std::string message = parse_error(std::string("glyphs = .") + glyph + "#\n");
     EXPECT_NE(
-        parse_error(std::string("glyphs = .") + glyph + "#\n").find("does not take exactly one"),
+        message.find(std::string("glyph ") + code + " '" + glyph + "' takes two terminal cells"),
         std::string::npos)
-        << glyph;
+        << message;
+  }
+  // Zero-width ones are only named, so that the message stays readable: a combining acute, a
+  // Devanagari mark, a zero-width joiner, a right-to-left override.
+  for (const auto& [glyph, code] :
+       {std::pair{"\xcc\x81", "U+0301"}, std::pair{"\xe0\xa4\x81", "U+0901"},
+        std::pair{"\xe2\x80\x8d", "U+200D"}, std::pair{"\xe2\x80\xae", "U+202E"}}) {
+    const std::string message = parse_error(std::string("glyphs = .") + glyph + "#\n");
+    EXPECT_NE(message.find(std::string("glyph ") + code + " takes no terminal cell"),
+              std::string::npos)
+        << code << ": " << message;
+    EXPECT_EQ(message.find(glyph), std::string::npos) << code << " shown raw";
   }
   EXPECT_EQ(parse_ramp("glyphs = \xc2\xb7\xe2\x96\x91\xe2\x96\x88\n", "ok", "t").size(), 3U);
   // Narrow symbols next to those wide ones stay accepted: box drawing, arrows, Greek.
@@ -239,35 +226,6 @@ TEST(Ramp, SaysWhatToDoWithATabOrAnInlineComment) {
   EXPECT_NE(parse_error("glyphs = .o\t#\n").find("spaces or tabs"), std::string::npos);
   EXPECT_NE(parse_error("glyphs = .o# # brighter\n").find("comment must start its own line"),
             std::string::npos);
-}
-
-}  // namespace
-}  // namespace donut
-
-namespace donut {
-namespace {
-
-TEST(Startup, ABinaryWithoutItsRampsRunsWithARampFileOrSaysWhatIsMissing) {
-  if (fs::is_directory(fs::path(kInstalledDataDir) / "ramps")) {
-    GTEST_SKIP() << "donut-tui is installed here: its ramps would be found";
-  }
-  const TempDir dir;
-  const fs::path alone = dir.path() / "bin" / "donut-tui";  // no assets/ beside it
-  Options options;
-  options.ramp = dir.write("mine.ramp", "name = mine\nglyphs = .o@\n").string();
-  const RampLibrary ramps = load_ramps(options, alone);
-  ASSERT_EQ(ramps.size(), 1U);
-  EXPECT_EQ(ramps[options.start.ramp].name(), "mine");
-
-  Options by_name;  // --ramp classic, the default: needs the library
-  try {
-    load_ramps(by_name, alone);
-    ADD_FAILURE() << "found ramps that are not there";
-  } catch (const InputError& error) {
-    const std::string message = error.what();
-    EXPECT_NE(message.find("cannot find the ramp files"), std::string::npos) << message;
-    EXPECT_NE(message.find("--ramp FILE"), std::string::npos) << message;
-  }
 }
 
 }  // namespace

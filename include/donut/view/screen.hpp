@@ -15,6 +15,9 @@ inline constexpr TerminalSize kSmallestPicture{12, 5};
 // has colours: 8, 256 or direct. Call on every entry into curses mode.
 void start_colours();
 
+// Whether this terminal shows `palette` (an index into colour_palettes()) in colour.
+bool palette_shown(std::size_t palette);
+
 // Puts one finished frame on the screen: the picture (coloured by `palette`, an index into
 // colour_palettes()), the status line over its empty bottom margin, and the help box on top.
 // One doupdate; curses sends only what changed.

@@ -13,4 +13,7 @@ TerminfoProbe probe_terminfo(const char* term);
 // A string capability of the current terminal, empty when it has none.
 std::string terminfo_string(const char* name);
 
+// A number capability of the current terminal, -1 when it has none.
+int terminfo_number(const char* name);
+
 }  // namespace donut::view
