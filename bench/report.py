@@ -163,7 +163,7 @@ def memory(directory):
     with open(os.path.join(directory, "headless.txt")) as f:
         lines = [line.strip() for line in f if line.strip()]
     for line in lines:
-        m = re.search(r"benchmark: (\d+x\d+), (\d+x\d+) samples, (\d+) frames: (\d+) fps, "
+        m = re.search(r"benchmark: (\d+x\d+), (\d+x\d+) samples, (\d+) frames?: (\d+) fps, "
                       r"median ([\d.]+) ms, p99 ([\d.]+) ms per frame, peak RSS ([\d.]+) MiB", line)
         if not m:
             row("donut-tui --benchmark", line, "", False)

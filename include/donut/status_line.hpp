@@ -8,8 +8,8 @@
 
 namespace donut {
 
-// A setting the user has just changed: the status line shows it right after the rates for a
-// while, so that the key gets a visible answer even when the line is short.
+// A setting the user has just changed: the status line keeps it first for a while, so that
+// the key gets a visible answer even when the line is short.
 enum class StatusField { None, Radius, Density, Projection, Light, Ramp, Colour };
 StatusField field_changed_by(Action action);
 
@@ -23,9 +23,9 @@ struct StatusExtras {
 // z), R, the sample counts, the density (when not 1), projection, light, ramp, colour (when on)
 // and the help hint. When `width` columns are too few, fields give way in a fixed order (see
 // Keep in status_line.cpp): frame rate, samples, light, colour, projection, ramp, density, help,
-// R, rates; a measured rate below the target stays until R goes, and the featured field until
-// the rates go. Writes into `line`, reusing its storage, so that drawing a frame does not
-// allocate.
+// R, rates; a measured rate below the target stays until R goes, a palette the terminal cannot
+// show until the help goes, and the featured field is kept first. Writes into `line`, reusing its
+// storage, so that drawing a frame does not allocate.
 void compose_status_line(const Model& model, std::string_view ramp_name, int width,
                          const StatusExtras& extras, std::string& line);
 

@@ -78,10 +78,11 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   const SampleCounts counts = model.cloud().counts();
   char line[256];
   std::snprintf(line, sizeof line,
-                "donut-tui benchmark: %dx%d, %dx%d samples, %d frames: %.0f fps, median %.3f ms, "
+                "donut-tui benchmark: %dx%d, %dx%d samples, %d frame%s: %.0f fps, median %.3f ms, "
                 "p99 %.3f ms per frame, peak RSS %.1f MiB\n",
-                options.width, options.height, counts.theta, counts.phi, frames, frames / total,
-                at(0.5), at(0.99), static_cast<double>(peak_resident_kib()) / 1024.0);
+                options.width, options.height, counts.theta, counts.phi, frames,
+                frames == 1 ? "" : "s", frames / total, at(0.5), at(0.99),
+                static_cast<double>(peak_resident_kib()) / 1024.0);
   out << line;
 }
 

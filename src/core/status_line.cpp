@@ -38,11 +38,12 @@ double as_printed(double value) {
 // before it here does. (The line itself shows them in another order.)
 enum Keep : int {
   kKeepPaused,
+  kKeepFeatured,  // what the user has just changed: the key's answer
   kKeepRates,
-  kKeepFeatured,  // what the user has just changed
   kKeepRadius,
   kKeepLaggingRate,  // the program cannot keep up: worth saying
   kKeepHelp,
+  kKeepColourMissing,  // colour asked for, but the terminal has none: say why
   kKeepDensity,
   kKeepRamp,
   kKeepProjection,
@@ -90,8 +91,9 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
   if (model.density() == 1.0) {
     format(fields[4], kKeepDensity, "%s", "");
   } else {
-    format(fields[4], kKeepDensity, "density %.2f%s", model.density(),
-           model.density_at_limit() ? " max" : "");
+    // Two decimals, three below 0.1 so that every step shows.
+    format(fields[4], kKeepDensity, model.density() < 0.1 ? "density %.3f%s" : "density %.2f%s",
+           model.density(), model.density_at_limit() ? " max" : "");
   }
   format(fields[5], kKeepProjection, "%s",
          state.projection == Projection::Perspective ? "persp" : "ortho");
@@ -100,13 +102,14 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
   if (state.palette == kPaletteOff && extras.featured != StatusField::Colour) {
     format(fields[8], kKeepColour, "%s", "");
   } else {
-    format(fields[8], kKeepColour, "colour %.*s%s", static_cast<int>(colour.size()), colour.data(),
-           extras.colour_unavailable ? " (not in this terminal)" : "");
+    format(fields[8], extras.colour_unavailable ? kKeepColourMissing : kKeepColour, "colour %.*s%s",
+           static_cast<int>(colour.size()), colour.data(),
+           extras.colour_unavailable ? " (no colours here)" : "");
   }
   if (extras.featured == StatusField::Density && model.density() == 1.0) {
     format(fields[4], kKeepDensity, "density 1.00%s", model.density_at_limit() ? " max" : "");
   }
-  // The featured field moves up to just after the rates.
+  // The featured field is kept first (it keeps its place on the line).
   const std::array<std::pair<StatusField, std::size_t>, 6> field_of = {
       {{StatusField::Radius, 2},
        {StatusField::Density, 4},
@@ -128,7 +131,8 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
   }
   format(fields[10], kKeepHelp, "%s", "? help");
 
-  // Take fields in Keep's order until one does not fit (two columns between fields).
+  // Take fields in Keep's order until one does not fit (two columns between fields); a featured
+  // field too long for the line is left out rather than taking the rest with it.
   std::array<bool, fields.size()> kept{};
   int used = -2;
   for (int keep = 0; keep < kKeepCount; ++keep) {
@@ -138,6 +142,9 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
       continue;
     }
     const int cost = field->length + 2;
+    if (used + cost > width && keep == kKeepFeatured) {
+      continue;
+    }
     if (used + cost > width) {
       break;
     }

@@ -474,7 +474,7 @@ def colour_test_terminals(terminfo):
                     # 8 pairs: amber (4 colours) fits after gray (3); ice finds none left and
                     # stays plain, saying so.
                     problems = [] if (name == "amber") != uncoloured(lines) else ["coloured?"]
-                    if name == "ice" and not screen.contains("(not in this terminal)"):
+                    if name == "ice" and not screen.contains("(no colours here)"):
                         problems.append("the status line does not say ice cannot show")
                 check(not problems, "%s with TERM=%s: %s\n%s"
                       % (name, term, problems, "\n".join(lines)))

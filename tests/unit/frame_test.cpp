@@ -226,7 +226,7 @@ TEST(StatusLine, ARateThatCannotKeepUpStaysAfterR) {
   EXPECT_EQ(line, "x 1.20 y 0.35 z 0.60  R 2.00  12/30 fps") << line;
 }
 
-TEST(StatusLine, TheFieldJustChangedShowsRightAfterTheRates) {
+TEST(StatusLine, TheFieldJustChangedIsKeptFirst) {
   DonutState state;
   state.palette = find_palette("amber");
   state.density = 2.0;
@@ -234,8 +234,7 @@ TEST(StatusLine, TheFieldJustChangedShowsRightAfterTheRates) {
   // At 80 columns the light, colour and projection have given way...
   const std::string plain = status_line(model, "classic", 79);
   EXPECT_EQ(plain.find("light"), std::string::npos) << plain;
-  // ...but the one a key just changed is kept right after the rates: at 34 columns the rates
-  // and that one field.
+  // ...but the one a key just changed is kept first: at 34 columns the rates and that field.
   EXPECT_EQ(status_line(model, "classic", 34), "x 1.20 y 0.35 z 0.60  R 2.00");
   for (const auto& [action, text] :
        {std::pair{Action::NextLight, "light front"}, std::pair{Action::NextPalette, "colour amber"},
@@ -246,13 +245,26 @@ TEST(StatusLine, TheFieldJustChangedShowsRightAfterTheRates) {
     EXPECT_NE(line.find(text), std::string::npos) << line;
   }
   EXPECT_EQ(field_changed_by(Action::TogglePause), StatusField::None);
+  // On a very narrow line the answer comes before the rates; one too long is left out.
+  DonutState paused = state;
+  paused.paused = true;
+  paused.light = 2;
+  const Model narrow(paused, {120, 30, 2.0});
+  EXPECT_EQ(status_line(narrow, "classic", 39, {0.0, StatusField::Light, false}),
+            "PAUSED  light upper-left");
+  EXPECT_EQ(status_line(narrow, "classic", 30, {0.0, StatusField::Colour, true}),
+            "PAUSED  x 1.20 y 0.35 z 0.60");
+  // Colour asked for on a terminal without: said even at 80 columns.
+  EXPECT_NE(status_line(model, "classic", 79, {0.0, StatusField::None, true})
+                .find("colour amber (no colours here)"),
+            std::string::npos);
   // Turning colour off says so too, and a palette the terminal cannot show says that.
   const Model off(DonutState{}, {120, 30, 2.0});
   EXPECT_NE(status_line(off, "classic", 79, {0.0, StatusField::Colour, false}).find("colour off"),
             std::string::npos);
   EXPECT_EQ(status_line(off, "classic", 200).find("colour"), std::string::npos);
   EXPECT_NE(status_line(model, "classic", 200, {0.0, StatusField::None, true})
-                .find("colour amber (not in this terminal)"),
+                .find("colour amber (no colours here)"),
             std::string::npos);
 }
 
