@@ -411,6 +411,14 @@ def eight_colour_hues(lines, hues):
     return [] if used and used <= set(hues) else ["colours %s, not within %s" % (used, hues)]
 
 
+def press_c_for(t, name):
+    """Presses c and waits for the status line to name palette `name`; returns the capture
+    with its escapes."""
+    t.type("c")
+    t.wait_status(lambda s: s["colour"] == name, what="'c' to reach " + name)
+    return t.capture(escapes=True)
+
+
 @scenario("colour")
 def colour():
     with Tmux("colour") as t:
@@ -420,13 +428,10 @@ def colour():
         check(uncoloured(plain), "colour is off by default, but the picture is coloured:\n"
               + "\n".join(plain))
         for name in ("gray", "amber", "ice"):
-            t.type("c")
-            t.wait_status(lambda s, name=name: s["colour"] == name, what="'c' to reach " + name)
-            lines = t.capture(escapes=True)
+            lines = press_c_for(t, name)
             problems = colour_problems(lines, xterm_luma)
             check(not problems, "%s in 256 colours: %s\n%s" % (name, problems, "\n".join(lines)))
-        t.type("c")
-        t.wait_status(lambda s: s["colour"] == "off", what="'c' to say colour off")
+        press_c_for(t, "off")
         t.wait_status(lambda s: s["colour"] is None, 5.0, "'colour off' to go after a while")
         lines = t.capture(escapes=True)
         check(uncoloured(lines), "colour off again, but the picture is coloured:\n"
@@ -439,9 +444,7 @@ def colour():
         check(not problems, "gray in 8 colours: %s\n%s" % (problems, "\n".join(lines)))
         # Amber is red and yellow, ice blue and cyan.
         for name, hues in (("amber", (1, 3)), ("ice", (4, 6))):
-            t.type("c")
-            t.wait_status(lambda s, name=name: s["colour"] == name, what="'c' to reach " + name)
-            lines = t.capture(escapes=True)
+            lines = press_c_for(t, name)
             problems = eight_colour_hues(lines, hues)
             check(not problems, "%s in 8 colours: %s\n%s" % (name, problems, "\n".join(lines)))
         t.type("q")
