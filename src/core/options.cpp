@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "donut/input_error.hpp"
@@ -254,7 +255,10 @@ double parse_number(std::string_view text, const std::string& option) {
   const char* end = text.data() + text.size();
   const auto [stop, error] = std::from_chars(text.data(), end, value);
   if (error == std::errc::result_out_of_range && stop == end) {
-    throw InputError(option + " " + in_quotes(text) + " is beyond what a double holds");
+    // strtod tells the two apart: huge comes back as infinity, tiny as (nearly) zero.
+    const bool huge = std::isinf(std::strtod(std::string(text).c_str(), nullptr));
+    throw InputError(option + " " + in_quotes(text) +
+                     (huge ? " is beyond what a double holds" : " is too close to 0 for a double"));
   }
   if (text.empty() || error != std::errc() || stop != end) {
     throw InputError(option + " expects a number, got " + in_quotes(text));

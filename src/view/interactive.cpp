@@ -185,6 +185,11 @@ class InteractiveLoop {
 
  private:
   void draw() {
+    // Before anything that may return early: an expired featured field must not keep the
+    // paused loop waking (see run()).
+    if (featured_.field != StatusField::None && Clock::now() >= featured_.until) {
+      featured_.field = StatusField::None;
+    }
     const TerminalSize size = terminal_.size();
     if (view_.redraw) {
       terminal_.repaint_next_update();
@@ -199,9 +204,6 @@ class InteractiveLoop {
     status_.clear();
     if (view_.status_line) {
       // One column short: the bottom-right cell stays unwritten (see screen.cpp).
-      if (featured_.field != StatusField::None && Clock::now() >= featured_.until) {
-        featured_.field = StatusField::None;
-      }
       const std::size_t palette = model_.state().palette;
       const StatusExtras extras{frame_rate_.measured(), featured_.field,
                                 palette != kPaletteOff && !palette_shown(palette)};

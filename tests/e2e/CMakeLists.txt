@@ -27,6 +27,7 @@ set(DONUT_E2E_SCENARIOS
   suspend                # 10. Ctrl-Z, fg (also after a resize while stopped), q
   keys                   # 11. the keys reach their actions
   colour                 # 11b. 'c' and --colour, in 256 and 8 colours
+  idle_after_key         # 11c. paused, a changed setting shows 3 s, then the program sleeps
   refuse_stdin_not_tty   # 12. refusing to start, cleanly
   refuse_stdout_not_tty
   refuse_term_dumb

@@ -419,6 +419,28 @@ def press_c_for(t, name):
     return t.capture(escapes=True)
 
 
+@scenario("idle_after_key")
+def idle_after_key():
+    """Paused, a key that changes a setting shows it for 3 s; afterwards the program must sleep
+    again, also with the status line hidden and in a terminal too small to draw in."""
+    for name, args, size, keys in (("no_hud", ["--paused", "--no-hud"], (100, 30), ["c"]),
+                                   ("too_small", ["--paused"], (100, 30), ["o"])):
+        with Tmux("idle_" + name) as t:
+            t.start_wrapped(args, *size)
+            t.wait_donut(status_row="--no-hud" not in args)
+            pid = t.program_pid()
+            for key in keys:
+                t.type(key)
+            if name == "too_small":
+                t.resize(10, 4)
+            time.sleep(3.5)  # the featured field's 3 s, and a little more
+            before = cpu_ticks(pid)
+            time.sleep(1.0)
+            busy = (cpu_ticks(pid) - before) / os.sysconf("SC_CLK_TCK")
+            check(busy < 0.05, "%s: paused, but %.0f%% CPU over 1 s after the key's 3 s"
+                  % (name, busy * 100), t.capture())
+
+
 @scenario("colour")
 def colour():
     with Tmux("colour") as t:

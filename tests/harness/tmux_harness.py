@@ -55,7 +55,7 @@ STATUS_RE = re.compile(
     r"x (?P<alpha>-?\d+\.\d\d) y (?P<beta>-?\d+\.\d\d) z (?P<gamma>-?\d+\.\d\d)"
     r"(?:  R (?P<R>\d+\.\d\d))?"
     r"(?:  samples (?P<theta>\d+)x(?P<phi>\d+))?"
-    r"(?:  density (?P<density>\d+\.\d\d))?"
+    r"(?:  density (?P<density>\d+\.\d\d\d?)(?: max)?)?"
     r"(?:  (?P<projection>persp|ortho))?"
     r"(?:  light (?P<light>\S+))?"
     r"(?:  ramp (?P<ramp>\S+))?"

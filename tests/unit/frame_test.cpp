@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include "donut/frame_renderer.hpp"
@@ -231,17 +232,23 @@ TEST(StatusLine, TheFieldJustChangedIsKeptFirst) {
   state.palette = find_palette("amber");
   state.density = 2.0;
   const Model model(state, {120, 30, 2.0});
-  // At 80 columns the light, colour and projection have given way...
+  // At 80 columns the light and the colour have given way...
   const std::string plain = status_line(model, "classic", 79);
-  EXPECT_EQ(plain.find("light"), std::string::npos) << plain;
-  // ...but the one a key just changed is kept first: at 34 columns the rates and that field.
+  for (const char* gone : {"light", "colour"}) {
+    EXPECT_EQ(plain.find(gone), std::string::npos) << plain;
+  }
+  // ...but the one a key just changed is kept first. Each case at a width where it is not
+  // there otherwise: 34 columns hold the rates and R, 27 only the rates.
   EXPECT_EQ(status_line(model, "classic", 34), "x 1.20 y 0.35 z 0.60  R 2.00");
-  for (const auto& [action, text] :
-       {std::pair{Action::NextLight, "light front"}, std::pair{Action::NextPalette, "colour amber"},
-        std::pair{Action::ToggleProjection, "persp"}, std::pair{Action::DensityUp, "density 2.00"},
-        std::pair{Action::NextRamp, "ramp classic"}, std::pair{Action::RadiusBigger, "R 2.00"}}) {
+  EXPECT_EQ(status_line(model, "classic", 27), "x 1.20 y 0.35 z 0.60");
+  for (const auto& [action, text, width] : {std::tuple{Action::NextLight, "light front", 34},
+                                            std::tuple{Action::NextPalette, "colour amber", 34},
+                                            std::tuple{Action::ToggleProjection, "persp", 34},
+                                            std::tuple{Action::DensityUp, "density 2.00", 34},
+                                            std::tuple{Action::NextRamp, "ramp classic", 34},
+                                            std::tuple{Action::RadiusBigger, "R 2.00", 27}}) {
     const std::string line =
-        status_line(model, "classic", 34, {0.0, field_changed_by(action), false});
+        status_line(model, "classic", width, {0.0, field_changed_by(action), false});
     EXPECT_NE(line.find(text), std::string::npos) << line;
   }
   EXPECT_EQ(field_changed_by(Action::TogglePause), StatusField::None);
@@ -254,7 +261,7 @@ TEST(StatusLine, TheFieldJustChangedIsKeptFirst) {
             "PAUSED  light upper-left");
   EXPECT_EQ(status_line(narrow, "classic", 30, {0.0, StatusField::Colour, true}),
             "PAUSED  x 1.20 y 0.35 z 0.60");
-  // Colour asked for on a terminal without: said even at 80 columns.
+  // Colour asked for on a terminal without: said at 80 columns too (with the default rates).
   EXPECT_NE(status_line(model, "classic", 79, {0.0, StatusField::None, true})
                 .find("colour amber (no colours here)"),
             std::string::npos);

@@ -193,7 +193,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "--colour 'plaid' is unknown; use one of off, gray, amber, ice"},
         BadInput{{"--color=ICE"}, "--color 'ICE' is unknown"},
         BadInput{{"--color"}, "--color: 1 required NAME missing"},
-        BadInput{{"--light", "1e-400,0,0"}, "--light '1e-400' is beyond what a double holds"},
+        BadInput{{"--light", "1e-400,0,0"}, "--light '1e-400' is too close to 0 for a double"},
         BadInput{{"--radius", "1e309"}, "--radius '1e309' is beyond what a double holds"},
         BadInput{{"--colour", "ice", "--color", ""}, "--color '' is unknown"},
         BadInput{{"--dump", "--size", "0x10"}, "out of range"},

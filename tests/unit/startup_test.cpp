@@ -49,7 +49,10 @@ TEST(Startup, ABareFileNameIsAFileUnlessALibraryRampHasThatName) {
   const TempDir dir;
   dir.write("xy", "name = xy\nglyphs = xy\n");
   dir.write("classic", "name = impostor\nglyphs = ab\n");
-  const fs::path before = fs::current_path();
+  struct BackWhenDone {
+    fs::path before = fs::current_path();
+    ~BackWhenDone() { fs::current_path(before); }
+  } back;
   fs::current_path(dir.path());
   const fs::path built = fs::path(DONUT_BUILD_DIR) / "donut-tui";  // assets/ beside it
   Options bare;
@@ -66,7 +69,6 @@ TEST(Startup, ABareFileNameIsAFileUnlessALibraryRampHasThatName) {
     const RampLibrary just_the_file = load_ramps(alone, dir.path() / "bin" / "donut-tui");
     EXPECT_EQ(just_the_file[alone.start.ramp].name(), "xy");
   }
-  fs::current_path(before);
 }
 
 }  // namespace
