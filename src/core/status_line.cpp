@@ -88,8 +88,8 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
          as_printed(state.rates.beta), as_printed(state.rates.gamma));
   format(fields[2], kKeepRadius, "R %.2f", state.major_radius);
   format(fields[3], kKeepSamples, "samples %dx%d", counts.theta, counts.phi);
-  if (model.density() == 1.0) {
-    format(fields[4], kKeepDensity, "%s", "");
+  if (model.density() == 1.0 && extras.featured != StatusField::Density) {
+    format(fields[4], kKeepDensity, "%s", "");  // 1, and nobody just asked
   } else {
     // Two decimals, three below 0.1 so that every step shows.
     format(fields[4], kKeepDensity, model.density() < 0.1 ? "density %.3f%s" : "density %.2f%s",
@@ -105,9 +105,6 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
     format(fields[8], extras.colour_unavailable ? kKeepColourMissing : kKeepColour, "colour %.*s%s",
            static_cast<int>(colour.size()), colour.data(),
            extras.colour_unavailable ? " (no colours here)" : "");
-  }
-  if (extras.featured == StatusField::Density && model.density() == 1.0) {
-    format(fields[4], kKeepDensity, "density 1.00%s", model.density_at_limit() ? " max" : "");
   }
   // The featured field is kept first (it keeps its place on the line).
   const std::array<std::pair<StatusField, std::size_t>, 6> field_of = {

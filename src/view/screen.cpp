@@ -115,11 +115,10 @@ chtype attribute_of(Intensity intensity) {
 
 // The attribute for a cell of brightness `shade` under `palette`; none when colour is off.
 chtype colour_of(std::size_t palette, std::uint8_t shade) {
-  const auto& all = palette_attributes();
-  if (palette >= all.size() || all[palette].empty()) {
+  if (!palette_shown(palette)) {
     return 0;
   }
-  const std::vector<chtype>& colours = all[palette];
+  const std::vector<chtype>& colours = palette_attributes()[palette];
   return colours[palette_level(shade, colours.size())];
 }
 
