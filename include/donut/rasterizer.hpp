@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "donut/angles.hpp"
@@ -50,6 +51,7 @@ class Rasterizer {
   std::vector<float> depth_;
   std::vector<float> illumination_;
   std::vector<std::int32_t> pixel_;
+  std::vector<std::pair<int, int>> arcs_;  // per ring or circle: its arc's first sample, length
 };
 
 // One-off convenience: a Rasterizer used once.
@@ -71,5 +73,15 @@ struct SampleRuns {
 // Front-facing means a sin(phi) + b cos(phi) + c <= 0 (see rasterizer.cpp); the runs cover every
 // sample for which float rounding could still say so.
 SampleRuns front_facing_runs(double a, double b, double c, int count);
+
+// a sin(phi) + b cos(phi) = amplitude sin(phi + phase), for circles that share a phase: along
+// the circles around the axis, (a, b) is sin phi times the frame's.
+struct FacingWave {
+  double amplitude;
+  double phase;
+};
+FacingWave facing_wave(double a, double b);
+FacingWave scaled(const FacingWave& wave, double factor);  // the wave of (factor a, factor b)
+SampleRuns front_facing_runs(const FacingWave& wave, double c, int count);
 
 }  // namespace donut

@@ -164,7 +164,7 @@ void depth_test(const std::int32_t* __restrict pixels, const float* __restrict d
   }
 }
 
-// atan2 to within 1e-5 rad (Abramowitz and Stegun 4.4.49 on [0, 1], extended by symmetry);
+// atan2 to within 1.2e-5 rad (Abramowitz and Stegun 4.4.49 on [0, 1], extended by symmetry);
 // about five times cheaper than the library's, and the runs are padded for the error.
 double fast_atan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
@@ -187,28 +187,37 @@ double fast_atan2(double y, double x) {
 
 }  // namespace
 
+FacingWave facing_wave(double a, double b) {
+  return {std::sqrt(a * a + b * b), fast_atan2(b, a)};
+}
+
+FacingWave scaled(const FacingWave& wave, double factor) {
+  return {std::abs(factor) * wave.amplitude, factor < 0.0 ? wave.phase + kTwoPi / 2.0 : wave.phase};
+}
+
 SampleRuns front_facing_runs(double a, double b, double c, int count) {
+  return front_facing_runs(facing_wave(a, b), c, count);
+}
+
+SampleRuns front_facing_runs(const FacingWave& wave, double c, int count) {
   // Slack in the facing test, far above float rounding, so no sample the per-sample test would
-  // keep is left out; two more samples on each side cover fast_atan2's error (at most 2e-5 rad
+  // keep is left out; two more samples on each side cover fast_atan2's error (at most 2.4e-5 rad
   // for the two calls, less than one step of the finest circle, 2 pi / 100000).
   constexpr double kSlack = 1e-4;
   SampleRuns runs;
-  const double amplitude = std::sqrt(a * a + b * b);
-  // a sin(phi) + b cos(phi) = amplitude sin(phi + delta); front-facing where
-  // sin(phi + delta) <= -k.
-  const double k = (c - kSlack) / std::max(amplitude, 1e-300);
+  // Front-facing where sin(phi + phase) <= -k.
+  const double k = (c - kSlack) / std::max(wave.amplitude, 1e-300);
   if (k >= 1.0) {
     return runs;  // the whole circle faces away
   }
   int first = 0;
   int length = count;
   if (k > -1.0) {
-    const double delta = fast_atan2(b, a);
     const double asin_k = fast_atan2(k, std::sqrt(1.0 - k * k));
     const double pi = kTwoPi / 2.0;
     const double per_radian = count / kTwoPi;
-    const double begin = std::floor((pi + asin_k - delta) * per_radian) - 2.0;
-    const double end = std::ceil((kTwoPi - asin_k - delta) * per_radian) + 3.0;
+    const double begin = std::floor((pi + asin_k - wave.phase) * per_radian) - 2.0;
+    const double end = std::ceil((kTwoPi - asin_k - wave.phase) * per_radian) + 3.0;
     if (end - begin < count) {
       first = static_cast<int>(begin - std::floor(begin / count) * count);
       length = static_cast<int>(end - begin);
@@ -302,13 +311,18 @@ void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles
     // ring form one arc of the tube circle. With normal n = s radial + c axis and point
     // p = R radial + n, the facing test n . (p - camera) = R s + 1 + D n.z (perspective) or n.z
     // (orthographic) is linear in s and c.
-    for (const PristineCloud::Ring& ring : cloud.rings()) {
-      const Vec3d radial = ring.cos_theta * turned_x + ring.sin_theta * turned_y;
-      const SampleRuns runs = perspective
-                                  ? front_facing_runs(major_radius + distance * radial.z,
-                                                      distance * turned_axis.z, 1.0, counts.phi)
-                                  : front_facing_runs(radial.z, turned_axis.z, 0.0, counts.phi);
-      const auto [begin, length] = arc(runs);
+    // Every ring's arc first, as for the circles below.
+    const std::vector<PristineCloud::Ring>& rings = cloud.rings();
+    arcs_.resize(rings.size());
+    for (std::size_t i = 0; i < rings.size(); ++i) {
+      const double radial_z = rings[i].cos_theta * turned_x.z + rings[i].sin_theta * turned_y.z;
+      arcs_[i] = arc(perspective ? front_facing_runs(major_radius + distance * radial_z,
+                                                     distance * turned_axis.z, 1.0, counts.phi)
+                                 : front_facing_runs(radial_z, turned_axis.z, 0.0, counts.phi));
+    }
+    for (std::size_t i = 0; i < rings.size(); ++i) {
+      const auto [begin, length] = arcs_[i];
+      const Vec3d radial = rings[i].cos_theta * turned_x + rings[i].sin_theta * turned_y;
       draw_arc(RingRun{cloud.sin_phi_wrapped().data() + begin,
                        cloud.cos_phi_wrapped().data() + begin, to_float(radial)},
                length);
@@ -335,19 +349,25 @@ void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles
       (*radials)[i] = (*radials)[i - thetas];
     }
   }
-  for (int j = 0; j < counts.phi; ++j) {
-    const double s = cloud.sin_phi_exact()[static_cast<std::size_t>(j)];
-    const double c = cloud.cos_phi_exact()[static_cast<std::size_t>(j)];
-    const SampleRuns runs =
-        perspective
-            ? front_facing_runs(distance * s * turned_y.z, distance * s * turned_x.z,
-                                major_radius * s + 1.0 + distance * c * turned_axis.z, counts.theta)
-            : front_facing_runs(s * turned_y.z, s * turned_x.z, c * turned_axis.z, counts.theta);
-    const auto [begin, length] = arc(runs);
+  // The wave's phase is the same for every circle (its amplitude scales with sin phi), so it is
+  // found once. Every circle's arc first, in a loop of its own: each is a chain of divisions and
+  // square roots, which that way overlap.
+  const FacingWave wave = perspective ? facing_wave(distance * turned_y.z, distance * turned_x.z)
+                                      : facing_wave(turned_y.z, turned_x.z);
+  arcs_.resize(static_cast<std::size_t>(counts.phi));
+  for (std::size_t j = 0; j < arcs_.size(); ++j) {
+    const double s = cloud.sin_phi_exact()[j];
+    const double c = cloud.cos_phi_exact()[j];
+    arcs_[j] = arc(front_facing_runs(
+        scaled(wave, s),
+        perspective ? major_radius * s + 1.0 + distance * c * turned_axis.z : c * turned_axis.z,
+        counts.theta));
+  }
+  for (std::size_t j = 0; j < arcs_.size(); ++j) {
+    const auto [begin, length] = arcs_[j];
     const auto at = static_cast<std::size_t>(begin);
     draw_arc(CircleRun{radial_x_.data() + at, radial_y_.data() + at, radial_z_.data() + at,
-                       cloud.sin_phi()[static_cast<std::size_t>(j)],
-                       cloud.cos_phi()[static_cast<std::size_t>(j)]},
+                       cloud.sin_phi()[j], cloud.cos_phi()[j]},
              length);
   }
 }

@@ -338,23 +338,48 @@ TEST(FrontFacingRuns, AlongACircleAroundTheAxisToo) {
           const Vec3d tx = turn.column(0), ty = turn.column(1), axis = turn.column(2);
           const double phi = angle(random);
           const double s = std::sin(phi), c = std::cos(phi);
-          const SampleRuns runs =
-              projection == Projection::Perspective
-                  ? front_facing_runs(distance * s * ty.z, distance * s * tx.z,
-                                      major_radius * s + 1.0 + distance * c * axis.z, count)
-                  : front_facing_runs(s * ty.z, s * tx.z, c * axis.z, count);
+          // As the rasterizer asks: the frame's wave, scaled by sin phi.
+          const bool perspective = projection == Projection::Perspective;
+          const SampleRuns runs = front_facing_runs(
+              scaled(perspective ? facing_wave(distance * ty.z, distance * tx.z)
+                                 : facing_wave(ty.z, tx.z),
+                     s),
+              perspective ? major_radius * s + 1.0 + distance * c * axis.z : c * axis.z, count);
           const auto r = static_cast<float>(major_radius);
           const auto d = static_cast<float>(distance);
           const Vec3f v = to_float(axis);
           const auto sf = static_cast<float>(s), cf = static_cast<float>(c);
+          int kept = 0;
           for (int i = 0; i < count; ++i) {
             const PristineCloud::Ring& ring = cloud.rings()[static_cast<std::size_t>(i)];
             const Vec3f u = to_float(ring.cos_theta * tx + ring.sin_theta * ty);
             if (float_facing(projection, u, v, sf, cf, r, d) <= 0.0F) {
+              ++kept;
               ASSERT_TRUE(in_runs(runs, i)) << "sample " << i << " of " << count;
             }
           }
+          EXPECT_LE(run_length(runs), std::min(count, kept + 8 + count / 50));
         }
+      }
+    }
+  }
+}
+
+TEST(FrontFacingRuns, AScaledWaveIsTheWaveOfTheScaledCoefficients) {
+  // a sin x + b cos x = amplitude sin(x + phase), checked at a few x, for the wave found
+  // directly and for the one scaled from another (negative factors turn the phase by pi); the
+  // phase is fast_atan2's, within 1.2e-5 rad.
+  std::mt19937 random(79);
+  std::uniform_real_distribution<double> value(-3.0, 3.0);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const double a = value(random), b = value(random), factor = value(random);
+    for (const FacingWave& wave :
+         {facing_wave(factor * a, factor * b), scaled(facing_wave(a, b), factor)}) {
+      for (double x : {0.0, 1.0, 2.5, 4.0, 5.5}) {
+        EXPECT_NEAR(wave.amplitude * std::sin(x + wave.phase),
+                    factor * a * std::sin(x) + factor * b * std::cos(x),
+                    1.2e-5 * std::abs(factor) * std::hypot(a, b) + 1e-12)
+            << a << " " << b << " " << factor;
       }
     }
   }
