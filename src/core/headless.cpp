@@ -128,9 +128,10 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   const bool colour = model.state().palette != kPaletteOff;
   const int frames = options.benchmark_frames.value_or(1);
   // Frame times in microsecond buckets (the last takes anything slower): memory stays the same
-  // however many frames run.
+  // however many frames run. It grows to the slowest frame's bucket, rather than starting at
+  // 400 KB, whose zeroing and page faults cost half a millisecond.
   constexpr std::size_t kBuckets = 100'000;
-  std::vector<std::uint32_t> histogram(kBuckets, 0);
+  std::vector<std::uint32_t> histogram;
   renderer.render(model, ramp, colour);  // warm up: first-touch allocations
   const auto start = Clock::now();
   ProgressLine progress_line(progress, start, frames);
@@ -140,7 +141,11 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
     renderer.render(model, ramp, colour);
     const auto after = Clock::now();
     const auto micros = std::chrono::duration_cast<std::chrono::microseconds>(after - before);
-    ++histogram[std::min(kBuckets - 1, static_cast<std::size_t>(micros.count()))];
+    const std::size_t bucket = std::min(kBuckets - 1, static_cast<std::size_t>(micros.count()));
+    if (bucket >= histogram.size()) {
+      histogram.resize(bucket + 1, 0);
+    }
+    ++histogram[bucket];
     progress_line.update(after, frame + 1);
   }
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
