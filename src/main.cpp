@@ -82,10 +82,11 @@ int run(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::setlocale(LC_ALL, "");
-  // Numbers go out as they are read, with a dot, whatever LC_NUMERIC says: scripts parse them.
-  // Characters (LC_CTYPE) stay the user's, for curses and the ramps.
-  std::setlocale(LC_NUMERIC, "C");
+  // Characters (LC_CTYPE) are the user's, for curses and the ramps; nothing else is taken from
+  // the locale (loading the other categories was a tenth of the start-up): numbers go out as they
+  // are read, with a dot, whatever LC_NUMERIC says, since scripts parse them, and messages are in
+  // English throughout.
+  std::setlocale(LC_CTYPE, "");
   // A closed pipe or a file size limit makes a write fail, which is reported, instead of killing
   // the program with the terminal still in full-screen mode.
   std::signal(SIGPIPE, SIG_IGN);
