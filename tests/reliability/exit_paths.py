@@ -150,15 +150,25 @@ def exit_case(name):
     return run
 
 
-def wrapped_exit(name, args, shell, key, expected_rc, error_line, settle=0.0):
+def file_size(path):
+    try:
+        return os.path.getsize(path)
+    except OSError:
+        return 0
+
+
+def wrapped_exit(name, args, shell, key, expected_rc, error_line, settle=0.0, ready=None):
     """donut-tui run through `sh -c shell` (which ends in exec "$0" "$@"), ended by `key`
-    `settle` seconds after the donut shows: exit status expected_rc, exactly one line on the
-    normal screen matching error_line, the terminal as before."""
+    `settle` seconds after the donut shows (and, given `ready(directory)`, after that says
+    True): exit status expected_rc, exactly one line on the normal screen matching error_line,
+    the terminal as before."""
     def run(binary):
         with Tmux("exit-" + name.replace("_", "-"), binary) as t:
             argv = [arg.replace("{dir}", t.dir) for arg in args]
             before = t.start_wrapped(argv, 200, 24, prefix=["sh", "-c", shell])  # one line wide
             t.wait_donut()
+            if ready is not None:
+                wait_until(lambda: ready(t.dir), 20, "%s to be ready" % name)
             time.sleep(settle)
             t.type(key)
             rc, screen, problems = t.restore_problems(expected_rc, before, allowed=error_line)
@@ -241,7 +251,10 @@ WRAPPED = {
         "record_write_error", ["--record", "{dir}/session.cast", "--fps", "240", "--colour", "ice"],
         'trap "" XFSZ; ulimit -f 256; exec "$0" "$@"', "q", 1,
         r"^donut-tui: --record '.*/session.cast': the recording was not all written: "
-        r"File too large$", settle=1.0),
+        r"File too large$", settle=0.5,
+        # Half the limit written: the frames keep coming, so the limit is reached before q
+        # even on a busy machine.
+        ready=lambda directory: file_size(os.path.join(directory, "session.cast")) >= 64 * 1024),
 }
 
 if __name__ == "__main__":
