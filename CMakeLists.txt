@@ -11,7 +11,7 @@ option(DONUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(DONUT_BUILD_TESTS "Build the tests" ON)
 option(DONUT_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 option(DONUT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
-option(DONUT_STATIC_RUNTIME "Link libstdc++ and libgcc into donut-tui (starts 1 ms sooner)" ON)
+option(DONUT_STATIC_RUNTIME "Link libstdc++ and libgcc into donut-tui, for a faster start" ON)
 option(DONUT_CLANG_TIDY "Add the test style.clang_tidy: clang-tidy 14 over src/ (.clang-tidy)" OFF)
 
 include(GNUInstallDirs)

@@ -74,14 +74,15 @@ struct SampleRuns {
 // sample for which float rounding could still say so.
 SampleRuns front_facing_runs(double a, double b, double c, int count);
 
-// a sin(phi) + b cos(phi) = amplitude sin(phi + phase), for circles that share a phase: along
-// the circles around the axis, (a, b) is sin phi times the frame's.
+// a sin(x) + b cos(x) = amplitude sin(x + phase), amplitude >= 0 and phase in [-pi, 2 pi], x
+// the angle along the circle. Circles that share a phase need it found once: along the circles
+// around the axis (x = theta), (a, b) is sin phi times the frame's.
 struct FacingWave {
   double amplitude;
   double phase;
 };
 FacingWave facing_wave(double a, double b);
-FacingWave scaled(const FacingWave& wave, double factor);  // the wave of (factor a, factor b)
+FacingWave scaled_wave(const FacingWave& wave, double factor);  // of (factor a, factor b)
 SampleRuns front_facing_runs(const FacingWave& wave, double c, int count);
 
 }  // namespace donut

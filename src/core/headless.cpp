@@ -127,9 +127,9 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   const LuminanceRamp& ramp = ramps[model.state().ramp];
   const bool colour = model.state().palette != kPaletteOff;
   const int frames = options.benchmark_frames.value_or(1);
-  // Frame times in microsecond buckets (the last takes anything slower): memory stays the same
-  // however many frames run. It grows to the slowest frame's bucket, rather than starting at
-  // 400 KB, whose zeroing and page faults cost half a millisecond.
+  // Frame times in microsecond buckets (the last takes anything slower): at most 400 KB however
+  // many frames run. It grows to the slowest frame's bucket rather than starting at its most,
+  // whose zeroing and page faults cost half a millisecond.
   constexpr std::size_t kBuckets = 100'000;
   std::vector<std::uint32_t> histogram;
   renderer.render(model, ramp, colour);  // warm up: first-touch allocations

@@ -191,7 +191,7 @@ FacingWave facing_wave(double a, double b) {
   return {std::sqrt(a * a + b * b), fast_atan2(b, a)};
 }
 
-FacingWave scaled(const FacingWave& wave, double factor) {
+FacingWave scaled_wave(const FacingWave& wave, double factor) {
   return {std::abs(factor) * wave.amplitude, factor < 0.0 ? wave.phase + kTwoPi / 2.0 : wave.phase};
 }
 
@@ -359,7 +359,7 @@ void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles
     const double s = cloud.sin_phi_exact()[j];
     const double c = cloud.cos_phi_exact()[j];
     arcs_[j] = arc(front_facing_runs(
-        scaled(wave, s),
+        scaled_wave(wave, s),
         perspective ? major_radius * s + 1.0 + distance * c * turned_axis.z : c * turned_axis.z,
         counts.theta));
   }

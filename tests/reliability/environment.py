@@ -182,6 +182,22 @@ def case_lang_c(binary):
     locale_pictures(binary, ["-u", "LC_ALL", "-u", "LC_CTYPE", "LANG=C"], "LANG=C")
 
 
+def case_other_category_unknown(binary):
+    """Only the characters come from the locale: a category donut-tui does not use naming a
+    locale that is not installed (LC_TIME, LC_MESSAGES) leaves LANG=C.UTF-8 in force, so
+    braille is drawn (setlocale(LC_ALL, "") would fail as a whole and leave the C locale)."""
+    prefix = ["-u", "LC_ALL", "-u", "LC_CTYPE", "LANG=C.UTF-8", "LC_TIME=xx_XX.UTF-8",
+              "LC_MESSAGES=xx_XX.UTF-8"]
+    with Tmux("locale-other-category", binary) as t:
+        before = t.start_wrapped(["--paused", "--mode", "braille"], 100, 30, prefix=prefix)
+        t.wait_screen(lambda s: any(0x2801 <= ord(c) <= 0x28FF for c in s.characters()), 5.0,
+                      "braille cells with LC_TIME and LC_MESSAGES naming no installed locale")
+        t.type("q")
+        rc, screen, after = t.restore_problems(0, before)
+        check(not after, "after q: " + "; ".join(after))
+    print("LC_TIME and LC_MESSAGES unknown, LANG=C.UTF-8: braille drawn")
+
+
 def write_ramp(directory, name, glyphs):
     path = os.path.join(directory, name + ".ramp")
     with open(path, "wb") as handle:
@@ -344,6 +360,7 @@ CASES = {
     "stdin_stdout_not_tty": case_both_not_tty,
     "lc_all_c": case_lc_all_c,
     "lang_c": case_lang_c,
+    "other_category_unknown": case_other_category_unknown,
     "unicode_ramp_in_c": case_unicode_ramp_refused_in_c,
     "escdelay_bad": case_escdelay_bad,
     "record_small_file_limit": case_record_small_file_limit,

@@ -252,8 +252,9 @@ WRAPPED = {
         'trap "" XFSZ; ulimit -f 256; exec "$0" "$@"', "q", 1,
         r"^donut-tui: --record '.*/session.cast': the recording was not all written: "
         r"File too large$", settle=0.5,
-        # Half the limit written: the frames keep coming, so the limit is reached before q
-        # even on a busy machine.
+        # Half the limit written (256 of sh's 512-byte blocks, 128 KiB): the frames keep coming,
+        # so the rest is written before q even on a busy machine. (At the limit the file is cut
+        # back to its last whole frame, so its size cannot say when that happened.)
         ready=lambda directory: file_size(os.path.join(directory, "session.cast")) >= 64 * 1024),
 }
 

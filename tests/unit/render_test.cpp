@@ -341,9 +341,9 @@ TEST(FrontFacingRuns, AlongACircleAroundTheAxisToo) {
           // As the rasterizer asks: the frame's wave, scaled by sin phi.
           const bool perspective = projection == Projection::Perspective;
           const SampleRuns runs = front_facing_runs(
-              scaled(perspective ? facing_wave(distance * ty.z, distance * tx.z)
-                                 : facing_wave(ty.z, tx.z),
-                     s),
+              scaled_wave(perspective ? facing_wave(distance * ty.z, distance * tx.z)
+                                      : facing_wave(ty.z, tx.z),
+                          s),
               perspective ? major_radius * s + 1.0 + distance * c * axis.z : c * axis.z, count);
           const auto r = static_cast<float>(major_radius);
           const auto d = static_cast<float>(distance);
@@ -366,15 +366,20 @@ TEST(FrontFacingRuns, AlongACircleAroundTheAxisToo) {
 }
 
 TEST(FrontFacingRuns, AScaledWaveIsTheWaveOfTheScaledCoefficients) {
-  // a sin x + b cos x = amplitude sin(x + phase), checked at a few x, for the wave found
-  // directly and for the one scaled from another (negative factors turn the phase by pi); the
-  // phase is fast_atan2's, within 1.2e-5 rad.
+  // a sin x + b cos x = amplitude sin(x + phase), checked at a few x, with amplitude >= 0 (the
+  // runs take a negative one for "faces away everywhere"); the phase is fast_atan2's, within
+  // 1.2e-5 rad. A wave scaled from another is, but for rounding, the wave of the scaled
+  // coefficients (negative factors turn the phase by pi), so the runs are those as well.
   std::mt19937 random(79);
   std::uniform_real_distribution<double> value(-3.0, 3.0);
   for (int trial = 0; trial < 1000; ++trial) {
     const double a = value(random), b = value(random), factor = value(random);
-    for (const FacingWave& wave :
-         {facing_wave(factor * a, factor * b), scaled(facing_wave(a, b), factor)}) {
+    const FacingWave direct = facing_wave(factor * a, factor * b);
+    const FacingWave scaled = scaled_wave(facing_wave(a, b), factor);
+    for (const FacingWave& wave : {direct, scaled}) {
+      EXPECT_GE(wave.amplitude, 0.0);
+      EXPECT_GE(wave.phase, -kTwoPi / 2.0);
+      EXPECT_LE(wave.phase, kTwoPi);
       for (double x : {0.0, 1.0, 2.5, 4.0, 5.5}) {
         EXPECT_NEAR(wave.amplitude * std::sin(x + wave.phase),
                     factor * a * std::sin(x) + factor * b * std::cos(x),
@@ -382,6 +387,9 @@ TEST(FrontFacingRuns, AScaledWaveIsTheWaveOfTheScaledCoefficients) {
             << a << " " << b << " " << factor;
       }
     }
+    EXPECT_NEAR(scaled.amplitude, direct.amplitude, 1e-14 * direct.amplitude);
+    const double turn = std::remainder(scaled.phase - direct.phase, kTwoPi);
+    EXPECT_NEAR(turn, 0.0, 1e-12) << a << " " << b << " " << factor;
   }
 }
 
