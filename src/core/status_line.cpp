@@ -148,7 +148,7 @@ void keep_featured_first(StatusField featured, std::array<Field, kSlotCount>& fi
        {StatusField::Colour, kSlotColour}}};
   for (const auto& [field, slot] : slot_of) {
     if (field == featured) {
-      fields[slot].keep = kKeepFeatured;
+      fields[static_cast<std::size_t>(slot)].keep = kKeepFeatured;
     }
   }
 }
