@@ -1,4 +1,5 @@
 #include <fcntl.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <clocale>
@@ -72,6 +73,10 @@ int run(const std::vector<std::string>& args) {
     // Progress on a terminal only: a script reading stderr gets the figures alone.
     donut::BenchmarkProgress progress;
     progress.out = isatty(STDERR_FILENO) == 1 ? &std::cerr : nullptr;
+    winsize size{};
+    if (progress.out != nullptr && ::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0) {
+      progress.columns = size.ws_col;
+    }
     donut::run_benchmark(options, ramps, std::cout, progress);
   } else {
     return donut::view::run_interactive(options, ramps);

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <ostream>
+#include <vector>
 
 #include "donut/options.hpp"
 #include "donut/ramp.hpp"
@@ -18,6 +20,24 @@ struct BenchmarkProgress {
   std::ostream* out = nullptr;  // a terminal, or nowhere
   std::chrono::steady_clock::duration quiet_for = std::chrono::seconds(2);
   std::chrono::steady_clock::duration every = std::chrono::milliseconds(250);
+  int columns = 0;  // the terminal's width, which the line is cut to fit; 0 if unknown
+};
+
+// A benchmark's frame times, for their median and 99th percentile: microsecond buckets below
+// 100 ms, millisecond buckets from there to 1000 s (the last takes anything slower). Each grows
+// to its slowest frame's bucket: at most 4.4 MB however many frames run, and nothing to zero
+// at the start.
+class FrameTimes {
+ public:
+  void add(std::chrono::microseconds time);
+  // The time in ms, at its bucket's middle, below which `quantile` of the frames fall; 0 with
+  // no frames.
+  double quantile_ms(double quantile) const;
+
+ private:
+  std::vector<std::uint32_t> micros_;
+  std::vector<std::uint32_t> millis_;
+  std::uint64_t count_ = 0;
 };
 
 // --benchmark N: renders N whole frames (transform, depth test, lighting, glyphs) and prints one

@@ -71,8 +71,12 @@ class ProgressLine {
     std::snprintf(text, sizeof text, "donut-tui benchmark: frame %d of %d (%d%%), about %s left",
                   done, frames_, static_cast<int>(100.0 * done / frames_),
                   duration_text(left).c_str());
-    // One write: back to the start, the line, and spaces over what is left of a longer one.
+    // One write: back to the start, the line (cut to fit, or it would wrap and each rewrite
+    // leave a line behind), and spaces over what is left of a longer one.
     std::string line = std::string("\r") + text;
+    if (progress_.columns > 0) {
+      line.resize(std::min(line.size(), static_cast<std::size_t>(progress_.columns)));
+    }
     const std::size_t columns = line.size() - 1;
     line.append(shown_ > columns ? shown_ - columns : 0, ' ');
     *progress_.out << line << std::flush;
@@ -95,6 +99,43 @@ class ProgressLine {
 };
 
 }  // namespace
+
+void FrameTimes::add(std::chrono::microseconds time) {
+  constexpr std::size_t kMicroBuckets = 100'000;  // 1 µs each, up to 100 ms
+  constexpr std::size_t kMilliBuckets = 999'900;  // 1 ms each, from 100 ms to 1000 s
+  const auto micros = static_cast<std::size_t>(std::max<std::int64_t>(0, time.count()));
+  const auto count_in = [](std::vector<std::uint32_t>& buckets, std::size_t bucket) {
+    if (bucket >= buckets.size()) {
+      buckets.resize(bucket + 1, 0);
+    }
+    ++buckets[bucket];
+  };
+  if (micros < kMicroBuckets) {
+    count_in(micros_, micros);
+  } else {
+    count_in(millis_, std::min(kMilliBuckets - 1, micros / 1000 - kMicroBuckets / 1000));
+  }
+  ++count_;
+}
+
+double FrameTimes::quantile_ms(double quantile) const {
+  const auto wanted = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::ceil(quantile * static_cast<double>(count_))));
+  std::uint64_t seen = 0;
+  for (std::size_t bucket = 0; bucket < micros_.size(); ++bucket) {
+    seen += micros_[bucket];
+    if (seen >= wanted) {
+      return (static_cast<double>(bucket) + 0.5) / 1000.0;
+    }
+  }
+  for (std::size_t bucket = 0; bucket < millis_.size(); ++bucket) {
+    seen += millis_[bucket];
+    if (seen >= wanted) {
+      return 100.0 + static_cast<double>(bucket) + 0.5;
+    }
+  }
+  return 0.0;
+}
 
 void run_dump(const Options& options, const RampLibrary& ramps, std::ostream& out) {
   const ModeSpec& mode = mode_spec(options.start.mode);
@@ -127,11 +168,7 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   const LuminanceRamp& ramp = ramps[model.state().ramp];
   const bool colour = model.state().palette != kPaletteOff;
   const int frames = options.benchmark_frames.value_or(1);
-  // Frame times in microsecond buckets (the last takes anything slower): at most 400 KB however
-  // many frames run. It grows to the slowest frame's bucket rather than starting at its most,
-  // whose zeroing and page faults cost half a millisecond.
-  constexpr std::size_t kBuckets = 100'000;
-  std::vector<std::uint32_t> histogram;
+  FrameTimes times;
   renderer.render(model, ramp, colour);  // warm up: first-touch allocations
   const auto start = Clock::now();
   ProgressLine progress_line(progress, start, frames);
@@ -140,36 +177,19 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
     model.step();
     renderer.render(model, ramp, colour);
     const auto after = Clock::now();
-    const auto micros = std::chrono::duration_cast<std::chrono::microseconds>(after - before);
-    const std::size_t bucket = std::min(kBuckets - 1, static_cast<std::size_t>(micros.count()));
-    if (bucket >= histogram.size()) {
-      histogram.resize(bucket + 1, 0);
-    }
-    ++histogram[bucket];
+    times.add(std::chrono::duration_cast<std::chrono::microseconds>(after - before));
     progress_line.update(after, frame + 1);
   }
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
   progress_line.wipe();
-  // The time (ms, at the bucket's middle) below which `quantile` of the frames fall.
-  const auto at = [&histogram, frames](double quantile) {
-    const auto wanted = static_cast<std::uint64_t>(std::ceil(quantile * frames));
-    std::uint64_t seen = 0;
-    for (std::size_t bucket = 0; bucket < histogram.size(); ++bucket) {
-      seen += histogram[bucket];
-      if (seen >= std::max<std::uint64_t>(wanted, 1)) {
-        return (static_cast<double>(bucket) + 0.5) / 1000.0;
-      }
-    }
-    return static_cast<double>(histogram.size()) / 1000.0;
-  };
   const SampleCounts counts = model.cloud().counts();
   char line[256];
   std::snprintf(line, sizeof line,
                 "donut-tui benchmark: %dx%d, %dx%d samples, %d frame%s: %.0f fps, median %.3f ms, "
                 "p99 %.3f ms per frame, peak RSS %.1f MiB\n",
                 options.width, options.height, counts.theta, counts.phi, frames,
-                frames == 1 ? "" : "s", frames / total, at(0.5), at(0.99),
-                static_cast<double>(peak_resident_kib()) / 1024.0);
+                frames == 1 ? "" : "s", frames / total, times.quantile_ms(0.5),
+                times.quantile_ms(0.99), static_cast<double>(peak_resident_kib()) / 1024.0);
   out << line;
 }
 

@@ -191,6 +191,49 @@ TEST(Benchmark, ALongRunShowsProgressInOneLineThatIsWipedBeforeTheFigures) {
   EXPECT_EQ(quiet.str(), "");
 }
 
+TEST(Benchmark, AProgressLineIsCutToTheTerminalsWidth) {
+  // Wider than the terminal, it would wrap, and each rewrite would leave a line behind.
+  const RampLibrary ramps({kClassic});
+  std::ostringstream out;
+  std::ostringstream shown;
+  BenchmarkProgress narrow{&shown, {}, {}};
+  narrow.columns = 30;
+  run_benchmark(benchmark_options(5), ramps, out, narrow);
+  const std::string progress = shown.str();
+  ASSERT_NE(progress.find("\rdonut-tui benchmark: frame 1 "), std::string::npos) << progress;
+  std::size_t from = 0;
+  while ((from = progress.find('\r', from)) != std::string::npos) {
+    const std::size_t next = progress.find('\r', from + 1);
+    const std::size_t length = (next == std::string::npos ? progress.size() : next) - from - 1;
+    EXPECT_LT(length, 30U) << progress;
+    from = from + 1;
+  }
+}
+
+TEST(FrameTimes, MedianAndTailAtEverySpeed) {
+  using std::chrono::microseconds;
+  FrameTimes fast;
+  EXPECT_EQ(fast.quantile_ms(0.5), 0.0);
+  for (int frame = 0; frame < 99; ++frame) {
+    fast.add(microseconds(40));
+  }
+  fast.add(microseconds(900));
+  EXPECT_DOUBLE_EQ(fast.quantile_ms(0.5), 0.0405);
+  EXPECT_DOUBLE_EQ(fast.quantile_ms(0.99), 0.0405);
+  EXPECT_DOUBLE_EQ(fast.quantile_ms(1.0), 0.9005);
+  // Frames slower than 100 ms count by the millisecond: a 5 fps run's median is 200 ms, not
+  // the last microsecond bucket's 99.999 ms.
+  FrameTimes slow;
+  slow.add(microseconds(199'700));
+  slow.add(microseconds(200'100));
+  slow.add(microseconds(1'600'000));
+  EXPECT_DOUBLE_EQ(slow.quantile_ms(0.5), 200.5);
+  EXPECT_DOUBLE_EQ(slow.quantile_ms(0.99), 1600.5);
+  // Beyond 1000 s, the last bucket.
+  slow.add(microseconds(5'000'000'000LL));
+  EXPECT_DOUBLE_EQ(slow.quantile_ms(1.0), 999'999.5);
+}
+
 }  // namespace
 }  // namespace donut
 
