@@ -5,6 +5,7 @@
 #include <clocale>
 #include <csignal>
 #include <iostream>
+#include <new>
 #include <string>
 #include <utility>
 #include <variant>
@@ -102,6 +103,12 @@ int main(int argc, char** argv) {
   } catch (const donut::InputError& error) {
     std::cerr << "donut-tui: " << donut::printable(error.what()) << '\n';
     return donut::kExitUsage;
+  } catch (const donut::SystemError& error) {
+    std::cerr << "donut-tui: " << donut::printable(error.what()) << '\n';
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "donut-tui: out of memory; try a smaller --size or --samples (or see ulimit -v)\n";
+    return 1;
   } catch (const std::exception& error) {
     std::cerr << "donut-tui: internal error: " << donut::printable(error.what()) << '\n';
     return 1;

@@ -18,8 +18,8 @@
 namespace donut::view {
 namespace {
 
-std::runtime_error system_error(const std::string& what) {
-  return std::runtime_error("--record: " + what + ": " + std::strerror(errno));
+SystemError system_error(const std::string& what) {
+  return SystemError("--record: " + what + ": " + std::strerror(errno));
 }
 
 void close_if_open(int& fd) {
@@ -64,14 +64,14 @@ RecordingTee::RecordingTee(OutputFile& recording) : recording_(recording) {
   error_output_ = ::fcntl(STDERR_FILENO, F_DUPFD_CLOEXEC, 3);
   sink_ = ::memfd_create("donut-tui-output", MFD_CLOEXEC);
   if (terminal_ < 0 || error_output_ < 0 || sink_ < 0) {
-    const std::runtime_error error = system_error("cannot set up the recording");
+    const SystemError error = system_error("cannot set up the recording");
     close_if_open(terminal_);
     close_if_open(error_output_);
     close_if_open(sink_);
     throw error;
   }
   if (::dup2(sink_, STDOUT_FILENO) < 0 || ::dup2(terminal_, STDERR_FILENO) < 0) {
-    const std::runtime_error error = system_error("cannot set up the recording");
+    const SystemError error = system_error("cannot set up the recording");
     put_back();
     throw error;
   }

@@ -1,6 +1,7 @@
 #include "donut/view/terminal.hpp"
 
 #include <curses.h>
+#include <fcntl.h>
 #include <poll.h>
 #include <unistd.h>
 
@@ -8,6 +9,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -197,6 +199,14 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
   const std::string type = terminal_type();
   if (recording != nullptr) {
     tee_ = std::make_unique<RecordingTee>(*recording);
+  }
+  // curses reads the terminal's description from a file; without a descriptor left for it,
+  // it would only say the terminal is unknown.
+  if (const int probe = ::open("/dev/null", O_RDONLY | O_CLOEXEC); probe >= 0) {
+    ::close(probe);
+  } else if (errno == EMFILE || errno == ENFILE) {
+    throw SystemError("cannot start curses: " + std::string(std::strerror(errno)) +
+                      " (see ulimit -n)");
   }
   curses_ = newterm(type.empty() ? nullptr : type.c_str(), stdout, stdin);
   if (curses_ == nullptr) {

@@ -457,6 +457,11 @@ def case_allocation(binary):
     check(control["rc"] != 0, "the control run (--dump --size 1000x1000, allowed) succeeded in "
           "%d MiB of address space, so this limit would not catch an allocation; lower it"
           % (REFUSAL_ADDRESS_SPACE >> 20))
+    # Running out is said as such, in one line: not an "internal error: std::bad_alloc".
+    out_of_memory = refusal_problems(control, limit_seconds=2.0, want_rc=1)
+    if "out of memory" not in control["err"]:
+        out_of_memory.append("the message does not say out of memory: %r" % control["err"])
+    check(not out_of_memory, "the control run: " + "; ".join(out_of_memory))
     failures = []
     for args, mentions in ALLOCATION:
         result = run_in_pty([binary, *args], env_for_tty(), timeout=3.0,

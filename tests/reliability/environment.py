@@ -306,6 +306,20 @@ def case_escdelay_bad(binary):
             check(handle.read() == "the user's file\n", "ESCDELAY=abc emptied the --record file")
 
 
+def case_open_files_limit(binary):
+    """No descriptor left for curses to read the terminal's description (prlimit --nofile):
+    one line naming the limit, exit 1, the terminal untouched; not "check TERM"."""
+    with tempfile.TemporaryDirectory(prefix="donut-rel-nofile-") as directory:
+        log = os.path.join(directory, "frames.log")
+        # 0, 1, 2 and the frame log: four is every descriptor allowed.
+        result = run_in_pty(["prlimit", "--nofile=4", binary, "--frame-log", log], base_env())
+        problems = refusal_problems(result, want_rc=1)
+        if "Too many open files" not in result["err"] or "TERM" in result["err"]:
+            problems.append("the message does not name the limit: %r" % result["err"])
+        check(not problems, "under prlimit --nofile=4: %s" % "\n  ".join(problems))
+        print("prlimit --nofile=4: %s" % result["err"].strip())
+
+
 def case_record_small_file_limit(binary):
     """--record under a file size limit too small for a frame (ulimit -f 0): refused with one
     line before the terminal is touched or the file created, not a run that draws nothing."""
@@ -364,6 +378,7 @@ CASES = {
     "unicode_ramp_in_c": case_unicode_ramp_refused_in_c,
     "escdelay_bad": case_escdelay_bad,
     "record_small_file_limit": case_record_small_file_limit,
+    "open_files_limit": case_open_files_limit,
     "wide_glyph_ramp": case_wide_glyph_refused,
     "escdelay_default": case_escdelay_default,
     "escdelay_user": case_escdelay_user,
