@@ -118,6 +118,14 @@ class CommandLine {
     });
   }
 
+  // Given, and not a flag turned off: `--dump=false` asks for no dump.
+  bool given_on(const OptionRow& row) const {
+    return std::any_of(spellings_.begin(), spellings_.end(), [&row](const Spelling& spelling) {
+      return spelling.row == &row && spelling.option->count() > 0 &&
+             (row.kind != ValueKind::Flag || spelling.flag);
+    });
+  }
+
   // Every option given, each with the value of the spelling given last.
   Settings settings() const {
     Settings settings;
@@ -147,6 +155,14 @@ class CommandLine {
     Spelling& spelling = spellings_.emplace_back(Spelling{&row, names, nullptr, {}, false});
     if (row.kind == ValueKind::Flag) {
       spelling.option = app_.add_flag(names, spelling.flag, help);
+      // As strict as the config file: CLI11 would also take yes, on, 1, -1 or 10.
+      spelling.option->check(CLI::Validator(
+          [](const std::string& value) {
+            return value == "true" || value == "false"
+                       ? std::string()
+                       : "expects true or false, got " + in_quotes(value);
+          },
+          ""));
     } else {
       spelling.option = app_.add_option(names, spelling.text, help);
       spelling.option->type_name(std::string(row.value_name));
@@ -162,7 +178,7 @@ Run chosen_run(const CommandLine& line, const Settings& given) {
   const OptionRow* chosen = nullptr;
   for (const Run run : kRuns) {
     for (const OptionRow& row : option_table()) {
-      if (row.selects != run || !line.given(row)) {
+      if (row.selects != run || !line.given_on(row)) {
         continue;
       }
       if (chosen != nullptr) {
@@ -174,7 +190,9 @@ Run chosen_run(const CommandLine& line, const Settings& given) {
   }
   const auto run = chosen == nullptr ? kRunInteractive : static_cast<Run>(chosen->selects);
   for (const OptionRow& row : option_table()) {
-    if (!line.given(row) || (row.runs & run) != 0) {
+    // A mode turned off (`--dump=false`) is no option of any run.
+    const bool mode_off = row.selects != 0 && !line.given_on(row);
+    if (!line.given(row) || (row.runs & run) != 0 || mode_off) {
       continue;
     }
     const std::string& name = given.at(&row).label;

@@ -124,6 +124,31 @@ TEST(Options, EveryOptionIsRead) {
   EXPECT_FALSE(parse_ok({"--paused", "--paused=false"}).start.paused);
 }
 
+// The message a command line is refused with, or "" when it is not.
+std::string refusal_of(const std::vector<std::string>& args) {
+  const auto result = parse(args);
+  const auto* early = std::get_if<EarlyExit>(&result);
+  return early != nullptr && early->code == kExitUsage ? early->err : "";
+}
+
+TEST(Options, AFlagTakesTrueOrFalseAndAModeTurnedOffIsNoMode) {
+  // As strictly as in the config file: not yes, on, 1, -1 or 10, which CLI11 would take.
+  EXPECT_TRUE(parse_ok({"--paused=true"}).start.paused);
+  for (const char* value : {"yes", "on", "1", "-1", "10", "TRUE", "maybe"}) {
+    const std::string message = refusal_of({std::string("--paused=") + value});
+    EXPECT_NE(message.find("--paused: expects true or false, got '" + std::string(value) + "'"),
+              std::string::npos)
+        << value << ": " << message;
+  }
+  // --dump=false asks for no dump: what follows is judged as without it.
+  EXPECT_FALSE(parse_ok({"--dump", "--dump=false"}).dump);
+  EXPECT_EQ(refusal_of({"--dump=false", "--size", "20x6"}), refusal_of({"--size", "20x6"}));
+  EXPECT_NE(refusal_of({"--size", "20x6"}), "");
+  EXPECT_TRUE(parse_ok({"--dump=false", "--benchmark", "5"}).benchmark_frames);
+  EXPECT_EQ(parse_ok({"--help=false", "--version=false"}).fps, 30);  // the live run's options
+  EXPECT_TRUE(parse_ok({"--print-config=false", "--dump"}).dump);
+}
+
 TEST(Options, ALightPresetByName) {
   for (std::size_t i = 0; i < light_presets().size(); ++i) {
     const LightPreset& preset = light_presets()[i];
