@@ -7,7 +7,8 @@ namespace donut {
 
 // `text` made safe to print in a one-line message: control characters (C0, DEL, C1) and bytes
 // that are not UTF-8 become \xNN, so a value echoed back can neither break the line nor send
-// escape sequences to the user's terminal.
+// escape sequences to the user's terminal; characters that show nothing or reorder the line
+// (zero-width spaces, bidirectional controls, a byte order mark) become \uNNNN.
 std::string printable(std::string_view text);
 
 // `text` printable and in single quotes, as messages quote a value they were given.

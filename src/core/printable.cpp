@@ -5,29 +5,47 @@
 namespace donut {
 namespace {
 
-// Length of the UTF-8 sequence starting at `text[i]` if it is well formed and printable, else 0.
-std::size_t printable_sequence(std::string_view text, std::size_t i) {
+// Characters that show nothing, or turn the text around them (bidirectional controls): quoted
+// in a message, they would make it say something other than what was typed.
+bool invisible(char32_t c) {
+  return c == 0xADU || c == 0x61CU || c == 0x180EU || (c >= 0x200BU && c <= 0x200FU) ||
+         (c >= 0x2028U && c <= 0x202EU) || (c >= 0x2060U && c <= 0x206FU) || c == 0xFEFFU ||
+         (c >= 0xFFF9U && c <= 0xFFFBU) || (c >= 0xE0000U && c <= 0xE007FU);
+}
+
+struct Sequence {
+  std::size_t length = 0;  // 0: not well-formed UTF-8, or a control character
+  char32_t code_point = 0;
+};
+
+// The UTF-8 sequence starting at `text[i]`, if it is well formed (shortest form, no
+// surrogates) and not a control character.
+Sequence sequence_at(std::string_view text, std::size_t i) {
   const auto lead = static_cast<unsigned char>(text[i]);
   if (lead >= 0x20U && lead < 0x7FU) {
-    return 1;
+    return {1, lead};
   }
   const std::size_t length = lead >= 0xC2U && lead <= 0xDFU   ? 2
                              : lead >= 0xE0U && lead <= 0xEFU ? 3
                              : lead >= 0xF0U && lead <= 0xF4U ? 4
                                                               : 0;
   if (length == 0 || i + length > text.size()) {
-    return 0;
+    return {};
   }
+  char32_t code_point = lead & (0x7FU >> length);
   for (std::size_t k = 1; k < length; ++k) {
-    if ((static_cast<unsigned char>(text[i + k]) & 0xC0U) != 0x80U) {
-      return 0;
+    const auto byte = static_cast<unsigned char>(text[i + k]);
+    if ((byte & 0xC0U) != 0x80U) {
+      return {};
     }
+    code_point = (code_point << 6U) | (byte & 0x3FU);
   }
-  // U+0080..U+009F, the C1 controls, encode as C2 80..C2 9F.
-  if (lead == 0xC2U && static_cast<unsigned char>(text[i + 1]) < 0xA0U) {
-    return 0;
+  const char32_t shortest = length == 2 ? 0x80U : length == 3 ? 0x800U : 0x10000U;
+  if (code_point < shortest || (code_point >= 0xD800U && code_point <= 0xDFFFU) ||
+      code_point > 0x10FFFFU || code_point <= 0x9FU) {  // U+0080..U+009F: the C1 controls
+    return {};
   }
-  return length;
+  return {length, code_point};
 }
 
 }  // namespace
@@ -35,17 +53,23 @@ std::size_t printable_sequence(std::string_view text, std::size_t i) {
 std::string printable(std::string_view text) {
   std::string out;
   out.reserve(text.size());
+  char escaped[16];
   for (std::size_t i = 0; i < text.size();) {
-    const std::size_t length = printable_sequence(text, i);
-    if (length > 0) {
-      out.append(text.substr(i, length));
-      i += length;
-    } else {
-      char escaped[8];
+    const Sequence sequence = sequence_at(text, i);
+    if (sequence.length == 0) {
       std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned char>(text[i]));
       out += escaped;
       ++i;
+      continue;
     }
+    if (invisible(sequence.code_point)) {
+      std::snprintf(escaped, sizeof escaped, "\\u%04x",
+                    static_cast<unsigned int>(sequence.code_point));
+      out += escaped;
+    } else {
+      out.append(text.substr(i, sequence.length));
+    }
+    i += sequence.length;
   }
   return out;
 }

@@ -414,6 +414,17 @@ TEST(Printable, EscapesWhatWouldBreakTheLineOrReachTheTerminal) {
   EXPECT_EQ(printable("caf\xc3\xa9 \xe2\x96\x91"), "caf\xc3\xa9 \xe2\x96\x91");  // UTF-8 kept
   EXPECT_EQ(printable("\xc2\x9b"), "\\xc2\\x9b");                                // C1 CSI
   EXPECT_EQ(printable("\xff\xc3"), "\\xff\\xc3");                                // not UTF-8
+  // Not UTF-8 either: an overlong '/', a surrogate, a code point past U+10FFFF.
+  EXPECT_EQ(printable("\xe0\x80\xaf"), "\\xe0\\x80\\xaf");
+  EXPECT_EQ(printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");
+  EXPECT_EQ(printable("\xf4\x90\x80\x80"), "\\xf4\\x90\\x80\\x80");
+  // Invisible, or turning the line around: a zero-width space, a right-to-left override, a
+  // byte order mark, a tag character.
+  EXPECT_EQ(printable("\xe2\x80\x8bice"), "\\u200bice");
+  EXPECT_EQ(printable("ic\xe2\x80\xae" "e"), "ic\\u202ee");
+  EXPECT_EQ(printable("\xef\xbb\xbfx"), "\\ufeffx");
+  EXPECT_EQ(printable("\xf3\xa0\x80\x81"), "\\ue0001");
+  EXPECT_EQ(printable("\xf0\x9f\x8d\xa9"), "\xf0\x9f\x8d\xa9");  // a doughnut, kept
 }
 
 TEST(Options, EchoedValuesCannotBreakTheLine) {
