@@ -421,7 +421,7 @@ TEST(Printable, EscapesWhatWouldBreakTheLineOrReachTheTerminal) {
   // Invisible, or turning the line around: a zero-width space, a right-to-left override, a
   // byte order mark, a tag character.
   EXPECT_EQ(printable("\xe2\x80\x8bice"), "\\u200bice");
-  EXPECT_EQ(printable("ic\xe2\x80\xae" "e"), "ic\\u202ee");
+  EXPECT_EQ(printable(std::string("ic\xe2\x80\xae") + "e"), "ic\\u202ee");
   EXPECT_EQ(printable("\xef\xbb\xbfx"), "\\ufeffx");
   EXPECT_EQ(printable("\xf3\xa0\x80\x81"), "\\ue0001");
   EXPECT_EQ(printable("\xf0\x9f\x8d\xa9"), "\xf0\x9f\x8d\xa9");  // a doughnut, kept
