@@ -77,7 +77,8 @@ add_library(donut_core STATIC
   src/core/status_line.cpp
   src/core/text_file.cpp
   src/core/torus.cpp
-  src/core/unicode_locale.cpp)
+  src/core/unicode_locale.cpp
+  src/core/utf8.cpp)
 target_include_directories(donut_core PUBLIC include "${DONUT_GENERATED_DIR}")
 target_link_libraries(donut_core PUBLIC donut_project_options PRIVATE CLI11::CLI11
                                                                    nlohmann_json::nlohmann_json)

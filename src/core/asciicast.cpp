@@ -1,8 +1,11 @@
 #include "donut/asciicast.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
+
+#include "donut/utf8.hpp"
 
 namespace donut {
 namespace {
@@ -21,10 +24,7 @@ std::size_t unfinished_tail(std::string_view bytes) {
     if ((byte & 0xC0U) == 0x80U) {
       continue;  // a continuation byte: the lead is further back
     }
-    const std::size_t length = byte >= 0xC2U && byte <= 0xDFU   ? 2
-                               : byte >= 0xE0U && byte <= 0xEFU ? 3
-                               : byte >= 0xF0U && byte <= 0xF4U ? 4
-                                                                : 1;
+    const std::size_t length = std::max<std::size_t>(1, utf8_length(byte));  // a stray byte: 1
     return length > back ? back : 0;
   }
   return 0;

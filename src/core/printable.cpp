@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "donut/utf8.hpp"
+
 namespace donut {
 namespace {
 
@@ -13,41 +15,6 @@ bool invisible(char32_t c) {
          (c >= 0xFFF9U && c <= 0xFFFBU) || (c >= 0xE0000U && c <= 0xE007FU);
 }
 
-struct Sequence {
-  std::size_t length = 0;  // 0: not well-formed UTF-8, or a control character
-  char32_t code_point = 0;
-};
-
-// The UTF-8 sequence starting at `text[i]`, if it is well formed (shortest form, no
-// surrogates) and not a control character.
-Sequence sequence_at(std::string_view text, std::size_t i) {
-  const auto lead = static_cast<unsigned char>(text[i]);
-  if (lead >= 0x20U && lead < 0x7FU) {
-    return {1, lead};
-  }
-  const std::size_t length = lead >= 0xC2U && lead <= 0xDFU   ? 2
-                             : lead >= 0xE0U && lead <= 0xEFU ? 3
-                             : lead >= 0xF0U && lead <= 0xF4U ? 4
-                                                              : 0;
-  if (length == 0 || i + length > text.size()) {
-    return {};
-  }
-  char32_t code_point = lead & (0x7FU >> length);
-  for (std::size_t k = 1; k < length; ++k) {
-    const auto byte = static_cast<unsigned char>(text[i + k]);
-    if ((byte & 0xC0U) != 0x80U) {
-      return {};
-    }
-    code_point = (code_point << 6U) | (byte & 0x3FU);
-  }
-  const char32_t shortest = length == 2 ? 0x80U : length == 3 ? 0x800U : 0x10000U;
-  if (code_point < shortest || (code_point >= 0xD800U && code_point <= 0xDFFFU) ||
-      code_point > 0x10FFFFU || code_point <= 0x9FU) {  // U+0080..U+009F: the C1 controls
-    return {};
-  }
-  return {length, code_point};
-}
-
 }  // namespace
 
 std::string printable(std::string_view text) {
@@ -55,21 +22,21 @@ std::string printable(std::string_view text) {
   out.reserve(text.size());
   char escaped[16];
   for (std::size_t i = 0; i < text.size();) {
-    const Sequence sequence = sequence_at(text, i);
-    if (sequence.length == 0) {
+    const Utf8Character character = utf8_character_at(text, i);
+    if (character.length == 0 || is_control(character.code_point)) {
       std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned char>(text[i]));
       out += escaped;
       ++i;
       continue;
     }
-    if (invisible(sequence.code_point)) {
+    if (invisible(character.code_point)) {
       std::snprintf(escaped, sizeof escaped, "\\u%04x",
-                    static_cast<unsigned int>(sequence.code_point));
+                    static_cast<unsigned int>(character.code_point));
       out += escaped;
     } else {
-      out.append(text.substr(i, sequence.length));
+      out.append(text.substr(i, character.length));
     }
-    i += sequence.length;
+    i += character.length;
   }
   return out;
 }

@@ -11,6 +11,7 @@
 
 #include "donut/input_error.hpp"
 #include "donut/text_file.hpp"
+#include "donut/utf8.hpp"
 
 namespace donut {
 namespace {
@@ -22,67 +23,20 @@ std::string hex_byte(unsigned char byte) {
 
 // Splits UTF-8 into one string per code point, or returns the offending byte's offset.
 std::optional<std::size_t> split_code_points(std::string_view text, std::vector<std::string>& out) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto lead = static_cast<unsigned char>(text[i]);
-    std::size_t length = 0;
-    char32_t code = 0;
-    if (lead < 0x80U) {
-      length = 1;
-      code = lead;
-    } else if (lead >= 0xC2U && lead <= 0xDFU) {
-      length = 2;
-      code = lead & 0x1FU;
-    } else if (lead >= 0xE0U && lead <= 0xEFU) {
-      length = 3;
-      code = lead & 0x0FU;
-    } else if (lead >= 0xF0U && lead <= 0xF4U) {
-      length = 4;
-      code = lead & 0x07U;
-    } else {
-      return i;
+  for (std::size_t i = 0; i < text.size();) {
+    const Utf8Character character = utf8_character_at(text, i);
+    if (character.length == 0) {
+      return character.bad;
     }
-    if (i + length > text.size()) {
-      return i;
-    }
-    for (std::size_t k = 1; k < length; ++k) {
-      const auto next = static_cast<unsigned char>(text[i + k]);
-      if ((next & 0xC0U) != 0x80U) {
-        return i + k;
-      }
-      code = (code << 6U) | (next & 0x3FU);
-    }
-    const bool overlong = (length == 3 && code < 0x800) || (length == 4 && code < 0x10000);
-    const bool surrogate = code >= 0xD800 && code <= 0xDFFF;
-    if (overlong || surrogate || code > 0x10FFFF) {
-      return i;
-    }
-    out.emplace_back(text.substr(i, length));
-    i += length;
+    out.emplace_back(text.substr(i, character.length));
+    i += character.length;
   }
   return std::nullopt;
 }
 
-bool is_control(std::string_view glyph) {
-  const auto lead = static_cast<unsigned char>(glyph[0]);
-  if (glyph.size() == 1) {
-    return lead < 0x20U || lead == 0x7FU;
-  }
-  // U+0080..U+009F (C1 controls) encode as C2 80..C2 9F.
-  return glyph.size() == 2 && lead == 0xC2U && static_cast<unsigned char>(glyph[1]) < 0xA0U;
-}
-
 // The code point of one UTF-8 encoded character (already checked by split_code_points).
 char32_t code_point(std::string_view glyph) {
-  const auto lead = static_cast<unsigned char>(glyph[0]);
-  if (glyph.size() == 1) {
-    return lead;
-  }
-  char32_t code = lead & (0xFFU >> (glyph.size() + 1));
-  for (std::size_t k = 1; k < glyph.size(); ++k) {
-    code = (code << 6U) | (static_cast<unsigned char>(glyph[k]) & 0x3FU);
-  }
-  return code;
+  return utf8_character_at(glyph, 0).code_point;
 }
 
 // What the C library says of a code point, read under C.UTF-8 whatever the program's locale, so
@@ -212,7 +166,7 @@ LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
                        "); save the file as UTF-8");
     }
     for (const std::string& character : characters) {
-      if (is_control(character) && character != "\t") {
+      if (is_control(code_point(character)) && character != "\t") {
         throw InputError(at + "control character " +
                          hex_byte(static_cast<unsigned char>(character.back())) +
                          " is not allowed; remove it");

@@ -18,6 +18,7 @@
 #include "donut/palette.hpp"
 #include "donut/printable.hpp"
 #include "donut/sampling.hpp"
+#include "donut/utf8.hpp"
 #include "temp_dir.hpp"
 
 namespace donut {
@@ -425,6 +426,24 @@ TEST(Printable, EscapesWhatWouldBreakTheLineOrReachTheTerminal) {
   EXPECT_EQ(printable("\xef\xbb\xbfx"), "\\ufeffx");
   EXPECT_EQ(printable("\xf3\xa0\x80\x81"), "\\ue0001");
   EXPECT_EQ(printable("\xf0\x9f\x8d\xa9"), "\xf0\x9f\x8d\xa9");  // a doughnut, kept
+}
+
+TEST(Utf8, OneCharacterAtATimeAndWhereItGoesWrong) {
+  const Utf8Character doughnut = utf8_character_at("x\xf0\x9f\x8d\xa9", 1);
+  EXPECT_EQ(doughnut.length, 4U);
+  EXPECT_EQ(doughnut.code_point, U'\U0001F369');
+  EXPECT_EQ(utf8_character_at("\xc3\xa9", 0).code_point, U'\u00e9');
+  // The first byte at fault: a missing continuation byte, else the lead.
+  EXPECT_EQ(utf8_character_at("a\xe2\x96x", 1).bad, 3U);
+  for (const char* text :
+       {"\xe2\x96", "\xe0\x80\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xc1\xbf"}) {
+    const Utf8Character character = utf8_character_at(text, 0);
+    EXPECT_EQ(character.length, 0U) << text;
+    EXPECT_EQ(character.bad, 0U) << text;
+  }
+  EXPECT_EQ(utf8_length(0x9BU), 0U);  // a continuation byte starts nothing
+  EXPECT_TRUE(is_control(U'\u009b'));
+  EXPECT_FALSE(is_control(U'\u00a0'));
 }
 
 TEST(Options, EchoedValuesCannotBreakTheLine) {
