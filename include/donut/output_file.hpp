@@ -7,14 +7,14 @@
 
 namespace donut {
 
-// A file an option names for the interactive run to write into (--frame-log, --record). It is
-// opened before the terminal is touched, and refused unless it is, or can be created as, a
-// regular file: a FIFO would block the open, a terminal would get the text over the picture. A
-// write error does not stop the run; the first one is kept, to be reported after it.
 // Whether two paths name one file: the same file where both exist, else the same path once
 // made absolute and the directories that exist resolved (symbolic links, . and ..).
 bool same_file(const std::string& a, const std::string& b);
 
+// A file an option names for the interactive run to write into (--frame-log, --record). It is
+// opened before the terminal is touched, and refused unless it is, or can be created as, a
+// regular file: a FIFO would block the open, a terminal would get the text over the picture. A
+// write error does not stop the run; the first one is kept, to be reported after it.
 class OutputFile {
  public:
   OutputFile() = default;  // none: writes go nowhere

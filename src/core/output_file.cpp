@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "donut/input_error.hpp"
+#include "donut/printable.hpp"
 
 namespace donut {
 namespace {
@@ -45,7 +46,7 @@ bool same_file(const std::string& a, const std::string& b) {
 
 OutputFile::OutputFile(std::string path, std::string option, std::string_view purpose)
     : path_(std::move(path)), option_(std::move(option)) {
-  const std::string named = option_ + " '" + path_ + "'";
+  const std::string named = option_ + " " + in_quotes(path_);
   const auto not_regular = [&](mode_t mode) {
     return InputError(named + " is " + file_kind(mode) + "; name a regular file to write " +
                       std::string(purpose) + " to");
@@ -120,7 +121,7 @@ std::string OutputFile::close(std::string_view lost) {
   if (error_ == 0) {
     return {};
   }
-  return option_ + " '" + path_ + "': " + std::string(lost) + ": " + std::strerror(error_);
+  return option_ + " " + in_quotes(path_) + ": " + std::string(lost) + ": " + std::strerror(error_);
 }
 
 void OutputFile::note_error(int error) {

@@ -10,6 +10,7 @@
 #include <wctype.h>
 
 #include "donut/input_error.hpp"
+#include "donut/printable.hpp"
 #include "donut/text_file.hpp"
 #include "donut/utf8.hpp"
 
@@ -149,7 +150,7 @@ std::string LuminanceRamp::joined() const {
 
 LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
                          const std::string& source) {
-  const std::string where = "ramp file '" + source + "'";
+  const std::string where = "ramp file " + in_quotes(source);
   std::string name = default_name;
   std::optional<std::vector<std::string>> glyphs;
   std::size_t line_number = 0;

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "donut/input_error.hpp"
+#include "donut/printable.hpp"
 
 namespace donut {
 namespace {
@@ -32,7 +33,7 @@ class FileDescriptor {
 
 std::string read_small_file(const std::filesystem::path& path, std::size_t max_bytes,
                             const std::string& what) {
-  const std::string named = what + " '" + path.string() + "'";
+  const std::string named = what + " " + in_quotes(path.string());
   // O_NONBLOCK so that a FIFO without a writer cannot hang us before the type check.
   const FileDescriptor file(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC));
   if (file.get() < 0) {

@@ -86,6 +86,15 @@ bool at_default(int signal) {
   return (current.sa_flags & SA_SIGINFO) == 0 && current.sa_handler == SIG_DFL;
 }
 
+// Back to the default action, where `ours` is still the handler (not where it was left alone).
+void restore_default_if_ours(int signal, void (*ours)(int)) {
+  struct sigaction current {};
+  ::sigaction(signal, nullptr, &current);
+  if (current.sa_handler == ours) {
+    install(signal, SIG_DFL, 0);
+  }
+}
+
 }  // namespace
 
 SignalHandlers::SignalHandlers() {
@@ -128,20 +137,12 @@ SignalHandlers::SignalHandlers() {
 SignalHandlers::~SignalHandlers() {
   clear_crash_restore();
   for (int signal : termination_signals()) {
-    struct sigaction current {};
-    ::sigaction(signal, nullptr, &current);
-    if (current.sa_handler == on_termination) {
-      install(signal, SIG_DFL, 0);
-    }
+    restore_default_if_ours(signal, on_termination);
   }
   install(SIGTSTP, SIG_DFL, 0);
   install(SIGCONT, SIG_DFL, 0);
   for (int signal : kCrashSignals) {
-    struct sigaction current {};
-    ::sigaction(signal, nullptr, &current);
-    if (current.sa_handler == on_crash) {
-      install(signal, SIG_DFL, 0);
-    }
+    restore_default_if_ours(signal, on_crash);
   }
   // Leave termination signals blocked: the caller may still reraise() one that arrived.
   sigset_t restore = previous_mask_;

@@ -10,6 +10,10 @@
 
 namespace donut::view {
 
+// Throws InputError when the file size limit (ulimit -f) is too small for the memory file that
+// each frame passes through on its way to the terminal: with --record, nothing could be drawn.
+void check_room_for_recording();
+
 // --record: every byte curses sends the terminal also goes, in order and timed, into an
 // asciicast recording. curses writes straight to the descriptor of its output FILE (a FILE of
 // our own, fopencookie, would never see the bytes), so for the session standard output is a
@@ -17,10 +21,6 @@ namespace donut::view {
 // the recording. Meanwhile standard error is the terminal: curses, when standard output is not
 // one, keeps its terminal modes and reads the size there (the SVr3 rule). The descriptors are
 // put back on destruction.
-// Throws InputError when the file size limit (ulimit -f) is too small for the memory file that
-// each frame passes through on its way to the terminal: with --record, nothing could be drawn.
-void check_room_for_recording();
-
 class RecordingTee {
  public:
   using Clock = std::chrono::steady_clock;
