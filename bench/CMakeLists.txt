@@ -26,6 +26,10 @@ target_link_libraries(donut_seed_baseline PRIVATE donut_core)
 add_executable(donut_naive_curses naive_curses.cpp baseline_renderer.cpp)
 target_link_libraries(donut_naive_curses PRIVATE donut_core donut_ncursesw)
 
+# What waiting on a terminal and writing a frame's bytes costs any program (measure_terminal.py).
+add_executable(donut_terminal_floor terminal_floor.c)
+target_compile_options(donut_terminal_floor PRIVATE -O2 -Wall -Wextra -Wpedantic -Wconversion)
+
 add_executable(donut_frame_bench frame_bench.cpp baseline_renderer.cpp)
 target_link_libraries(donut_frame_bench PRIVATE donut_core donut_c benchmark::benchmark)
 

@@ -7,7 +7,9 @@ Prints one JSON object. Standard library only (Debian's /usr/bin/python3).
 
   side by side  donut-tui (text mode, --no-hud, 30 fps) and the simplest correct ncurses program
           drawing the same donut (bench/naive_curses.cpp: clear, mvaddch per covered cell,
-          refresh) in two 80x24 panes at the same time, their CPU over the same window.
+          refresh) in 80x24 panes at the same time, their CPU over the same window; and,
+          when given, bench/terminal_floor.c's program, which only waits on its terminal and
+          writes a block of bytes 30 times a second: what no program here can avoid.
   modes   every render mode at 80x24 and at 200x60 (--no-hud; at 80x24 also braille with
           --colour ice, and text mode with its status line), the programs of one size running
           at the same time: CPU over one window, and bytes per frame over the same window (the
@@ -41,6 +43,7 @@ import tempfile
 import time
 
 CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
+FLOOR_BYTES = 470  # what terminal_floor.c writes a frame: about what donut-tui writes at 80x24
 LOCALE = "C.UTF-8"  # the non-text modes draw Unicode
 
 
@@ -376,6 +379,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("binary")
     parser.add_argument("naive", help="bench/naive_curses.cpp's program (donut_naive_curses)")
+    parser.add_argument("floor", nargs="?",
+                        help="bench/terminal_floor.c's program (donut_terminal_floor)")
     parser.add_argument("--tmux", default=shutil.which("tmux") or "tmux")
     parser.add_argument("--seconds", type=float, default=12.0, help="each CPU window (>= 10)")
     parser.add_argument("--width", type=int, default=80)
@@ -441,13 +446,18 @@ def main():
     clear = terminfo_string(default_term, "clear")
     together, machine = measure_together(
         [Program("donut-tui", [binary, *spin]), Program("naive", [naive], frame_marker=clear),
-         Program("naive-terminal", [naive, "--fast-picture"], frame_marker=clear)],
+         Program("naive-terminal", [naive, "--fast-picture"], frame_marker=clear)]
+        + ([Program("floor", [os.path.realpath(options.floor), str(FLOOR_BYTES)],
+                    frame_marker=b"\033[H")] if options.floor else []),
         options.tmux, width, height, seconds, options.quiet_wait)
     report["side_by_side"] = {"machine": machine, "donut-tui": together["donut-tui"]["cpu"],
                               "naive": together["naive"]["cpu"],
                               "naive_bytes_per_frame": together["naive"]["per_frame"],
                               "naive_fps": together["naive"]["fps"],
                               "naive_terminal": together["naive-terminal"]["cpu"]}
+    if options.floor:
+        report["side_by_side"]["floor"] = {key: together["floor"][key]
+                                           for key in ("cpu", "per_frame", "fps")}
     a = together["donut-tui"]
     b = run(binary, options.tmux, still, width, height, reference)
     report["bytes"] = bytes_per_frame(a, b)

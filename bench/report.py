@@ -382,6 +382,16 @@ def terminal(term):
             "only its terminal side is plain), in the same window",
             "%.2fx (%.2f%% vs %.2f%%)" % (plain_ratio, running.get(kind, float("nan")),
                                          plain.get(kind, float("nan"))))
+    if "floor" in side:
+        floor = side["floor"]
+        above = running[kind] - floor["cpu"][kind]
+        row("what any program pays here to wait on its terminal for each 1/30 s and write a "
+            "frame's bytes, nothing drawn (bench/terminal_floor.c: ppoll(), one write() of %.0f B "
+            "a frame), in the same window" % floor["per_frame"],
+            "%.2f%% (%.0f µs a frame at %.1f fps); donut-tui above it: %.2f%% (%.0f µs a frame: "
+            "its picture and curses)"
+            % (floor["cpu"][kind], floor["cpu"][kind] * 1e4 / floor["fps"], floor["fps"], above,
+               above * 1e4 / 30))
     status = term["modes"]["80x24"]["programs"]["text+status"]
     row("CPU at 30 fps, text mode with the status line (no --no-hud)", cpu_text(status["cpu"]))
     cpu("CPU while paused (space)", term["cpu_paused"], CPU_PAUSED_TARGET)
