@@ -16,6 +16,7 @@
 #include "donut/options.hpp"
 #include "donut/printable.hpp"
 #include "donut/ramp_search.hpp"
+#include "donut/unicode_locale.hpp"
 #include "donut/view/interactive.hpp"
 
 namespace {
@@ -28,6 +29,38 @@ bool output_written() {
     return false;
   }
   return true;
+}
+
+// The signal that ended a benchmark early, so that its progress line can be wiped first.
+volatile std::sig_atomic_t benchmark_interrupted = 0;
+
+void interrupt_benchmark(int signal_number) {
+  benchmark_interrupted = signal_number;
+}
+
+// --benchmark: its progress line on a terminal, wiped when a signal ends the run, which then ends
+// by that signal as it would have without the line.
+void benchmark(const donut::Options& options, const donut::RampLibrary& ramps) {
+  donut::BenchmarkProgress progress;
+  progress.out = isatty(STDERR_FILENO) == 1 ? &std::cerr : nullptr;  // a script gets the figures
+  winsize size{};
+  if (progress.out != nullptr && ::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0) {
+    progress.columns = size.ws_col;
+  }
+  constexpr int kEnding[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+  if (progress.out != nullptr) {
+    progress.interrupted = &benchmark_interrupted;
+    for (const int signal_number : kEnding) {
+      if (std::signal(signal_number, interrupt_benchmark) == SIG_IGN) {
+        std::signal(signal_number, SIG_IGN);  // ignored when we started (nohup): stays so
+      }
+    }
+  }
+  donut::run_benchmark(options, ramps, std::cout, progress);
+  if (const int signal_number = benchmark_interrupted; signal_number != 0) {
+    std::signal(signal_number, SIG_DFL);
+    std::raise(signal_number);
+  }
 }
 
 // A closed standard input, output or error would be the next file opened (a recording, say),
@@ -67,18 +100,11 @@ int run(const std::vector<std::string>& args) {
   if (options.printed_config) {
     std::cout << *options.printed_config;  // once the ramp it names is found
   } else if (options.list_ramps) {
-    std::cout << donut::ramp_listing(found);
+    std::cout << donut::ramp_listing(found, donut::unicode_locale());
   } else if (options.dump) {
     donut::run_dump(options, ramps, std::cout);
   } else if (options.benchmark_frames) {
-    // Progress on a terminal only: a script reading stderr gets the figures alone.
-    donut::BenchmarkProgress progress;
-    progress.out = isatty(STDERR_FILENO) == 1 ? &std::cerr : nullptr;
-    winsize size{};
-    if (progress.out != nullptr && ::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0) {
-      progress.columns = size.ws_col;
-    }
-    donut::run_benchmark(options, ramps, std::cout, progress);
+    benchmark(options, ramps);
   } else {
     return donut::view::run_interactive(options, ramps);
   }

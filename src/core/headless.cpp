@@ -173,6 +173,9 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   const auto start = Clock::now();
   ProgressLine progress_line(progress, start, frames);
   for (int frame = 0; frame < frames; ++frame) {
+    if (progress.interrupted != nullptr && *progress.interrupted != 0) {
+      return;  // the line wiped on the way out
+    }
     const auto before = Clock::now();
     model.step();
     renderer.render(model, ramp, colour);

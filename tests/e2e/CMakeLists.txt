@@ -46,6 +46,7 @@ set(DONUT_E2E_SCENARIOS
   help_pages             # 15. the help in pages where it does not fit
   locale_numbers         # 16. numbers with a dot under de_DE (skipped without the locale)
   benchmark_progress     # 17. a long --benchmark says how far it is, on a terminal only
+  benchmark_interrupted  # 17b. Ctrl-C or SIGTERM wipes that line and ends by the signal
   mouse                  # 18. drag turns, the wheel steps R, mouse reporting on and off again
   no_mouse               # 18b. --no-mouse: no reporting, and reports do nothing
   terminal_replies       # 18c. replies and reports are no keys, mouse on or off

@@ -22,6 +22,7 @@ import math
 import os
 import random
 import re
+import select
 import signal
 import subprocess
 import sys
@@ -1427,6 +1428,48 @@ def benchmark_progress():
     piped = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=60)
     check(piped.returncode == 0 and piped.stderr == b"",
           "stderr piped: exit %d, %r" % (piped.returncode, piped.stderr[:200]))
+
+
+@scenario("benchmark_interrupted")
+def benchmark_interrupted():
+    """Ctrl-C (SIGINT) or SIGTERM during a long benchmark wipes its progress line, prints no
+    figures and ends the program by that signal, as it would have ended without the line."""
+    frames = benchmark_frames_for(120.0)
+    argv = [BINARY, "--benchmark", str(frames), "--size", "1000x1000"]
+    for ending in (signal.SIGINT, signal.SIGTERM):
+        master, slave = os.openpty()
+        try:
+            child = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=slave,
+                                     stdin=subprocess.DEVNULL)
+            os.close(slave)
+            shown = b""
+            deadline = time.monotonic() + 30
+            while b"left" not in shown and time.monotonic() < deadline:
+                if select.select([master], [], [], 0.5)[0]:
+                    shown += os.read(master, 4096)
+            child.send_signal(ending)
+            while True:
+                try:
+                    chunk = os.read(master, 4096)
+                except OSError:
+                    break
+                if not chunk:
+                    break
+                shown += chunk
+            out = child.stdout.read().decode()
+            child.wait(timeout=30)
+        finally:
+            if child.poll() is None:
+                child.kill()
+            os.close(master)
+        text = shown.decode("utf-8", "replace")
+        name = signal.Signals(ending).name
+        check("left" in text, "%s: no progress line within 30 s: %r" % (name, text[:300]))
+        check(child.returncode == -ending, "%s: exit %r, want the signal" % (name,
+                                                                             child.returncode))
+        check(re.search(r"\r +\r$", text), "%s: the progress line is left on the terminal: %r"
+              % (name, text[-200:]))
+        check(out == "", "%s: figures printed: %r" % (name, out))
 
 
 # ---------------------------------------------------------------------------------------------
