@@ -147,7 +147,7 @@ FoundRamps find_ramps(const std::string& asked, const fs::path& executable,
       message.append(" is neither a ramp name nor a file; --list-ramps shows the names"));
 }
 
-std::string ramp_listing(const FoundRamps& ramps) {
+std::string ramp_listing(const FoundRamps& ramps, bool unicode) {
   std::size_t name_width = 0, glyph_width = 0;
   for (const LuminanceRamp& ramp : ramps.library.ramps()) {
     name_width = std::max(name_width, ramp.name().size());
@@ -159,7 +159,8 @@ std::string ramp_listing(const FoundRamps& ramps) {
     line.resize(name_width + 2, ' ');
     line += ramp.joined();
     line.append(glyph_width - ramp.size() + 2, ' ');
-    text += line + printable(ramp.source()) + "\n";
+    text += line + printable(ramp.source());
+    text += unicode || ramp.ascii_only() ? "\n" : "  (needs a UTF-8 locale)\n";
   }
   for (const SkippedRampFile& file : ramps.skipped) {
     text += "skipped: " + printable(file.reason) + "\n";

@@ -103,7 +103,8 @@ def locale_pictures(binary, locale_prefix, what):
     """In a non-UTF-8 locale: each shipped ASCII ramp, the help box and the status line in only
     printable ASCII (and the help box's line drawing, which curses draws with the terminal's own
     line characters); Tab going round the ASCII ramps only; a Unicode ramp asked for refused;
-    a Unicode mode asked for falling back to text, which the status line says."""
+    a Unicode mode asked for falling back to text, which the status line says, and m or M
+    saying why the mode stays text."""
     problems = []
     ramps = shipped_ramps(binary)
     names = [name for name, glyphs in ramps if glyphs.isascii()]
@@ -150,11 +151,23 @@ def locale_pictures(binary, locale_prefix, what):
         if strange:
             problems.append("--mode braille: %r\n%s" % ("".join(sorted(strange)), screen.text()))
         t.type("m")  # no mode but text to go to
-        screen = t.wait_screen(lambda s: s.contains("text (braille needs UTF-8)"), 2.0,
-                               "m to stay in text")
+        screen = t.wait_screen(lambda s: s.contains("the other modes need a UTF-8 locale"), 2.0,
+                               "m to stay in text, saying why")
+        if not screen.contains("text (braille needs UTF-8)"):
+            problems.append("m: the mode is no longer said to be text\n" + screen.text())
         t.type("q")
         rc, screen, after = t.restore_problems(0, before)
         problems.extend("--mode braille, after q: " + problem for problem in after)
+    with Tmux("locale-mode-key", binary) as t:
+        before = t.start_wrapped(["--paused"], 100, 30, prefix=locale_prefix)
+        t.wait_screen(lambda s: s.contains("PAUSED"), 5.0, "the start under %s" % what)
+        for key in ("m", "M"):
+            t.type(key)
+            t.wait_screen(lambda s: s.contains("the other modes need a UTF-8 locale"), 2.0,
+                          "%s to say why it stays in text under %s" % (key, what))
+        t.type("q")
+        rc, screen, after = t.restore_problems(0, before)
+        problems.extend("m in text mode, after q: " + problem for problem in after)
     check(not problems, "under %s:\n%s" % (what, "\n".join(problems)))
     print("%s: %d shipped ASCII ramps and the help drawn in printable ASCII, Tab among them, "
           "%d Unicode ramps refused, braille falling back to text" % (what, len(names),

@@ -62,6 +62,16 @@ TEST(RampSearch, ABinaryOnItsOwnHasTheBuiltInClassic) {
   EXPECT_EQ(with_file.library[with_file.asked].name(), "mine");
 }
 
+TEST(RampSearch, TheListingSaysWhichRampsNeedAUtf8Locale) {
+  const FakeBuild build;
+  build.write("blocks.ramp", "glyphs = \u2591\u2592\u2593\n");
+  const FoundRamps found = find_ramps("classic", build.executable());
+  const std::string without = ramp_listing(found, false);
+  EXPECT_NE(without.find("blocks.ramp  (needs a UTF-8 locale)\n"), std::string::npos) << without;
+  EXPECT_NE(without.find("  built in\n"), std::string::npos) << without;  // ASCII: no note
+  EXPECT_EQ(ramp_listing(found, true).find("needs"), std::string::npos) << ramp_listing(found);
+}
+
 TEST(RampSearch, FilesJoinTheBuiltInClassicFirstTheRestByName) {
   const FakeBuild build;
   build.write("zebra.ramp", "glyphs = .z\n");
