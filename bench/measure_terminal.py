@@ -8,8 +8,8 @@ Prints one JSON object. Standard library only (Debian's /usr/bin/python3).
   side by side  donut-tui (text mode, --no-hud, 30 fps) and the simplest correct ncurses program
           drawing the same donut (bench/naive_curses.cpp: clear, mvaddch per covered cell,
           refresh) in 80x24 panes at the same time, their CPU over the same window; and,
-          when given, bench/terminal_floor.c's program, which only waits on its terminal and
-          writes a block of bytes 30 times a second: what no program here can avoid.
+          when given, bench/terminal_floor.c's program, a 30 fps loop that only waits on its
+          terminal and writes 470 B a frame: what waking and writing alone cost here.
   modes   every render mode at 80x24 and at 200x60 (--no-hud; at 80x24 also braille with
           --colour ice, and text mode with its status line), the programs of one size running
           at the same time: CPU over one window, and bytes per frame over the same window (the
@@ -451,6 +451,8 @@ def main():
                     frame_marker=b"\033[H")] if options.floor else []),
         options.tmux, width, height, seconds, options.quiet_wait)
     report["side_by_side"] = {"machine": machine, "donut-tui": together["donut-tui"]["cpu"],
+                              "donut_fps": together["donut-tui"]["fps"],
+                              "donut_bytes_per_frame": together["donut-tui"]["per_frame"],
                               "naive": together["naive"]["cpu"],
                               "naive_bytes_per_frame": together["naive"]["per_frame"],
                               "naive_fps": together["naive"]["fps"],

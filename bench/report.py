@@ -384,14 +384,16 @@ def terminal(term):
                                          plain.get(kind, float("nan"))))
     if "floor" in side:
         floor = side["floor"]
-        above = running[kind] - floor["cpu"][kind]
-        row("what any program pays here to wait on its terminal for each 1/30 s and write a "
-            "frame's bytes, nothing drawn (bench/terminal_floor.c: ppoll(), one write() of %.0f B "
-            "a frame), in the same window" % floor["per_frame"],
-            "%.2f%% (%.0f µs a frame at %.1f fps); donut-tui above it: %.2f%% (%.0f µs a frame: "
-            "its picture and curses)"
-            % (floor["cpu"][kind], floor["cpu"][kind] * 1e4 / floor["fps"], floor["fps"], above,
-               above * 1e4 / 30))
+        floor_us = floor["cpu"][kind] * 1e4 / floor["fps"]
+        donut_us = running[kind] * 1e4 / side["donut_fps"]
+        row("a 30 fps loop on a terminal that draws nothing (bench/terminal_floor.c: ppoll() on "
+            "the terminal to each deadline, one write() of %.0f B a frame, against donut-tui's "
+            "%.0f B), in the same window: what waking and writing alone cost here"
+            % (floor["per_frame"], side["donut_bytes_per_frame"]),
+            "%.2f%% (%.0f µs a frame at %.1f fps); donut-tui %.0f µs a frame at %.1f fps, %.0f µs "
+            "above it (its picture and curses)"
+            % (floor["cpu"][kind], floor_us, floor["fps"], donut_us, side["donut_fps"],
+               donut_us - floor_us))
     status = term["modes"]["80x24"]["programs"]["text+status"]
     row("CPU at 30 fps, text mode with the status line (no --no-hud)", cpu_text(status["cpu"]))
     cpu("CPU while paused (space)", term["cpu_paused"], CPU_PAUSED_TARGET)

@@ -1,11 +1,11 @@
-/* What any program pays on this machine to run at 30 fps on its terminal, before it computes or
- * draws anything: it waits in ppoll() on its terminal until the next 1/30 s deadline, as
- * donut-tui does, and then writes one block of BYTES bytes (a cursor-home and printable
- * characters) in one write(), as donut-tui writes a frame. No curses, no picture. bench/run
- * measures its CPU side by side with donut-tui's, so the part of donut-tui's CPU that no program
- * here could avoid is known. q quits.
+/* A 30 fps loop on a terminal that computes and draws nothing: it waits in ppoll() on its
+ * terminal until the next 1/30 s deadline, as donut-tui does (a frame that is late starts the
+ * count again from now, as donut-tui's does, instead of catching up), and then writes BYTES bytes
+ * (a cursor-home and printable characters) in one write(), as donut-tui writes a frame. No
+ * curses, no picture. bench/run measures its CPU side by side with donut-tui's: the part of
+ * donut-tui's CPU that waking and writing alone cost on the machine. q quits.
  *
- *   donut_terminal_floor [BYTES]     (default 470, about what donut-tui writes a frame at 80x24)
+ *   donut_terminal_floor BYTES
  */
 #define _GNU_SOURCE
 #include <poll.h>
@@ -23,6 +23,14 @@ static long long nanoseconds_until(const struct timespec* deadline) {
   clock_gettime(CLOCK_MONOTONIC, &now);
   return (long long)(deadline->tv_sec - now.tv_sec) * 1000000000LL +
          (deadline->tv_nsec - now.tv_nsec);
+}
+
+static void add_period(struct timespec* deadline) {
+  deadline->tv_nsec += kFramePeriodNs;
+  if (deadline->tv_nsec >= 1000000000L) {
+    deadline->tv_nsec -= 1000000000L;
+    ++deadline->tv_sec;
+  }
 }
 
 /* Waits for the deadline; returns 0 when q was pressed. */
@@ -44,9 +52,10 @@ static int wait_until(const struct timespec* deadline) {
 }
 
 int main(int argc, char** argv) {
-  const long bytes = argc > 1 ? strtol(argv[1], NULL, 10) : 470;
-  if (bytes < 4 || bytes > kMaxBytes) {
-    fprintf(stderr, "donut_terminal_floor: BYTES must be 4 to %d\n", kMaxBytes);
+  char* end = NULL;
+  const long bytes = argc == 2 ? strtol(argv[1], &end, 10) : 0;
+  if (argc != 2 || *end != '\0' || bytes < 4 || bytes > kMaxBytes) {
+    fprintf(stderr, "usage: donut_terminal_floor BYTES (4 to %d)\n", kMaxBytes);
     return 2;
   }
   struct termios saved;
@@ -70,10 +79,10 @@ int main(int argc, char** argv) {
     if (write(STDOUT_FILENO, block, (size_t)bytes) != bytes) {
       break;
     }
-    deadline.tv_nsec += kFramePeriodNs;
-    if (deadline.tv_nsec >= 1000000000L) {
-      deadline.tv_nsec -= 1000000000L;
-      ++deadline.tv_sec;
+    add_period(&deadline);
+    if (nanoseconds_until(&deadline) < 0) {  // fell behind: a period from now, not a rush
+      clock_gettime(CLOCK_MONOTONIC, &deadline);
+      add_period(&deadline);
     }
     if (!wait_until(&deadline)) {
       break;

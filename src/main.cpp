@@ -6,6 +6,7 @@
 #include <csignal>
 #include <iostream>
 #include <new>
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -18,6 +19,7 @@
 #include "donut/ramp_search.hpp"
 #include "donut/unicode_locale.hpp"
 #include "donut/view/interactive.hpp"
+#include "donut/view/signals.hpp"
 
 namespace {
 
@@ -31,13 +33,6 @@ bool output_written() {
   return true;
 }
 
-// The signal that ended a benchmark early, so that its progress line can be wiped first.
-volatile std::sig_atomic_t benchmark_interrupted = 0;
-
-void interrupt_benchmark(int signal_number) {
-  benchmark_interrupted = signal_number;
-}
-
 // --benchmark: its progress line on a terminal, wiped when a signal ends the run, which then ends
 // by that signal as it would have without the line.
 void benchmark(const donut::Options& options, const donut::RampLibrary& ramps) {
@@ -47,19 +42,15 @@ void benchmark(const donut::Options& options, const donut::RampLibrary& ramps) {
   if (progress.out != nullptr && ::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0) {
     progress.columns = size.ws_col;
   }
-  constexpr int kEnding[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+  std::optional<donut::view::TerminationWatch> watch;
   if (progress.out != nullptr) {
-    progress.interrupted = &benchmark_interrupted;
-    for (const int signal_number : kEnding) {
-      if (std::signal(signal_number, interrupt_benchmark) == SIG_IGN) {
-        std::signal(signal_number, SIG_IGN);  // ignored when we started (nohup): stays so
-      }
-    }
+    watch.emplace();
+    progress.interrupted_by = donut::view::TerminationWatch::arrived();
   }
   donut::run_benchmark(options, ramps, std::cout, progress);
-  if (const int signal_number = benchmark_interrupted; signal_number != 0) {
-    std::signal(signal_number, SIG_DFL);
-    std::raise(signal_number);
+  if (const int signal = *donut::view::TerminationWatch::arrived(); watch && signal != 0) {
+    watch.reset();
+    donut::view::SignalHandlers::reraise(signal);  // also when it came after the last frame
   }
 }
 

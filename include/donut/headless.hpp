@@ -22,8 +22,9 @@ struct BenchmarkProgress {
   std::chrono::steady_clock::duration quiet_for = std::chrono::seconds(2);
   std::chrono::steady_clock::duration every = std::chrono::milliseconds(250);
   int columns = 0;  // the terminal's width, which the line is cut to fit; 0 if unknown
-  // Set by a signal handler: the run stops after the frame, wipes its line and prints nothing.
-  const volatile std::sig_atomic_t* interrupted = nullptr;
+  // A signal number a handler sets: the run stops before the next frame, wipes its line and
+  // prints nothing.
+  const volatile std::sig_atomic_t* interrupted_by = nullptr;
 };
 
 // A benchmark's frame times, for their median and 99th percentile: microsecond buckets below

@@ -54,7 +54,7 @@ FoundRamps find_ramps(const std::string& asked, const std::filesystem::path& exe
 
 // --list-ramps: one line per ramp (name, glyphs, where it came from), then one per skipped file.
 // Without a UTF-8 locale (`unicode` false) a ramp with non-ASCII glyphs says that it needs one.
-std::string ramp_listing(const FoundRamps& ramps, bool unicode = true);
+std::string ramp_listing(const FoundRamps& ramps, bool unicode);
 
 // This process's executable, from /proc/self/exe, or `fallback` when that cannot be read.
 std::filesystem::path current_executable(const std::filesystem::path& fallback);

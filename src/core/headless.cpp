@@ -173,7 +173,7 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   const auto start = Clock::now();
   ProgressLine progress_line(progress, start, frames);
   for (int frame = 0; frame < frames; ++frame) {
-    if (progress.interrupted != nullptr && *progress.interrupted != 0) {
+    if (progress.interrupted_by != nullptr && *progress.interrupted_by != 0) {
       return;  // the line wiped on the way out
     }
     const auto before = Clock::now();

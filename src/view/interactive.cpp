@@ -328,14 +328,13 @@ class InteractiveLoop {
         view_.redraw = true;
         changed = true;
       } else if (const auto command = bindings_.command_for(*event)) {
+        const StatusField field = field_changed_by(command->action);
         const RenderMode mode_before = model_.state().mode;
         apply(command->action, model_, view_, ramps_.size(), command->drag);
-        if (field_changed_by(command->action) == StatusField::Mode &&
-            model_.state().mode == mode_before && !view_.unicode) {
+        if (field == StatusField::Mode && model_.state().mode == mode_before && !view_.unicode) {
           notice_ = {"the other modes need a UTF-8 locale", Clock::now() + kFeaturedFor};
         }
-        if (const StatusField field = field_changed_by(command->action);
-            field != StatusField::None) {
+        if (field != StatusField::None) {
           featured_ = {field, Clock::now() + kFeaturedFor};
         }
         changed = true;

@@ -11,9 +11,9 @@
 namespace donut::view {
 namespace {
 
-// The signals whose default action ends the process without a core dump, but for SIGKILL,
-// SIGPIPE and SIGXFSZ (main ignores those: a write they would stop fails instead, and is
-// reported) and SIGPROF (profilers' own), with the real-time ones.
+// The signals whose default action ends the process (SIGQUIT's and SIGXCPU's with a core dump),
+// but for SIGKILL, SIGPIPE and SIGXFSZ (main ignores those: a write they would stop fails
+// instead, and is reported) and SIGPROF (profilers' own), with the real-time ones.
 const std::vector<int>& termination_signals() {
   static const std::vector<int> signals = [] {
     std::vector<int> list = {SIGINT,  SIGTERM, SIGHUP,    SIGQUIT, SIGUSR1,
@@ -218,6 +218,25 @@ void SignalHandlers::reraise(int signal) {
   ::sigprocmask(SIG_UNBLOCK, &only, nullptr);
   // Not reached for signals whose default is to terminate.
   std::_Exit(128 + signal);
+}
+
+TerminationWatch::TerminationWatch() {
+  g_termination = 0;
+  for (int signal : termination_signals()) {
+    if (at_default(signal)) {  // one ignored by whoever started us (nohup) stays ignored
+      install(signal, on_termination, SA_RESTART);  // nothing waits to be woken
+    }
+  }
+}
+
+TerminationWatch::~TerminationWatch() {
+  for (int signal : termination_signals()) {
+    restore_default_if_ours(signal, on_termination);
+  }
+}
+
+const volatile sig_atomic_t* TerminationWatch::arrived() {
+  return &g_termination;
 }
 
 }  // namespace donut::view

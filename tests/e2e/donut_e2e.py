@@ -1388,6 +1388,44 @@ def benchmark_frames_for(seconds):
     return max(50, min(1000000, int(seconds * 1000 / max(median_ms, 0.1))))
 
 
+def read_pty(master, until=None, seconds=60.0):
+    """What arrives on a pty's master side until `until` (bytes) has, or the other side closes,
+    or `seconds` pass."""
+    got = b""
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline and (until is None or until not in got):
+        if not select.select([master], [], [], 0.2)[0]:
+            continue
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:  # the child closed the pty's last other end
+            break
+        if not chunk:
+            break
+        got += chunk
+    return got
+
+
+@contextlib.contextmanager
+def benchmark_on_pty(argv, preexec_fn=None):
+    """Runs argv with stderr on a pty; yields (child, master). Kills the child if it is left."""
+    master, slave = os.openpty()
+    child = None
+    try:
+        child = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=slave,
+                                 stdin=subprocess.DEVNULL, preexec_fn=preexec_fn)
+        os.close(slave)
+        slave = None
+        yield child, master
+    finally:
+        if slave is not None:
+            os.close(slave)
+        if child is not None and child.poll() is None:
+            child.kill()
+            child.wait()
+        os.close(master)
+
+
 @scenario("benchmark_progress")
 def benchmark_progress():
     """A benchmark of more than a couple of seconds shows its progress on a terminal, in one
@@ -1395,23 +1433,10 @@ def benchmark_progress():
     item 13)."""
     frames = benchmark_frames_for(4.0)
     argv = [BINARY, "--benchmark", str(frames), "--size", "1000x1000"]
-    master, slave = os.openpty()
-    try:
-        child = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=slave, stdin=subprocess.DEVNULL)
-        os.close(slave)
-        shown = b""
-        while True:
-            try:
-                chunk = os.read(master, 4096)
-            except OSError:  # the child closed the pty's last other end
-                break
-            if not chunk:
-                break
-            shown += chunk
+    with benchmark_on_pty(argv) as (child, master):
+        shown = read_pty(master)
         out = child.stdout.read().decode()
         child.wait(timeout=60)
-    finally:
-        os.close(master)
     text = shown.decode("utf-8", "replace")
     check(child.returncode == 0, "exit %d" % child.returncode)
     reports = re.findall(r"\rdonut-tui benchmark: frame (\d+) of %d \(\d+%%\), about [^\r]* left"
@@ -1432,41 +1457,32 @@ def benchmark_progress():
 
 @scenario("benchmark_interrupted")
 def benchmark_interrupted():
-    """Ctrl-C (SIGINT) or SIGTERM during a long benchmark wipes its progress line, prints no
-    figures and ends the program by that signal, as it would have ended without the line."""
+    """Ctrl-C (SIGINT), SIGTERM or SIGUSR1 during a long benchmark wipes its progress line,
+    prints no figures and ends the program by that signal, as it would have ended without the
+    line; a signal ignored when it started (nohup's SIGHUP) stays ignored."""
     frames = benchmark_frames_for(120.0)
     argv = [BINARY, "--benchmark", str(frames), "--size", "1000x1000"]
-    for ending in (signal.SIGINT, signal.SIGTERM):
-        master, slave = os.openpty()
-        try:
-            child = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=slave,
-                                     stdin=subprocess.DEVNULL)
-            os.close(slave)
-            shown = b""
-            deadline = time.monotonic() + 30
-            while b"left" not in shown and time.monotonic() < deadline:
-                if select.select([master], [], [], 0.5)[0]:
-                    shown += os.read(master, 4096)
-            child.send_signal(ending)
-            while True:
-                try:
-                    chunk = os.read(master, 4096)
-                except OSError:
-                    break
-                if not chunk:
-                    break
-                shown += chunk
-            out = child.stdout.read().decode()
-            child.wait(timeout=30)
-        finally:
-            if child.poll() is None:
-                child.kill()
-            os.close(master)
-        text = shown.decode("utf-8", "replace")
+
+    def ignore_hangups():
+        signal.signal(signal.SIGHUP, signal.SIG_IGN)
+
+    for ending, ignored in ((signal.SIGINT, None), (signal.SIGTERM, None),
+                            (signal.SIGUSR1, None), (signal.SIGINT, signal.SIGHUP)):
         name = signal.Signals(ending).name
-        check("left" in text, "%s: no progress line within 30 s: %r" % (name, text[:300]))
-        check(child.returncode == -ending, "%s: exit %r, want the signal" % (name,
-                                                                             child.returncode))
+        with benchmark_on_pty(argv, ignore_hangups if ignored else None) as (child, master):
+            shown = read_pty(master, until=b"left", seconds=30)
+            check(b"left" in shown, "%s: no progress line within 30 s: %r" % (name, shown[:300]))
+            if ignored:
+                child.send_signal(ignored)
+                shown += read_pty(master, seconds=1.0)
+                check(child.poll() is None, "an ignored SIGHUP ended the benchmark (exit %r)"
+                      % child.returncode)
+            child.send_signal(ending)
+            shown += read_pty(master, seconds=10)
+            check(child.wait(timeout=10) == -ending,
+                  "%s: exit %r, want the signal" % (name, child.returncode))
+            out = child.stdout.read().decode()
+        text = shown.decode("utf-8", "replace")
         check(re.search(r"\r +\r$", text), "%s: the progress line is left on the terminal: %r"
               % (name, text[-200:]))
         check(out == "", "%s: figures printed: %r" % (name, out))

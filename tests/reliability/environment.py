@@ -158,16 +158,16 @@ def locale_pictures(binary, locale_prefix, what):
         t.type("q")
         rc, screen, after = t.restore_problems(0, before)
         problems.extend("--mode braille, after q: " + problem for problem in after)
-    with Tmux("locale-mode-key", binary) as t:
-        before = t.start_wrapped(["--paused"], 100, 30, prefix=locale_prefix)
-        t.wait_screen(lambda s: s.contains("PAUSED"), 5.0, "the start under %s" % what)
-        for key in ("m", "M"):
+    for key in ("m", "M"):  # each in a session of its own: the notice lasts a few seconds
+        with Tmux("locale-mode-key", binary) as t:
+            before = t.start_wrapped(["--paused"], 100, 30, prefix=locale_prefix)
+            t.wait_screen(lambda s: s.contains("PAUSED"), 5.0, "the start under %s" % what)
             t.type(key)
             t.wait_screen(lambda s: s.contains("the other modes need a UTF-8 locale"), 2.0,
                           "%s to say why it stays in text under %s" % (key, what))
-        t.type("q")
-        rc, screen, after = t.restore_problems(0, before)
-        problems.extend("m in text mode, after q: " + problem for problem in after)
+            t.type("q")
+            rc, screen, after = t.restore_problems(0, before)
+            problems.extend("%s in text mode, after q: %s" % (key, problem) for problem in after)
     check(not problems, "under %s:\n%s" % (what, "\n".join(problems)))
     print("%s: %d shipped ASCII ramps and the help drawn in printable ASCII, Tab among them, "
           "%d Unicode ramps refused, braille falling back to text" % (what, len(names),

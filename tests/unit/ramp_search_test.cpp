@@ -52,8 +52,8 @@ TEST(RampSearch, ABinaryOnItsOwnHasTheBuiltInClassic) {
   EXPECT_EQ(found.library[0].joined(), kClassicGlyphs);
   EXPECT_EQ(found.library[0].source(), kBuiltInSource);
   EXPECT_TRUE(found.skipped.empty());
-  EXPECT_NE(ramp_listing(found).find("classic  .,-~:;=!*#$@  built in\n"), std::string::npos)
-      << ramp_listing(found);
+  EXPECT_NE(ramp_listing(found, true).find("classic  .,-~:;=!*#$@  built in\n"), std::string::npos)
+      << ramp_listing(found, true);
 
   // It runs with a ramp file too, which joins the built-in one.
   const fs::path mine = dir.write("mine.ramp", "name = mine\nglyphs = .o@\n");
@@ -69,7 +69,8 @@ TEST(RampSearch, TheListingSaysWhichRampsNeedAUtf8Locale) {
   const std::string without = ramp_listing(found, false);
   EXPECT_NE(without.find("blocks.ramp  (needs a UTF-8 locale)\n"), std::string::npos) << without;
   EXPECT_NE(without.find("  built in\n"), std::string::npos) << without;  // ASCII: no note
-  EXPECT_EQ(ramp_listing(found, true).find("needs"), std::string::npos) << ramp_listing(found);
+  EXPECT_EQ(ramp_listing(found, true).find("needs"), std::string::npos)
+      << ramp_listing(found, true);
 }
 
 TEST(RampSearch, FilesJoinTheBuiltInClassicFirstTheRestByName) {
@@ -118,7 +119,7 @@ TEST(RampSearch, BadFilesInTheDirectoryAreSkippedWithTheirReasons) {
   EXPECT_EQ(found.skipped[2].path, wide);
   EXPECT_NE(found.skipped[2].reason.find("U+6F22"), std::string::npos);
 
-  const std::string listing = ramp_listing(found);
+  const std::string listing = ramp_listing(found, true);
   for (const SkippedRampFile& file : found.skipped) {
     EXPECT_NE(listing.find("skipped: " + file.reason + "\n"), std::string::npos) << listing;
     EXPECT_NE(file.reason.find(file.path.string()), std::string::npos) << file.reason;
@@ -202,7 +203,7 @@ TEST(RampSearch, ABareFileNameIsAFileUnlessALibraryRampHasThatName) {
 
 TEST(RampSearch, ShippedRampsAreValidAndEnough) {
   const FoundRamps found = find_ramps("classic", fs::path(DONUT_BUILD_DIR) / "donut-tui");
-  EXPECT_TRUE(found.skipped.empty()) << ramp_listing(found);
+  EXPECT_TRUE(found.skipped.empty()) << ramp_listing(found, true);
   const RampLibrary& library = found.library;
   ASSERT_GE(library.size(), 5U);
   EXPECT_EQ(library[0].name(), "classic");

@@ -49,4 +49,18 @@ class SignalHandlers {
   sigset_t wait_mask_{};
 };
 
+// For a run without a curses session (--benchmark's progress line): every termination signal
+// still at its default action only records that it arrived, unblocked; the destructor puts the
+// defaults back. Crash and suspend signals keep their defaults.
+class TerminationWatch {
+ public:
+  TerminationWatch();
+  TerminationWatch(const TerminationWatch&) = delete;
+  TerminationWatch& operator=(const TerminationWatch&) = delete;
+  ~TerminationWatch();
+
+  // The signal that arrived, or 0; set by the handler, for a loop to look at.
+  static const volatile sig_atomic_t* arrived();
+};
+
 }  // namespace donut::view
