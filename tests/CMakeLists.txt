@@ -124,7 +124,8 @@ endif()
 set(DONUT_SKIPPED 77)
 
 # The config file: in tmux (interactive, no_color, bad_file) and through --print-config.
-foreach(case interactive no_color bad_file print_config ramp_next_to_it)
+foreach(case interactive no_color bad_file print_config print_config_over_itself
+            ramp_next_to_it)
   add_test(NAME cli.config.${case}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_e2e.py
                    $<TARGET_FILE:donut-tui> ${case})

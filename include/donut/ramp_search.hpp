@@ -53,7 +53,8 @@ FoundRamps find_ramps(const std::string& asked, const std::filesystem::path& exe
                       const std::string& origin = "--ramp");
 
 // --list-ramps: one line per ramp (name, glyphs, where it came from), then one per skipped file.
-// Without a UTF-8 locale (`unicode` false) a ramp with non-ASCII glyphs says that it needs one.
+// Without a UTF-8 locale (`unicode` false) a ramp with non-ASCII glyphs says that it needs one,
+// and shows those glyphs as '?'.
 std::string ramp_listing(const FoundRamps& ramps, bool unicode);
 
 // This process's executable, from /proc/self/exe, or `fallback` when that cannot be read.

@@ -311,7 +311,8 @@ Options options_from(Settings settings, Run run, const OptionEnvironment& enviro
 }
 
 // --record and --frame-log create or empty their files: never the config file, nor each other's
-// (nor a ramp's file: refuse_overwriting_ramps, once the ramps are found).
+// (nor a ramp's file: refuse_overwriting_ramps, once the ramps are found); --print-config's
+// standard output is not the config file either.
 void refuse_overwriting_inputs(const Options& options,
                                const std::optional<std::filesystem::path>& config_file) {
   const std::pair<const char*, const std::string*> outputs[] = {
@@ -319,6 +320,13 @@ void refuse_overwriting_inputs(const Options& options,
   std::vector<std::pair<std::string, std::string>> taken;  // (what, path)
   if (config_file) {
     taken.emplace_back("the config file", config_file->string());
+    // `--print-config > config.toml`: the shell has emptied the file before it could be read.
+    if (options.printed_config && same_file("/dev/stdout", config_file->string())) {
+      throw InputError("--print-config would write into the config file it reads, " +
+                       in_quotes(config_file->string()) +
+                       " (with >, the shell has emptied it already); write to another file and "
+                       "move that over it");
+    }
   }
   for (const auto& [option, path] : outputs) {
     if (path->empty()) {

@@ -157,10 +157,12 @@ std::string ramp_listing(const FoundRamps& ramps, bool unicode) {
   for (const LuminanceRamp& ramp : ramps.library.ramps()) {
     std::string line = ramp.name();
     line.resize(name_width + 2, ' ');
-    line += ramp.joined();
+    const bool shown = unicode || ramp.ascii_only();
+    for (const std::string& glyph : ramp.glyphs()) {
+      line += shown || glyph.size() == 1 ? glyph : "?";  // no bytes the locale cannot show
+    }
     line.append(glyph_width - ramp.size() + 2, ' ');
-    text += line + printable(ramp.source());
-    text += unicode || ramp.ascii_only() ? "\n" : "  (needs a UTF-8 locale)\n";
+    text += line + printable(ramp.source()) + (shown ? "\n" : "  (needs a UTF-8 locale)\n");
   }
   for (const SkippedRampFile& file : ramps.skipped) {
     text += "skipped: " + printable(file.reason) + "\n";

@@ -96,7 +96,7 @@ def case_both_not_tty(binary):
 
 def shipped_ramps(binary):
     """(name, glyphs) of the ramps --list-ramps lists."""
-    return SUITE.list_ramps(binary, env=base_env(LC_ALL="C"))
+    return SUITE.list_ramps(binary, env=base_env(LC_ALL="C.UTF-8"))
 
 
 def locale_pictures(binary, locale_prefix, what):
@@ -110,6 +110,13 @@ def locale_pictures(binary, locale_prefix, what):
     names = [name for name, glyphs in ramps if glyphs.isascii()]
     unicode_names = [name for name, glyphs in ramps if not glyphs.isascii()]
     check(len(names) >= 2 and unicode_names, "--list-ramps lists %r" % ramps)
+    listed = subprocess.run([binary, "--list-ramps"], env=base_env(**locale_env(locale_prefix)),
+                            stdout=subprocess.PIPE, timeout=10).stdout
+    marked = sorted(line.split()[0].decode() for line in listed.splitlines()
+                    if line.endswith(b"  (needs a UTF-8 locale)"))
+    if not listed.isascii() or marked != sorted(unicode_names):
+        problems.append("--list-ramps under %s marks %s, not %s, or shows bytes it cannot:\n%s"
+                        % (what, marked, sorted(unicode_names), listed.decode("utf-8", "replace")))
     for name in names:
         with Tmux("locale-" + name, binary) as t:
             before = t.start_wrapped(["--paused", "--ramp", name, "--angles", "0.9,0.3,0.4"],

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -68,6 +69,12 @@ TEST(RampSearch, TheListingSaysWhichRampsNeedAUtf8Locale) {
   const FoundRamps found = find_ramps("classic", build.executable());
   const std::string without = ramp_listing(found, false);
   EXPECT_NE(without.find("blocks.ramp  (needs a UTF-8 locale)\n"), std::string::npos) << without;
+  EXPECT_NE(without.find("blocks   ???  "), std::string::npos) << without;
+  EXPECT_TRUE(std::all_of(without.begin(), without.end(), [](char c) {
+    return static_cast<unsigned char>(c) < 0x80;
+  })) << without;
+  EXPECT_NE(ramp_listing(found, true).find("blocks   \u2591\u2592\u2593  "), std::string::npos)
+      << ramp_listing(found, true);
   EXPECT_NE(without.find("  built in\n"), std::string::npos) << without;  // ASCII: no note
   EXPECT_EQ(ramp_listing(found, true).find("needs"), std::string::npos)
       << ramp_listing(found, true);
