@@ -38,10 +38,10 @@ bool output_written() {
 void benchmark(const donut::Options& options, const donut::RampLibrary& ramps) {
   donut::BenchmarkProgress progress;
   progress.out = isatty(STDERR_FILENO) == 1 ? &std::cerr : nullptr;  // a script gets the figures
-  winsize size{};
-  if (progress.out != nullptr && ::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0) {
-    progress.columns = size.ws_col;
-  }
+  progress.columns = [] {
+    winsize size{};
+    return ::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 ? static_cast<int>(size.ws_col) : 0;
+  };
   std::optional<donut::view::TerminationWatch> watch;
   if (progress.out != nullptr) {
     watch.emplace();

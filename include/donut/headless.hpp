@@ -3,6 +3,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <vector>
 
@@ -21,7 +22,8 @@ struct BenchmarkProgress {
   std::ostream* out = nullptr;  // a terminal, or nowhere
   std::chrono::steady_clock::duration quiet_for = std::chrono::seconds(2);
   std::chrono::steady_clock::duration every = std::chrono::milliseconds(250);
-  int columns = 0;  // the terminal's width, which the line is cut to fit; 0 if unknown
+  // The terminal's width now, which the line is cut to fit and the wipe covers; 0 if unknown.
+  std::function<int()> columns;
   // A signal number a handler sets: the run stops before the next frame, wipes its line and
   // prints nothing.
   const volatile std::sig_atomic_t* interrupted_by = nullptr;

@@ -74,23 +74,36 @@ class ProgressLine {
     // One write: back to the start, the line (cut to fit, or it would wrap and each rewrite
     // leave a line behind), and spaces over what is left of a longer one.
     std::string line = std::string("\r") + text;
-    if (progress_.columns > 0) {
-      line.resize(std::min(line.size(), static_cast<std::size_t>(progress_.columns)));
-    }
+    const std::size_t room = room_on_the_line();
+    line.resize(std::min(line.size(), room + 1));
     const std::size_t columns = line.size() - 1;
+    shown_ = std::min(shown_, room);
     line.append(shown_ > columns ? shown_ - columns : 0, ' ');
     *progress_.out << line << std::flush;
     shown_ = std::max(shown_, columns);
   }
 
+  // Spaces over the line, and over the rest of the terminal's row where its width is known (a
+  // ^C the terminal echoed there). Nothing once a write failed: a stopped terminal (Ctrl-S) held
+  // it up until a signal cut it short, and another would wait the same way.
   void wipe() {
-    if (progress_.out != nullptr && shown_ > 0) {
-      *progress_.out << '\r' << std::string(shown_, ' ') << '\r' << std::flush;
-      shown_ = 0;
+    if (progress_.out != nullptr && shown_ > 0 && *progress_.out) {
+      const std::size_t room = room_on_the_line();
+      const std::size_t blank = room < kUnknownWidth ? room : shown_;
+      *progress_.out << '\r' << std::string(blank, ' ') << '\r' << std::flush;
     }
+    shown_ = 0;
   }
 
  private:
+  static constexpr std::size_t kUnknownWidth = 1000;
+
+  // Columns the line may take: all but the last of the row (writing there may wrap).
+  std::size_t room_on_the_line() const {
+    const int width = progress_.columns ? progress_.columns() : 0;
+    return width > 1 ? static_cast<std::size_t>(width - 1) : kUnknownWidth;
+  }
+
   const BenchmarkProgress& progress_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point next_;
@@ -185,6 +198,9 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   }
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
   progress_line.wipe();
+  if (progress.interrupted_by != nullptr && *progress.interrupted_by != 0) {
+    return;  // after the last frame, but before the figures
+  }
   const SampleCounts counts = model.cloud().counts();
   char line[256];
   std::snprintf(line, sizeof line,

@@ -46,6 +46,11 @@ volatile sig_atomic_t g_restore_armed = 0;
 extern "C" void on_termination(int signal) {
   g_termination = signal;
 }
+extern "C" void on_first_termination(int signal) {
+  if (g_termination == 0) {
+    g_termination = signal;
+  }
+}
 extern "C" void on_suspend(int /*signal*/) {
   g_suspend = 1;
 }
@@ -223,15 +228,18 @@ void SignalHandlers::reraise(int signal) {
 TerminationWatch::TerminationWatch() {
   g_termination = 0;
   for (int signal : termination_signals()) {
-    if (at_default(signal)) {  // one ignored by whoever started us (nohup) stays ignored
-      install(signal, on_termination, SA_RESTART);  // nothing waits to be woken
+    // One ignored by whoever started us (nohup) stays ignored. The first one interrupts a write
+    // that a stopped terminal (Ctrl-S) holds up, and puts the default back, so another ends the
+    // program whatever it is doing.
+    if (at_default(signal)) {
+      install(signal, on_first_termination, static_cast<int>(SA_RESETHAND));
     }
   }
 }
 
 TerminationWatch::~TerminationWatch() {
   for (int signal : termination_signals()) {
-    restore_default_if_ours(signal, on_termination);
+    restore_default_if_ours(signal, on_first_termination);
   }
 }
 

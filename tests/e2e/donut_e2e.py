@@ -16,6 +16,7 @@ DONUT_E2E_SEED=N replays the random sizes of resize_storm; DONUT_E2E_TMUX names 
 """
 
 import contextlib
+import fcntl
 import glob
 import json
 import math
@@ -24,9 +25,11 @@ import random
 import re
 import select
 import signal
+import struct
 import subprocess
 import sys
 import tempfile
+import termios
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "harness"))
@@ -1407,9 +1410,12 @@ def read_pty(master, until=None, seconds=60.0):
 
 
 @contextlib.contextmanager
-def benchmark_on_pty(argv, preexec_fn=None):
-    """Runs argv with stderr on a pty; yields (child, master). Kills the child if it is left."""
+def benchmark_on_pty(argv, preexec_fn=None, columns=None):
+    """Runs argv with stderr on a pty (`columns` wide, if given); yields (child, master). Kills
+    the child if it is left."""
     master, slave = os.openpty()
+    if columns:
+        fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, columns, 0, 0))
     child = None
     try:
         child = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=slave,
@@ -1486,6 +1492,29 @@ def benchmark_interrupted():
         check(re.search(r"\r +\r$", text), "%s: the progress line is left on the terminal: %r"
               % (name, text[-200:]))
         check(out == "", "%s: figures printed: %r" % (name, out))
+    # The wipe covers the terminal's row but its last column (a ^C echoed after the line).
+    with benchmark_on_pty(argv, columns=100) as (child, master):
+        shown = read_pty(master, until=b"left", seconds=30)
+        child.send_signal(signal.SIGINT)
+        shown += read_pty(master, seconds=10)
+        child.wait(timeout=10)
+    check(shown.endswith(b"\r" + b" " * 99 + b"\r"),
+          "at 100 columns the wipe is not 99 spaces: %r" % shown[-120:])
+    # A terminal whose output is stopped (Ctrl-S) holds the line's write up: SIGTERM still ends
+    # the program at once, as it would without the line.
+    with benchmark_on_pty(argv) as (child, master):
+        check(b"left" in read_pty(master, until=b"left", seconds=30), "no progress line")
+        os.write(master, b"\x13")  # Ctrl-S, as typed
+        try:
+            time.sleep(1.0)  # a write or more held up
+            child.send_signal(signal.SIGTERM)
+            try:
+                rc = child.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                rc = None
+        finally:
+            os.write(master, b"\x11")  # Ctrl-Q
+        check(rc == -signal.SIGTERM, "SIGTERM with the output stopped: exit %r after 5 s" % rc)
 
 
 # ---------------------------------------------------------------------------------------------

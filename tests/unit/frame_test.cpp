@@ -166,7 +166,11 @@ TEST(Benchmark, ALongRunShowsProgressInOneLineThatIsWipedBeforeTheFigures) {
   std::ostringstream out;
   std::ostringstream shown;
   // No quiet time, a report every frame: as a run of hours does after its first seconds.
-  run_benchmark(options, ramps, out, {&shown, {}, {}});
+  BenchmarkProgress every_frame;
+  every_frame.out = &shown;
+  every_frame.quiet_for = {};
+  every_frame.every = {};
+  run_benchmark(options, ramps, out, every_frame);
   const std::string progress = shown.str();
   EXPECT_NE(progress.find("\rdonut-tui benchmark: frame 1 of 20 (5%), about "), std::string::npos)
       << progress;
@@ -196,8 +200,11 @@ TEST(Benchmark, AProgressLineIsCutToTheTerminalsWidth) {
   const RampLibrary ramps({kClassic});
   std::ostringstream out;
   std::ostringstream shown;
-  BenchmarkProgress narrow{&shown, {}, {}};
-  narrow.columns = 30;
+  BenchmarkProgress narrow;
+  narrow.out = &shown;
+  narrow.quiet_for = {};
+  narrow.every = {};
+  narrow.columns = [] { return 30; };
   run_benchmark(benchmark_options(5), ramps, out, narrow);
   const std::string progress = shown.str();
   ASSERT_NE(progress.find("\rdonut-tui benchmark: frame 1 "), std::string::npos) << progress;

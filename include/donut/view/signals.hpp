@@ -50,8 +50,8 @@ class SignalHandlers {
 };
 
 // For a run without a curses session (--benchmark's progress line): every termination signal
-// still at its default action only records that it arrived, unblocked; the destructor puts the
-// defaults back. Crash and suspend signals keep their defaults.
+// still at its default action records the first that arrived, unblocked, and goes back to its
+// default; the destructor puts the others back. Crash and suspend signals keep their defaults.
 class TerminationWatch {
  public:
   TerminationWatch();
