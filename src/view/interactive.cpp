@@ -78,7 +78,7 @@ Displayable displayable(const Options& options, const RampLibrary& ramps) {
 }
 
 // The picture fills the terminal, up to the largest frame --size allows (a terminal can claim
-// any size through LINES and COLUMNS).
+// any size, and so can LINES and COLUMNS where it reports none).
 CellGrid viewport_for(TerminalSize size, double cell_aspect) {
   return {std::clamp(size.columns, 0, kMaxFrameSide), std::clamp(size.rows, 0, kMaxFrameSide),
           cell_aspect};

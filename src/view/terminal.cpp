@@ -3,6 +3,7 @@
 #include <curses.h>
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -207,6 +208,14 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
   } else if (errno == EMFILE || errno == ENFILE) {
     throw SystemError("cannot start curses: " + std::string(std::strerror(errno)) +
                       " (see ulimit -n)");
+  }
+  // The terminal's own size, where it tells one, over LINES and COLUMNS, which a shell may have
+  // exported at another size: curses would draw in that many rows, ignore resizes and leave its
+  // scroll region set. (use_tioctl does this at the start, but not at a resize.)
+  if (winsize size{};
+      ::ioctl(STDOUT_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_row > 0 && size.ws_col > 0) {
+    ::unsetenv("LINES");
+    ::unsetenv("COLUMNS");
   }
   curses_ = newterm(type.empty() ? nullptr : type.c_str(), stdout, stdin);
   if (curses_ == nullptr) {

@@ -218,6 +218,29 @@ def case_other_category_unknown(binary):
     print("LC_TIME and LC_MESSAGES unknown, LANG=C.UTF-8: braille drawn")
 
 
+def case_stale_size_variables(binary):
+    """LINES and COLUMNS left from another size (a shell that exports them) do not decide the
+    size: the terminal's own does, after a resize too, and q leaves the whole screen scrolling
+    (curses had set a scroll region of LINES rows and left it)."""
+    with Tmux("stale-size", binary) as t:
+        before = t.start_wrapped(["--paused"], 100, 30, prefix=["LINES=10", "COLUMNS=30"])
+        screen = t.wait_screen(lambda s: s.last_row.startswith("PAUSED"), 5.0,
+                               "the status line on the pane's last row, not on row 10")
+        widest = max(len(row.rstrip()) for row in screen.picture())
+        check(widest > 60, "the picture is %d columns wide, not the pane's 100:\n%s"
+              % (widest, screen.text()))
+        t.resize(80, 24)
+        t.wait_screen(lambda s: s.height == 24 and s.last_row.startswith("PAUSED"), 5.0,
+                      "the status line on the last row after a resize to 80x24")
+        t.resize(100, 30)  # back, for the flags to compare with those from before
+        t.wait_screen(lambda s: s.height == 30 and s.last_row.startswith("PAUSED"), 5.0,
+                      "the status line on the last row after a resize back to 100x30")
+        t.type("q")
+        rc, screen, after = t.restore_problems(0, before)
+        check(not after, "after q: " + "; ".join(after))
+    print("LINES=10 COLUMNS=30 in a 100x30 pane: drawn at 100x30, 80x24 and 100x30; restored")
+
+
 def write_ramp(directory, name, glyphs):
     path = os.path.join(directory, name + ".ramp")
     with open(path, "wb") as handle:
@@ -403,6 +426,7 @@ CASES = {
     "escdelay_default": case_escdelay_default,
     "escdelay_user": case_escdelay_user,
     "other_terms": case_other_terms,
+    "stale_size_variables": case_stale_size_variables,
 }
 
 if __name__ == "__main__":
