@@ -11,7 +11,8 @@ namespace donut {
 // (zero-width spaces, bidirectional controls, a byte order mark) become \uNNNN.
 std::string printable(std::string_view text);
 
-// `text` printable and in single quotes, as messages quote a value they were given.
+// `text` printable and in single quotes, as messages quote a value they were given; one of more
+// than 200 bytes by its start and end, with its length: 'abc...xyz' (60000 bytes).
 std::string in_quotes(std::string_view text);
 
 }  // namespace donut

@@ -1,11 +1,18 @@
 #include "donut/printable.hpp"
 
 #include <cstdio>
+#include <string>
 
 #include "donut/utf8.hpp"
 
 namespace donut {
 namespace {
+
+// A value longer than this is quoted by its first and last bytes only, so that a message stays a
+// line a person reads.
+constexpr std::size_t kLongestQuoted = 200;
+constexpr std::size_t kQuotedHead = 120;
+constexpr std::size_t kQuotedTail = 60;
 
 // Characters that show nothing, or turn the text around them (bidirectional controls): quoted
 // in a message, they would make it say something other than what was typed.
@@ -43,8 +50,27 @@ std::string printable(std::string_view text) {
 
 std::string in_quotes(std::string_view text) {
   std::string quoted = "'";
-  quoted += printable(text);
-  quoted += '\'';
+  if (text.size() <= kLongestQuoted) {
+    quoted += printable(text);
+    quoted += '\'';
+    return quoted;
+  }
+  // Its start and its end, each cut at a character's edge (a continuation byte is none).
+  const auto continues = [&](std::size_t i) { return (text[i] & 0xC0) == 0x80; };
+  std::size_t head = kQuotedHead;
+  while (head > 0 && continues(head)) {
+    --head;
+  }
+  std::size_t tail = text.size() - kQuotedTail;
+  while (tail < text.size() && continues(tail)) {
+    ++tail;
+  }
+  quoted += printable(text.substr(0, head));
+  quoted += "...";
+  quoted += printable(text.substr(tail));
+  quoted += "' (";
+  quoted += std::to_string(text.size());
+  quoted += " bytes)";
   return quoted;
 }
 

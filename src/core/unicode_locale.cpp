@@ -3,6 +3,7 @@
 #include <langinfo.h>
 
 #include <clocale>
+#include <cstdlib>
 #include <cstring>
 
 namespace donut {
@@ -20,8 +21,26 @@ std::string ctype_locale() {
   return name == nullptr ? "?" : name;
 }
 
+namespace {
+
+// "LANG=en_US.UTF-8" when the variable that decides LC_CTYPE names a locale other than the one
+// in force (so one that is not installed), else "".
+std::string locale_asked_but_missing() {
+  for (const char* variable : {"LC_ALL", "LC_CTYPE", "LANG"}) {
+    const char* value = std::getenv(variable);
+    if (value != nullptr && *value != '\0') {
+      return value == ctype_locale() ? "" : std::string(variable) + "=" + value;
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
 std::string needs_unicode_message(const std::string& what, const std::string& otherwise) {
+  const std::string missing = locale_asked_but_missing();
   return what + ", which need a UTF-8 locale (" + ctype_locale() + " uses " + character_set() +
+         (missing.empty() ? "" : "; " + missing + " is not installed here, see locale -a") +
          "; for example LC_ALL=C.UTF-8), or " + otherwise;
 }
 

@@ -218,6 +218,22 @@ def case_other_category_unknown(binary):
     print("LC_TIME and LC_MESSAGES unknown, LANG=C.UTF-8: braille drawn")
 
 
+def case_locale_not_installed(binary):
+    """A UTF-8 locale asked for that is not installed: the refusal of a Unicode mode says so,
+    naming the variable, besides the locale in force."""
+    result = run_in_pty([binary, "--dump", "--mode", "braille"],
+                        base_env(LC_ALL=None, LC_CTYPE=None, LANG="xx_XX.UTF-8"))
+    problems = refusal_problems(result, want_rc=2)
+    if "LANG=xx_XX.UTF-8 is not installed" not in result["err"]:
+        problems.append("the missing locale is not named: %r" % result["err"])
+    installed = run_in_pty([binary, "--dump", "--mode", "braille"],
+                           base_env(LC_ALL=None, LC_CTYPE=None, LANG="C"))
+    if "not installed" in installed["err"]:
+        problems.append("LANG=C is called not installed: %r" % installed["err"])
+    check(not problems, "\n  ".join(problems))
+    print("refused, naming it: %s" % result["err"].strip())
+
+
 def case_stale_size_variables(binary):
     """LINES and COLUMNS left from another size (a shell that exports them) do not decide the
     size: the terminal's own does, after a resize too, and q leaves the whole screen scrolling
@@ -427,6 +443,7 @@ CASES = {
     "escdelay_user": case_escdelay_user,
     "other_terms": case_other_terms,
     "stale_size_variables": case_stale_size_variables,
+    "locale_not_installed": case_locale_not_installed,
 }
 
 if __name__ == "__main__":

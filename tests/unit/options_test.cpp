@@ -428,6 +428,33 @@ TEST(Printable, EscapesWhatWouldBreakTheLineOrReachTheTerminal) {
   EXPECT_EQ(printable("\xf0\x9f\x8d\xa9"), "\xf0\x9f\x8d\xa9");  // a doughnut, kept
 }
 
+TEST(Printable, ALongValueIsQuotedByItsStartAndEnd) {
+  EXPECT_EQ(in_quotes(std::string(200, 'x')), "'" + std::string(200, 'x') + "'");
+  const std::string long_value = std::string(60000, 'x') + "end";
+  EXPECT_EQ(in_quotes(long_value),
+            "'" + std::string(120, 'x') + "..." + std::string(57, 'x') + "end' (60003 bytes)");
+  // Cut at characters' edges: after 119 bytes of x the 120th byte is inside an e-acute, which
+  // is left out whole; after 118 it ends one, which is kept.
+  const auto accented = [](int xs) {
+    std::string text(static_cast<std::size_t>(xs), 'x');
+    for (int i = 0; i < 200; ++i) {
+      text += "\xc3\xa9";
+    }
+    return text;
+  };
+  std::string thirty;
+  for (int i = 0; i < 30; ++i) {
+    thirty += "\xc3\xa9";
+  }
+  EXPECT_EQ(in_quotes(accented(119)),
+            "'" + std::string(119, 'x') + "..." + thirty + "' (519 bytes)");
+  EXPECT_EQ(in_quotes(accented(118)),
+            "'" + std::string(118, 'x') + "\xc3\xa9..." + thirty + "' (518 bytes)");
+  // Every message that quotes a value stays a line a person reads.
+  const auto early = std::get<EarlyExit>(parse({"--rates", std::string(50000, '1')}));
+  EXPECT_LT(early.err.size(), 400U) << early.err.substr(0, 400);
+}
+
 TEST(Utf8, OneCharacterAtATimeAndWhereItGoesWrong) {
   const Utf8Character doughnut = utf8_character_at("x\xf0\x9f\x8d\xa9", 1);
   EXPECT_EQ(doughnut.length, 4U);
