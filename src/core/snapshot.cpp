@@ -11,6 +11,7 @@
 
 #include "donut/ansi_frame.hpp"
 #include "donut/palette.hpp"
+#include "donut/printable.hpp"
 
 namespace donut {
 namespace {
@@ -75,7 +76,9 @@ SnapshotSaved save_snapshot(const CellFrame& frame, std::size_t palette, ColourD
       continue;
     }
     if (error != 0) {
-      return {"cannot save: " + std::string(std::strerror(error)), {}};
+      const std::string where =
+          directory == "." ? "the working directory" : printable(directory.string());
+      return {"cannot save in " + where + ": " + std::strerror(error), {}};
     }
     return {"saved " + name + ".txt" + (coloured ? " and .ans" : ""), text_file};
   }

@@ -1754,8 +1754,8 @@ def snapshot():
             os.remove(old)
         os.rmdir(where)
         t.type("S")
-        screen = t.wait_screen(lambda s: "cannot save: " in s.last_row, 3.0,
-                               "'cannot save: ...' in the status line")
+        screen = t.wait_screen(lambda s: "cannot save in the working directory: " in s.last_row,
+                               3.0, "'cannot save in the working directory: ...' in the status line")
         check("No such file or directory" in screen.last_row, "the reason is not said", screen)
         t.type("q")
         rc, screen, problems = t.exit_problems(0)
