@@ -30,6 +30,7 @@ struct Options {
   DonutState start;
   std::string ramp = "classic";        // a name from the library or a file path
   std::string ramp_origin = "--ramp";  // where `ramp` came from, for messages about it
+  std::string mode_origin = "--mode";  // and the mode
   int fps = kDefaultFps;
   double cell_aspect = 2.0;
   bool status_line = true;

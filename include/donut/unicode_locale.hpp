@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace donut {
 
@@ -17,5 +18,11 @@ std::string ctype_locale();
 // ("--mode braille draws Unicode glyphs") cannot be shown in this locale: the InputError message,
 // naming the locale and how to fix it.
 std::string needs_unicode_message(const std::string& what, const std::string& otherwise);
+
+// The `what` for a ramp or a mode asked for where `origin` says (its option, or a config file's
+// line): "ramp 'dots' has non-ASCII glyphs", "config file 'F', line 2: mode braille draws
+// Unicode glyphs".
+std::string unshowable_ramp(const std::string& origin, const std::string& name);
+std::string unshowable_mode(const std::string& origin, std::string_view name);
 
 }  // namespace donut

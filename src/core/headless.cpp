@@ -154,11 +154,11 @@ void run_dump(const Options& options, const RampLibrary& ramps, std::ostream& ou
   const ModeSpec& mode = mode_spec(options.start.mode);
   if (!unicode_locale()) {
     if (mode.needs_unicode) {
-      throw InputError(needs_unicode_message(
-          "--mode " + std::string(mode.name) + " draws Unicode glyphs", "use --mode text"));
+      throw InputError(needs_unicode_message(unshowable_mode(options.mode_origin, mode.name),
+                                             "use --mode text"));
     }
     if (const LuminanceRamp& ramp = ramps[options.start.ramp]; !ramp.ascii_only()) {
-      throw InputError(needs_unicode_message("ramp '" + ramp.name() + "' has non-ASCII glyphs",
+      throw InputError(needs_unicode_message(unshowable_ramp(options.ramp_origin, ramp.name()),
                                              "choose another ramp"));
     }
   }

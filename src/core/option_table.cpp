@@ -415,6 +415,7 @@ std::vector<OptionRow> build_table() {
                   Options& options) {
          read_choice(row, text, label, index_of(row.choices, text));
          options.start.mode = *find_mode(text);
+         options.mode_origin = label;
        }});
   add({.names = "--colour",
        .alias = "--color",

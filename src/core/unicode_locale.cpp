@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "donut/printable.hpp"
+
 namespace donut {
 
 bool unicode_locale() {
@@ -42,6 +44,16 @@ std::string needs_unicode_message(const std::string& what, const std::string& ot
   return what + ", which need a UTF-8 locale (" + ctype_locale() + " uses " + character_set() +
          (missing.empty() ? "" : "; " + missing + " is not installed here, see locale -a") +
          "; for example LC_ALL=C.UTF-8), or " + otherwise;
+}
+
+// A config file's label ("config file 'F', line 2: ramp") says where; the option's adds nothing.
+std::string unshowable_ramp(const std::string& origin, const std::string& name) {
+  return (origin == "--ramp" ? std::string("ramp") : origin) + " " + in_quotes(name) +
+         " has non-ASCII glyphs";
+}
+
+std::string unshowable_mode(const std::string& origin, std::string_view name) {
+  return origin + " " + std::string(name) + " draws Unicode glyphs";
 }
 
 }  // namespace donut

@@ -58,7 +58,7 @@ Displayable displayable(const Options& options, const RampLibrary& ramps) {
   }
   const LuminanceRamp& asked = ramps[options.start.ramp];
   if (!asked.ascii_only()) {
-    throw InputError(needs_unicode_message("ramp '" + asked.name() + "' has non-ASCII glyphs",
+    throw InputError(needs_unicode_message(unshowable_ramp(options.ramp_origin, asked.name()),
                                            "choose another ramp"));
   }
   std::vector<LuminanceRamp> ascii;

@@ -55,7 +55,7 @@ donut_reliability_tests(env environment.py
   stdin_not_tty stdout_not_tty stdin_stdout_not_tty
   lc_all_c lang_c other_category_unknown unicode_ramp_in_c wide_glyph_ramp
   escdelay_default escdelay_user escdelay_bad record_small_file_limit open_files_limit other_terms
-  stale_size_variables locale_not_installed)
+  stale_size_variables locale_not_installed unicode_from_config)
 
 # 3b. The first key pressed, before curses has put the terminal in keypad transmit mode.
 donut_reliability_tests(first_key first_keys.py

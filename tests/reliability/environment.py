@@ -234,6 +234,28 @@ def case_locale_not_installed(binary):
     print("refused, naming it: %s" % result["err"].strip())
 
 
+def case_unicode_from_config(binary):
+    """Under LC_ALL=C, a Unicode ramp that a config file asks for is refused naming the file and
+    the line, not the command line's option, and so is its Unicode mode by --dump (the
+    interactive run falls back to text)."""
+    problems = []
+    with tempfile.TemporaryDirectory(prefix="donut-rel-config-") as directory:
+        for line, named, runs in (
+                ('ramp = "dots"', "line 2: ramp 'dots' has non-ASCII glyphs", (["--dump"], [])),
+                ('mode = "braille"', "line 2: mode braille draws Unicode glyphs", (["--dump"],))):
+            path = os.path.join(directory, "config.toml")
+            with open(path, "w") as config:
+                config.write("# donut-tui\n%s\n" % line)
+            for args in runs:
+                result = run_in_pty([binary, "--config", path, *args], base_env(LC_ALL="C"))
+                found = refusal_problems(result, want_rc=2)
+                if "config file '%s', %s" % (path, named) not in result["err"]:
+                    found.append("the file's line is not named: %r" % result["err"])
+                problems += ["%s %s: %s" % (line, " ".join(args), p) for p in found]
+    check(not problems, "\n  ".join(problems))
+    print("a config file's Unicode ramp and mode refused, naming its line")
+
+
 def case_stale_size_variables(binary):
     """LINES and COLUMNS left from another size (a shell that exports them) do not decide the
     size: the terminal's own does, after a resize too, and q leaves the whole screen scrolling
@@ -444,6 +466,7 @@ CASES = {
     "other_terms": case_other_terms,
     "stale_size_variables": case_stale_size_variables,
     "locale_not_installed": case_locale_not_installed,
+    "unicode_from_config": case_unicode_from_config,
 }
 
 if __name__ == "__main__":
