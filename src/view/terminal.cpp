@@ -157,6 +157,18 @@ void check_terminal_usable() {
         "standard output is not a terminal; use --dump to write frames to a file "
         "or pipe");
   }
+  // A terminal opened one way only (0> /dev/tty, 1< /dev/tty): keys that cannot be read, or a
+  // screen that stays blank.
+  if ((::fcntl(STDIN_FILENO, F_GETFL) & O_ACCMODE) == O_WRONLY) {
+    throw InputError(
+        "standard input is a terminal open only for writing (as 0> opens it); "
+        "donut-tui reads its keys there: open it for reading");
+  }
+  if ((::fcntl(STDOUT_FILENO, F_GETFL) & O_ACCMODE) == O_RDONLY) {
+    throw InputError(
+        "standard output is a terminal open only for reading (as 1< opens it); "
+        "donut-tui draws there: open it for writing");
+  }
   const char* term = std::getenv("TERM");
   if (term == nullptr || *term == '\0') {
     throw InputError(

@@ -332,10 +332,12 @@ class Suite:
                 if line.strip() and not line.startswith("skipped: ")]
 
     def run_in_pty(self, argv, env, stdin_tty=True, stdout_tty=True, timeout=5.0,
-                   size=(24, 80), address_space=None):
+                   size=(24, 80), address_space=None, stdin_flags=None, stdout_flags=None):
         """Runs argv with stdin and/or stdout on a fresh pty and stderr on a pipe.
 
         address_space: a limit (bytes) on the child's virtual memory, RLIMIT_AS.
+        stdin_flags, stdout_flags: the pty opened anew with these (os.O_WRONLY, say) for that
+        stream, instead of the pty's read-write descriptor.
         Returns a dict: rc, err (text), out (bytes written to the pty or the stdout file),
         seconds, modes_before/modes_after (the pty's termios), timed_out (killed after timeout
         scaled seconds), timeout (those seconds).
@@ -355,10 +357,18 @@ class Suite:
         modes_before = termios.tcgetattr(slave)
         out_file = tempfile.TemporaryFile()
         result = {"timed_out": False, "timeout": timeout * self.scale}
+        reopened = []
+
+        def pty_as(flags):
+            if flags is None:
+                return slave
+            reopened.append(os.open(os.ttyname(slave), flags | os.O_NOCTTY))
+            return reopened[-1]
         try:
             started = time.monotonic()
-            child = subprocess.Popen(argv, stdin=slave if stdin_tty else subprocess.DEVNULL,
-                                     stdout=slave if stdout_tty else out_file,
+            child = subprocess.Popen(argv,
+                                     stdin=pty_as(stdin_flags) if stdin_tty else subprocess.DEVNULL,
+                                     stdout=pty_as(stdout_flags) if stdout_tty else out_file,
                                      stderr=subprocess.PIPE, env=env, start_new_session=True,
                                      preexec_fn=limit)
             status = None
@@ -398,6 +408,8 @@ class Suite:
             result["modes_after"] = termios.tcgetattr(slave)
         finally:
             out_file.close()
+            for descriptor in reopened:
+                os.close(descriptor)
             os.close(master)
             os.close(slave)
         return result

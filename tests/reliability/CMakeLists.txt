@@ -35,7 +35,7 @@ set(DONUT_REL_EXIT_CASES
   sigint sigterm sighup sigquit sigterm_paused sighup_paused sigterm_help
   exception fault_segv fault_abort fault_fpe fault_bus release_ignores_fault
   kill_segv kill_abort kill_fpe kill_bus kill_ill kill_segv_paused
-  crash_padding crash_long_rmcup crash_mouse stdin_write_only frame_log_write_error
+  crash_padding crash_long_rmcup crash_mouse frame_log_write_error
   q_no_mouse q_dragging screensaver_key screensaver_click screensaver_sigterm screensaver_segv
   q_recording sigterm_recording fault_segv_recording record_write_error
   sigusr1 sigusr2 sigalrm sigvtalrm sigxcpu sigsys sigpipe sigxfsz)
@@ -55,7 +55,7 @@ donut_reliability_tests(env environment.py
   stdin_not_tty stdout_not_tty stdin_stdout_not_tty
   lc_all_c lang_c other_category_unknown unicode_ramp_in_c wide_glyph_ramp
   escdelay_default escdelay_user escdelay_bad record_small_file_limit open_files_limit other_terms
-  stale_size_variables locale_not_installed unicode_from_config)
+  stale_size_variables locale_not_installed unicode_from_config terminal_one_way)
 
 # 3b. The first key pressed, before curses has put the terminal in keypad transmit mode.
 donut_reliability_tests(first_key first_keys.py

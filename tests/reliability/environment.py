@@ -256,6 +256,22 @@ def case_unicode_from_config(binary):
     print("a config file's Unicode ramp and mode refused, naming its line")
 
 
+def case_terminal_one_way(binary):
+    """Standard output a terminal open only for reading (1< /dev/tty), or standard input one
+    open only for writing (0> /dev/tty): refused before anything is drawn (a blank screen, or a
+    program that could not read its keys)."""
+    problems = []
+    for flags, stream in ((dict(stdout_flags=os.O_RDONLY), "standard output"),
+                          (dict(stdin_flags=os.O_WRONLY), "standard input")):
+        result = run_in_pty([binary], base_env(), **flags)
+        found = refusal_problems(result, want_rc=2)
+        if stream not in result["err"]:
+            found.append("%s is not named: %r" % (stream, result["err"]))
+        problems += ["%s one way: %s" % (stream, problem) for problem in found]
+    check(not problems, "\n  ".join(problems))
+    print("a terminal open one way only, refused for stdin and stdout")
+
+
 def case_stale_size_variables(binary):
     """LINES and COLUMNS left from another size (a shell that exports them) do not decide the
     size: the terminal's own does, after a resize too, and q leaves the whole screen scrolling
@@ -467,6 +483,7 @@ CASES = {
     "stale_size_variables": case_stale_size_variables,
     "locale_not_installed": case_locale_not_installed,
     "unicode_from_config": case_unicode_from_config,
+    "terminal_one_way": case_terminal_one_way,
 }
 
 if __name__ == "__main__":

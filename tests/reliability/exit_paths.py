@@ -234,10 +234,6 @@ def case_crash_long_rmcup(binary):
 
 
 WRAPPED = {
-    # stdin a terminal open only for writing: poll says readable, read() fails with EBADF.
-    "stdin_write_only": wrapped_exit(
-        "stdin_write_only", ["--paused"], 'exec "$0" "$@" 0>/dev/tty', "x", 1,
-        r"^donut-tui: cannot read the keyboard \(standard input\): Bad file descriptor$"),
     # A frame log that cannot grow (ulimit -f 0, SIGXFSZ ignored): every write fails, EFBIG.
     "frame_log_write_error": wrapped_exit(
         "frame_log_write_error", ["--frame-log", "{dir}/frames"],
