@@ -26,7 +26,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rel_lib import (SCALE, Tmux, TestFailure, TestSkipped, check, compile_terminfo,  # noqa: E402
+from rel_lib import (SCALE, Tmux, TestSkipped, check, compile_terminfo,  # noqa: E402
                      run_cases, run_in_pty, wait_until)
 
 # name: (how it ends, expected exit status, extra args, environment, lines it may leave)
