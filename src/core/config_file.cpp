@@ -139,7 +139,7 @@ std::optional<std::filesystem::path> default_config_path(const OptionEnvironment
 }
 
 std::string config_location(const std::string& source, std::size_t line) {
-  return "config file '" + source + "', line " + std::to_string(line) + ": ";
+  return "config file " + in_quotes(source) + ", line " + std::to_string(line) + ": ";
 }
 
 std::vector<ConfigValue> parse_config(std::string_view text, const std::string& source) {

@@ -101,7 +101,7 @@ class ProgressLine {
   // Columns the line may take: all but the last of the row (writing there may wrap).
   std::size_t room_on_the_line() const {
     const int width = progress_.columns ? progress_.columns() : 0;
-    return width > 1 ? static_cast<std::size_t>(width - 1) : kUnknownWidth;
+    return width > 0 ? static_cast<std::size_t>(width - 1) : kUnknownWidth;
   }
 
   const BenchmarkProgress& progress_;

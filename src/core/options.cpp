@@ -320,12 +320,14 @@ void refuse_overwriting_inputs(const Options& options,
   std::vector<std::pair<std::string, std::string>> taken;  // (what, path)
   if (config_file) {
     taken.emplace_back("the config file", config_file->string());
-    // `--print-config > config.toml`: the shell has emptied the file before it could be read.
-    if (options.printed_config && same_file("/dev/stdout", config_file->string())) {
-      throw InputError("--print-config would write into the config file it reads, " +
+    // `--print-config >> config.toml` would add a second set of keys. (With `>` the shell has
+    // emptied the file already, so nothing is left to lose: that is how one is made.)
+    std::error_code error;
+    if (options.printed_config && same_file("/dev/stdout", config_file->string()) &&
+        std::filesystem::file_size(*config_file, error) > 0 && !error) {
+      throw InputError("--print-config would add to the config file it reads, " +
                        in_quotes(config_file->string()) +
-                       " (with >, the shell has emptied it already); write to another file and "
-                       "move that over it");
+                       "; write to another file and move that over it");
     }
   }
   for (const auto& [option, path] : outputs) {
@@ -346,8 +348,8 @@ void refuse_overwriting_inputs(const Options& options,
 // one), or a stray value, most often the second part of a list written with spaces.
 std::string unexpected_argument(const std::string& argument, const CLI::App& app) {
   if (argument.rfind('-', 0) != 0) {
-    return "unexpected argument '" + argument +
-           "'; each option takes one value, and lists take commas, like --rates 1,0.5,0";
+    return "unexpected argument " + in_quotes(argument) +
+           "; each option takes one value, and lists take commas, like --rates 1,0.5,0";
   }
   const std::string name = argument.substr(0, argument.find('='));
   std::vector<std::string> known;
@@ -357,7 +359,7 @@ std::string unexpected_argument(const std::string& argument, const CLI::App& app
     }
   }
   const std::string nearest = nearest_name(name, known);
-  return "unknown option '" + name + "'" +
+  return "unknown option " + in_quotes(name) +
          (nearest.empty() ? "" : "; did you mean " + nearest + "?") +
          " (donut-tui --help lists them)";
 }

@@ -55,14 +55,15 @@ std::string in_quotes(std::string_view text) {
     quoted += '\'';
     return quoted;
   }
-  // Its start and its end, each cut at a character's edge (a continuation byte is none).
+  // Its start and its end, each cut at a character's edge: a continuation byte is none, but at
+  // most three in a row belong to a character (more are not UTF-8, shown byte by byte).
   const auto continues = [&](std::size_t i) { return (text[i] & 0xC0) == 0x80; };
   std::size_t head = kQuotedHead;
-  while (head > 0 && continues(head)) {
+  while (head > kQuotedHead - 3 && continues(head)) {
     --head;
   }
   std::size_t tail = text.size() - kQuotedTail;
-  while (tail < text.size() && continues(tail)) {
+  while (tail < text.size() - kQuotedTail + 3 && continues(tail)) {
     ++tail;
   }
   quoted += printable(text.substr(0, head));

@@ -179,14 +179,13 @@ LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
     }
     const auto equals = content.find('=');
     if (equals == std::string_view::npos) {
-      throw InputError(at + "expected 'name = ...' or 'glyphs = ...', got '" +
-                       std::string(content) + "'");
+      throw InputError(at + "expected 'name = ...' or 'glyphs = ...', got " + in_quotes(content));
     }
     const std::string_view key = trimmed(content.substr(0, equals));
     const std::string_view value = trimmed(content.substr(equals + 1));
     const auto once = [&at, &key, line_number](std::size_t& seen) {
       if (seen != 0) {
-        throw InputError(at + "'" + std::string(key) + "' is given twice (first on line " +
+        throw InputError(at + in_quotes(key) + " is given twice (first on line " +
                          std::to_string(seen) + "); keep one");
       }
       seen = line_number;
@@ -194,8 +193,8 @@ LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
     if (key == "name") {
       once(name_line);
       if (!valid_name(value)) {
-        throw InputError(at + "name '" + std::string(value) +
-                         "' must be 1 to 64 of a-z, 0-9, '-' and '_'");
+        throw InputError(at + "name " + in_quotes(value) +
+                         " must be 1 to 64 of a-z, 0-9, '-' and '_'");
       }
       name = value;
     } else if (key == "glyphs") {
@@ -220,7 +219,7 @@ LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
       }
       glyphs = std::move(list);
     } else {
-      throw InputError(at + "unknown key '" + std::string(key) + "' (expected name or glyphs)");
+      throw InputError(at + "unknown key " + in_quotes(key) + " (expected name or glyphs)");
     }
   }
   if (!glyphs) {

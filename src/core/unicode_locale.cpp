@@ -31,7 +31,9 @@ std::string locale_asked_but_missing() {
   for (const char* variable : {"LC_ALL", "LC_CTYPE", "LANG"}) {
     const char* value = std::getenv(variable);
     if (value != nullptr && *value != '\0') {
-      return value == ctype_locale() ? "" : std::string(variable) + "=" + value;
+      const std::string in_force = ctype_locale();
+      const bool same = value == in_force || (in_force == "C" && std::strcmp(value, "POSIX") == 0);
+      return same ? "" : std::string(variable) + "=" + in_quotes(value);
     }
   }
   return "";

@@ -210,6 +210,15 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
   ::tcgetattr(STDIN_FILENO, &modes);
   const int escape_delay = escape_delay_ms();
   const std::string type = terminal_type();
+  // The terminal's own size, where it tells one, over LINES and COLUMNS, which a shell may have
+  // exported at another size: curses would draw in that many rows, ignore resizes and leave its
+  // scroll region set. (use_tioctl does this at the start, but not at a resize.) Asked before
+  // a recording's tee takes standard output's place.
+  if (winsize size{};
+      ::ioctl(STDOUT_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_row > 0 && size.ws_col > 0) {
+    ::unsetenv("LINES");
+    ::unsetenv("COLUMNS");
+  }
   if (recording != nullptr) {
     tee_ = std::make_unique<RecordingTee>(*recording);
   }
@@ -220,14 +229,6 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
   } else if (errno == EMFILE || errno == ENFILE) {
     throw SystemError("cannot start curses: " + std::string(std::strerror(errno)) +
                       " (see ulimit -n)");
-  }
-  // The terminal's own size, where it tells one, over LINES and COLUMNS, which a shell may have
-  // exported at another size: curses would draw in that many rows, ignore resizes and leave its
-  // scroll region set. (use_tioctl does this at the start, but not at a resize.)
-  if (winsize size{};
-      ::ioctl(STDOUT_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_row > 0 && size.ws_col > 0) {
-    ::unsetenv("LINES");
-    ::unsetenv("COLUMNS");
   }
   curses_ = newterm(type.empty() ? nullptr : type.c_str(), stdout, stdin);
   if (curses_ == nullptr) {

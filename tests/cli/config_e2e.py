@@ -7,8 +7,8 @@ Cases: interactive (the file's settings in the status line, the command line ove
 restores the terminal), no_color (NO_COLOR turns the file's colour off, not the command
 line's), bad_file (a bad line is refused before the terminal is touched: one line naming the
 file and the line, exit 2), print_config (--print-config written to the config file reads back
-as the same settings and the same --dump), print_config_over_itself (--print-config into the
-config file it reads is refused), ramp_next_to_it (a relative ramp path in the file is
+as the same settings and the same --dump), print_config_over_itself (--print-config added to the
+config file it reads is refused; > makes it), ramp_next_to_it (a relative ramp path in the file is
 next to the file, wherever donut-tui is started).
 
 Each case writes its config file in a fresh directory and points XDG_CONFIG_HOME at it.
@@ -168,29 +168,27 @@ def case_print_config(binary):
 
 
 def case_print_config_over_itself(binary):
-    """--print-config > the config file it reads (which the shell empties, or adds to with >>)
-    is refused with one line saying so and how to do it, and writes nothing."""
+    """--print-config >> the config file it reads (a second set of keys) is refused with one line
+    saying how instead, and adds nothing; with > (which empties it first, as when the README's
+    recipe makes the file) it writes the settings."""
     with tempfile.TemporaryDirectory(prefix="donut-config-") as directory:
         env = environment(directory)
         path = config_home(directory, "radius = 4\n")
-        for how in ("w", "a"):
-            with open(path, how) as out:
-                done = subprocess.run([binary, "--colour", "ice", "--print-config"], stdout=out,
-                                      stderr=subprocess.PIPE, env=env, timeout=10 * SUITE.scale)
-            err = done.stderr.decode()
-            check(done.returncode == 2 and err.count("\n") == 1 and "config file" in err
-                  and path in err and "another file" in err,
-                  "opened %r: exit %d, %r" % (how, done.returncode, err))
-            with open(path) as written:
-                left = written.read()
-            check("colour" not in left, "opened %r: it wrote %r" % (how, left))
-        # The same file given by --config, and a different one, for contrast.
-        other = os.path.join(directory, "other.toml")
-        with open(other, "w") as out:
-            done = subprocess.run([binary, "--config", path, "--print-config"], stdout=out,
+        with open(path, "a") as out:
+            done = subprocess.run([binary, "--colour", "ice", "--print-config"], stdout=out,
                                   stderr=subprocess.PIPE, env=env, timeout=10 * SUITE.scale)
-        check(done.returncode == 0, "to another file: exit %d, %r" % (done.returncode,
-                                                                       done.stderr))
+        err = done.stderr.decode()
+        check(done.returncode == 2 and err.count("\n") == 1 and "config file" in err
+              and path in err and "another file" in err,
+              ">>: exit %d, %r" % (done.returncode, err))
+        with open(path) as written:
+            check(written.read() == "radius = 4\n", ">>: the file changed")
+        with open(path, "w") as out:
+            done = subprocess.run([binary, "--colour", "ice", "--print-config"], stdout=out,
+                                  stderr=subprocess.PIPE, env=env, timeout=10 * SUITE.scale)
+        check(done.returncode == 0, ">: exit %d, %r" % (done.returncode, done.stderr))
+        with open(path) as written:
+            check('\ncolour = "ice"\n' in written.read(), ">: the settings were not written")
 
 
 def case_ramp_next_to_it(binary):

@@ -9,6 +9,7 @@ nothing on stdout, exit status 2, the pty's modes untouched, within a second. Th
 ESCDELAY cases run in a private tmux pane.
 """
 
+import json
 import os
 import subprocess
 import sys
@@ -224,12 +225,13 @@ def case_locale_not_installed(binary):
     result = run_in_pty([binary, "--dump", "--mode", "braille"],
                         base_env(LC_ALL=None, LC_CTYPE=None, LANG="xx_XX.UTF-8"))
     problems = refusal_problems(result, want_rc=2)
-    if "LANG=xx_XX.UTF-8 is not installed" not in result["err"]:
+    if "LANG='xx_XX.UTF-8' is not installed" not in result["err"]:
         problems.append("the missing locale is not named: %r" % result["err"])
-    installed = run_in_pty([binary, "--dump", "--mode", "braille"],
-                           base_env(LC_ALL=None, LC_CTYPE=None, LANG="C"))
-    if "not installed" in installed["err"]:
-        problems.append("LANG=C is called not installed: %r" % installed["err"])
+    for installed in ("C", "POSIX"):
+        said = run_in_pty([binary, "--dump", "--mode", "braille"],
+                          base_env(LC_ALL=None, LC_CTYPE=None, LANG=installed))["err"]
+        if "not installed" in said or "UTF-8 locale" not in said:
+            problems.append("LANG=%s: %r" % (installed, said))
     check(not problems, "\n  ".join(problems))
     print("refused, naming it: %s" % result["err"].strip())
 
@@ -275,24 +277,35 @@ def case_terminal_one_way(binary):
 def case_stale_size_variables(binary):
     """LINES and COLUMNS left from another size (a shell that exports them) do not decide the
     size: the terminal's own does, after a resize too, and q leaves the whole screen scrolling
-    (curses had set a scroll region of LINES rows and left it)."""
-    with Tmux("stale-size", binary) as t:
-        before = t.start_wrapped(["--paused"], 100, 30, prefix=["LINES=10", "COLUMNS=30"])
-        screen = t.wait_screen(lambda s: s.last_row.startswith("PAUSED"), 5.0,
-                               "the status line on the pane's last row, not on row 10")
-        widest = max(len(row.rstrip()) for row in screen.picture())
-        check(widest > 60, "the picture is %d columns wide, not the pane's 100:\n%s"
-              % (widest, screen.text()))
-        t.resize(80, 24)
-        t.wait_screen(lambda s: s.height == 24 and s.last_row.startswith("PAUSED"), 5.0,
-                      "the status line on the last row after a resize to 80x24")
-        t.resize(100, 30)  # back, for the flags to compare with those from before
-        t.wait_screen(lambda s: s.height == 30 and s.last_row.startswith("PAUSED"), 5.0,
-                      "the status line on the last row after a resize back to 100x30")
-        t.type("q")
-        rc, screen, after = t.restore_problems(0, before)
-        check(not after, "after q: " + "; ".join(after))
-    print("LINES=10 COLUMNS=30 in a 100x30 pane: drawn at 100x30, 80x24 and 100x30; restored")
+    (curses had set a scroll region of LINES rows and left it); with --record as well, whose
+    header then gives the terminal's size."""
+    for recording in (False, True):
+        with Tmux("stale-size", binary) as t:
+            cast = os.path.join(t.dir, "run.cast")
+            args = ["--paused"] + (["--record", cast] if recording else [])
+            before = t.start_wrapped(args, 100, 30, prefix=["LINES=10", "COLUMNS=30"])
+            screen = t.wait_screen(lambda s: s.last_row.startswith("PAUSED"), 5.0,
+                                   "the status line on the pane's last row, not on row 10")
+            widest = max(len(row.rstrip()) for row in screen.picture())
+            check(widest > 60, "the picture is %d columns wide, not the pane's 100:\n%s"
+                  % (widest, screen.text()))
+            t.resize(80, 24)
+            t.wait_screen(lambda s: s.height == 24 and s.last_row.startswith("PAUSED"), 5.0,
+                          "the status line on the last row after a resize to 80x24")
+            t.resize(100, 30)  # back, for the flags to compare with those from before
+            t.wait_screen(lambda s: s.height == 30 and s.last_row.startswith("PAUSED"), 5.0,
+                          "the status line on the last row after a resize back to 100x30")
+            t.type("q")
+            rc, screen, after = t.restore_problems(0, before)
+            check(not after, "after q%s: %s" % (" (--record)" if recording else "",
+                                                "; ".join(after)))
+            if recording:
+                with open(cast) as recorded:
+                    header = json.loads(recorded.readline())
+                check((header["width"], header["height"]) == (100, 30),
+                      "--record's header says %sx%s" % (header["width"], header["height"]))
+    print("LINES=10 COLUMNS=30 in a 100x30 pane: drawn at 100x30, 80x24 and 100x30, with and "
+          "without --record; restored")
 
 
 def write_ramp(directory, name, glyphs):

@@ -428,6 +428,14 @@ TEST(Printable, EscapesWhatWouldBreakTheLineOrReachTheTerminal) {
   EXPECT_EQ(printable("\xf0\x9f\x8d\xa9"), "\xf0\x9f\x8d\xa9");  // a doughnut, kept
 }
 
+std::string repeated(const std::string& text, int times) {
+  std::string out;
+  for (int i = 0; i < times; ++i) {
+    out += text;
+  }
+  return out;
+}
+
 TEST(Printable, ALongValueIsQuotedByItsStartAndEnd) {
   EXPECT_EQ(in_quotes(std::string(200, 'x')), "'" + std::string(200, 'x') + "'");
   const std::string long_value = std::string(60000, 'x') + "end";
@@ -450,6 +458,9 @@ TEST(Printable, ALongValueIsQuotedByItsStartAndEnd) {
             "'" + std::string(119, 'x') + "..." + thirty + "' (519 bytes)");
   EXPECT_EQ(in_quotes(accented(118)),
             "'" + std::string(118, 'x') + "\xc3\xa9..." + thirty + "' (518 bytes)");
+  // Bytes that are not UTF-8 are shown, cut at most three bytes from where they would be.
+  EXPECT_EQ(in_quotes(std::string(300, '\x80')),
+            "'" + repeated("\\x80", 117) + "..." + repeated("\\x80", 57) + "' (300 bytes)");
   // Every message that quotes a value stays a line a person reads.
   const auto early = std::get<EarlyExit>(parse({"--rates", std::string(50000, '1')}));
   EXPECT_LT(early.err.size(), 400U) << early.err.substr(0, 400);
