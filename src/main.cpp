@@ -48,8 +48,9 @@ void benchmark(const donut::Options& options, const donut::RampLibrary& ramps) {
     progress.interrupted_by = donut::view::TerminationWatch::arrived();
   }
   donut::run_benchmark(options, ramps, std::cout, progress);
-  if (const int signal = *donut::view::TerminationWatch::arrived(); watch && signal != 0) {
-    watch.reset();
+  const bool watched = watch.has_value();
+  watch.reset();  // the defaults back: from here a signal ends the program itself
+  if (const int signal = *donut::view::TerminationWatch::arrived(); watched && signal != 0) {
     donut::view::SignalHandlers::reraise(signal);  // also when it came after the last frame
   }
 }

@@ -77,7 +77,7 @@ SnapshotSaved save_snapshot(const CellFrame& frame, std::size_t palette, ColourD
     }
     if (error != 0) {
       const std::string where =
-          directory == "." ? "the working directory" : printable(directory.string());
+          directory == "." ? "the working directory" : in_quotes(directory.string());
       return {"cannot save in " + where + ": " + std::strerror(error), {}};
     }
     return {"saved " + name + ".txt" + (coloured ? " and .ans" : ""), text_file};

@@ -1,6 +1,7 @@
 #include "donut/unicode_locale.hpp"
 
 #include <langinfo.h>
+#include <locale.h>
 
 #include <clocale>
 #include <cstdlib>
@@ -25,15 +26,18 @@ std::string ctype_locale() {
 
 namespace {
 
-// "LANG=en_US.UTF-8" when the variable that decides LC_CTYPE names a locale other than the one
-// in force (so one that is not installed), else "".
+// "LANG='en_US.UTF-8'" when the variable that decides LC_CTYPE names a locale that is not
+// installed (glibc cannot make one of it), else "".
 std::string locale_asked_but_missing() {
   for (const char* variable : {"LC_ALL", "LC_CTYPE", "LANG"}) {
     const char* value = std::getenv(variable);
     if (value != nullptr && *value != '\0') {
-      const std::string in_force = ctype_locale();
-      const bool same = value == in_force || (in_force == "C" && std::strcmp(value, "POSIX") == 0);
-      return same ? "" : std::string(variable) + "=" + in_quotes(value);
+      if (const locale_t probe = ::newlocale(LC_CTYPE_MASK, value, locale_t{});
+          probe != locale_t{}) {
+        ::freelocale(probe);
+        return "";
+      }
+      return std::string(variable) + "=" + in_quotes(value);
     }
   }
   return "";

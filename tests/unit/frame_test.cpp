@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <csignal>
+
 #include <algorithm>
 #include <clocale>
 #include <cstdint>
@@ -215,6 +217,30 @@ TEST(Benchmark, AProgressLineIsCutToTheTerminalsWidth) {
     EXPECT_LT(length, 30U) << progress;
     from = from + 1;
   }
+}
+
+// A signal that arrives during the last frame (here: while its progress is shown) stops the
+// figures too, and the line is wiped; the caller then ends the program by that signal.
+TEST(Benchmark, ASignalDuringTheLastFrameStopsTheFigures) {
+  const RampLibrary ramps({kClassic});
+  std::ostringstream out;
+  std::ostringstream shown;
+  static volatile std::sig_atomic_t arrived = 0;
+  arrived = 0;
+  BenchmarkProgress progress;
+  progress.out = &shown;
+  progress.quiet_for = {};
+  progress.every = {};
+  progress.interrupted_by = &arrived;
+  progress.columns = [] {
+    arrived = SIGINT;
+    return 80;
+  };
+  run_benchmark(benchmark_options(1), ramps, out, progress);
+  EXPECT_EQ(out.str(), "");
+  const std::string line = shown.str();
+  ASSERT_NE(line.find("frame 1 of 1"), std::string::npos) << line;
+  EXPECT_EQ(line.substr(line.rfind('\r', line.size() - 2)), "\r" + std::string(79, ' ') + "\r");
 }
 
 TEST(FrameTimes, MedianAndTailAtEverySpeed) {

@@ -458,6 +458,9 @@ TEST(Printable, ALongValueIsQuotedByItsStartAndEnd) {
             "'" + std::string(119, 'x') + "..." + thirty + "' (519 bytes)");
   EXPECT_EQ(in_quotes(accented(118)),
             "'" + std::string(118, 'x') + "\xc3\xa9..." + thirty + "' (518 bytes)");
+  // And at the end: one more byte puts the 60th from the end inside an e-acute.
+  EXPECT_EQ(in_quotes(accented(118) + "x"),
+            "'" + std::string(118, 'x') + "\xc3\xa9..." + thirty.substr(2) + "x' (519 bytes)");
   // Bytes that are not UTF-8 are shown, cut at most three bytes from where they would be.
   EXPECT_EQ(in_quotes(std::string(300, '\x80')),
             "'" + repeated("\\x80", 117) + "..." + repeated("\\x80", 57) + "' (300 bytes)");

@@ -129,8 +129,9 @@ inline RayCastComparison compare_with_rays(const Picture& picture, double major_
       result.holes += raster.covered(x, y) ? 0 : 1;
       if (raster.covered(x, y)) {
         ++result.compared;
-        result.wrong_depth += depth.holds(raster.depth(x, y)) ? 0 : 1;
-        result.wrong_light += illumination.holds(raster.illumination(x, y)) ? 0 : 1;
+        result.wrong_depth += depth.holds(static_cast<double>(raster.depth(x, y))) ? 0 : 1;
+        result.wrong_light +=
+            illumination.holds(static_cast<double>(raster.illumination(x, y))) ? 0 : 1;
       }
     }
   }

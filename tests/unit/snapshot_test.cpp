@@ -131,11 +131,11 @@ TEST(Snapshot, ADirectoryItCannotWriteToIsSaidNotThrown) {
   const SnapshotSaved gone = save_snapshot(drawn.frame, kPaletteOff, ColourDepth::Indexed,
                                            dir.path() / "gone", at_half_past_two());
   EXPECT_EQ(gone.notice,
-            "cannot save in " + (dir.path() / "gone").string() + ": No such file or directory");
+            "cannot save in '" + (dir.path() / "gone").string() + "': No such file or directory");
   EXPECT_TRUE(gone.text_file.empty());
   const SnapshotSaved proc = save_snapshot(drawn.frame, kPaletteOff, ColourDepth::Indexed,
                                            "/proc/self", at_half_past_two());
-  EXPECT_EQ(proc.notice.rfind("cannot save in /proc/self: ", 0), 0U) << proc.notice;
+  EXPECT_EQ(proc.notice.rfind("cannot save in '/proc/self': ", 0), 0U) << proc.notice;
 }
 
 // A file that cannot be written in full (here: past the file size limit) is not left behind.
@@ -152,7 +152,7 @@ TEST(Snapshot, AFileWrittenInPartIsRemoved) {
       save_snapshot(drawn.frame, kPaletteOff, ColourDepth::Indexed, dir.path(), at_half_past_two());
   ::setrlimit(RLIMIT_FSIZE, &before);
   std::signal(SIGXFSZ, previous);
-  EXPECT_EQ(saved.notice, "cannot save in " + dir.path().string() + ": File too large");
+  EXPECT_EQ(saved.notice, "cannot save in '" + dir.path().string() + "': File too large");
   EXPECT_TRUE(fs::is_empty(dir.path()));
 }
 
