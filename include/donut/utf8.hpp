@@ -9,6 +9,11 @@ namespace donut {
 // (a continuation byte, C0, C1, F5 to FF).
 std::size_t utf8_length(unsigned char lead);
 
+// Whether `byte` is a continuation byte (10xxxxxx), which starts no character.
+inline bool utf8_continuation(unsigned char byte) {
+  return (byte & 0xC0U) == 0x80U;
+}
+
 // The UTF-8 character at text[i]: its length in bytes and its code point; length 0 when the bytes
 // there are not one (cut short, a missing continuation byte, an overlong form, a surrogate, past
 // U+10FFFF), and then `bad` is the offset of the first byte at fault.

@@ -21,7 +21,7 @@ std::string line_of(const Json& value) {
 std::size_t unfinished_tail(std::string_view bytes) {
   for (std::size_t back = 1; back <= 3 && back <= bytes.size(); ++back) {
     const auto byte = static_cast<unsigned char>(bytes[bytes.size() - back]);
-    if ((byte & 0xC0U) == 0x80U) {
+    if (utf8_continuation(byte)) {
       continue;  // a continuation byte: the lead is further back
     }
     const std::size_t length = std::max<std::size_t>(1, utf8_length(byte));  // a stray byte: 1

@@ -185,8 +185,11 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   renderer.render(model, ramp, colour);  // warm up: first-touch allocations
   const auto start = Clock::now();
   ProgressLine progress_line(progress, start, frames);
+  const auto interrupted = [&progress] {
+    return progress.interrupted_by != nullptr && *progress.interrupted_by != 0;
+  };
   for (int frame = 0; frame < frames; ++frame) {
-    if (progress.interrupted_by != nullptr && *progress.interrupted_by != 0) {
+    if (interrupted()) {
       return;  // the line wiped on the way out
     }
     const auto before = Clock::now();
@@ -198,7 +201,7 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   }
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
   progress_line.wipe();
-  if (progress.interrupted_by != nullptr && *progress.interrupted_by != 0) {
+  if (interrupted()) {
     return;  // after the last frame, but before the figures
   }
   const SampleCounts counts = model.cloud().counts();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "donut/utf8.hpp"
+
 namespace donut {
 namespace {
 
@@ -100,7 +102,7 @@ void InputDecoder::feed(unsigned char byte) {
   switch (state_) {
     case State::Ground: ground(byte); break;
     case State::Utf8:
-      if ((byte & 0xC0U) != 0x80U) {
+      if (!utf8_continuation(byte)) {
         reset();  // a character cut short: dropped, and this byte begins anew
         ground(byte);
         break;
@@ -172,9 +174,10 @@ void InputDecoder::ground(unsigned char byte) {
     start_sequence(State::Escape, byte);
   } else if (byte < 0x80 || !utf8_) {
     character(byte);
-  } else if (byte >= 0xC2 && byte <= 0xF4) {
-    continuation_bytes_ = byte >= 0xF0 ? 3 : byte >= 0xE0 ? 2 : 1;
-    smallest_code_point_ = byte >= 0xF0 ? 0x10000 : byte >= 0xE0 ? 0x800 : 0x80;
+  } else if (const std::size_t length = utf8_length(byte); length >= 2) {
+    constexpr char32_t kSmallest[] = {0x80, 0x800, 0x10000};  // for 2, 3 and 4 bytes
+    continuation_bytes_ = static_cast<int>(length) - 1;
+    smallest_code_point_ = kSmallest[length - 2];
     code_point_ = byte & (0x3FU >> static_cast<unsigned>(continuation_bytes_));
     state_ = State::Utf8;
   }

@@ -57,7 +57,9 @@ std::string in_quotes(std::string_view text) {
   }
   // Its start and its end, each cut at a character's edge: a continuation byte is none, but at
   // most three in a row belong to a character (more are not UTF-8, shown byte by byte).
-  const auto continues = [&](std::size_t i) { return (text[i] & 0xC0) == 0x80; };
+  const auto continues = [&](std::size_t i) {
+    return utf8_continuation(static_cast<unsigned char>(text[i]));
+  };
   std::size_t head = kQuotedHead;
   while (head > kQuotedHead - 3 && continues(head)) {
     --head;

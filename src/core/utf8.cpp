@@ -19,7 +19,7 @@ Utf8Character utf8_character_at(std::string_view text, std::size_t i) {
   char32_t code = length == 1 ? lead : lead & (0x7FU >> length);
   for (std::size_t k = 1; k < length; ++k) {
     const auto next = static_cast<unsigned char>(text[i + k]);
-    if ((next & 0xC0U) != 0x80U) {
+    if (!utf8_continuation(next)) {
       return {0, 0, i + k};
     }
     code = (code << 6U) | (next & 0x3FU);

@@ -162,17 +162,22 @@ TEST(Benchmark, PrintsOneLineWithTheFigures) {
   }
 }
 
+// Progress shown on `shown` from the first frame on, every frame: as a run of hours does after
+// its first seconds.
+BenchmarkProgress every_frame_to(std::ostream& shown) {
+  BenchmarkProgress progress;
+  progress.out = &shown;
+  progress.quiet_for = {};
+  progress.every = {};
+  return progress;
+}
+
 TEST(Benchmark, ALongRunShowsProgressInOneLineThatIsWipedBeforeTheFigures) {
   const RampLibrary ramps({kClassic});
   const Options options = benchmark_options(20);
   std::ostringstream out;
   std::ostringstream shown;
-  // No quiet time, a report every frame: as a run of hours does after its first seconds.
-  BenchmarkProgress every_frame;
-  every_frame.out = &shown;
-  every_frame.quiet_for = {};
-  every_frame.every = {};
-  run_benchmark(options, ramps, out, every_frame);
+  run_benchmark(options, ramps, out, every_frame_to(shown));
   const std::string progress = shown.str();
   EXPECT_NE(progress.find("\rdonut-tui benchmark: frame 1 of 20 (5%), about "), std::string::npos)
       << progress;
@@ -202,10 +207,7 @@ TEST(Benchmark, AProgressLineIsCutToTheTerminalsWidth) {
   const RampLibrary ramps({kClassic});
   std::ostringstream out;
   std::ostringstream shown;
-  BenchmarkProgress narrow;
-  narrow.out = &shown;
-  narrow.quiet_for = {};
-  narrow.every = {};
+  BenchmarkProgress narrow = every_frame_to(shown);
   narrow.columns = [] { return 30; };
   run_benchmark(benchmark_options(5), ramps, out, narrow);
   const std::string progress = shown.str();
@@ -227,10 +229,7 @@ TEST(Benchmark, ASignalDuringTheLastFrameStopsTheFigures) {
   std::ostringstream shown;
   static volatile std::sig_atomic_t arrived = 0;
   arrived = 0;
-  BenchmarkProgress progress;
-  progress.out = &shown;
-  progress.quiet_for = {};
-  progress.every = {};
+  BenchmarkProgress progress = every_frame_to(shown);
   progress.interrupted_by = &arrived;
   progress.columns = [] {
     arrived = SIGINT;

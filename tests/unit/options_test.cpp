@@ -444,16 +444,9 @@ TEST(Printable, ALongValueIsQuotedByItsStartAndEnd) {
   // Cut at characters' edges: after 119 bytes of x the 120th byte is inside an e-acute, which
   // is left out whole; after 118 it ends one, which is kept.
   const auto accented = [](int xs) {
-    std::string text(static_cast<std::size_t>(xs), 'x');
-    for (int i = 0; i < 200; ++i) {
-      text += "\xc3\xa9";
-    }
-    return text;
+    return std::string(static_cast<std::size_t>(xs), 'x') + repeated("\xc3\xa9", 200);
   };
-  std::string thirty;
-  for (int i = 0; i < 30; ++i) {
-    thirty += "\xc3\xa9";
-  }
+  const std::string thirty = repeated("\xc3\xa9", 30);
   EXPECT_EQ(in_quotes(accented(119)),
             "'" + std::string(119, 'x') + "..." + thirty + "' (519 bytes)");
   EXPECT_EQ(in_quotes(accented(118)),
