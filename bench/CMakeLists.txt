@@ -1,6 +1,6 @@
 # Frame compute benchmarks (Google Benchmark), the baselines they are compared with and the
 # programs bench/run times against donut-tui. bench/run builds and runs everything and prints the
-# table; see bench/README.md.
+# table; see doc/performance.md.
 enable_language(C)
 
 # donut.c's two published algorithms (donut_c.h), compiled as published: C at -O2 (after the

@@ -12,7 +12,7 @@ instructions of the window (callgrind_annotate --inclusive) per frame drawn:
   doupdate         curses comparing its screens and writing the changes (the write() included)
   the rest         the loop: waiting (ppoll, the user side), input, Model::advance, the frame rate
 
-Instructions, not time: the kernel's side of write() and ppoll is not seen (bench/README.md gives
+Instructions, not time: the kernel's side of write() and ppoll is not seen (doc/performance.md gives
 what perf saw of it). Needs valgrind, tmux and /usr/bin/python3.
 
   bench/profile_terminal.py build/donut-tui [--seconds 20] [-- donut-tui options...]

@@ -138,8 +138,6 @@ StatusField field_changed_by(Action action);
 // Whether the action table has a row for every action, in the enum's order (for the tests).
 bool action_table_in_order();
 
-// The key table as Markdown table rows, as the README lists it.
-std::string key_table_markdown();
 // The key table as aligned lines, as --help lists it.
 std::vector<std::string> help_lines();
 

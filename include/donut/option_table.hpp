@@ -94,7 +94,4 @@ std::string number_text(double value);
 // The one of `known` closest to `name`, within two edits, or empty: for "did you mean".
 std::string nearest_name(std::string_view name, const std::vector<std::string>& known);
 
-// The option table as Markdown rows, as the README lists it.
-std::string option_table_markdown();
-
 }  // namespace donut

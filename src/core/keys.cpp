@@ -455,14 +455,6 @@ std::string_view help_title() {
   return kHelpTitle;
 }
 
-std::string key_table_markdown() {
-  std::string text = "| keys | action |\n|---|---|\n";
-  for (const KeyCommand& command : key_table()) {
-    text += "| " + std::string(command.keys) + " | " + std::string(command.description) + " |\n";
-  }
-  return text;
-}
-
 std::vector<std::string> help_lines() {
   std::size_t width = 0;
   for (const KeyCommand& command : key_table()) {

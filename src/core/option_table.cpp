@@ -681,40 +681,4 @@ std::string run_names(unsigned runs) {
   return either(names).empty() ? "?" : either(names);
 }
 
-std::string option_table_markdown() {
-  const auto cell = [](std::string text) {
-    for (std::size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2)) {
-      text.replace(at, 1, "\\|");
-    }
-    return text;
-  };
-  std::string text =
-      "| option | meaning | values | default | config key |\n|---|---|---|---|---|\n";
-  for (const OptionRow& row : option_table()) {
-    std::string names;
-    for (const std::string& spelling : row.spellings()) {
-      names += names.empty() ? "`" : ", `";
-      names += spelling;
-      if (!row.value_name.empty() && spelling.rfind("--", 0) == 0) {
-        names += ' ';
-        names += row.value_name;
-      }
-      names += '`';
-    }
-    const auto code = [](const std::string& word) {
-      return word.empty() ? word : '`' + word + '`';
-    };
-    const std::string fallback = row.default_value.empty() ? row.unset : row.default_value;
-    for (const std::string& column :
-         {cell(names), cell(row.details.empty() ? row.summary : row.details), cell(row.range),
-          cell(code(fallback)), code(row.config_key ? row.key() : "")}) {
-      text += "| ";
-      text += column;
-      text += ' ';
-    }
-    text += "|\n";
-  }
-  return text;
-}
-
 }  // namespace donut

@@ -2,7 +2,6 @@
 // tables, so that neither can drift from the program. The build runs it; it is not installed.
 //   donut-tui-docs man TEMPLATE EXAMPLE_CONFIG OUTPUT
 //   donut-tui-docs completion OUTPUT
-//   donut-tui-docs readme-options    (the README's option table, to paste; a unit test checks it)
 
 #include <fstream>
 #include <iostream>
@@ -260,11 +259,6 @@ int main(int argc, char** argv) {
   if (args.size() == 3 && args[1] == "completion") {
     return write(args[2], completion()) ? 0 : 1;
   }
-  if (args.size() == 2 && args[1] == "readme-options") {
-    std::cout << donut::option_table_markdown();
-    return std::cout ? 0 : 1;
-  }
-  std::cerr << "usage: donut-tui-docs man TEMPLATE EXAMPLE_CONFIG OUTPUT | completion OUTPUT | "
-               "readme-options\n";
+  std::cerr << "usage: donut-tui-docs man TEMPLATE EXAMPLE_CONFIG OUTPUT | completion OUTPUT\n";
   return 2;
 }

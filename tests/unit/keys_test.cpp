@@ -214,18 +214,6 @@ TEST(KeyTable, CyclingKeysNameEveryChoice) {
   }
 }
 
-TEST(KeyTable, ReadmeListsEveryBinding) {
-  std::ifstream readme(std::string(DONUT_SOURCE_DIR) + "/README.md");
-  ASSERT_TRUE(readme) << "README.md not found";
-  std::stringstream text;
-  text << readme.rdbuf();
-  std::istringstream rows(key_table_markdown());
-  std::string row;
-  while (std::getline(rows, row)) {
-    EXPECT_NE(text.str().find(row + "\n"), std::string::npos) << "README lacks the row: " << row;
-  }
-}
-
 TEST(KeyTable, HelpLinesShowEveryCommandAligned) {
   const auto lines = help_lines();
   ASSERT_EQ(lines.size(), key_table().size());

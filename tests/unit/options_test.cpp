@@ -988,19 +988,6 @@ TEST(OptionTable, HelpShowsEachOptionsRangeAndDefault) {
   }
 }
 
-TEST(OptionTable, TheReadmeListsEveryOption) {
-  std::ifstream readme(std::string(DONUT_SOURCE_DIR) + "/README.md");
-  ASSERT_TRUE(readme) << "README.md not found";
-  std::stringstream text;
-  text << readme.rdbuf();
-  std::istringstream rows(option_table_markdown());
-  std::size_t count = 0;
-  for (std::string row; std::getline(rows, row); ++count) {
-    EXPECT_NE(text.str().find(row + "\n"), std::string::npos) << "README lacks the row: " << row;
-  }
-  EXPECT_EQ(count, option_table().size() + 2);  // the header and its rule
-}
-
 TEST(OptionTable, TheExampleConfigFileIsValid) {
   OptionEnvironment environment;
   const auto parsed = parse_in(
