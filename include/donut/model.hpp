@@ -7,8 +7,8 @@
 #include "donut/angles.hpp"
 #include "donut/lighting.hpp"
 #include "donut/projection.hpp"
-#include "donut/rasterizer.hpp"
 #include "donut/render_mode.hpp"
+#include "donut/scene.hpp"
 #include "donut/torus.hpp"
 
 namespace donut {

@@ -5,23 +5,12 @@
 #include <vector>
 
 #include "donut/angles.hpp"
-#include "donut/lighting.hpp"
-#include "donut/projection.hpp"
 #include "donut/raster.hpp"
+#include "donut/scene.hpp"
 #include "donut/torus.hpp"
 #include "donut/vec3.hpp"
 
 namespace donut {
-
-struct Scene {
-  ScreenMapping mapping;
-  Vec3d toward_light = kLightFromViewer;  // unit vector from the surface towards the light
-  double ambient = 0.0;                   // see surface_brightness()
-  double specular = 0.0;
-
-  // The seed's lighting alone: each pixel keeps n . L, negative where it faces away.
-  bool plain_light() const { return ambient == 0.0 && specular == 0.0; }
-};
 
 // Draws the pristine cloud turned by T(angles) into a raster: in each pixel the nearest sample
 // wins, then it is lit (surface_brightness() in lighting.hpp, in float). Samples facing away from
