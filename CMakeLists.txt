@@ -59,6 +59,7 @@ add_library(donut_core STATIC
   src/core/input.cpp
   src/core/keys.cpp
   src/core/lighting.cpp
+  src/core/mode_drawing.cpp
   src/core/model.cpp
   src/core/option_table.cpp
   src/core/options.cpp

@@ -5,7 +5,6 @@
 #include <optional>
 #include <string_view>
 
-#include "donut/composers.hpp"
 #include "donut/projection.hpp"
 
 namespace donut {
@@ -23,10 +22,9 @@ struct CellGrid {
   friend constexpr bool operator==(const CellGrid&, const CellGrid&) = default;
 };
 
-using Composer = void (*)(const Raster&, const CompositionStyle&, CellFrame&);
-
-// One row of the mode table: the option, the key, the help, the fallback and the renderer all
-// read it.
+// One row of the mode table: the option, the key, the help, the fallback and the sampling all
+// read it. How a mode turns pixels into cells (its composer and glyphs) is the frame layer's
+// (mode_drawing.hpp), so the model needs nothing of it.
 struct ModeSpec {
   RenderMode mode;
   std::string_view name;
@@ -36,8 +34,6 @@ struct ModeSpec {
   // The automatic density's sample limit: more pixels a cell need more samples to leave no
   // holes (at 400x150 cells braille needs about 9.6 million).
   std::int64_t max_samples;
-  Composer compose;
-  std::string_view glyphs;  // what it draws with, for the help and the README
 };
 
 const std::array<ModeSpec, 5>& render_modes();

@@ -1,5 +1,7 @@
 #include "donut/frame_renderer.hpp"
 
+#include "donut/mode_drawing.hpp"
+
 namespace donut {
 
 const Raster& FrameRenderer::rasterize(const Model& model) {
@@ -12,7 +14,7 @@ const Raster& FrameRenderer::rasterize(const Model& model) {
 
 const CellFrame& FrameRenderer::render(const Model& model, const LuminanceRamp& ramp, bool colour,
                                        bool backgrounds) {
-  mode_spec(model.state().mode).compose(rasterize(model), {&ramp, colour, backgrounds}, frame_);
+  mode_drawing(model.state().mode).compose(rasterize(model), {&ramp, colour, backgrounds}, frame_);
   return frame_;
 }
 

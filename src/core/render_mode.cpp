@@ -8,14 +8,11 @@ namespace donut {
 
 const std::array<ModeSpec, 5>& render_modes() {
   static constexpr std::array<ModeSpec, 5> kModes = {{
-      {RenderMode::Text, "text", 1, 1, false, kMaxSamples, compose_text, "the ramp"},
-      {RenderMode::Half, "half", 1, 2, true, kMaxSamples, compose_half, "half blocks"},
-      {RenderMode::Quadrant, "quadrant", 2, 2, true, 3 * kMaxSamples, compose_quadrant,
-       "quadrant blocks"},
-      {RenderMode::Sextant, "sextant", 2, 3, true, 3 * kMaxSamples, compose_sextant,
-       "sextant blocks"},
-      {RenderMode::Braille, "braille", 2, 4, true, 3 * kMaxSamples, compose_braille,
-       "braille dots"},
+      {RenderMode::Text, "text", 1, 1, false, kMaxSamples},
+      {RenderMode::Half, "half", 1, 2, true, kMaxSamples},
+      {RenderMode::Quadrant, "quadrant", 2, 2, true, 3 * kMaxSamples},
+      {RenderMode::Sextant, "sextant", 2, 3, true, 3 * kMaxSamples},
+      {RenderMode::Braille, "braille", 2, 4, true, 3 * kMaxSamples},
   }};
   return kModes;
 }

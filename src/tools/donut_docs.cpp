@@ -13,6 +13,7 @@
 
 #include "donut/install_paths.hpp"
 #include "donut/keys.hpp"
+#include "donut/mode_drawing.hpp"
 #include "donut/option_table.hpp"
 #include "donut/render_mode.hpp"
 #include "donut/version.hpp"
@@ -97,7 +98,8 @@ std::string man_modes() {
   for (const donut::ModeSpec& mode : donut::render_modes()) {
     out += ".TP\n" + roff_line(bold(mode.name)) +
            roff_line(std::to_string(mode.pixels_wide) + "x" + std::to_string(mode.pixels_tall) +
-                     " pixels a cell (wide x tall), drawn with " + roff(mode.glyphs) +
+                     " pixels a cell (wide x tall), drawn with " +
+                     roff(donut::mode_drawing(mode.mode).glyphs) +
                      (mode.needs_unicode ? "; needs UTF\\-8." : "."));
   }
   return out;

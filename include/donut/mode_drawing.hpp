@@ -1,0 +1,24 @@
+#pragma once
+
+#include <string_view>
+
+#include "donut/cell_frame.hpp"
+#include "donut/composers.hpp"
+#include "donut/raster.hpp"
+#include "donut/render_mode.hpp"
+
+namespace donut {
+
+using Composer = void (*)(const Raster&, const CompositionStyle&, CellFrame&);
+
+// How a mode (a row of render_modes()) turns its pixels into cells: the frame layer's half of the
+// mode table, one row per mode in the same order.
+struct ModeDrawing {
+  RenderMode mode;
+  Composer compose;
+  std::string_view glyphs;  // what it draws with, for the help and the README
+};
+
+const ModeDrawing& mode_drawing(RenderMode mode);
+
+}  // namespace donut
