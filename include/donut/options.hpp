@@ -9,18 +9,13 @@
 #include "donut/model.hpp"
 #include "donut/palette.hpp"
 #include "donut/projection.hpp"
-#include "donut/rasterizer.hpp"
 #include "donut/vec3.hpp"
 
 namespace donut {
 
 inline constexpr double kMinCellAspect = 0.25;
 inline constexpr double kMaxCellAspect = 4.0;
-inline constexpr int kMaxFrameSide = 1000;  // --size, either way
-// The smallest frame with room for a picture: --size refuses less, and a terminal that is
-// smaller shows "too small".
-inline constexpr int kMinFrameWidth = 12;
-inline constexpr int kMinFrameHeight = 5;
+inline constexpr int kMaxFrameSide = 1000;     // --size, either way
 inline constexpr int kMaxFrames = 10'000'000;  // --frames
 inline constexpr int kMaxBenchmarkFrames = 1'000'000;
 inline constexpr RasterGeometry kDefaultDumpSize{80, 24, 2.0};

@@ -21,6 +21,10 @@ struct CellGrid {
 
   friend constexpr bool operator==(const CellGrid&, const CellGrid&) = default;
 };
+// The smallest grid with room for a picture: --size refuses less, and a terminal that is
+// smaller shows "too small".
+inline constexpr int kMinFrameWidth = 12;
+inline constexpr int kMinFrameHeight = 5;
 
 // One row of the mode table: the option, the key, the help, the fallback and the sampling all
 // read it. How a mode turns pixels into cells (its composer and glyphs) is the frame layer's

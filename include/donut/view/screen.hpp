@@ -4,7 +4,7 @@
 
 #include "donut/cell_frame.hpp"
 #include "donut/keys.hpp"
-#include "donut/options.hpp"
+#include "donut/render_mode.hpp"
 #include "donut/status_line.hpp"
 #include "donut/view/colours.hpp"
 
