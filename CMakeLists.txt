@@ -156,9 +156,32 @@ add_custom_command(OUTPUT "${DONUT_COMPLETION}"
                    DEPENDS donut-tui-docs COMMENT "Writing the bash completion")
 add_custom_target(donut_docs ALL DEPENDS "${DONUT_MAN_PAGE}" "${DONUT_COMPLETION}")
 
+# Everything installed is one component, named: the install test installs that component, whose
+# manifest is install_manifest_donut-tui.txt, so that it never overwrites the install_manifest.txt
+# of the user's own `cmake --install build` (the README's uninstall reads it).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME donut-tui)
 install(TARGETS donut-tui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${DONUT_RAMP_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/donut-tui/ramps)
-install(FILES "${DONUT_MAN_PAGE}" DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# The man page is written again at install time, so that its FILES section names the prefix it is
+# installed under (cmake --install --prefix), not the one configured.
+foreach(dir DATADIR MANDIR)
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_${dir}}")
+    set(DONUT_INSTALL_${dir} "${CMAKE_INSTALL_${dir}}")
+  else()
+    set(DONUT_INSTALL_${dir} "\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_${dir}}")
+  endif()
+endforeach()
+list(TRANSFORM DONUT_MAN_SOURCES REPLACE "^(.*)$" "\"\\1\"" OUTPUT_VARIABLE quoted_sources)
+list(JOIN quoted_sources " " quoted_sources)
+install(CODE "
+  set(page \"${DONUT_DOC_DIR}/installed/donut-tui.1\")
+  file(MAKE_DIRECTORY \"${DONUT_DOC_DIR}/installed\")
+  execute_process(COMMAND \"$<TARGET_FILE:donut-tui-docs>\" man ${quoted_sources} \"\${page}\"
+                          \"${DONUT_INSTALL_DATADIR}/donut-tui\" RESULT_VARIABLE written)
+  if(NOT written EQUAL 0)
+    message(FATAL_ERROR \"donut-tui-docs could not write the man page \${page}\")
+  endif()
+  file(INSTALL DESTINATION \"${DONUT_INSTALL_MANDIR}/man1\" TYPE FILE FILES \"\${page}\")")
 install(FILES "${DONUT_COMPLETION}" DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME donut-tui)
 

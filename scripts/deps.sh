@@ -21,7 +21,10 @@ install_missing_packages() {
     { $sudo apt-get update && $sudo apt-get install -y --no-install-recommends "${missing[@]}"; }
 }
 
-BUILD_PACKAGES=(cmake make g++ libncurses-dev ncurses-base libcli11-dev nlohmann-json3-dev)
+# ncurses-term has the direct-colour terminfo entries (tmux-direct, xterm-direct) that 24-bit
+# colour under COLORTERM=truecolor needs at run time.
+BUILD_PACKAGES=(cmake make g++ libncurses-dev ncurses-base ncurses-term libcli11-dev
+  nlohmann-json3-dev)
 # groff-base renders the man page (groff -man), bash-completion runs the completion's test,
 # asciinema replays the recordings.
 TEST_PACKAGES=(libgtest-dev libbenchmark-dev tmux python3 python3-pexpect python3-pyte valgrind

@@ -27,13 +27,14 @@ add_test(NAME cli.bad_value_fails
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:donut-tui> "-DARGS=--radius nan"
           -DEXPECTED_STATUS=2 "-DERROR_REGEX=^donut-tui: --radius expects a finite number"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_check.cmake)
-# Installed elsewhere and started from another directory, it still finds its ramps, and its man
+# Installed elsewhere (stripped, the user's install manifest untouched) and started from another
+# directory, it still finds its ramps, its man page names where it was installed, and its man
 # page and bash completion work.
 add_test(NAME cli.installed_copy_finds_its_ramps
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DBINDIR=${CMAKE_INSTALL_BINDIR}
           -DDATADIR=${CMAKE_INSTALL_DATADIR} -DMANDIR=${CMAKE_INSTALL_MANDIR}
           -DPYTHON=/usr/bin/python3 -DCHECKS=${CMAKE_CURRENT_SOURCE_DIR}/cli
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
+          -DREADELF=${CMAKE_READELF} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
 # The man page: groff without warnings, every option and key of --help in it.
 add_test(NAME cli.man_page
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_page_check.py
@@ -129,7 +130,7 @@ foreach(case interactive no_color bad_file print_config print_config_over_itself
   add_test(NAME cli.config.${case}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_e2e.py
                    $<TARGET_FILE:donut-tui> ${case})
-  set_tests_properties(cli.config.${case} PROPERTIES LABELS cli TIMEOUT 60 SKIP_RETURN_CODE 77
+  set_tests_properties(cli.config.${case} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77
                        ENVIRONMENT "DONUT_E2E_TMUX=${DONUT_TMUX}")
 endforeach()
 

@@ -1,14 +1,36 @@
-# Installs the build into a scratch prefix, then runs what got installed from another directory:
-# the binary must list the installed ramps and dump a frame, `man -l` must show the installed man
-# page, and the installed man page and bash completion must pass the checks the build's pass
-# (tests/cli/man_page_check.py, completion_check.py) against the installed binary.
-# Takes BUILD_DIR, BINDIR, DATADIR, MANDIR (GNUInstallDirs' relative paths), PYTHON, CHECKS.
+# Installs the build into a scratch prefix, as the README does (--strip), then runs what got
+# installed from another directory: the binary must list the installed ramps and dump a frame and
+# have no symbol table left, `man -l` must show the installed man page, whose FILES section names
+# the prefix installed to, and the installed man page and bash completion must pass the checks the
+# build's pass (tests/cli/man_page_check.py, completion_check.py) against the installed binary.
+# The user's own install_manifest.txt (the README's uninstall reads it) is left as it was: the
+# test installs the component donut-tui, whose manifest is another file.
+# Takes BUILD_DIR, BINDIR, DATADIR, MANDIR (GNUInstallDirs' relative paths), PYTHON, CHECKS,
+# READELF.
 set(prefix "${BUILD_DIR}/install-check")
 file(REMOVE_RECURSE "${prefix}")
+set(manifest "${BUILD_DIR}/install_manifest.txt")
+function(manifest_state out)
+  if(EXISTS "${manifest}")
+    file(SHA256 "${manifest}" digest)
+    set(${out} "${digest}" PARENT_SCOPE)
+  else()
+    set(${out} "absent" PARENT_SCOPE)
+  endif()
+endfunction()
+manifest_state(manifest_before)
 execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}"
+                        --component donut-tui --strip
                 RESULT_VARIABLE installed OUTPUT_QUIET)
+manifest_state(manifest_after)
+file(REMOVE "${BUILD_DIR}/install_manifest_donut-tui.txt")
 if(NOT installed EQUAL 0)
   message(FATAL_ERROR "cmake --install failed")
+endif()
+if(NOT manifest_after STREQUAL manifest_before)
+  message(FATAL_ERROR "the test's install changed ${manifest} (${manifest_before} before, "
+                      "${manifest_after} after): the README's uninstall would remove the wrong "
+                      "files")
 endif()
 set(program "${prefix}/${BINDIR}/donut-tui")
 set(man_page "${prefix}/${MANDIR}/man1/donut-tui.1")
@@ -18,6 +40,24 @@ foreach(file IN ITEMS "${program}" "${man_page}" "${completion}")
     message(FATAL_ERROR "cmake --install did not install ${file}")
   endif()
 endforeach()
+
+# --strip: no symbol table in the installed binary.
+if(READELF)
+  execute_process(COMMAND "${READELF}" -S "${program}" RESULT_VARIABLE read
+                  OUTPUT_VARIABLE sections)
+  if(NOT read EQUAL 0 OR sections MATCHES "\\.symtab")
+    message(FATAL_ERROR "the installed ${program} is not stripped (readelf -S exit ${read})")
+  endif()
+else()
+  message(STATUS "readelf not found (Debian: binutils): not checked that --strip stripped")
+endif()
+# The man page names the prefix installed to, not the one configured (roff escapes its dashes).
+file(READ "${man_page}" page_source)
+string(REPLACE "-" "\\-" installed_ramps "${prefix}/${DATADIR}/donut-tui/ramps/*.ramp")
+string(FIND "${page_source}" ".I ${installed_ramps}\n" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "the installed man page's FILES do not name ${installed_ramps}")
+endif()
 
 execute_process(COMMAND "${program}" --list-ramps WORKING_DIRECTORY /
                 RESULT_VARIABLE listed OUTPUT_VARIABLE listing ERROR_VARIABLE errors)

@@ -16,6 +16,9 @@ struct StatusExtras {
   bool help_shown = false;          // the help is open: no "? help" hint
   int ramp_name_width = 0;          // the longest ramp name there is (see longest_ramp_name)
   int colour_levels = 0;  // fewer levels than the palette has (too few colour pairs): how many
+  // COLORTERM announced 24-bit colour but this terminal has no direct-colour terminfo entry
+  // (Debian: ncurses-term): the colours shown instead, 256 or 8; 0 when nothing fell back.
+  int direct_colour_fallback = 0;
   std::string_view mode_unavailable;  // a mode asked for that the locale cannot show
   std::string_view notice;            // a message for a while: a snapshot saved, or why not
 };
@@ -40,9 +43,10 @@ struct StatusLine {
 // the rates); a blank PAUSED slot gives way after R. Exceptions, kept longer: a notice (after
 // PAUSED, before everything else; just before the hint on the line), the featured field, a
 // measured rate below the target (until R goes), and a mode or a palette the terminal cannot
-// show, or a palette with fewer levels than it has (until the hint goes). R and the rates at their
-// limits read min / max, the density at the sample limit `max`. Writes into `line`, reusing its
-// storage, so that drawing a frame does not allocate.
+// show, a palette with fewer levels than it has, or 24-bit colour announced (COLORTERM) but shown
+// in 256 or 8 colours for want of a direct-colour terminfo entry (until the hint goes). R and the
+// rates at their limits read min / max, the density at the sample limit `max`. Writes into `line`,
+// reusing its storage, so that drawing a frame does not allocate.
 void compose_status_line(const Model& model, std::string_view ramp_name, int width,
                          const StatusExtras& extras, StatusLine& line);
 

@@ -42,7 +42,8 @@ enum Keep : int {
   kKeepFrameRate,  // in the slot PAUSED takes, so that pausing moves nothing
   kKeepHelp,
   kKeepModeMissing,    // a mode asked for that the locale cannot show: say why
-  kKeepColourMissing,  // colour asked for, but the terminal has none (or fewer levels): say why
+  kKeepColourMissing,  // colour asked for, but the terminal has none (or fewer levels, or no
+                       // 24-bit colour where COLORTERM says it has): say why
   kKeepMode,
   kKeepRamp,
   kKeepProjection,
@@ -213,6 +214,10 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
   } else if (extras.colour_unavailable) {
     format(fields[kSlotColour], kKeepColourMissing, colour_width, "colour %.*s (no colours here)",
            static_cast<int>(colour.size()), colour.data());
+  } else if (extras.direct_colour_fallback > 0) {
+    format(fields[kSlotColour], kKeepColourMissing, colour_width,
+           "colour %.*s (%d: no direct-colour terminfo)", static_cast<int>(colour.size()),
+           colour.data(), extras.direct_colour_fallback);
   } else if (extras.colour_levels > 0) {
     format(fields[kSlotColour], kKeepColourMissing, colour_width, "colour %.*s (%d levels)",
            static_cast<int>(colour.size()), colour.data(), extras.colour_levels);

@@ -1,6 +1,7 @@
 // donut-tui-docs: writes the man page and the bash completion from the option, key and mode
 // tables, so that neither can drift from the program. The build runs it; it is not installed.
-//   donut-tui-docs man TEMPLATE EXAMPLE_CONFIG OUTPUT
+//   donut-tui-docs man TEMPLATE EXAMPLE_CONFIG OUTPUT [DATADIR]
+//     (DATADIR: the data directory the page is installed with, when not the configured one)
 //   donut-tui-docs completion OUTPUT
 //   donut-tui-docs readme-options    (the README's option table, to paste; a unit test checks it)
 
@@ -145,11 +146,19 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
-std::string man_page(const std::string& template_path, const std::string& example_path) {
+// The page from its template, for the ramps installed in `data_dir`. The lines between two
+// `.\" @TEMPLATE@` comments are the template's own note and are left out.
+std::string man_page(const std::string& template_path, const std::string& example_path,
+                     const std::string& data_dir) {
   std::ifstream file = opened(template_path);
   std::string out;
+  bool template_note = false;
   for (std::string line; std::getline(file, line);) {
-    if (line == "@OPTIONS@") {
+    if (line.starts_with(".\\\" @TEMPLATE@")) {
+      template_note = !template_note;
+    } else if (template_note) {
+      continue;
+    } else if (line == "@OPTIONS@") {
       out += man_options();
     } else if (line == "@KEYS@") {
       out += man_keys();
@@ -161,7 +170,8 @@ std::string man_page(const std::string& template_path, const std::string& exampl
       out += man_example(example_path);
     } else {
       line = replaced(line, "@VERSION@", std::string(donut::kVersion));
-      out += replaced(line, "@DATADIR@", roff(donut::kInstalledDataDir)) + "\n";
+      line = replaced(line, "@BUILT_DATADIR@", roff(donut::kInstalledDataDir));
+      out += replaced(line, "@DATADIR@", roff(data_dir)) + "\n";
     }
   }
   return out;
@@ -249,9 +259,10 @@ bool write(const std::string& path, const std::string& text) {
 
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv, argv + argc);
-  if (args.size() == 5 && args[1] == "man") {
+  if ((args.size() == 5 || args.size() == 6) && args[1] == "man") {
     try {
-      return write(args[4], man_page(args[2], args[3])) ? 0 : 1;
+      const std::string data_dir = args.size() == 6 ? args[5] : donut::kInstalledDataDir;
+      return write(args[4], man_page(args[2], args[3], data_dir)) ? 0 : 1;
     } catch (const Unreadable& file) {
       std::cerr << "donut-tui-docs: cannot read " << file.path << "\n";
       return 1;
@@ -264,7 +275,7 @@ int main(int argc, char** argv) {
     std::cout << donut::option_table_markdown();
     return std::cout ? 0 : 1;
   }
-  std::cerr << "usage: donut-tui-docs man TEMPLATE EXAMPLE_CONFIG OUTPUT | completion OUTPUT | "
-               "readme-options\n";
+  std::cerr << "usage: donut-tui-docs man TEMPLATE EXAMPLE_CONFIG OUTPUT [DATADIR] | "
+               "completion OUTPUT | readme-options\n";
   return 2;
 }

@@ -250,6 +250,10 @@ class InteractiveLoop {
       extras.colour_unavailable = palette != kPaletteOff && !colours.shown();
       extras.colour_levels =
           colours.shown() && colours.fewer_levels() ? static_cast<int>(colours.levels()) : 0;
+      if (colours.shown() && terminal_.direct_colour_missing() &&
+          colours.depth() != ColourDepth::Direct) {
+        extras.direct_colour_fallback = colours.depth() == ColourDepth::Indexed ? 256 : 8;
+      }
       extras.help_shown = view_.help;
       extras.ramp_name_width = ramp_name_width_;
       extras.mode_unavailable = mode_unavailable_;

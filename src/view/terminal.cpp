@@ -92,9 +92,15 @@ void write_to_terminal(std::string_view bytes) {
 // Terminals announce 24-bit colour in COLORTERM while TERM stays xterm-256color or
 // tmux-256color, whose entries say 256: then curses is started with the direct-colour entry of
 // the same terminal (tmux-direct, xterm-direct, kitty-direct for xterm-kitty, ... from Debian's
-// ncurses-term) where there is one. Otherwise (empty) TERM as it is; a terminal whose entry has
-// no colours at all is never given some.
-std::string terminal_type() {
+// ncurses-term) where there is one. Otherwise (an empty name) TERM as it is, and `direct_missing`
+// when COLORTERM asked for 24-bit colour that no entry here gives; a terminal whose entry has no
+// colours at all is never given some.
+struct TerminalType {
+  std::string name;
+  bool direct_missing = false;
+};
+
+TerminalType terminal_type() {
   const char* term = std::getenv("TERM");
   if (term == nullptr || !announces_direct_colour(std::getenv("COLORTERM"))) {
     return {};
@@ -116,10 +122,10 @@ std::string terminal_type() {
   }
   for (const std::string& candidate : candidates) {
     if (terminfo_colours(candidate.c_str()) > 256) {
-      return candidate;
+      return {candidate, false};
     }
   }
-  return {};
+  return {{}, true};
 }
 
 // How long a lone Esc waits for the rest of a sequence, in ms: ESCDELAY, checked (ncurses quietly
@@ -209,7 +215,8 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
   termios modes{};
   ::tcgetattr(STDIN_FILENO, &modes);
   const int escape_delay = escape_delay_ms();
-  const std::string type = terminal_type();
+  const TerminalType type = terminal_type();
+  direct_colour_missing_ = type.direct_missing;
   // The terminal's own size, where it tells one, over LINES and COLUMNS, which a shell may have
   // exported at another size: curses would draw in that many rows, ignore resizes and leave its
   // scroll region set. (use_tioctl does this at the start, but not at a resize.) Asked before
@@ -230,7 +237,7 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
     throw SystemError("cannot start curses: " + std::string(std::strerror(errno)) +
                       " (see ulimit -n)");
   }
-  curses_ = newterm(type.empty() ? nullptr : type.c_str(), stdout, stdin);
+  curses_ = newterm(type.name.empty() ? nullptr : type.name.c_str(), stdout, stdin);
   if (curses_ == nullptr) {
     throw InputError(
         "cannot start curses on this terminal; check TERM (and LINES and COLUMNS, "

@@ -78,5 +78,25 @@ TEST(ManPage, ListsEveryRowOfTheKeyTableAndEveryMode) {
   }
 }
 
+// Whoever opens the template with man -l is told it is one, and where the page is; the page the
+// build wrote has neither that note nor a placeholder left.
+TEST(ManPage, TheTemplateSaysWhereThePageIs) {
+  std::ifstream file(std::string(DONUT_SOURCE_DIR) + "/doc/donut-tui.1.in");
+  std::stringstream raw;
+  raw << file.rdbuf();
+  const std::string source = raw.str();
+  const auto note = source.find(".SH \"THIS IS THE TEMPLATE\"");
+  ASSERT_NE(note, std::string::npos);
+  EXPECT_LT(note, source.find(".SH NAME"));
+  EXPECT_NE(source.find("man \\-l build/doc/donut\\-tui.1"), std::string::npos);
+  const std::string page = man_page_text();
+  EXPECT_EQ(page.find("TEMPLATE"), std::string::npos);
+  for (const char* placeholder :
+       {"@OPTIONS@", "@KEYS@", "@MODES@", "@CONFIG_KEYS@", "@EXAMPLE_CONFIG@", "@VERSION@",
+        "@DATADIR@", "@BUILT_DATADIR@"}) {
+    EXPECT_EQ(page.find(placeholder), std::string::npos) << placeholder;
+  }
+}
+
 }  // namespace
 }  // namespace donut

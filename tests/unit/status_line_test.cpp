@@ -322,6 +322,32 @@ TEST(StatusLine, TheFieldJustChangedIsKeptFirst) {
             std::string::npos);
 }
 
+// COLORTERM=truecolor on a terminal without a direct-colour terminfo entry: the colour field
+// says how many colours it fell back to, and why, and keeps that as long as it would keep "no
+// colours here".
+TEST(StatusLine, SaysWhen24BitColourFellBack) {
+  DonutState state;
+  state.palette = find_palette("amber");
+  const Model model(state, {120, 30, 2.0});
+  StatusExtras fell_back = plain();
+  fell_back.direct_colour_fallback = 256;
+  EXPECT_NE(status_line(model, "classic", 200, fell_back)
+                .find("colour amber (256: no direct-colour terminfo)"),
+            std::string::npos);
+  EXPECT_NE(status_line(model, "classic", 79, fell_back)
+                .find("colour amber (256: no direct-colour terminfo)"),
+            std::string::npos)
+      << status_line(model, "classic", 79, fell_back);
+  fell_back.direct_colour_fallback = 8;
+  EXPECT_NE(status_line(model, "classic", 200, fell_back)
+                .find("colour amber (8: no direct-colour terminfo)"),
+            std::string::npos);
+  // Nothing fell back: the palette's name alone.
+  const std::string line = status_line(model, "classic", 200, plain());
+  EXPECT_NE(line.find("colour amber  "), std::string::npos) << line;
+  EXPECT_EQ(line.find("terminfo"), std::string::npos) << line;
+}
+
 TEST(StatusLine, ARateBackAtZeroReadsZero) {
   DonutState state;
   state.rates = {0.6 - 3 * 0.2, -0.004, 0.0};

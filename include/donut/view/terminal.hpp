@@ -36,6 +36,9 @@ class TerminalSession {
   ~TerminalSession();
 
   TerminalSize size() const;
+  // COLORTERM announced 24-bit colour, but no direct-colour terminfo entry goes with TERM here:
+  // curses runs with TERM's own colours (256 or 8).
+  bool direct_colour_missing() const { return direct_colour_missing_; }
   Screen& screen() { return screen_; }
 
   // Sleeps until input, a signal, the end of an unfinished escape sequence's wait, or
@@ -71,6 +74,7 @@ class TerminalSession {
   struct screen* curses_ = nullptr;
   Screen screen_;
   bool mouse_ = false;  // the terminal reports the mouse while in full-screen mode
+  bool direct_colour_missing_ = false;
   InputDecoder decoder_;
   Clock::duration escape_delay_{};
   Clock::time_point last_byte_;  // when the decoder was last fed
