@@ -138,7 +138,7 @@ def case_bad_file(binary):
 
 def run(binary, args, env):
     done = subprocess.run([binary, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                          env=env, timeout=10 * SUITE.scale)
+                          env=env, timeout=SUITE.command_timeout * SUITE.scale)
     check(done.returncode == 0, "%s: exit %d, %r" % (" ".join(args), done.returncode, done.stderr))
     return done.stdout.decode()
 
@@ -176,7 +176,8 @@ def case_print_config_over_itself(binary):
         path = config_home(directory, "radius = 4\n")
         with open(path, "a") as out:
             done = subprocess.run([binary, "--colour", "ice", "--print-config"], stdout=out,
-                                  stderr=subprocess.PIPE, env=env, timeout=10 * SUITE.scale)
+                                  stderr=subprocess.PIPE, env=env,
+                                  timeout=SUITE.command_timeout * SUITE.scale)
         err = done.stderr.decode()
         check(done.returncode == 2 and err.count("\n") == 1 and "config file" in err
               and path in err and "another file" in err,
@@ -185,7 +186,8 @@ def case_print_config_over_itself(binary):
             check(written.read() == "radius = 4\n", ">>: the file changed")
         with open(path, "w") as out:
             done = subprocess.run([binary, "--colour", "ice", "--print-config"], stdout=out,
-                                  stderr=subprocess.PIPE, env=env, timeout=10 * SUITE.scale)
+                                  stderr=subprocess.PIPE, env=env,
+                                  timeout=SUITE.command_timeout * SUITE.scale)
         check(done.returncode == 0, ">: exit %d, %r" % (done.returncode, done.stderr))
         with open(path) as written:
             check('\ncolour = "ice"\n' in written.read(), ">: the settings were not written")

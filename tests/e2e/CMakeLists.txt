@@ -31,6 +31,7 @@ set(DONUT_E2E_SCENARIOS
   colour                 # 11b. 'c' and --colour, in 256 and 8 colours
   screen_matches_dump    # 11b3. only changed cells written, nothing stale: help, m, c, Ctrl-L
   modes                  # 11b2. m / M and --mode, each mode's glyphs; 24-bit under COLORTERM
+  direct_colour_missing  # 11b4. COLORTERM=truecolor without a -direct entry: 256, and it says so
   idle_after_key         # 11c. paused, a changed setting shows 3 s, then the program sleeps
   resume_after_key       # 11d. paused, a featured setting, then space: resumes at once
   low_fps_keys           # 11e. at --fps 1 keys and resizes are drawn at once
@@ -57,14 +58,23 @@ set(DONUT_E2E_SCENARIOS
   snapshot               # 21. S: the frame as --dump writes it, .ans in colour, errors said
 )
 
+# A scenario waits for what it expects until a generous deadline (the harness's PATIENCE, 30 s),
+# never against a wall-clock limit; the TIMEOUT leaves room for several such waits on a loaded
+# machine, and ends only a scenario that hangs.
 foreach(scenario IN LISTS DONUT_E2E_SCENARIOS)
   add_test(NAME e2e.${scenario}
            COMMAND ${DONUT_E2E_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/donut_e2e.py
                    $<TARGET_FILE:donut-tui> ${scenario})
-  set_tests_properties(e2e.${scenario} PROPERTIES TIMEOUT 60 LABELS e2e
+  set_tests_properties(e2e.${scenario} PROPERTIES TIMEOUT 300 LABELS e2e
                        ENVIRONMENT "DONUT_E2E_TMUX=${DONUT_TMUX}"
                        SKIP_RETURN_CODE ${DONUT_SKIPPED})
 endforeach()
 set_tests_properties(e2e.locale_numbers PROPERTIES SKIP_RETURN_CODE 77)
+# The scenarios that load the machine (1000x1000 benchmarks, resize storms) and the ones that
+# compare the program's own frame times with its 3 s or its 1 fps do not run beside each other:
+# one lock for them here and in tests/reliability/.
+set_tests_properties(e2e.benchmark_progress e2e.benchmark_interrupted e2e.resize_storm
+                     e2e.resume_after_key e2e.low_fps_keys e2e.idle_after_key e2e.still_sleeps
+                     PROPERTIES RESOURCE_LOCK donut_machine)
 
 donut_isolate_config_home()

@@ -9,9 +9,11 @@ Only the Python standard library, pexpect and pyte (Debian's python3-pexpect, py
 The tmux servers, screens, waits and processes come from the harness both test suites share,
 tests/harness/tmux_harness.py: every tmux command goes to a private server (-L <unique
 socket>, -f /dev/null, its own TMUX_TMPDIR) that is killed when the scenario ends, so scenarios
-can run in parallel and never touch a user's tmux. Screens are polled with a deadline rather
-than read after fixed sleeps; the only fixed waits are the ones a property needs ("stays still
-for 0.5 s"). DONUT_E2E_TIMEOUT_SCALE=3 stretches the waits on a very slow or loaded machine;
+can run in parallel and never touch a user's tmux. Screens are polled for what is expected, with a
+generous deadline (harness.PATIENCE), rather than read after fixed sleeps; the only fixed waits
+are the ones a property needs ("stays still for 0.5 s"). No scenario holds the program to a
+wall-clock limit: how fast it is belongs to bench/run. DONUT_E2E_TIMEOUT_SCALE=3 stretches the
+waits on a very slow or loaded machine;
 DONUT_E2E_SEED=N replays the random sizes of resize_storm; DONUT_E2E_TMUX names the tmux.
 """
 
@@ -112,7 +114,7 @@ def launch():
     with Tmux("launch") as t:
         t.start_wrapped([], 80, 24)
         started = time.monotonic()
-        screen = t.wait_donut(timeout=2.0)
+        screen = t.wait_donut()
         elapsed = time.monotonic() - started
         check(screen.width == 80 and screen.height == 24,
               "pane is %dx%d, want 80x24" % (screen.width, screen.height))
@@ -129,18 +131,17 @@ def spins():
     with Tmux("spins") as t:
         t.start_wrapped([], 80, 24)
         first = t.wait_donut(min_height=0)
-        time.sleep(0.3)
-        second = t.capture()
-        check(first.picture() != second.picture(), "two captures 0.3 s apart are identical",
-              second)
+        second = t.wait_screen(lambda s: s.picture() != first.picture(), harness.PATIENCE,
+                               "the picture to change")
         check(not donut_problems(second, min_height=0),
               "second frame: %s" % donut_problems(second, min_height=0), second)
 
 
 def picture_moves(t, within=2.0):
-    """True when the picture changes within `within` seconds."""
+    """True when the picture changes within `within` seconds (at least harness.PATIENCE,
+    scaled): returns as soon as it does."""
     first = t.capture().picture()
-    deadline = time.monotonic() + within
+    deadline = time.monotonic() + harness.patient(within) * SUITE.scale
     while time.monotonic() < deadline:
         time.sleep(0.1)
         if t.capture().picture() != first:
@@ -299,7 +300,7 @@ def help_box():
         t.keys("Escape")
         t.wait_screen(lambda s: not s.contains("donut-tui keys"), 2.0,
                       "Esc to close the help")
-        time.sleep(0.5)
+        t.round_trip("Esc")
         check(not t.has_exited(), "Esc with the help shown quit the program")
         screen = t.capture()
         check(not donut_problems(screen, min_height=0),
@@ -508,41 +509,62 @@ def idle_after_key():
                   % (name, busy * 100), t.capture())
 
 
-def answered(t, keys, predicate, what, limit):
-    """Types `keys` and waits for a status line for which predicate(status) is true; fails
-    unless it came within `limit` seconds (stretched by the timeout scale, up to 1.5 times)."""
+def answered(t, keys, predicate, what, limit=None):
+    """Types `keys` and waits for a status line for which predicate(status) is true; returns
+    the seconds that took, to print. `limit` is not held against the program (how fast it answers
+    is for bench/run): the wait fails only at the harness's generous deadline."""
+    del limit  # kept so that callers that name one still run
     sent = time.monotonic()
     t.type(keys)
-    screen, _ = t.wait_status(predicate, 5.0, what)
-    elapsed = time.monotonic() - sent
-    allowed = limit * min(SUITE.scale, 1.5)
-    check(elapsed <= allowed, "%s took %.0f ms to show, want under %.0f ms"
-          % (what, elapsed * 1000, allowed * 1000), screen)
-    return elapsed
+    t.wait_status(predicate, harness.PATIENCE, what)
+    return time.monotonic() - sent
+
+
+def frame_times(path):
+    with open(path) as log:
+        return [float(line) for line in log if line.strip()]
+
+
+# How long a changed setting stays featured on the status line (the program's own 3 s).
+FEATURED_SECONDS = 3.0
 
 
 @scenario("resume_after_key")
 def resume_after_key():
     """Paused, a key that features a setting for 3 s (o), then space: the donut resumes at once,
-    not when the 3 s are over, and the keys after it show at once too. Also with the help open."""
+    not when the 3 s are over, and the keys after it show at once too. Also with the help open.
+    Judged on the program's own clock (--frame-log): the frames of the resumed spin start less
+    than the featured 3 s after the frame that answered 'o'."""
     for name, opening in (("plain", ""), ("help", "?")):
         with Tmux("resume_" + name) as t:
-            t.start_wrapped(["--paused"], 100, 30)
+            log = os.path.join(t.dir, "frames")
+            t.start_wrapped(["--paused", "--frame-log", log], 100, 30)
             t.wait_status(lambda s: s["paused"], what="PAUSED")
             if opening:
                 t.type(opening)
-                t.wait_screen(lambda s: s.contains("donut-tui keys"), 2.0, "the help")
+                t.wait_screen(lambda s: s.contains("donut-tui keys"), harness.PATIENCE,
+                              "the help")
             t.type("o")
             t.wait_status(lambda s: s["projection"] == "ortho", what="'o' to show ortho")
-            times = [answered(t, " ", lambda s: not s["paused"], "space after 'o' (%s)" % name,
-                              1.0),
-                     answered(t, "XXX", lambda s: s["alpha"] == "1.80",
-                              "X X X after resuming (%s)" % name, 1.0)]
+            answered(t, " ", lambda s: not s["paused"], "space after 'o' (%s)" % name)
+            answered(t, "XXX", lambda s: s["alpha"] == "1.80", "X X X after resuming (%s)" % name)
             if not opening:
-                check(picture_moves(t, within=1.0), "resumed, but the picture does not move",
-                      t.capture())
-            print("%s: space shown after %.0f ms, X X X after %.0f ms"
-                  % (name, times[0] * 1000, times[1] * 1000))
+                check(picture_moves(t), "resumed, but the picture does not move", t.capture())
+            t.type("q")
+            check(t.exit_code() == 0, "q after resuming: exit %d" % t.exit_code())
+            times = frame_times(log)
+            # The spin: the frames at the end, 1/30 s apart (well under half a second each).
+            gaps = [b - a for a, b in zip(times, times[1:])]
+            spin = len(gaps)
+            while spin > 0 and gaps[spin - 1] < 0.5:
+                spin -= 1
+            check(1 <= spin <= len(gaps) - 3, "%s: no spin after space: frames at %s"
+                  % (name, times[:40]))
+            waited = gaps[spin - 1]
+            check(waited < FEATURED_SECONDS,
+                  "%s: the spin began %.2f s after the frame before it, as if space had waited "
+                  "for the featured 3 s to pass" % (name, waited))
+            print("%s: the spin began %.2f s after the frame answering 'o'" % (name, waited))
 
 
 def right_after_a_frame(t, timeout=3.0):
@@ -551,43 +573,51 @@ def right_after_a_frame(t, timeout=3.0):
     t.wait_screen(lambda s: s.picture() != first, timeout, "the next frame")
 
 
+def extra_frames(times, period):
+    """How many frames in `times` came between the paced ones, `period` apart."""
+    paced = math.floor((times[-1] - times[0]) / period + 0.5) + 1
+    return len(times) - paced
+
+
 @scenario("low_fps_keys")
 def low_fps_keys():
-    """At --fps 1 a key or a resize is drawn at once, not at the next frame (each is sent just
-    after a frame, so that waiting for the next one would take about a second); so too with
-    every rate 0, when only keys draw."""
+    """At --fps 1 a key or a resize is drawn at once, not at the next frame: each adds a frame
+    between the paced ones (the frame log has more frames than one a second); so too with every
+    rate 0, when only keys draw."""
     with Tmux("lowfps") as t:
-        t.start_wrapped(["--fps", "1"], 100, 30)
+        log = os.path.join(t.dir, "frames")
+        t.start_wrapped(["--fps", "1", "--frame-log", log], 100, 30)
         t.wait_donut(min_height=0)
-        times = []
+        answers = 0
         for key, projection in (("o", "ortho"), ("o", "persp"), ("o", "ortho")):
             right_after_a_frame(t)
-            times.append(answered(t, key, lambda s, p=projection: s["projection"] == p,
-                                  "'%s' (%s) at 1 fps" % (key, projection), 0.5))
+            answered(t, key, lambda s, p=projection: s["projection"] == p,
+                     "'%s' (%s) at 1 fps" % (key, projection))
+            answers += 1
         right_after_a_frame(t)
-        sent = time.monotonic()
         t.resize(120, 36)
-        screen = t.wait_screen(lambda s: s.width == 120 and s.height == 36
-                               and s.last_row.startswith(STATUS_START)
-                               and not donut_problems(s, min_height=0), 5.0,
-                               "the picture redrawn for 120x36 with its status line")
-        elapsed = time.monotonic() - sent
-        allowed = 0.5 * min(SUITE.scale, 1.5)
-        check(elapsed <= allowed, "a resize at 1 fps took %.0f ms to be drawn, want under %.0f ms"
-              % (elapsed * 1000, allowed * 1000), screen)
-        print("1 fps: keys shown after %s ms, the resize after %.0f ms"
-              % (", ".join("%.0f" % (x * 1000) for x in times), elapsed * 1000))
+        t.wait_screen(lambda s: s.width == 120 and s.height == 36
+                      and s.last_row.startswith(STATUS_START)
+                      and not donut_problems(s, min_height=0), harness.PATIENCE,
+                      "the picture redrawn for 120x36 with its status line")
+        answers += 1
+        right_after_a_frame(t)
+        t.type("q")
+        check(t.exit_code() == 0, "q at 1 fps: exit %d" % t.exit_code())
+        times = frame_times(log)
+        extra = extra_frames(times, 1.0)
+        # A key that comes just as a paced frame is due is answered by that frame: one may merge.
+        check(extra >= answers - 1, "at 1 fps %d frames over %.1f s: %d between the paced ones, "
+              "want one for each of the %d keys and resizes: they waited for the next frame"
+              % (len(times), times[-1] - times[0], extra, answers))
+        print("1 fps: %d frames over %.1f s, %d drawn for keys and the resize"
+              % (len(times), times[-1] - times[0], extra))
     with Tmux("lowfps_still") as t:
         t.start_wrapped(["--fps", "1", "--rates", "0,0,0"], 100, 30)
         t.wait_donut(min_height=0)
         elapsed = answered(t, "o", lambda s: s["projection"] == "ortho",
-                           "'o' at 1 fps with every rate 0", 0.5)
+                           "'o' at 1 fps with every rate 0")
         print("1 fps, rates 0: 'o' shown after %.0f ms" % (elapsed * 1000))
-
-
-def frame_times(path):
-    with open(path) as log:
-        return [float(line) for line in log if line.strip()]
 
 
 @scenario("still_sleeps")
@@ -790,9 +820,43 @@ def modes():
               "under COLORTERM=truecolor: %d direct colours, %d numbered ones"
               % (len(direct), len(indexed)), t.capture())
         check(any("38;2;" in line for line in lines), "no 38;2; sequence in the capture")
+        check(not t.capture().contains("no direct-colour terminfo"),
+              "24-bit colour shown, yet the status line says it fell back", t.capture())
         t.type("q")
         t.check_restored(0, "q with 24-bit colour")
         print("modes: each drawn with its glyphs; %d 24-bit colours under COLORTERM" % len(direct))
+
+
+# A 256-colour terminal type with no direct-colour entry of its name anywhere (no
+# donut-nodirect-direct), whether or not ncurses-term is installed.
+NO_DIRECT_TERMINFO = r"""donut-nodirect-256color|xterm-256color under another name,
+	use=xterm-256color,
+"""
+
+
+@scenario("direct_colour_missing")
+def direct_colour_missing():
+    """COLORTERM=truecolor where TERM has no direct-colour terminfo entry: the picture in 256
+    colours, and the status line says so and why."""
+    with tempfile.TemporaryDirectory(prefix="donut-terminfo-") as terminfo:
+        source = os.path.join(terminfo, "test.src")
+        with open(source, "w") as f:
+            f.write(NO_DIRECT_TERMINFO)
+        subprocess.run(["tic", "-x", "-o", terminfo, source], check=True)
+        with Tmux("direct_colour_missing") as t:
+            t.start_wrapped(["--paused", "--colour", "ice"], 140, 30,
+                            prefix=["TERMINFO=" + terminfo, "TERMINFO_DIRS=" + terminfo,
+                                    "TERM=donut-nodirect-256color", "COLORTERM=truecolor"])
+            screen = t.wait_screen(
+                lambda s: s.contains("colour ice (256: no direct-colour terminfo)"), 30.0,
+                "'colour ice (256: no direct-colour terminfo)' in the status line")
+            lines = t.capture(escapes=True)
+            direct = {fg for _, fg, _, _ in picture_cells(lines) if isinstance(fg, tuple)}
+            indexed = {fg for _, fg, _, _ in picture_cells(lines) if isinstance(fg, int)}
+            check(indexed and not direct, "fell back to 256 colours, yet %d direct colours and "
+                  "%d numbered ones" % (len(direct), len(indexed)), screen)
+            t.type("q")
+            t.check_restored(0, "q after the fallback")
 
 
 @scenario("screen_matches_dump")
@@ -911,16 +975,17 @@ def hangup():
             pids.append(t.program_pid())
         for t in terminals:
             t.kill_server()
-        survivors = wait_gone(pids, 3.0)
+        survivors = wait_gone(pids, harness.PATIENCE * SUITE.scale)
         ticks = {pid: cpu_ticks(pid) for pid in survivors}
         time.sleep(1.0)
         problems = []
         for t, args, pid in zip(terminals, variants, pids):
             if pid in survivors:
                 busy = (cpu_ticks(pid) - ticks[pid]) / os.sysconf("SC_CLK_TCK")
-                problems.append("donut-tui %s (pid %d) is still running 3 s after its terminal "
-                                "closed (state %s, %.0f%% CPU over 1 s)"
+                problems.append("donut-tui %s (pid %d) is still running %.0f s after its "
+                                "terminal closed (state %s, %.0f%% CPU over 1 s)"
                                 % (" ".join(args) or "(spinning)", pid,
+                                   harness.PATIENCE * SUITE.scale,
                                    (stat_fields(pid) or ["gone"])[0], busy * 100))
                 if session_of(pid) in t.sessions:
                     os.kill(pid, signal.SIGKILL)  # seen enough; do not let it spin on
@@ -1302,7 +1367,7 @@ def help_pages():
         t.wait_screen(lambda s: help_box_page(s) and "2/" in help_box_page(s)[1], 2.0, "page 2")
         t.keys("Escape")
         t.wait_screen(lambda s: help_box_page(s) is None, 2.0, "Esc to close on page 2")
-        time.sleep(0.3)
+        t.round_trip("Esc")
         check(not t.has_exited(), "Esc on page 2 quit the program")
     with Tmux("help_one_page") as t:
         t.start_wrapped(["--paused"], 100, 30)
@@ -1374,7 +1439,10 @@ def locale_numbers():
                   "the status line under de_DE: %r" % screen.last_row, screen)
             check(set("\u2591\u2592\u2593\u2588") & screen.characters(),
                   "the UTF-8 ramp is not drawn under de_DE.UTF-8", screen)
-            time.sleep(0.5)
+            # Five pictures seen: at least five frames in the log.
+            pictures = set()
+            wait_until(lambda: pictures.add(tuple(t.capture().picture())) or len(pictures) >= 5,
+                       harness.PATIENCE, "five frames under de_DE")
             t.type("q")
             t.check_restored(0, "q under de_DE")
         times = read_file(log).split()
@@ -1383,12 +1451,15 @@ def locale_numbers():
         check(not bad, "--frame-log lines not written with a dot: %r" % bad[:3])
 
 
-def benchmark_frames_for(seconds):
-    """How many 1000x1000 frames take about `seconds` here."""
-    probe = subprocess.run([BINARY, "--benchmark", "20", "--size", "1000x1000"],
-                           stdout=subprocess.PIPE, text=True, check=True, timeout=60).stdout
-    median_ms = float(re.search(r"median (\d+\.\d+) ms", probe).group(1))
-    return max(50, min(1000000, int(seconds * 1000 / max(median_ms, 0.1))))
+# More 1000x1000 frames than any machine draws in a couple of minutes: a benchmark that a signal
+# ends, never its last frame.
+ENDLESS_BENCHMARK = 1000000
+
+
+def benchmark_seconds(figures):
+    """How long a benchmark took, by its own figures line (frames / fps)."""
+    found = re.search(r"(\d+) frames?: (\d+) fps", figures)
+    return int(found.group(1)) / max(int(found.group(2)), 1) if found else 0.0
 
 
 def read_pty(master, until=None, seconds=60.0):
@@ -1437,18 +1508,24 @@ def benchmark_progress():
     """A benchmark of more than a couple of seconds shows its progress on a terminal, in one
     line that the figures replace, and says nothing on stderr when it is not a terminal (issue 8,
     item 13)."""
-    frames = benchmark_frames_for(4.0)
-    argv = [BINARY, "--benchmark", str(frames), "--size", "1000x1000"]
-    with benchmark_on_pty(argv) as (child, master):
-        shown = read_pty(master)
-        out = child.stdout.read().decode()
-        child.wait(timeout=60)
+    # Not sized from a probe: from a few frames up, four times as many until a run lasts the
+    # 3 s it takes to show the line twice by its own clock.
+    frames = 100
+    while True:
+        argv = [BINARY, "--benchmark", str(frames), "--size", "1000x1000"]
+        with benchmark_on_pty(argv) as (child, master):
+            shown = read_pty(master)
+            out = child.stdout.read().decode()
+            child.wait(timeout=600)
+        check(child.returncode == 0, "exit %d" % child.returncode)
+        if benchmark_seconds(out) >= 3.0 or frames >= ENDLESS_BENCHMARK:
+            break
+        frames *= 4
     text = shown.decode("utf-8", "replace")
-    check(child.returncode == 0, "exit %d" % child.returncode)
     reports = re.findall(r"\rdonut-tui benchmark: frame (\d+) of %d \(\d+%%\), about [^\r]* left"
                          % frames, text)
-    check(len(reports) >= 2, "%d frames (~4 s): no progress on the terminal: %r"
-          % (frames, text[:300]))
+    check(len(reports) >= 2, "%d frames (%.1f s): no progress on the terminal: %r"
+          % (frames, benchmark_seconds(out), text[:300]))
     check([int(n) for n in reports] == sorted(int(n) for n in reports),
           "the frame count goes back: %s" % reports)
     check("\n" not in text, "progress took more than one line: %r" % text[:300])
@@ -1456,7 +1533,7 @@ def benchmark_progress():
           % text[-200:])
     check(out.count("\n") == 1 and out.startswith("donut-tui benchmark: 1000x1000, "),
           "the figures: %r" % out)
-    piped = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=60)
+    piped = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=600)
     check(piped.returncode == 0 and piped.stderr == b"",
           "stderr piped: exit %d, %r" % (piped.returncode, piped.stderr[:200]))
 
@@ -1466,8 +1543,8 @@ def benchmark_interrupted():
     """Ctrl-C (SIGINT), SIGTERM or SIGUSR1 during a long benchmark wipes its progress line,
     prints no figures and ends the program by that signal, as it would have ended without the
     line; a signal ignored when it started (nohup's SIGHUP) stays ignored."""
-    frames = benchmark_frames_for(120.0)
-    argv = [BINARY, "--benchmark", str(frames), "--size", "1000x1000"]
+    argv = [BINARY, "--benchmark", str(ENDLESS_BENCHMARK), "--size", "1000x1000"]
+    patience = harness.PATIENCE * SUITE.scale
 
     def ignore_hangups():
         signal.signal(signal.SIGHUP, signal.SIG_IGN)
@@ -1476,16 +1553,17 @@ def benchmark_interrupted():
                             (signal.SIGUSR1, None), (signal.SIGINT, signal.SIGHUP)):
         name = signal.Signals(ending).name
         with benchmark_on_pty(argv, ignore_hangups if ignored else None) as (child, master):
-            shown = read_pty(master, until=b"left", seconds=30)
-            check(b"left" in shown, "%s: no progress line within 30 s: %r" % (name, shown[:300]))
+            shown = read_pty(master, until=b"left", seconds=patience)
+            check(b"left" in shown, "%s: no progress line after %.0f s: %r"
+                  % (name, patience, shown[:300]))
             if ignored:
                 child.send_signal(ignored)
                 shown += read_pty(master, seconds=1.0)
                 check(child.poll() is None, "an ignored SIGHUP ended the benchmark (exit %r)"
                       % child.returncode)
             child.send_signal(ending)
-            shown += read_pty(master, seconds=10)
-            check(child.wait(timeout=10) == -ending,
+            shown += read_pty(master, seconds=patience)
+            check(child.wait(timeout=patience) == -ending,
                   "%s: exit %r, want the signal" % (name, child.returncode))
             out = child.stdout.read().decode()
         text = shown.decode("utf-8", "replace")
@@ -1494,27 +1572,28 @@ def benchmark_interrupted():
         check(out == "", "%s: figures printed: %r" % (name, out))
     # The wipe covers the terminal's row but its last column (a ^C echoed after the line).
     with benchmark_on_pty(argv, columns=100) as (child, master):
-        shown = read_pty(master, until=b"left", seconds=30)
+        shown = read_pty(master, until=b"left", seconds=patience)
         child.send_signal(signal.SIGINT)
-        shown += read_pty(master, seconds=10)
-        child.wait(timeout=10)
+        shown += read_pty(master, seconds=patience)
+        child.wait(timeout=patience)
     check(shown.endswith(b"\r" + b" " * 99 + b"\r"),
           "at 100 columns the wipe is not 99 spaces: %r" % shown[-120:])
     # A terminal whose output is stopped (Ctrl-S) holds the line's write up: SIGTERM still ends
     # the program at once, as it would without the line.
     with benchmark_on_pty(argv) as (child, master):
-        check(b"left" in read_pty(master, until=b"left", seconds=30), "no progress line")
+        check(b"left" in read_pty(master, until=b"left", seconds=patience), "no progress line")
         os.write(master, b"\x13")  # Ctrl-S, as typed
         try:
             time.sleep(1.0)  # a write or more held up
             child.send_signal(signal.SIGTERM)
             try:
-                rc = child.wait(timeout=5)
+                rc = child.wait(timeout=patience)
             except subprocess.TimeoutExpired:
                 rc = None
         finally:
             os.write(master, b"\x11")  # Ctrl-Q
-        check(rc == -signal.SIGTERM, "SIGTERM with the output stopped: exit %r after 5 s" % rc)
+        check(rc == -signal.SIGTERM, "SIGTERM with the output stopped: exit %r after %.0f s"
+              % (rc, patience))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -1530,7 +1609,7 @@ def run_refusing(stdin_tty, stdout_tty, term, what):
         env["TERM"] = term
     result = SUITE.run_in_pty([BINARY], env, stdin_tty, stdout_tty, timeout=5.0)
     if result["timed_out"]:
-        raise TestFailure("%s: donut-tui did not exit within 5 s" % what)
+        raise TestFailure("%s: donut-tui did not exit in %.0f s" % (what, result["timeout"]))
     rc, err, output = result["rc"], result["err"], result["out"]
     problems = []
     if rc == 0:
@@ -1591,7 +1670,7 @@ def environment_of(pid):
 
 def settled(t, what, quiet=0.4, timeout=3.0):
     """The pane with its escapes once it has not changed for `quiet` seconds."""
-    deadline = time.monotonic() + SUITE.scale * timeout
+    deadline = time.monotonic() + SUITE.scale * harness.patient(timeout)
     last = t.capture(escapes=True)
     while time.monotonic() < deadline:
         time.sleep(quiet)
@@ -1622,7 +1701,7 @@ def record():
         t.wait_status(lambda s: s["paused"], what="PAUSED")
         shown = settled(t, "the paused donut at 90x26")
         os.kill(pid, signal.SIGKILL)
-        wait_gone([pid], 3.0)
+        wait_gone([pid], harness.PATIENCE * SUITE.scale)
         header, events = cast_lines(path)
         replayed = replay_screen(path, 90, 26, shown)
     check(header.get("version") == 2 and header.get("width") == 80 and header.get("height") == 24,
@@ -1664,7 +1743,7 @@ def record_bytes():
                               dimensions=(24, 80), env=env)
         try:
             def read_until(text):
-                deadline = time.monotonic() + SUITE.scale * 5
+                deadline = time.monotonic() + SUITE.scale * harness.PATIENCE
                 while text not in b"".join(got) and time.monotonic() < deadline:
                     with contextlib.suppress(pexpect.TIMEOUT):
                         got.append(child.read_nonblocking(65536, timeout=0.1))
@@ -1675,7 +1754,8 @@ def record_bytes():
             child.send("q")
             with contextlib.suppress(pexpect.EOF, pexpect.TIMEOUT):
                 while True:
-                    got.append(child.read_nonblocking(65536, timeout=SUITE.scale * 5))
+                    got.append(child.read_nonblocking(65536,
+                                                      timeout=SUITE.scale * harness.PATIENCE))
             child.close()
             check(child.exitstatus == 0, "exit status %r" % child.exitstatus)
         finally:
@@ -1798,7 +1878,7 @@ class PyteSession:
 
     def quit(self):
         self.child.send("q")
-        self.child.expect(self.pexpect.EOF, timeout=5)
+        self.child.expect(self.pexpect.EOF, timeout=harness.PATIENCE * SUITE.scale)
         self.child.close()
         return self.child.exitstatus
 
@@ -1890,8 +1970,8 @@ def mouse():
         check(mouse_flags(t) == MOUSE_ON, "mouse reporting is not on while running: %s"
               % mouse_flags(t))
         t.type(sgr(2, 50, 15) + sgr(34, 56, 15) + sgr(2, 56, 15, release=True))
-        time.sleep(0.5)
-        check(t.capture() == start_screen, "a right-button drag changed the picture", t.capture())
+        check(t.round_trip("a right-button drag") == start_screen,
+              "a right-button drag changed the picture", t.capture())
         t.type(sgr(0, 50, 15) + sgr(32, 53, 15) + sgr(32, 56, 16))
         dragged = settled_change(t, start_screen, "a left drag to turn the paused donut")
         check(differing_cells(dragged, start_screen) > 50,
@@ -1928,9 +2008,9 @@ def no_mouse():
               % mouse_flags(t))
         t.type(sgr(0, 50, 15) + sgr(32, 56, 18) + sgr(0, 56, 18, release=True) + sgr(64, 5, 5)
                + "\x1b[M`!!")
-        time.sleep(0.5)
+        after = t.round_trip("the mouse reports")
         check(not t.has_exited(), "mouse reports ended the program")
-        check(t.capture() == start_screen, "with --no-mouse a drag or the wheel changed the "
+        check(after == start_screen, "with --no-mouse a drag or the wheel changed the "
               "picture", t.capture())
         t.type("q")
         t.check_restored(0, "q with --no-mouse")
@@ -1946,9 +2026,9 @@ def terminal_replies():
             t.wait_status(lambda s: True, what="the status line")
             start_screen = t.wait_donut()
             t.type("".join(TERMINAL_REPLIES))
-            time.sleep(0.5)
+            after = t.round_trip("the replies")
             check(not t.has_exited(), "the replies ended the program (%s)" % " ".join(args))
-            check(t.capture() == start_screen, "the replies changed the screen (%s)"
+            check(after == start_screen, "the replies changed the screen (%s)"
                   % " ".join(args), t.capture())
             t.type("i")
             t.wait_screen(lambda s: s.last_row == "", 2.0, "'i' after the replies")

@@ -3,9 +3,11 @@
 Only the Python standard library (the e2e suite adds pexpect and pyte for its own pty
 scenario); run with Debian's /usr/bin/python3.
 
-- Suite: what differs between the suites (names, environment knobs, a few default timings) and
-  every wait made with those settings: polling with a deadline, never a fixed sleep, stretched
-  by the suite's timeout scale.
+- Suite: what differs between the suites (names, environment knobs) and every wait made with
+  those settings: polling for the thing expected, never a fixed sleep, until a generous deadline
+  (at least PATIENCE seconds, whatever timeout a caller names), stretched by the suite's timeout
+  scale. A test judges behaviour, not speed: no deadline here is a limit on how fast the program
+  is, only on how long a test waits for something that may never come.
 - Tmux: a private tmux server (-L <unique socket>, -f /dev/null, its own TMUX_TMPDIR) with one
   session of one pane, killed when the test ends together with whatever is left in the pane's
   session; capture, keys, resizes, pane flags, and a wrapper shell that records `stty -g` and
@@ -28,6 +30,17 @@ import traceback
 
 class TestFailure(Exception):
     pass
+
+
+# The least a wait for something expected (a screen, a process, an exit) lasts before the test
+# fails, in seconds: on two cores shared with builds, a second can pass between two frames. A
+# wait returns as soon as what it waits for comes, so passing tests take no longer for it.
+PATIENCE = 30.0
+
+
+def patient(timeout):
+    """A wait's deadline in seconds: `timeout`, but at least PATIENCE."""
+    return max(timeout, PATIENCE)
 
 
 # The exit status of a case that cannot run here; CTest's SKIP_RETURN_CODE for these tests.
@@ -268,8 +281,9 @@ class Suite:
         every case that starts one is skipped.
     seed_variable: the environment variable that replays the random choices of a failed run.
     command_timeout: seconds a tmux command or a helper run of donut-tui (--dump,
-        --list-ramps) may take before the test fails.
-    start_timeout: the default seconds for the program to show up (its pid, the first donut).
+        --list-ramps) may take before the test fails (at least PATIENCE).
+    start_timeout: the default seconds for the program to show up (its pid, the first donut;
+        at least PATIENCE).
     min_height: the default share of the rows the donut must span (0: no such check).
     """
 
@@ -280,8 +294,8 @@ class Suite:
         tmux = os.environ.get(tmux_variable, "tmux")
         self.tmux = shutil.which(tmux) if tmux else None
         self.seed_variable = seed_variable
-        self.command_timeout = command_timeout
-        self.start_timeout = start_timeout
+        self.command_timeout = patient(command_timeout)
+        self.start_timeout = patient(start_timeout)
         self.min_height = min_height
 
     def seed(self):
@@ -290,15 +304,16 @@ class Suite:
 
     def wait_until(self, predicate, timeout, what, interval=0.02, last=None):
         """Calls predicate() until it returns something true, and returns that; fails after
-        timeout (scaled) seconds, adding last() to the message when given."""
-        deadline = time.monotonic() + timeout * self.scale
+        timeout seconds (at least PATIENCE, scaled), adding last() to the message when given."""
+        seconds = patient(timeout) * self.scale
+        deadline = time.monotonic() + seconds
         while True:
             value = predicate()
             if value:
                 return value
             if time.monotonic() > deadline:
                 raise TestFailure("timed out after %.1f s waiting for %s%s"
-                                  % (timeout * self.scale, what, last() if last else ""))
+                                  % (seconds, what, last() if last else ""))
             time.sleep(interval)
 
     def wait_for_screen(self, grab, predicate, timeout, what, interval=0.05):
@@ -340,7 +355,7 @@ class Suite:
         stream, instead of the pty's read-write descriptor.
         Returns a dict: rc, err (text), out (bytes written to the pty or the stdout file),
         seconds, modes_before/modes_after (the pty's termios), timed_out (killed after timeout
-        scaled seconds), timeout (those seconds).
+        seconds, at least PATIENCE, scaled), timeout (those seconds).
         """
         import fcntl
         import resource
@@ -356,7 +371,7 @@ class Suite:
         fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", size[0], size[1], 0, 0))
         modes_before = termios.tcgetattr(slave)
         out_file = tempfile.TemporaryFile()
-        result = {"timed_out": False, "timeout": timeout * self.scale}
+        result = {"timed_out": False, "timeout": patient(timeout) * self.scale}
         reopened = []
 
         def pty_as(flags):
@@ -382,7 +397,7 @@ class Suite:
                         child.returncode = os.waitstatus_to_exitcode(code)
                 return status is not None
             output = b""
-            deadline = started + timeout * self.scale
+            deadline = started + result["timeout"]
             while True:
                 ready, _, _ = select.select([master], [], [], 0.02)
                 if ready:
@@ -618,6 +633,22 @@ class Tmux:
                 commands += ["resize-window", "-t", self.session, "-x", str(width), "-y",
                              str(height), ";"]
             self.tmux(*commands[:-1])
+
+    def round_trip(self, what="the keys typed before"):
+        """Returns once the program has read and acted on everything typed before: it reads its
+        input in order, so once 'i' has hidden the status line and a second 'i' has shown it
+        again, what came before 'i' has had its effect (or none). Needs the status line shown
+        and a program that is not a screensaver. Returns the screen with the status line back.
+        For the checks that something did nothing: no fixed sleep that a loaded machine might
+        outlast."""
+        self.type("i")
+        self.wait_screen(lambda s: self.has_exited() or not s.rows[-1].strip(), PATIENCE,
+                         "'i' after %s to hide the status line" % what)
+        if self.has_exited():
+            return self.capture()
+        self.type("i")
+        return self.wait_screen(lambda s: self.has_exited() or s.rows[-1].strip(), PATIENCE,
+                                "'i' again after %s to show it" % what)
 
     # -- after the program ended (start_wrapped)
 

@@ -1,6 +1,8 @@
 # Reliability tests (owned by tests/reliability/*.py): every exit path, resize storms, hostile
 # environments, bad input, valgrind. One CTest entry per case; each runs the real donut-tui in
-# a private tmux server or on a bare pty and takes a few seconds at most. Run them with
+# a private tmux server or on a bare pty and takes a few seconds on an idle machine; it waits for
+# what it expects until a generous deadline (the harness's PATIENCE, 30 s), never against a
+# wall-clock limit, and the TIMEOUT ends only a case that hangs. Run them with
 #   ctest --test-dir <build> -L reliability --output-on-failure -j2
 # The soak runs (minutes long) are not registered unless -DDONUT_SOAK_TESTS=ON; then they carry
 # the label "soak", so `ctest -LE soak` leaves them out and `ctest -L soak` runs only them.
@@ -23,7 +25,7 @@ function(donut_reliability_tests group script)
              COMMAND ${DONUT_REL_PYTHON} ${DONUT_REL_DIR}/${script} $<TARGET_FILE:donut-tui>
                      ${case})
     set_tests_properties(reliability.${group}.${case} PROPERTIES
-                         TIMEOUT 60 LABELS reliability SKIP_RETURN_CODE ${DONUT_SKIPPED}
+                         TIMEOUT 300 LABELS reliability SKIP_RETURN_CODE ${DONUT_SKIPPED}
                          ENVIRONMENT "DONUT_REL_TMUX=${DONUT_TMUX}")
   endforeach()
 endfunction()
@@ -57,6 +59,13 @@ donut_reliability_tests(env environment.py
   escdelay_default escdelay_user escdelay_bad record_small_file_limit open_files_limit other_terms
   stale_size_variables locale_not_installed unicode_from_config terminal_one_way)
 
+# The cases that load the machine (resize storms) and the ones that time Esc against ESCDELAY
+# do not run beside each other, nor beside the e2e suite's (tests/e2e/CMakeLists.txt).
+set_tests_properties(reliability.resize.burst reliability.resize.paced
+                     reliability.resize.paused_burst reliability.resize.help_storm
+                     reliability.env.escdelay_default reliability.env.escdelay_user
+                     PROPERTIES RESOURCE_LOCK donut_machine)
+
 # 3b. The first key pressed, before curses has put the terminal in keypad transmit mode.
 donut_reliability_tests(first_key first_keys.py
   up down left right right_xterm shift_tab f1 tab space
@@ -74,6 +83,7 @@ if(DONUT_REL_VALGRIND AND NOT DONUT_SANITIZE)
   foreach(case dump benchmark interactive one_column)
     set_property(TEST reliability.valgrind.${case} APPEND PROPERTY ENVIRONMENT
                  "DONUT_REL_VALGRIND=${DONUT_REL_VALGRIND}")
+    set_property(TEST reliability.valgrind.${case} PROPERTY RESOURCE_LOCK donut_machine)
   endforeach()
 else()
   message(STATUS "valgrind not found (or a sanitizer build): no reliability.valgrind tests")

@@ -12,7 +12,8 @@ ramp_files (bad ramp files), accepted (CRLF, BOM and other ramp files that must 
 Each bad command line runs on a pty (stdin and stdout a terminal, TERM set), so that a line
 that were wrongly accepted would start the program rather than be refused for want of a
 terminal. It must give exactly one line on stderr, starting "donut-tui: ", naming the option or
-file, without control characters; nothing on stdout; a non-zero exit; all within one second.
+file, without control characters; nothing on stdout; a non-zero exit. (How fast is not judged:
+that belongs to bench/run.)
 """
 
 import os
@@ -299,8 +300,8 @@ def env_for_tty():
 
 def refuse(binary, args, mentions, env=None):
     """Problems with how `args` was refused (empty when it was refused well)."""
-    result = run_in_pty([binary, *args], env or env_for_tty(), timeout=3.0)
-    problems = refusal_problems(result, limit_seconds=1.0)
+    result = run_in_pty([binary, *args], env or env_for_tty())
+    problems = refusal_problems(result)
     err = result["err"]
     if not problems and mentions not in err:
         problems.append("the message does not mention %r" % mentions)
@@ -450,23 +451,22 @@ REFUSAL_ADDRESS_SPACE = 16 << 20
 
 
 def case_allocation(binary):
-    """Huge sizes are refused before anything is allocated: quickly, and within an address
-    space limit too small for even the largest size that is allowed."""
+    """Huge sizes are refused before anything is allocated: within an address space limit too
+    small for even the largest size that is allowed."""
     control = run_in_pty([binary, "--dump", "--size", "1000x1000"], env_for_tty(),
                          address_space=REFUSAL_ADDRESS_SPACE)
     check(control["rc"] != 0, "the control run (--dump --size 1000x1000, allowed) succeeded in "
           "%d MiB of address space, so this limit would not catch an allocation; lower it"
           % (REFUSAL_ADDRESS_SPACE >> 20))
     # Running out is said as such, in one line: not an "internal error: std::bad_alloc".
-    out_of_memory = refusal_problems(control, limit_seconds=2.0, want_rc=1)
+    out_of_memory = refusal_problems(control, want_rc=1)
     if "out of memory" not in control["err"]:
         out_of_memory.append("the message does not say out of memory: %r" % control["err"])
     check(not out_of_memory, "the control run: " + "; ".join(out_of_memory))
     failures = []
     for args, mentions in ALLOCATION:
-        result = run_in_pty([binary, *args], env_for_tty(), timeout=3.0,
-                            address_space=REFUSAL_ADDRESS_SPACE)
-        problems = refusal_problems(result, limit_seconds=0.5)
+        result = run_in_pty([binary, *args], env_for_tty(), address_space=REFUSAL_ADDRESS_SPACE)
+        problems = refusal_problems(result)
         if not problems and mentions not in result["err"]:
             problems.append("the message does not mention %r (out of memory first?)" % mentions)
         print(("FAIL " if problems else "ok   ") + "%-42s %4.0f ms in %d MiB -> %s"

@@ -5,7 +5,7 @@ without cursor addressing; stdin or stdout not a terminal; a non-UTF-8 locale; E
 Usage: environment.py BINARY CASE[,CASE...]|all|list
 
 Refusals run on a bare pty (stderr on a pipe): one line starting "donut-tui: " on stderr,
-nothing on stdout, exit status 2, the pty's modes untouched, within a second. The locale and
+nothing on stdout, exit status 2, the pty's modes untouched (not how fast). The locale and
 ESCDELAY cases run in a private tmux pane.
 """
 
@@ -17,7 +17,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rel_lib import (SCALE, SUITE, Tmux, TestFailure, check, compile_terminfo,  # noqa: E402
+from rel_lib import (SUITE, Tmux, TestFailure, check, compile_terminfo,  # noqa: E402
                      refusal_problems, run_cases, run_in_pty)
 
 PRINTABLE_ASCII = {chr(c) for c in range(0x20, 0x7F)}
@@ -367,31 +367,37 @@ def escape_to_exit(binary, prefix, name):
     with Tmux(name, binary) as t:
         t.start_wrapped([], 80, 24, prefix=prefix)
         t.wait_donut()
-        time.sleep(0.2)
+        t.round_trip("the start")  # the program reads its keys: Esc comes alone
         sent = time.monotonic()
         t.keys("Escape")
-        while not t.has_exited():
-            if time.monotonic() - sent > 10 * SCALE:
-                raise TestFailure("Esc did not end donut-tui within 10 s (%s)" % prefix)
-            time.sleep(0.002)
+        t.exit_code()  # fails at the harness's deadline if Esc never ends it
         elapsed = time.monotonic() - sent
         check(t.exit_code() == 0, "Esc exited %d" % t.exit_code())
         return elapsed
 
 
 def case_escdelay_default(binary):
-    """Without ESCDELAY, Esc quits at once: under 300 ms, three times out of three."""
-    times = [escape_to_exit(binary, ["-u", "ESCDELAY"], "esc%d" % i) for i in range(3)]
-    print("Esc to exit: %s ms" % ", ".join("%.0f" % (s * 1000) for s in times))
-    check(max(times) < 0.3, "Esc took %s ms to quit, want under 300 ms each"
-          % ", ".join("%.0f" % (s * 1000) for s in times))
+    """Without ESCDELAY, Esc quits without ncurses' own second of waiting for the rest of a
+    sequence: sooner, three times out of three, than beside it with ESCDELAY=1000 (which waits
+    at least that second whatever the machine's load; no wall-clock limit is held)."""
+    pairs = [(escape_to_exit(binary, ["-u", "ESCDELAY"], "esc%d" % i),
+              escape_to_exit(binary, ["ESCDELAY=1000"], "esc1000-%d" % i)) for i in range(3)]
+    print("Esc to exit, default / ESCDELAY=1000: %s ms"
+          % ", ".join("%.0f / %.0f" % (a * 1000, b * 1000) for a, b in pairs))
+    check(all(b >= 0.9 for _, b in pairs), "ESCDELAY=1000 was not honoured, so this check "
+          "could not fail: %s" % pairs)
+    check(all(a < b for a, b in pairs), "without ESCDELAY Esc took as long as with "
+          "ESCDELAY=1000: %s ms" % ", ".join("%.0f / %.0f" % (a * 1000, b * 1000)
+                                             for a, b in pairs))
 
 
 def case_escdelay_user(binary):
-    """ESCDELAY=1500 set by the user is honoured: Esc quits after about 1.5 s, not at once."""
+    """ESCDELAY=1500 set by the user is honoured: Esc quits after at least 1.5 s, not at once
+    (an upper limit would be a limit on the machine: a wait that never ends fails at the
+    harness's deadline)."""
     elapsed = escape_to_exit(binary, ["ESCDELAY=1500"], "escuser")
     print("ESCDELAY=1500: Esc to exit %.0f ms" % (elapsed * 1000))
-    check(1.2 <= elapsed <= 2.5 * SCALE, "with ESCDELAY=1500 Esc took %.0f ms, want about 1500"
+    check(elapsed >= 1.2, "with ESCDELAY=1500 Esc took %.0f ms, want about 1500"
           % (elapsed * 1000))
 
 

@@ -26,7 +26,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rel_lib import (SCALE, Tmux, TestSkipped, check, compile_terminfo,  # noqa: E402
+from rel_lib import (Tmux, TestSkipped, check, compile_terminfo,  # noqa: E402
                      run_cases, run_in_pty, wait_until)
 
 # name: (how it ends, expected exit status, extra args, environment, lines it may leave)
@@ -133,8 +133,9 @@ def exit_case(name):
                     t.type(how[5:])
                 elif how.startswith("ignore:"):
                     os.kill(pid, getattr(signal, how[7:]))
-                    time.sleep(0.3 * SCALE)
-                    check(t.program_pid() == pid, "%s ended the program" % how[7:])
+                    t.round_trip(how[7:])  # the signal came before the keys, and did nothing
+                    check(not t.has_exited() and t.program_pid() == pid,
+                          "%s ended the program" % how[7:])
                     t.wait_donut()
                     t.keys("q")
                 else:
@@ -155,6 +156,20 @@ def file_size(path):
         return os.path.getsize(path)
     except OSError:
         return 0
+
+
+_sizes = {}
+
+
+def stopped_growing(path, at_least, still=2.0):
+    """True once the file at `path` holds at least `at_least` bytes and has not grown for `still`
+    seconds (polled: each call compares with the last)."""
+    size, now = file_size(path), time.monotonic()
+    last_size, since = _sizes.get(path, (None, now))
+    if size != last_size:
+        _sizes[path] = (size, now)
+        return False
+    return size >= at_least and now - since >= still
 
 
 def wrapped_exit(name, args, shell, key, expected_rc, error_line, settle=0.0, ready=None):
@@ -247,11 +262,12 @@ WRAPPED = {
         "record_write_error", ["--record", "{dir}/session.cast", "--fps", "240", "--colour", "ice"],
         'trap "" XFSZ; ulimit -f 256; exec "$0" "$@"', "q", 1,
         r"^donut-tui: --record '.*/session.cast': the recording was not all written: "
-        r"File too large$", settle=0.5,
-        # Half the limit written (256 of sh's 512-byte blocks, 128 KiB): the frames keep coming,
-        # so the rest is written before q even on a busy machine. (At the limit the file is cut
-        # back to its last whole frame, so its size cannot say when that happened.)
-        ready=lambda directory: file_size(os.path.join(directory, "session.cast")) >= 64 * 1024),
+        r"File too large$",
+        # The limit reached (256 of sh's 512-byte blocks, 128 KiB): at the limit the file is cut
+        # back to its last whole frame, so its size cannot say when that happened, but it grows
+        # no more while the frames keep coming at 240 fps.
+        ready=lambda directory: stopped_growing(os.path.join(directory, "session.cast"),
+                                                64 * 1024)),
 }
 
 if __name__ == "__main__":

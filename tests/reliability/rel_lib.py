@@ -3,9 +3,10 @@ settings and the checks only this suite makes.
 
 Only the Python standard library; run with Debian's /usr/bin/python3. Every tmux command goes
 to a private server (-L <unique socket>, -f /dev/null, its own TMUX_TMPDIR) that is killed when
-the test ends, together with whatever is left in the pane's session. Waits poll with a deadline;
-DONUT_REL_TIMEOUT_SCALE=3 stretches them on a slow machine; DONUT_REL_SEED=N replays the random
-choices of a failed run; DONUT_REL_TMUX names the tmux to run.
+the test ends, together with whatever is left in the pane's session. Waits poll for what they
+expect until a generous deadline (the harness's PATIENCE), and no case holds the program to a
+wall-clock limit; DONUT_REL_TIMEOUT_SCALE=3 stretches the deadlines on a very slow machine;
+DONUT_REL_SEED=N replays the random choices of a failed run; DONUT_REL_TMUX names the tmux.
 """
 
 import os
@@ -15,11 +16,12 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "harness"))
 import tmux_harness as harness  # noqa: E402
-from tmux_harness import (AFTER_MARKER, STATUS_START, TestFailure, TestSkipped,  # noqa: E402
-                          alive, check, message_problems, read_file, rss_kib, run_cases)
+from tmux_harness import (AFTER_MARKER, PATIENCE, STATUS_START, TestFailure,  # noqa: E402
+                          TestSkipped, alive, check, message_problems, read_file, rss_kib,
+                          run_cases)
 
 # What the suite's scripts import from here: the harness's pieces, and this suite's own.
-__all__ = ["STATUS_START", "TestFailure", "TestSkipped", "alive", "check", "read_file", "rss_kib", "run_cases",
+__all__ = ["PATIENCE", "STATUS_START", "TestFailure", "TestSkipped", "alive", "check", "read_file", "rss_kib", "run_cases",
            "SUITE", "SCALE", "seed", "wait_until", "donut_problems", "run_in_pty",
            "BASH_SIGNAL_REPORT", "Tmux", "refusal_problems", "compile_terminfo"]
 
@@ -64,12 +66,16 @@ class Tmux(harness.Tmux):
         return rc, screen, problems
 
 
-def refusal_problems(result, limit_seconds=1.0, want_rc=None):
+def refusal_problems(result, limit_seconds=None, want_rc=None):
     """A clean refusal: non-zero exit (or want_rc), exactly one stderr line starting
-    "donut-tui: ", nothing on stdout (no escape bytes either), the tty modes untouched, in time."""
+    "donut-tui: ", nothing on stdout (no escape bytes either), the tty modes untouched. How fast
+    it refuses is not judged here (bench/run measures speed): `limit_seconds` is accepted for
+    the callers that name one and ignored; a program that never exits fails at run_in_pty's
+    generous deadline."""
+    del limit_seconds
     problems = []
     if result["timed_out"]:
-        return ["did not exit within %.1f s (killed)" % result["timeout"]]
+        return ["did not exit in %.0f s (killed)" % result["timeout"]]
     if want_rc is not None and result["rc"] != want_rc:
         problems.append("exit status %d, want %d" % (result["rc"], want_rc))
     if result["rc"] == 0:
@@ -81,8 +87,6 @@ def refusal_problems(result, limit_seconds=1.0, want_rc=None):
         problems.append("%d bytes on stdout: %r" % (len(result["out"]), result["out"][:120]))
     if result["modes_before"] != result["modes_after"]:
         problems.append("the tty modes changed")
-    if result["seconds"] > limit_seconds * SCALE:
-        problems.append("took %.2f s, want under %.1f s" % (result["seconds"], limit_seconds))
     return problems
 
 

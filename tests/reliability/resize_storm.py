@@ -15,8 +15,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rel_lib import (SUITE, STATUS_START, Tmux, TestFailure, alive, check,  # noqa: E402
-                     run_cases, seed)
+from rel_lib import (PATIENCE, SUITE, STATUS_START, Tmux, TestFailure, alive,  # noqa: E402
+                     check, run_cases, seed)
 
 ARGS = ["--rates", "0,0,0", "--angles", "0.9,0.3,0.4"]
 EXTREMES = [(1, 1), (400, 150), (1, 150), (400, 1), (2, 2), (12, 5), (11, 5), (12, 4), (399, 149)]
@@ -144,13 +144,15 @@ def case_tiny(binary):
         problems = []
         for width, height in tiny:
             t.resize(width, height)
-            # Wait for the message (at 1 column only its corner may be missing), then let
-            # curses finish and look at exactly what is there.
-            screen = t.wait_screen(lambda s: (s.width, s.height) == (width, height)
-                                   and (width == 1 or s.contains("too small"[:width - 1])), 5.0,
-                                   "'too small' at %dx%d" % (width, height))
-            time.sleep(0.3)
-            screen = t.capture()
+            # Wait for the message as it must be, exactly, without attributes (at 1 column only
+            # its corner may be missing); a screen that never gets there fails at the deadline
+            # and is reported with what was there.
+            try:
+                screen = t.wait_screen(lambda s: not too_small_problems(s, width, height)
+                                       and not attribute_problems(t), PATIENCE,
+                                       "'too small' exactly at %dx%d" % (width, height))
+            except TestFailure:
+                screen = t.capture()
             found = too_small_problems(screen, width, height) + attribute_problems(t)
             if found:
                 problems.append("at %dx%d: %s\n%s" % (width, height, "; ".join(found),
