@@ -171,7 +171,7 @@ foreach(dir DATADIR MANDIR)
     set(DONUT_INSTALL_${dir} "\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_${dir}}")
   endif()
 endforeach()
-list(TRANSFORM DONUT_MAN_SOURCES REPLACE "^(.*)$" "\"\\1\"" OUTPUT_VARIABLE quoted_sources)
+list(TRANSFORM DONUT_MAN_SOURCES REPLACE "^(.+)$" "\"\\1\"" OUTPUT_VARIABLE quoted_sources)
 list(JOIN quoted_sources " " quoted_sources)
 install(CODE "
   set(page \"${DONUT_DOC_DIR}/installed/donut-tui.1\")

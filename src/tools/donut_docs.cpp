@@ -146,14 +146,21 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
-// The page from its template, for the ramps installed in `data_dir`. The lines between two
-// `.\" @TEMPLATE@` comments are the template's own note and are left out.
+// The page from its template, for the ramps installed in `data_dir`. The template's own notes
+// are left out: its comments before .TH (about the template) and the lines between two
+// `.\" @TEMPLATE@` comments (what man -l shows of the template).
 std::string man_page(const std::string& template_path, const std::string& example_path,
                      const std::string& data_dir) {
   std::ifstream file = opened(template_path);
-  std::string out;
+  std::string out =
+      ".\\\" The man page of donut-tui, written by donut-tui-docs from doc/donut-tui.1.in.\n";
+  bool head = true;
   bool template_note = false;
   for (std::string line; std::getline(file, line);) {
+    head = head && !line.starts_with(".TH ");
+    if (head && line.starts_with(".\\\"")) {
+      continue;
+    }
     if (line.starts_with(".\\\" @TEMPLATE@")) {
       template_note = !template_note;
     } else if (template_note) {

@@ -323,8 +323,8 @@ TEST(StatusLine, TheFieldJustChangedIsKeptFirst) {
 }
 
 // COLORTERM=truecolor on a terminal without a direct-colour terminfo entry: the colour field
-// says how many colours it fell back to, and why, and keeps that as long as it would keep "no
-// colours here".
+// says how many colours it fell back to, and why, and is kept before the fields that matter
+// less, as "no colours here" is.
 TEST(StatusLine, SaysWhen24BitColourFellBack) {
   DonutState state;
   state.palette = find_palette("amber");
@@ -334,10 +334,12 @@ TEST(StatusLine, SaysWhen24BitColourFellBack) {
   EXPECT_NE(status_line(model, "classic", 200, fell_back)
                 .find("colour amber (256: no direct-colour terminfo)"),
             std::string::npos);
-  EXPECT_NE(status_line(model, "classic", 79, fell_back)
+  // At 100 columns the colour field alone would have given way; the fallback is kept.
+  EXPECT_EQ(status_line(model, "classic", 99, plain()).find("colour"), std::string::npos);
+  EXPECT_NE(status_line(model, "classic", 99, fell_back)
                 .find("colour amber (256: no direct-colour terminfo)"),
             std::string::npos)
-      << status_line(model, "classic", 79, fell_back);
+      << status_line(model, "classic", 99, fell_back);
   fell_back.direct_colour_fallback = 8;
   EXPECT_NE(status_line(model, "classic", 200, fell_back)
                 .find("colour amber (8: no direct-colour terminfo)"),
