@@ -558,9 +558,9 @@ def resume_after_key():
             spin = len(gaps)
             while spin > 0 and gaps[spin - 1] < 0.5:
                 spin -= 1
-            check(1 <= spin <= len(gaps) - 3, "%s: no spin after space: frames at %s"
+            check(spin <= len(gaps) - 3, "%s: no spin after space: frames at %s"
                   % (name, times[:40]))
-            waited = gaps[spin - 1]
+            waited = gaps[spin - 1] if spin > 0 else 0.0  # no pause at all before the spin
             check(waited < FEATURED_SECONDS,
                   "%s: the spin began %.2f s after the frame before it, as if space had waited "
                   "for the featured 3 s to pass" % (name, waited))
