@@ -1202,12 +1202,20 @@ STATUS_LABELS = {"rates": r"x ", "R": r"R ", "ramp": r"ramp ", "projection": r"(
 
 
 def status_columns(row):
-    """Where each field starts on a status row (not stripped): label -> column."""
+    """Where each field starts on a status row (not stripped): label -> column. A measured rate
+    below the target ("27/30 fps", on a busy machine) is wider than its slot and pushes the
+    fields after it along while it lasts, as documented: the columns are given as they would be
+    without that push, so that a loaded machine does not read as fields that move."""
     columns = {}
     for name, label in STATUS_LABELS.items():
         match = re.search(r"(?:^| )(%s)" % label, row)
         if match:
             columns[name] = match.start(1)
+    lagging = re.match(r"(\d+)/(\d+) fps", row)
+    if lagging:
+        push = len(lagging.group(0)) - max(6, len(lagging.group(2)) + 4)
+        columns = {name: column - push if name != "help" and column > 0 else column
+                   for name, column in columns.items()}
     paused = row.find("PAUSED")
     if paused >= 0:
         columns["PAUSED"] = paused
