@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <new>
 #include <optional>
 #include <string>
 #include <variant>
@@ -77,8 +78,9 @@ Displayable displayable(const Options& options, const RampLibrary& ramps) {
   return shown;
 }
 
-// The picture fills the terminal, up to the largest frame --size allows (a terminal can claim
-// any size, and so can LINES and COLUMNS where it reports none).
+// The picture fills the part of the terminal drawn in, which drawn_size() already keeps within
+// the largest frame --size allows (a terminal can claim any size, and so can LINES and COLUMNS
+// where it reports none).
 CellGrid viewport_for(TerminalSize size, double cell_aspect) {
   return {std::clamp(size.columns, 0, kMaxFrameSide), std::clamp(size.rows, 0, kMaxFrameSide),
           cell_aspect};
@@ -406,8 +408,14 @@ int run_interactive(const Options& options, const RampLibrary& ramps) {
     SignalHandlers signals;
     {
       TerminalSession terminal(signals, options.mouse, recording ? &*recording : nullptr);
-      InteractiveLoop loop(shown, terminal, frame_log);
-      read_error = loop.run();
+      try {
+        InteractiveLoop loop(shown, terminal, frame_log);
+        read_error = loop.run();
+      } catch (const std::bad_alloc&) {
+        // The picture's buffers follow the terminal's size (up to drawn_size()): said as such,
+        // not as main's "try a smaller --size", which the interactive run does not take.
+        throw SystemError(terminal.out_of_memory("drawing the picture", terminal.size()));
+      }
     }
     signal = SignalHandlers::termination();
   }

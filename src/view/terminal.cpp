@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/ioctl.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -143,6 +144,59 @@ int escape_delay_ms() {
   return delay;
 }
 
+// The size the terminal at `fd` reports, none when it reports none (a serial line, a pty nobody
+// gave a size).
+std::optional<TerminalSize> reported_size(int fd) {
+  winsize size{};
+  if (::ioctl(fd, TIOCGWINSZ, &size) != 0 || size.ws_row == 0 || size.ws_col == 0) {
+    return std::nullopt;
+  }
+  return TerminalSize{size.ws_col, size.ws_row};
+}
+
+// The whole number in the environment variable `name`, 0 when it holds none above 0.
+int positive_environment_number(const char* name) {
+  const char* value = std::getenv(name);
+  int number = 0;
+  if (value != nullptr) {
+    const std::string_view text(value);
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), number);
+    if (error != std::errc() || end != text.data() + text.size()) {
+      number = 0;
+    }
+  }
+  return std::max(number, 0);
+}
+
+// curses takes its size from LINES and COLUMNS over the terminal's own (use_env, its default), at
+// the start and at every SIGWINCH: there, the size it is to draw in. A side given as 0 is left to
+// curses (the terminal's description).
+void tell_curses_size(TerminalSize size) {
+  if (size.rows > 0) {
+    ::setenv("LINES", std::to_string(size.rows).c_str(), 1);
+  }
+  if (size.columns > 0) {
+    ::setenv("COLUMNS", std::to_string(size.columns).c_str(), 1);
+  }
+}
+
+// endwin(), its bytes unseen: standard output is /dev/null meanwhile (as far as it can be made
+// so; else they are seen).
+void endwin_unseen() {
+  const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  const int output = null >= 0 ? ::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3) : -1;
+  const bool hidden = output >= 0 && ::dup2(null, STDOUT_FILENO) >= 0;
+  endwin();
+  if (hidden) {
+    ::dup2(output, STDOUT_FILENO);
+  }
+  for (const int descriptor : {null, output}) {
+    if (descriptor >= 0) {
+      ::close(descriptor);
+    }
+  }
+}
+
 }  // namespace
 
 void check_terminal_usable() {
@@ -210,15 +264,15 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
   ::tcgetattr(STDIN_FILENO, &modes);
   const int escape_delay = escape_delay_ms();
   const std::string type = terminal_type();
-  // The terminal's own size, where it tells one, over LINES and COLUMNS, which a shell may have
-  // exported at another size: curses would draw in that many rows, ignore resizes and leave its
-  // scroll region set. (use_tioctl does this at the start, but not at a resize.) Asked before
-  // a recording's tee takes standard output's place.
-  if (winsize size{};
-      ::ioctl(STDOUT_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_row > 0 && size.ws_col > 0) {
-    ::unsetenv("LINES");
-    ::unsetenv("COLUMNS");
-  }
+  // The size curses is told: the terminal's own where it reports one, over LINES and COLUMNS,
+  // which a shell may have exported at another size (curses would draw in that many rows, ignore
+  // resizes and leave its scroll region set); else theirs. At most drawn_size(): curses
+  // allocates its screens at the size it is told. Asked before a recording's tee takes standard
+  // output's place.
+  const std::optional<TerminalSize> reported = reported_size(STDOUT_FILENO);
+  claimed_ = reported.value_or(
+      TerminalSize{positive_environment_number("COLUMNS"), positive_environment_number("LINES")});
+  tell_curses_size(drawn_size(claimed_));
   if (recording != nullptr) {
     tee_ = std::make_unique<RecordingTee>(*recording);
   }
@@ -230,8 +284,12 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
     throw SystemError("cannot start curses: " + std::string(std::strerror(errno)) +
                       " (see ulimit -n)");
   }
+  errno = 0;
   curses_ = newterm(type.empty() ? nullptr : type.c_str(), stdout, stdin);
   if (curses_ == nullptr) {
+    if (errno == ENOMEM) {  // the terminal type was found usable before
+      throw SystemError(out_of_memory("starting curses", drawn_size(claimed_)));
+    }
     throw InputError(
         "cannot start curses on this terminal; check TERM (and LINES and COLUMNS, "
         "if set), or use --dump");
@@ -239,6 +297,12 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
   // From here curses has the terminal: anything that throws leaves it as the destructor would.
   try {
     set_term(curses_);
+    // ncurses flushes after every cursor move until the first endwin() (its state is "initial"
+    // until then), which splits each frame into dozens of writes; one round trip ends that, here
+    // and at the refresh() below. Unseen: the terminal would enter the alternate screen (which
+    // newterm queued and the first flush would send), leave it and enter it again, a flash in
+    // some terminals; refresh() sends all of it again.
+    endwin_unseen();
     set_escdelay(escape_delay);  // after newterm, which reads ESCDELAY its own way
     mouse_ = mouse && terminal_has_mouse();
     decoder_ = InputDecoder(terminfo_keys(), unicode_locale());
@@ -264,9 +328,6 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
     // No typeahead check during updates: it polls and flushes every few lines, and our frames are
     // small enough to finish before a key needs an answer.
     typeahead(-1);
-    // ncurses flushes after every cursor move until the first endwin() (its state is "initial"
-    // until then), which splits each frame into dozens of writes; one round trip ends that.
-    endwin();
     // Enter the alternate screen before hiding the cursor: tmux otherwise keeps it hidden on exit.
     refresh();
     curs_set(0);
@@ -287,11 +348,54 @@ TerminalSession::~TerminalSession() {
 void TerminalSession::leave_full_screen() {
   curs_set(1);
   report_mouse(false);
+  restore_scroll_region();
   endwin();
   SignalHandlers::clear_crash_restore();
   delscreen(curses_);
   curses_ = nullptr;
   tee_.reset();  // the last bytes out, standard output back
+}
+
+int TerminalSession::terminal_fd() const {
+  return tee_ ? tee_->terminal_fd() : STDOUT_FILENO;
+}
+
+void TerminalSession::follow_terminal_size() {
+  const std::optional<TerminalSize> reported = reported_size(terminal_fd());
+  if (!reported) {
+    return;
+  }
+  claimed_ = *reported;
+  const TerminalSize drawn = drawn_size(claimed_);
+  if (drawn == size()) {
+    return;
+  }
+  tell_curses_size(drawn);
+  if (resizeterm(drawn.rows, drawn.columns) == ERR) {
+    throw SystemError(out_of_memory("resizing the screen", drawn));
+  }
+}
+
+void TerminalSession::restore_scroll_region() const {
+  const std::optional<TerminalSize> reported = reported_size(terminal_fd());
+  if (!reported || reported->rows != LINES) {
+    putp(whole_screen_scroll_region(reported ? reported->rows : 0).c_str());
+  }
+}
+
+std::string TerminalSession::out_of_memory(std::string_view doing, TerminalSize drawn) const {
+  std::string message = "out of memory " + std::string(doing);
+  if (claimed_.columns > 0 && claimed_.rows > 0) {
+    message += " at " + size_text(claimed_);
+    if (drawn != claimed_) {
+      message += " (drawn in " + size_text(drawn) + ")";
+    }
+  }
+  message += "; make the terminal smaller, or raise ulimit -v";
+  if (rlimit limit{}; ::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    message += " (now " + std::to_string(limit.rlim_cur / 1024) + ")";
+  }
+  return message;
 }
 
 TerminalSize TerminalSession::size() const {
@@ -329,6 +433,8 @@ bool TerminalSession::wait(std::optional<Clock::time_point> deadline) {
 }
 
 std::optional<InputEvent> TerminalSession::read_event() {
+  // SIGWINCH comes only while wait() sleeps, and getch() is where curses takes the new size.
+  follow_terminal_size();
   for (;;) {
     if (auto event = decoder_.take()) {
       return event;
@@ -377,6 +483,7 @@ void TerminalSession::report_mouse(bool on) const {
 void TerminalSession::suspend() {
   curs_set(1);
   report_mouse(false);
+  restore_scroll_region();
   endwin();
   send_output();
   signals_.stop_process();
@@ -386,6 +493,7 @@ void TerminalSession::suspend() {
 void TerminalSession::resume_after_stop() {
   // A shell may have reset the tty while we were stopped.
   reset_prog_mode();
+  follow_terminal_size();  // refresh() would take LINES and COLUMNS as they were
   clearok(curscr, TRUE);
   refresh();
   curs_set(0);

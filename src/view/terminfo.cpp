@@ -100,6 +100,19 @@ std::string without_padding(std::string_view capability) {
   return text;
 }
 
+std::string whole_screen_scroll_region(int rows) {
+  if (change_scroll_region == nullptr) {
+    return {};
+  }
+  if (rows > 0) {
+    const char* bytes = tiparm(change_scroll_region, 0, rows - 1);
+    return bytes != nullptr ? without_padding(bytes) : std::string();
+  }
+  // The rows unknown: DECSTBM without its numbers is all of them, where csr is DECSTBM.
+  const char* example = tiparm(change_scroll_region, 0, 23);
+  return example != nullptr && std::string_view(example) == "\033[1;24r" ? "\033[r" : "";
+}
+
 int terminfo_number(const char* name) {
   const int value = tigetnum(name);
   return value < 0 ? -1 : value;  // -2: not a number capability

@@ -57,6 +57,12 @@ donut_reliability_tests(env environment.py
   escdelay_default escdelay_user escdelay_bad record_small_file_limit open_files_limit other_terms
   stale_size_variables locale_not_installed unicode_from_config terminal_one_way)
 
+# 3a. Terminals of any claimed size (a bare pty): peak memory, out of memory at the start and on
+# a resize, the scroll region, the alternate screen entered once.
+donut_reliability_tests(size screen_size.py
+  huge_start huge_resize memory_limit_start memory_limit_resize no_size_scroll_region
+  alternate_screen_once)
+
 # 3b. The first key pressed, before curses has put the terminal in keypad transmit mode.
 donut_reliability_tests(first_key first_keys.py
   up down left right right_xterm shift_tab f1 tab space

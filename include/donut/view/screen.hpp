@@ -6,14 +6,10 @@
 #include "donut/keys.hpp"
 #include "donut/options.hpp"
 #include "donut/status_line.hpp"
+#include "donut/terminal_size.hpp"
 #include "donut/view/colours.hpp"
 
 namespace donut::view {
-
-struct TerminalSize {
-  int columns = 0;
-  int rows = 0;
-};
 
 // Below this the donut is not drawn; a short message is shown instead (--size refuses less).
 inline constexpr TerminalSize kSmallestPicture{kMinFrameWidth, kMinFrameHeight};

@@ -3,9 +3,12 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <string>
+#include <string_view>
 
 #include "donut/input.hpp"
 #include "donut/output_file.hpp"
+#include "donut/terminal_size.hpp"
 #include "donut/view/screen.hpp"
 #include "donut/view/signals.hpp"
 
@@ -25,7 +28,8 @@ void check_terminal_usable();
 // terminal's terminfo entry says it has a mouse, the terminal reports presses, releases and
 // drags (xterm's button-event tracking, in SGR form) while the session is in full-screen mode.
 // With a recording (--record), everything curses sends the terminal goes into it too (see
-// recording.hpp).
+// recording.hpp). However large a size the terminal claims, curses is given at most
+// drawn_size() of it (terminal_size.hpp): its top-left part, the rest left blank.
 class TerminalSession {
  public:
   using Clock = std::chrono::steady_clock;
@@ -35,6 +39,7 @@ class TerminalSession {
   TerminalSession& operator=(const TerminalSession&) = delete;
   ~TerminalSession();
 
+  // The size drawn in: the terminal's, up to drawn_size().
   TerminalSize size() const;
   Screen& screen() { return screen_; }
 
@@ -44,7 +49,8 @@ class TerminalSession {
   bool wait(std::optional<Clock::time_point> deadline);
 
   // The next input event, without waiting. Empty when there is none, or when a read failed
-  // (EBADF, EIO), its errno then in read_error().
+  // (EBADF, EIO), its errno then in read_error(). Throws SystemError when a resize finds no
+  // memory for the new size.
   std::optional<InputEvent> read_event();
   int read_error() const { return read_error_; }
 
@@ -56,11 +62,23 @@ class TerminalSession {
   void repaint_next_update();
   // After kResized: the recording notes the new size.
   void record_resize();
+  // "out of memory <doing> at 3000x3000 (drawn in 500x500); make the terminal smaller, ..."
+  std::string out_of_memory(std::string_view doing, TerminalSize drawn) const;
 
  private:
   // When what the decoder holds unfinished is settled: a lone Esc after the escape delay.
   std::optional<Clock::time_point> pending_input_deadline() const;
   void report_mouse(bool on) const;
+  // The terminal curses draws on (standard output, or what it was before a recording's tee).
+  int terminal_fd() const;
+  // After a SIGWINCH (before getch() sees it): curses resized to the terminal's new size, up to
+  // drawn_size(). Throws SystemError when there is no memory for it.
+  void follow_terminal_size();
+  // curses sets its scroll region over the rows it was told: where the terminal has others (it
+  // claims more than drawn_size(), or reports no size and LINES said), all of its rows scroll
+  // again. Before endwin(), which leaves the alternate screen: setting the region moves the
+  // cursor home.
+  void restore_scroll_region() const;
   // Hands what curses wrote to the terminal (and the recording); without one, curses has.
   void send_output();
   // Back to the terminal as it was: normal screen and cursor, no mouse reports, tty modes.
@@ -69,6 +87,7 @@ class TerminalSession {
   SignalHandlers& signals_;
   std::unique_ptr<RecordingTee> tee_;  // before curses starts, after it ends
   struct screen* curses_ = nullptr;
+  TerminalSize claimed_;  // the terminal's size as it says (or LINES and COLUMNS); 0 unknown
   Screen screen_;
   bool mouse_ = false;  // the terminal reports the mouse while in full-screen mode
   InputDecoder decoder_;

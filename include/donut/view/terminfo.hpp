@@ -34,6 +34,11 @@ std::string terminfo_string(const char* name);
 // which tputs would turn into waits or pad bytes. Written as they are, they show as text.
 std::string without_padding(std::string_view capability);
 
+// What sets the current terminal's scroll region to the whole screen of `rows` rows (csr), or
+// of however many it has when `rows` is 0 (DECSTBM's "\033[r", where csr is DECSTBM); empty when
+// it has no scroll region or that cannot be said.
+std::string whole_screen_scroll_region(int rows);
+
 // A number capability of the current terminal, -1 when it has none.
 int terminfo_number(const char* name);
 

@@ -1,0 +1,344 @@
+#!/usr/bin/python3
+"""Terminals of any claimed size, on a bare pty: memory, running out of it, the scroll region,
+the alternate screen.
+
+Usage: screen_size.py BINARY CASE[,CASE...]|all|list
+
+The pty claims its size with TIOCSWINSZ (up to 30000x30000, which no tmux pane takes) and a
+resize is that and a SIGWINCH. donut-tui draws in at most drawn_size() of it (250 000 cells):
+its peak memory (VmHWM) stays under 64 MiB whatever the claim, at the start and after a resize.
+Under an address-space limit (ulimit -v) too small for that, the start and the resize end with
+one line naming memory and ulimit -v, the terminal restored.
+"""
+
+import fcntl
+import os
+import re
+import resource
+import select
+import signal
+import struct
+import subprocess
+import sys
+import termios
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rel_lib import SCALE, TestFailure, check, read_file, run_cases  # noqa: E402
+
+PEAK_LIMIT_KIB = 64 * 1024
+DRAWN_CELLS = 250_000  # kMaxScreenCells (include/donut/terminal_size.hpp)
+HUGE = [(3000, 3000), (30000, 30000)]  # (rows, columns)
+ENTER_ALTERNATE = b"\x1b[?1049h"
+LEAVE_ALTERNATE = b"\x1b[?1049l"
+# DECSTBM: a scroll region from one row to another, or (no numbers) the whole screen.
+SCROLL_REGION = re.compile(rb"\x1b\[(?:(\d+);(\d+))?r")
+CURSOR_TO = re.compile(rb"\x1b\[(\d+);(\d+)H")
+
+
+def base_env(**changes):
+    env = dict(os.environ)
+    for name in ("LINES", "COLUMNS", "ESCDELAY", "DONUT_TUI_FAULT", "TMUX", "COLORTERM"):
+        env.pop(name, None)
+    env["TERM"] = "xterm-256color"
+    env.update(changes)
+    return env
+
+
+def set_size(descriptor, rows, columns):
+    fcntl.ioctl(descriptor, termios.TIOCSWINSZ, struct.pack("HHHH", rows, columns, 0, 0))
+
+
+def status_kib(pid, field):
+    status = read_file("/proc/%d/status" % pid) or ""
+    match = re.search(r"^%s:\s+(\d+) kB" % field, status, re.M)
+    return int(match.group(1)) if match else None
+
+
+def write_calls(pid):
+    """How many write() calls pid has made (syscw in /proc/PID/io)."""
+    match = re.search(r"^syscw:\s+(\d+)", read_file("/proc/%d/io" % pid) or "", re.M)
+    check(match, "no syscw in /proc/%d/io" % pid)
+    return int(match.group(1))
+
+
+STEPS = 5
+
+
+class PtyRun:
+    """donut-tui on a fresh pty of `size` (rows, columns; 0x0: a pty that reports none), stderr
+    on a pipe; what it writes is read as it comes, so that it never waits on a full pty."""
+
+    def __init__(self, binary, args, size, env=None, address_space=None):
+        self.master, self.slave = os.openpty()
+        set_size(self.slave, *size)
+        self.modes_before = termios.tcgetattr(self.slave)
+        self.out = b""
+        self.stderr = None
+
+        def limit():
+            if address_space is not None:
+                resource.setrlimit(resource.RLIMIT_AS, (address_space, address_space))
+        self.child = subprocess.Popen([binary, *args], stdin=self.slave, stdout=self.slave,
+                                      stderr=subprocess.PIPE, env=env or base_env(),
+                                      start_new_session=True, preexec_fn=limit)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        if self.child.poll() is None:
+            self.child.kill()
+            self.child.wait()
+        self.child.stderr.close()
+        os.close(self.master)
+        os.close(self.slave)
+
+    def pump(self, seconds=0.05):
+        ready, _, _ = select.select([self.master], [], [], seconds)
+        if ready:
+            try:
+                self.out += os.read(self.master, 1 << 20)
+            except OSError:
+                pass
+
+    def wait_for(self, predicate, timeout, what):
+        deadline = time.monotonic() + timeout * SCALE
+        while not predicate(self.out):
+            if self.child.poll() is not None:
+                self.pump(0)
+                if predicate(self.out):
+                    return
+                raise TestFailure("exited (status %s) before %s: %s"
+                                  % (self.child.returncode, what, self.err()))
+            if time.monotonic() > deadline:
+                raise TestFailure("no %s within %.0f s" % (what, timeout * SCALE))
+            self.pump()
+
+    def wait_frame(self, what, since=0):
+        """Until a frame (its status line, PAUSED, written whole) has come after `since`."""
+        self.wait_for(lambda out: b"PAUSED" in out[since:], 30, what)
+
+    def resize(self, rows, columns):
+        set_size(self.slave, rows, columns)
+        self.child.send_signal(signal.SIGWINCH)
+
+    def type(self, data):
+        os.write(self.master, data)
+
+    def peak_kib(self):
+        return status_kib(self.child.pid, "VmHWM")
+
+    def finish(self, timeout=30):
+        """Waits for the exit; returns the exit status."""
+        deadline = time.monotonic() + timeout * SCALE
+        while self.child.poll() is None:
+            if time.monotonic() > deadline:
+                self.child.kill()
+                raise TestFailure("did not exit within %.0f s" % (timeout * SCALE))
+            self.pump()
+        self.pump(0)
+        return self.child.returncode
+
+    def err(self):
+        """What it wrote on stderr, once it has exited."""
+        if self.stderr is None and self.child.poll() is not None:
+            self.stderr = self.child.stderr.read().decode("utf-8", "replace")
+        return self.stderr or ""
+
+    def restore_problems(self):
+        """The terminal as it was: tty modes, out of the alternate screen as often as in it."""
+        problems = []
+        if termios.tcgetattr(self.slave) != self.modes_before:
+            problems.append("the tty modes changed")
+        entered, left = self.out.count(ENTER_ALTERNATE), self.out.count(LEAVE_ALTERNATE)
+        if entered != left or (entered and self.out.rfind(LEAVE_ALTERNATE) <
+                               self.out.rfind(ENTER_ALTERNATE)):
+            problems.append("left in the alternate screen (%d in, %d out)" % (entered, left))
+        return problems
+
+
+def drawn_problems(out, rows, columns, start=0):
+    """Cursor moves past the part drawn in (drawn_size() of rows x columns)."""
+    cells = min(rows, 1000) * min(columns, 1000)
+    widest = 1000 if cells <= DRAWN_CELLS else int(1000 * (DRAWN_CELLS / cells) ** 0.5) + 1
+    far = [m.group(0) for m in CURSOR_TO.finditer(out, start)
+           if int(m.group(1)) > min(rows, widest) or int(m.group(2)) > min(columns, widest)]
+    return ["the cursor was sent past the part drawn in: %r" % far[:3]] if far else []
+
+
+def scroll_region_problems(out, rows):
+    """The last scroll region set is the whole screen, `rows` rows (0: however many it has), or
+    none was set."""
+    regions = SCROLL_REGION.findall(out)
+    whole = [(b"", b"")] + ([(b"1", str(rows).encode())] if rows else [])
+    if regions and regions[-1] not in whole:
+        return ["the scroll region is left at rows %s to %s of %s"
+                % (regions[-1][0].decode(), regions[-1][1].decode(), rows or "all")]
+    return []
+
+
+def quit_problems(run):
+    run.type(b"q")
+    rc = run.finish()
+    problems = ["exit status %d after q: %s" % (rc, run.err())] if rc != 0 else []
+    return problems + run.restore_problems()
+
+
+def peak_problems(run, when):
+    peak = run.peak_kib()
+    print("%s: peak %.1f MiB" % (when, peak / 1024))
+    if peak is None:
+        return ["%s: no VmHWM (exited?)" % when]
+    if peak >= PEAK_LIMIT_KIB:
+        return ["%s: peak memory %.1f MiB, want under %d MiB"
+                % (when, peak / 1024, PEAK_LIMIT_KIB >> 10)]
+    return []
+
+
+# Text mode (the smallest raster) and braille (the largest: 8 pixels a cell), both with colour.
+MODES = [["--colour", "ice"], ["--mode", "braille", "--colour", "ice"]]
+
+
+def case_huge_start(binary):
+    """A pty claiming 3000x3000 and 30000x30000 from the start: drawn in its top-left 500x500,
+    peak memory under 64 MiB in text and braille mode; q restores it all, the scroll region
+    over all of its rows."""
+    problems = []
+    for rows, columns in HUGE:
+        for mode in MODES:
+            what = "%dx%d %s" % (columns, rows, " ".join(mode))
+            with PtyRun(binary, ["--paused", *mode], (rows, columns),
+                        env=base_env(LANG="C.UTF-8")) as run:
+                run.wait_frame("first frame at " + what)
+                found = peak_problems(run, what)
+                found += drawn_problems(run.out, rows, columns)
+                found += quit_problems(run)
+                found += scroll_region_problems(run.out, rows)
+                problems += ["%s: %s" % (what, problem) for problem in found]
+    check(not problems, "\n  ".join(problems))
+
+
+def case_huge_resize(binary):
+    """80x24, then resized to 3000x3000 and to 30000x30000, then back to 100x30: peak memory
+    under 64 MiB throughout, each size drawn, q restores it all."""
+    with PtyRun(binary, ["--paused", "--mode", "braille", "--colour", "ice"], (24, 80),
+                env=base_env(LANG="C.UTF-8")) as run:
+        run.wait_frame("first frame at 80x24")
+        problems = []
+        for rows, columns in HUGE + [(30, 100)]:
+            mark = len(run.out)
+            run.resize(rows, columns)
+            run.wait_frame("frame after a resize to %dx%d" % (columns, rows), since=mark)
+            problems += drawn_problems(run.out, rows, columns, start=mark)
+        # Back at 100x30: the status line on its last row.
+        check(b"\x1b[30;1H" in run.out[mark:] or re.search(rb"\x1b\[30d", run.out[mark:]),
+              "after the resize back to 100x30 nothing was drawn on row 30")
+        problems += peak_problems(run, "after resizes to 3000x3000, 30000x30000, 100x30")
+        problems += quit_problems(run)
+        check(not problems, "\n  ".join(problems))
+
+
+def small_address_space(binary):
+    """An address-space limit that an 80x24 run fits in, with room for little more."""
+    with PtyRun(binary, ["--paused"], (24, 80)) as run:
+        run.wait_frame("first frame at 80x24")
+        peak = status_kib(run.child.pid, "VmPeak")
+        quit_problems(run)
+    return (peak + 6 * 1024) * 1024
+
+
+def out_of_memory_problems(run, rc):
+    err = run.err()
+    problems = []
+    if rc <= 0:
+        problems.append("exit status %d, want a failure (not a signal)" % rc)
+    lines = err.splitlines()
+    if len(lines) != 1 or not lines[0].startswith("donut-tui: "):
+        problems.append("want one line on stderr, got %r" % err)
+    if "out of memory" not in err or "ulimit -v" not in err:
+        problems.append("the message does not name memory and ulimit -v: %r" % err)
+    for wrong in ("--size", "TERM"):
+        if wrong in err:
+            problems.append("the message suggests %s: %r" % (wrong, err))
+    return problems + run.restore_problems()
+
+
+def case_memory_limit_start(binary):
+    """Under ulimit -v with room for an 80x24 screen but not a 500x500 one, a pty claiming
+    3000x3000: one line naming memory and ulimit -v (not "check TERM"), the terminal as it
+    was."""
+    limit = small_address_space(binary)
+    with PtyRun(binary, ["--paused"], (3000, 3000), address_space=limit) as run:
+        rc = run.finish()
+        problems = out_of_memory_problems(run, rc)
+        print("ulimit -v %d: %s" % (limit >> 10, run.err().strip()))
+        check(not problems, "\n  ".join(problems))
+
+
+def case_memory_limit_resize(binary):
+    """The same limit, an 80x24 start, then a resize to 3000x3000: one line naming memory and
+    ulimit -v (not --size, which the interactive run does not take), the terminal restored."""
+    limit = small_address_space(binary)
+    with PtyRun(binary, ["--paused"], (24, 80), address_space=limit) as run:
+        run.wait_frame("first frame at 80x24")
+        run.resize(3000, 3000)
+        rc = run.finish()
+        problems = out_of_memory_problems(run, rc)
+        print("ulimit -v %d: %s" % (limit >> 10, run.err().strip()))
+        check(not problems, "\n  ".join(problems))
+
+
+def case_no_size_scroll_region(binary):
+    """A pty that reports no size (0x0), LINES=20 and COLUMNS=60: drawn at 60x20, and after q
+    the scroll region is the whole screen again (curses set one over those 20 rows, and left it
+    so, on a terminal whose rows nobody knows)."""
+    with PtyRun(binary, ["--paused"], (0, 0), env=base_env(LINES="20", COLUMNS="60")) as run:
+        run.wait_frame("first frame")
+        problems = quit_problems(run) + scroll_region_problems(run.out, 0)
+        check(b"\x1b[20;1H" in run.out or re.search(rb"\x1b\[20d", run.out),
+              "nothing drawn on row 20")
+        check(not problems, "\n  ".join(problems))
+
+
+def case_alternate_screen_once(binary):
+    """Start-up enters the alternate screen once, before the first frame, never leaving it in
+    between (it did 1049h, 1049l, 1049h: a flash in some terminals); q leaves it once."""
+    with PtyRun(binary, ["--paused"], (24, 80)) as run:
+        run.wait_frame("first frame")
+        first_frame = run.out.find(b"PAUSED")
+        start = run.out[:first_frame]
+        problems = []
+        if start.count(ENTER_ALTERNATE) != 1 or LEAVE_ALTERNATE in start:
+            problems.append("before the first frame: %d times 1049h, %d times 1049l: %r"
+                            % (start.count(ENTER_ALTERNATE), start.count(LEAVE_ALTERNATE),
+                               start[:200]))
+        # Each frame still goes out in one write() (curses flushes after every cursor move
+        # until its first endwin(), which start-up still makes, unseen): "." steps one frame, and
+        # the next step comes once its bytes have, so extra writes add up.
+        writes = write_calls(run.child.pid)
+        for step in range(STEPS):
+            mark = len(run.out)
+            run.type(b".")  # the picture moves: only what changed is sent
+            run.wait_for(lambda out: len(out) > mark, 30, "frame after step %d" % (step + 1))
+        writes = write_calls(run.child.pid) - writes
+        if writes != STEPS:
+            problems.append("%d write() calls for %d frames" % (writes, STEPS))
+        problems += quit_problems(run)
+        if run.out.count(ENTER_ALTERNATE) != 1 or run.out.count(LEAVE_ALTERNATE) != 1:
+            problems.append("in all: %d times 1049h, %d times 1049l"
+                            % (run.out.count(ENTER_ALTERNATE), run.out.count(LEAVE_ALTERNATE)))
+        check(not problems, "\n  ".join(problems))
+
+
+CASES = {
+    "huge_start": case_huge_start,
+    "huge_resize": case_huge_resize,
+    "memory_limit_start": case_memory_limit_start,
+    "memory_limit_resize": case_memory_limit_resize,
+    "no_size_scroll_region": case_no_size_scroll_region,
+    "alternate_screen_once": case_alternate_screen_once,
+}
+
+if __name__ == "__main__":
+    sys.exit(run_cases(CASES, sys.argv, __doc__))
