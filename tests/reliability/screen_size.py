@@ -64,6 +64,18 @@ def write_calls(pid):
 
 STEPS = 5
 
+PPOLL = {"x86_64": 271, "aarch64": 73}.get(os.uname().machine)
+
+
+def waiting_in_ppoll(pid):
+    """Whether pid sits in ppoll (/proc/PID/syscall); where that cannot be told, whether it
+    sleeps."""
+    call = (read_file("/proc/%d/syscall" % pid) or "").split()
+    if PPOLL is not None and call and call[0].isdigit():
+        return int(call[0]) == PPOLL
+    stat = read_file("/proc/%d/stat" % pid) or ""
+    return stat.rsplit(")", 1)[-1].split()[:1] == ["S"]
+
 
 class PtyRun:
     """donut-tui on a fresh pty of `size` (rows, columns; 0x0: a pty that reports none), stderr
@@ -118,6 +130,17 @@ class PtyRun:
     def wait_frame(self, what, since=0):
         """Until a frame (its status line, PAUSED, written whole) has come after `since`."""
         self.wait_for(lambda out: b"PAUSED" in out[since:], 30, what)
+
+    def settle(self, timeout=30):
+        """Until it waits for input (in ppoll), everything it wrote read: a frame's last bytes
+        come after its status line."""
+        deadline = time.monotonic() + timeout * SCALE
+        while not waiting_in_ppoll(self.child.pid):
+            if self.child.poll() is not None or time.monotonic() > deadline:
+                raise TestFailure("not waiting for input within %.0f s" % (timeout * SCALE))
+            self.pump(0.01)
+        while select.select([self.master], [], [], 0)[0]:
+            self.pump(0)
 
     def resize(self, rows, columns):
         set_size(self.slave, rows, columns)
@@ -227,13 +250,13 @@ def case_huge_resize(binary):
         run.wait_frame("first frame at 80x24")
         problems = []
         for rows, columns in HUGE + [(30, 100)]:
+            run.settle()
             mark = len(run.out)
             run.resize(rows, columns)
             run.wait_frame("frame after a resize to %dx%d" % (columns, rows), since=mark)
+            run.settle()
+            # Drawn whole at the new size (after a resize every cell is), and no further.
             problems += drawn_problems(run.out, rows, columns, start=mark)
-        # Back at 100x30: the status line on its last row.
-        check(b"\x1b[30;1H" in run.out[mark:] or re.search(rb"\x1b\[30d", run.out[mark:]),
-              "after the resize back to 100x30 nothing was drawn on row 30")
         problems += peak_problems(run, "after resizes to 3000x3000, 30000x30000, 100x30")
         problems += quit_problems(run)
         check(not problems, "\n  ".join(problems))
@@ -278,15 +301,22 @@ def case_memory_limit_start(binary):
 
 def case_memory_limit_resize(binary):
     """The same limit, an 80x24 start, then a resize to 3000x3000: one line naming memory and
-    ulimit -v (not --size, which the interactive run does not take), the terminal restored."""
-    limit = small_address_space(binary)
-    with PtyRun(binary, ["--paused"], (24, 80), address_space=limit) as run:
-        run.wait_frame("first frame at 80x24")
-        run.resize(3000, 3000)
-        rc = run.finish()
-        problems = out_of_memory_problems(run, rc)
-        print("ulimit -v %d: %s" % (limit >> 10, run.err().strip()))
-        check(not problems, "\n  ".join(problems))
+    ulimit -v (not --size, which the interactive run does not take), the terminal restored.
+    Once with room for little more than 80x24 (curses' resize fails), once in braille mode
+    with room for curses' 500x500 screens but not the picture's (the renderer's buffers)."""
+    problems = []
+    room = small_address_space(binary)
+    for args, limit in ((["--paused"], room),
+                        (["--paused", "--mode", "braille"], room + (24 << 20))):
+        with PtyRun(binary, args, (24, 80), env=base_env(LANG="C.UTF-8"),
+                    address_space=limit) as run:
+            run.wait_frame("first frame at 80x24")
+            run.resize(3000, 3000)
+            rc = run.finish()
+            found = out_of_memory_problems(run, rc)
+            print("%s, ulimit -v %d: %s" % (" ".join(args), limit >> 10, run.err().strip()))
+            problems += ["%s: %s" % (" ".join(args), problem) for problem in found]
+    check(not problems, "\n  ".join(problems))
 
 
 def case_no_size_scroll_region(binary):
@@ -316,11 +346,13 @@ def case_alternate_screen_once(binary):
         # Each frame still goes out in one write() (curses flushes after every cursor move
         # until its first endwin(), which start-up still makes, unseen): "." steps one frame, and
         # the next step comes once its bytes have, so extra writes add up.
+        run.settle()
         writes = write_calls(run.child.pid)
         for step in range(STEPS):
             mark = len(run.out)
             run.type(b".")  # the picture moves: only what changed is sent
             run.wait_for(lambda out: len(out) > mark, 30, "frame after step %d" % (step + 1))
+            run.settle()
         writes = write_calls(run.child.pid) - writes
         if writes != STEPS:
             problems.append("%d write() calls for %d frames" % (writes, STEPS))
