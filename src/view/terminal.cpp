@@ -308,7 +308,8 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
     decoder_ = InputDecoder(terminfo_keys(), unicode_locale());
     escape_delay_ = std::chrono::milliseconds(get_escdelay());
     if (tee_) {
-      tee_->start(size());
+      recorded_size_ = size();
+      tee_->start(recorded_size_);
     }
     // What the crash handler writes: leave the alternate screen, normal cursor and attributes, no
     // mouse reports.
@@ -507,8 +508,10 @@ void TerminalSession::repaint_next_update() {
 }
 
 void TerminalSession::record_resize() {
-  if (tee_) {
-    tee_->resized(size());
+  // Once for each size: a resize comes as two KEY_RESIZE (our resizeterm's and curses' own).
+  if (tee_ && size() != recorded_size_) {
+    recorded_size_ = size();
+    tee_->resized(recorded_size_);
   }
 }
 

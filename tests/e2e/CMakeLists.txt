@@ -35,7 +35,7 @@ set(DONUT_E2E_SCENARIOS
   resume_after_key       # 11d. paused, a featured setting, then space: resumes at once
   low_fps_keys           # 11e. at --fps 1 keys and resizes are drawn at once
   still_sleeps           # 11f. every rate 0: no frames until a key
-  tall_terminal          # 11g. taller than 1000 rows: the status line on the bottom row
+  tall_terminal          # 11g. taller than 1000 rows: drawn in the top 1000, the rest blank
   refuse_stdin_not_tty   # 12. refusing to start, cleanly
   refuse_stdout_not_tty
   refuse_term_dumb

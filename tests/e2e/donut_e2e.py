@@ -626,15 +626,17 @@ def still_sleeps():
 
 @scenario("tall_terminal")
 def tall_terminal():
-    """A terminal taller than the largest frame (1000 rows): the status line is on its bottom
-    row all the same."""
+    """A terminal taller than the largest frame (1000 rows): drawn in its top 1000 rows (what
+    curses is told, so that it allocates no more), the status line on the last of them, the
+    rows below blank."""
     with Tmux("tall") as t:
         t.start_wrapped(["--paused"], 60, 1100)
-        screen, status = t.wait_status(lambda s: s["paused"], 5.0,
-                                       "PAUSED on the bottom row of 60x1100")
-        check(screen.height == 1100, "the pane is %d rows, want 1100" % screen.height)
-        others = [r for r, row in enumerate(screen.rows[:-1]) if "PAUSED" in row]
-        check(not others, "the status line is also on rows %s" % others)
+        screen = t.wait_screen(lambda s: s.height == 1100 and "PAUSED" in s.rows[999], 5.0,
+                               "PAUSED on row 1000 of 60x1100")
+        others = [r + 1 for r, row in enumerate(screen.rows) if "PAUSED" in row and r != 999]
+        check(not others, "the status line is also on rows %s" % others, screen)
+        below = [r + 1 for r, row in enumerate(screen.rows[1000:], 1000) if row.strip()]
+        check(not below, "rows below the 1000 drawn in are not blank: %s" % below[:5], screen)
 
 
 @scenario("colour")

@@ -60,7 +60,7 @@ class TerminalSession {
   void resume_after_stop();
   // The next update repaints every cell (after a resize or Ctrl-L).
   void repaint_next_update();
-  // After kResized: the recording notes the new size.
+  // After kResized: the recording notes the new size, if it is new.
   void record_resize();
   // "out of memory <doing> at 3000x3000 (drawn in 500x500); make the terminal smaller, ..."
   std::string out_of_memory(std::string_view doing, TerminalSize drawn) const;
@@ -87,7 +87,8 @@ class TerminalSession {
   SignalHandlers& signals_;
   std::unique_ptr<RecordingTee> tee_;  // before curses starts, after it ends
   struct screen* curses_ = nullptr;
-  TerminalSize claimed_;  // the terminal's size as it says (or LINES and COLUMNS); 0 unknown
+  TerminalSize claimed_;        // the terminal's size as it says (or LINES and COLUMNS); 0 unknown
+  TerminalSize recorded_size_;  // the recording's last
   Screen screen_;
   bool mouse_ = false;  // the terminal reports the mouse while in full-screen mode
   InputDecoder decoder_;
