@@ -24,6 +24,7 @@ import termios
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import environment  # noqa: E402
 from rel_lib import SCALE, TestFailure, check, read_file, run_cases  # noqa: E402
 
 PEAK_LIMIT_KIB = 64 * 1024
@@ -37,12 +38,8 @@ CURSOR_TO = re.compile(rb"\x1b\[(\d+);(\d+)H")
 
 
 def base_env(**changes):
-    env = dict(os.environ)
-    for name in ("LINES", "COLUMNS", "ESCDELAY", "DONUT_TUI_FAULT", "TMUX", "COLORTERM"):
-        env.pop(name, None)
-    env["TERM"] = "xterm-256color"
-    env.update(changes)
-    return env
+    """environment.py's, for xterm-256color in 256 colours."""
+    return environment.base_env(**{"TERM": "xterm-256color", "COLORTERM": None, **changes})
 
 
 def set_size(descriptor, rows, columns):
