@@ -312,13 +312,13 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
       tee_->start(recorded_size_);
     }
     // What the crash handler writes: leave the alternate screen, normal cursor and attributes, no
-    // mouse reports.
+    // mouse reports, the scroll region over the whole screen (for the size at the start).
     SignalHandlers::set_crash_restore(
         without_padding(terminfo_string("sgr0") + terminfo_string("op") +
                         terminfo_string("cnorm")) +
-            std::string(mouse_ ? kMouseOff : "") +
+            std::string(mouse_ ? kMouseOff : "") + scroll_region_reset() +
             without_padding(terminfo_string("rmkx") + terminfo_string("rmcup")),
-        modes, tee_ ? tee_->terminal_fd() : STDOUT_FILENO);
+        modes, terminal_fd());
     cbreak();
     noecho();
     nonl();
@@ -377,10 +377,17 @@ void TerminalSession::follow_terminal_size() {
   }
 }
 
-void TerminalSession::restore_scroll_region() const {
+std::string TerminalSession::scroll_region_reset() const {
   const std::optional<TerminalSize> reported = reported_size(terminal_fd());
-  if (!reported || reported->rows != LINES) {
-    putp(whole_screen_scroll_region(reported ? reported->rows : 0).c_str());
+  if (reported && reported->rows == LINES) {
+    return {};
+  }
+  return whole_screen_scroll_region(reported ? reported->rows : 0);
+}
+
+void TerminalSession::restore_scroll_region() const {
+  if (const std::string bytes = scroll_region_reset(); !bytes.empty()) {
+    putp(bytes.c_str());
   }
 }
 

@@ -86,6 +86,7 @@ class PtyRun:
         self.stderr = None
 
         def limit():
+            resource.setrlimit(resource.RLIMIT_CORE, (0, 0))  # the crash case: no core file
             if address_space is not None:
                 resource.setrlimit(resource.RLIMIT_AS, (address_space, address_space))
         self.child = subprocess.Popen([binary, *args], stdin=self.slave, stdout=self.slave,
@@ -328,6 +329,26 @@ def case_no_size_scroll_region(binary):
         check(not problems, "\n  ".join(problems))
 
 
+def case_crash_scroll_region(binary):
+    """Killed by SIGSEGV, the crash handler's restore sets the scroll region back over the whole
+    screen too: a pty claiming 3000x3000, and one that reports no size with LINES=20."""
+    problems = []
+    for size, env, rows in (((3000, 3000), base_env(), 3000),
+                            ((0, 0), base_env(LINES="20", COLUMNS="60"), 0)):
+        with PtyRun(binary, ["--paused"], size, env=env) as run:
+            run.wait_frame("first frame")
+            run.settle()
+            mark = len(run.out)
+            run.child.send_signal(signal.SIGSEGV)
+            rc = run.finish()
+            found = [] if rc == -signal.SIGSEGV else ["exit status %d, want -SIGSEGV" % rc]
+            if not SCROLL_REGION.search(run.out, mark):
+                found.append("the restore sets no scroll region: %r" % run.out[mark:])
+            found += scroll_region_problems(run.out, rows) + run.restore_problems()
+            problems += ["%dx%d: %s" % (size[1], size[0], problem) for problem in found]
+    check(not problems, "\n  ".join(problems))
+
+
 def case_alternate_screen_once(binary):
     """Start-up enters the alternate screen once, before the first frame, never leaving it in
     between (it did 1049h, 1049l, 1049h: a flash in some terminals); q leaves it once."""
@@ -366,6 +387,7 @@ CASES = {
     "memory_limit_start": case_memory_limit_start,
     "memory_limit_resize": case_memory_limit_resize,
     "no_size_scroll_region": case_no_size_scroll_region,
+    "crash_scroll_region": case_crash_scroll_region,
     "alternate_screen_once": case_alternate_screen_once,
 }
 

@@ -79,6 +79,8 @@ class TerminalSession {
   // again. Before endwin(), which leaves the alternate screen: setting the region moves the
   // cursor home.
   void restore_scroll_region() const;
+  // Its bytes, empty where curses was told the terminal's rows.
+  std::string scroll_region_reset() const;
   // Hands what curses wrote to the terminal (and the recording); without one, curses has.
   void send_output();
   // Back to the terminal as it was: normal screen and cursor, no mouse reports, tty modes.
