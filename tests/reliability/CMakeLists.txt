@@ -66,6 +66,12 @@ set_tests_properties(reliability.resize.burst reliability.resize.paced
                      reliability.env.escdelay_default reliability.env.escdelay_user
                      PROPERTIES RESOURCE_LOCK donut_machine)
 
+# 3a. Terminals of any claimed size (a bare pty): peak memory, out of memory at the start and on
+# a resize, the scroll region, the alternate screen entered once.
+donut_reliability_tests(size screen_size.py
+  huge_start huge_resize memory_limit_start memory_limit_resize no_size_scroll_region
+  crash_scroll_region alternate_screen_once)
+
 # 3b. The first key pressed, before curses has put the terminal in keypad transmit mode.
 donut_reliability_tests(first_key first_keys.py
   up down left right right_xterm shift_tab f1 tab space
