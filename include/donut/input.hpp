@@ -62,7 +62,14 @@ struct TerminalKey {
 // them), mouse reports (X10 ESC [ M b x y and SGR ESC [ < b ; x ; y M/m), and everything else a
 // terminal sends unasked or in reply (other CSI and SS3 sequences, OSC, DCS, APC, PM and SOS
 // strings) is swallowed whole, so none of its bytes reads as a key. A key no binding has (Alt+x,
-// F5) comes out as key::kOther. Nothing is allocated after construction.
+// F5) comes out as key::kOther. A bracketed paste (ESC [ 200 ~ to ESC [ 201 ~) is ignored whole:
+// pasted text is no keystrokes. A CSI, SS3 or X10 mouse sequence dropped because the input went
+// quiet before its end is remembered: when the input resumes with bytes that continue it, they
+// are read with it, never as keys, however late they come. What continues it: for an SGR mouse
+// report, digits, ';' and an M or m that makes a report of them; for an X10 report, its missing
+// bytes; for another CSI or SS3, a parameter or intermediate byte (and then the rest, to the final
+// byte). Any other byte (a letter at once, an Esc) ends the wait and is read as it is. Nothing is
+// allocated after construction.
 class InputDecoder {
  public:
   // utf8: the terminal sends UTF-8 (the locale's character set); else one byte is one character.
@@ -73,11 +80,12 @@ class InputDecoder {
   std::optional<InputEvent> take();
 
   // What an unfinished input waits for: a lone Esc is the Esc key unless more follows within
-  // the escape delay; a sequence begun is dropped when the input goes quiet before its end.
-  enum class Pending { Nothing, Escape, Sequence };
+  // the escape delay; a sequence begun is dropped when the input goes quiet before its end; a
+  // paste whose end never comes ends when the input goes quiet for longer.
+  enum class Pending { Nothing, Escape, Sequence, Paste };
   Pending pending() const;
   // The input went quiet: settles what is pending (a lone Esc, Alt+[ and the like are keys; the
-  // start of a longer sequence is dropped).
+  // start of a longer sequence is dropped, its tail still awaited; an unfinished paste is over).
   void expire();
 
  private:
@@ -90,7 +98,9 @@ class InputDecoder {
     X10Mouse,
     LinuxFunction,
     String,
-    StringEscape
+    StringEscape,
+    Paste,    // inside a bracketed paste: everything up to its end marker is ignored
+    Stalled,  // a sequence dropped when the input went quiet: what continues it is read with it
   };
 
   void ground(unsigned char byte);
@@ -99,6 +109,10 @@ class InputDecoder {
   void csi(unsigned char byte);
   void ss3(unsigned char byte);
   void string(unsigned char byte);
+  void paste(unsigned char byte);
+  void stalled(unsigned char byte);
+  // Whether `byte`, after a stalled sequence, continues it (see the class comment).
+  bool continues_stalled(unsigned char byte) const;
   // A byte no CSI or SS3 sequence holds: ESC begins a new sequence, CAN and SUB cancel this one,
   // a byte past ASCII ends it and stands on its own.
   void not_in_sequence(unsigned char byte);
@@ -123,6 +137,8 @@ class InputDecoder {
   char32_t code_point_ = 0;
   char32_t smallest_code_point_ = 0;  // below it, the UTF-8 form is overlong
   int continuation_bytes_ = 0;
+  State stalled_from_ = State::Ground;  // the stalled sequence's state, to pick up where it was
+  std::size_t paste_end_matched_ = 0;   // bytes of the paste's end marker seen so far
   std::array<InputEvent, 4> queue_{};
   std::size_t queue_start_ = 0;
   std::size_t queued_ = 0;

@@ -14,6 +14,9 @@ constexpr unsigned char kCancel = 0x18;  // CAN and SUB abort a sequence (ECMA-4
 constexpr unsigned char kSubstitute = 0x1A;
 // Far beyond any terminal's screen: a mouse report with more is not one.
 constexpr int kLargestMouseNumber = 100'000;
+// Bracketed paste's markers (xterm's mode 2004): the text between them was pasted, not typed.
+constexpr std::string_view kPasteStart = "\x1b[200~";
+constexpr std::string_view kPasteEnd = "\x1b[201~";
 
 bool is_parameter_or_intermediate(unsigned char byte) {
   return byte >= 0x20 && byte <= 0x3F;
@@ -131,6 +134,8 @@ void InputDecoder::feed(unsigned char byte) {
       reset();
       break;
     case State::String: string(byte); break;
+    case State::Paste: paste(byte); break;
+    case State::Stalled: stalled(byte); break;
     case State::StringEscape:
       if (byte == '\\') {
         reset();  // ST: the string's end
@@ -154,17 +159,41 @@ std::optional<InputEvent> InputDecoder::take() {
 
 InputDecoder::Pending InputDecoder::pending() const {
   switch (state_) {
-    case State::Ground: return Pending::Nothing;
+    case State::Ground:
+    case State::Stalled: return Pending::Nothing;  // settled: only its tail would continue it
     case State::Escape: return Pending::Escape;
+    case State::Paste: return Pending::Paste;
     default: return Pending::Sequence;
   }
 }
 
 void InputDecoder::expire() {
-  if (state_ == State::Escape) {
-    emit(KeyPress{key::kEscape});
-  } else if (state_ != State::Utf8 && state_ != State::Ground && length_ == 2) {
-    emit(KeyPress{key::kOther});  // Alt+[, Alt+O, Alt+P, ...: nothing came after the introducer
+  switch (state_) {
+    case State::Ground:
+    case State::Stalled: return;
+    case State::Escape: emit(KeyPress{key::kEscape}); break;
+    case State::Csi:
+    case State::Ss3:
+    case State::X10Mouse:
+      if (length_ == 2) {
+        emit(KeyPress{key::kOther});  // Alt+[ or Alt+O: nothing came after the introducer
+      }
+      if (state_ == State::Ss3 && length_ == 2) {
+        break;  // Alt+O and a letter typed later are two keys
+      }
+      // A mouse report or a key split by a slow link: its tail may come yet (issue 16, item 7).
+      stalled_from_ = state_;
+      state_ = State::Stalled;
+      return;
+    case State::String:
+    case State::StringEscape:
+      if (length_ == 2) {
+        emit(KeyPress{key::kOther});  // Alt+], Alt+P, ...
+      }
+      break;
+    case State::Utf8:
+    case State::LinuxFunction:
+    case State::Paste: break;  // a paste whose end marker was lost: keys count again
   }
   reset();
 }
@@ -235,8 +264,8 @@ void InputDecoder::csi(unsigned char byte) {
     collect(byte);
   } else if (is_final(byte)) {
     collect(byte);
-    complete_csi();
     reset();
+    complete_csi();  // which may begin a paste
   } else {
     not_in_sequence(byte);
   }
@@ -276,11 +305,59 @@ void InputDecoder::string(unsigned char byte) {
   }
 }
 
+void InputDecoder::paste(unsigned char byte) {
+  if (byte == static_cast<unsigned char>(kPasteEnd[paste_end_matched_])) {
+    if (++paste_end_matched_ == kPasteEnd.size()) {
+      reset();
+    }
+  } else {
+    paste_end_matched_ = byte == kEscapeByte ? 1 : 0;
+  }
+}
+
+bool InputDecoder::continues_stalled(unsigned char byte) const {
+  const std::string_view sequence = collected();
+  switch (stalled_from_) {
+    case State::X10Mouse: return byte >= 0x20;  // each of its bytes is 32 and more
+    case State::Csi:
+      if (sequence.size() > 2 && sequence[2] == '<') {  // an SGR mouse report: b;x;y, then M or m
+        if ((byte >= '0' && byte <= '9') || byte == ';') {
+          return true;
+        }
+        return (byte == 'M' || byte == 'm') && sgr_numbers(sequence.substr(3)).has_value();
+      }
+      if (sequence.size() == 2 && byte == 'M') {
+        return true;  // an X10 mouse report
+      }
+      [[fallthrough]];
+    case State::Ss3:
+      // A letter at once is a key typed after the stall; a parameter byte is the sequence's tail,
+      // and so is the letter that then ends it.
+      return is_parameter_or_intermediate(byte);
+    default: return false;
+  }
+}
+
+void InputDecoder::stalled(unsigned char byte) {
+  if (continues_stalled(byte)) {
+    state_ = stalled_from_;  // read on as if nothing had stalled; a new stall waits again
+    feed(byte);
+  } else {
+    reset();  // the tail never came: this byte stands on its own
+    ground(byte);
+  }
+}
+
 void InputDecoder::complete_csi() {
   if (overlong_) {
     return;  // no key or report is that long: a reply
   }
   const std::string_view sequence = collected();
+  if (sequence == kPasteStart) {
+    state_ = State::Paste;
+    paste_end_matched_ = 0;
+    return;
+  }
   const std::string_view body = sequence.substr(2, sequence.size() - 3);
   const char final = sequence.back();
   if (body.starts_with('<') && (final == 'M' || final == 'm')) {

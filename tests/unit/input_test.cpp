@@ -204,7 +204,7 @@ TEST(InputDecoder, TheIssuesExamplesQuitNothing) {
 TEST(InputDecoder, ASequenceCutShortIsDroppedWhenTheInputGoesQuiet) {
   InputDecoder decoder;
   for (const std::string_view start :
-       {"\x1b[12;", "\x1b]11;rgb:00", "\x1bP1$", "\x1b[M ", "\x1bO2", "\x1b[<0;1", "\xe2\x82"}) {
+       {"\x1b[12;", "\x1b]11;rgb:00", "\x1bP1$", "\x1bO2", "\x1b[<0;1", "\xe2\x82"}) {
     EXPECT_EQ(decode(decoder, start), Events{}) << start;
     EXPECT_EQ(decoder.pending(), InputDecoder::Pending::Sequence) << start;
     decoder.expire();
@@ -217,6 +217,105 @@ TEST(InputDecoder, ASequenceCutShortIsDroppedWhenTheInputGoesQuiet) {
     decoder.expire();
     EXPECT_EQ(decoder.take(), InputEvent{KeyPress{key::kOther}}) << alt;
   }
+}
+
+// Feeds `first`, lets the input go quiet (as the terminal does after 200 ms), then feeds `later`.
+Events split_by_a_stall(InputDecoder& decoder, std::string_view first, std::string_view later) {
+  Events events = decode(decoder, first);
+  decoder.expire();
+  while (const auto event = decoder.take()) {
+    events.push_back(*event);
+  }
+  EXPECT_EQ(decoder.pending(), InputDecoder::Pending::Nothing) << "stalled after " << first;
+  const Events rest = decode(decoder, later);
+  events.insert(events.end(), rest.begin(), rest.end());
+  return events;
+}
+
+TEST(InputDecoder, TheTailOfAStalledReportIsNeverKeys) {
+  const MouseReport wheel = mouse(MouseMotion::Press, MouseButton::WheelUp, 39, 11);
+  // The issue's report: ESC [ < 64 ; 40 ; then, past the wait, 12M (M would switch the mode).
+  for (const std::string_view first :
+       {"\x1b[<64;40;", "\x1b[<64;40;12", "\x1b[<", "\x1b[<64", "\x1b[<64;4"}) {
+    const std::string whole = "\x1b[<64;40;12M";
+    InputDecoder decoder;
+    EXPECT_EQ(split_by_a_stall(decoder, first, whole.substr(first.size()) + "q"),
+              (Events{wheel, KeyPress{'q'}}))
+        << first;
+  }
+  // Split twice, and split right after ESC [ (Alt+[ for all the decoder knew then).
+  InputDecoder twice;
+  EXPECT_EQ(split_by_a_stall(twice, "\x1b[<64;", "40"), Events{});
+  EXPECT_EQ(split_by_a_stall(twice, "", ";12M"), Events{wheel});
+  InputDecoder after_introducer;
+  EXPECT_EQ(split_by_a_stall(after_introducer, "\x1b[", "<64;40;12M"),
+            (Events{KeyPress{key::kOther}, wheel}));
+  // X10: ESC [ M and a space, then q and ! (q would quit).
+  InputDecoder x10;
+  EXPECT_EQ(split_by_a_stall(x10, "\x1b[M ", "q!q"),
+            (Events{mouse(MouseMotion::Press, MouseButton::Left, 80, 0), KeyPress{'q'}}));
+  InputDecoder x10_early;
+  EXPECT_EQ(split_by_a_stall(x10_early, "\x1b[", "M q!"),
+            (Events{KeyPress{key::kOther}, mouse(MouseMotion::Press, MouseButton::Left, 80, 0)}));
+  // Other sequences: a modified key, a cursor report, SS3's modified F1.
+  InputDecoder csi;
+  EXPECT_EQ(split_by_a_stall(csi, "\x1b[1;", "5A"), keys({key::kOther}));
+  EXPECT_EQ(split_by_a_stall(csi, "\x1b[12;", "40R"), Events{});
+  EXPECT_EQ(split_by_a_stall(csi, "\x1bO", "2P"), keys({key::kOther, '2', 'P'}))
+      << "Alt+O, then keys";
+  EXPECT_EQ(split_by_a_stall(csi, "\x1bO2", "3P"), keys({key::kOther}));
+}
+
+TEST(InputDecoder, WhatDoesNotContinueAStalledSequenceIsReadAsItIs) {
+  // A letter at once, an Esc, a control key: the tail never came.
+  InputDecoder decoder;
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[<64;40;", "q"), keys({'q'}));
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[<64;40;", "M"), keys({'M'})) << "no report: a key";
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[<64;40;12", "x"), keys({'x'}));
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[12;", "m"), keys({'m'}));
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[12;", "\t"), keys({key::kTab}));
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[12;", "\x1b[A"), keys({key::kUp}));
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[", "q"), keys({key::kOther, 'q'})) << "Alt+[, q";
+  // A lone Esc is still Esc, whatever follows it later.
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b", "1"), keys({key::kEscape, '1'}));
+  // A stalled sequence waits for nothing: expiring it again changes nothing.
+  EXPECT_EQ(decode(decoder, "\x1b[<0;5"), Events{});
+  decoder.expire();
+  decoder.expire();
+  EXPECT_EQ(decoder.take(), std::nullopt);
+  EXPECT_EQ(decode(decoder, ";5M"), Events{mouse(MouseMotion::Press, MouseButton::Left, 4, 4)});
+}
+
+TEST(InputDecoder, APasteIsNoKeys) {
+  // 2500 pasted S would save 5000 files; the keys around the paste count.
+  EXPECT_EQ(decode("a\x1b[200~" + std::string(2500, 'S') + "\x1b[201~b"), keys({'a', 'b'}));
+  // Whatever the paste holds: escape sequences, a lone Esc, part of the end marker, UTF-8.
+  EXPECT_EQ(decode("\x1b[200~q\x1b[A\x1b\x1b[201\x1b[20q\xc3\xa9\x1b[201~"
+                   "\x1b[B"),
+            keys({key::kDown}));
+  // Split anywhere (even in the markers), and with the input quiet in between.
+  const std::string paste = "x\x1b[200~SSS\nq\x1b[201~y";
+  for (std::size_t cut = 1; cut < paste.size(); ++cut) {
+    InputDecoder decoder;
+    Events events = decode(decoder, paste.substr(0, cut));
+    const Events rest = decode(decoder, paste.substr(cut));
+    events.insert(events.end(), rest.begin(), rest.end());
+    EXPECT_EQ(events, keys({'x', 'y'})) << "cut at " << cut;
+  }
+  // The start marker split by a stall is still one.
+  InputDecoder stalled;
+  EXPECT_EQ(split_by_a_stall(stalled, "\x1b[20", "0~SSS\x1b[201~q"), keys({'q'}));
+}
+
+TEST(InputDecoder, APasteWhoseEndNeverComesEndsWhenTheInputGoesQuiet) {
+  InputDecoder decoder;
+  EXPECT_EQ(decode(decoder, "\x1b[200~SSSq"), Events{});
+  EXPECT_EQ(decoder.pending(), InputDecoder::Pending::Paste);
+  decoder.expire();
+  EXPECT_EQ(decoder.take(), std::nullopt) << "nothing of the paste";
+  EXPECT_EQ(decoder.pending(), InputDecoder::Pending::Nothing);
+  EXPECT_EQ(decode(decoder, "q\x1b[201~"), keys({'q', key::kOther}))
+      << "keys count again; a stray end marker is a key no binding has";
 }
 
 TEST(InputDecoder, ANewEscapeBreaksASequenceOff) {
