@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -358,7 +359,23 @@ std::string unexpected_argument(const std::string& argument, const CLI::App& app
       known.push_back("--" + long_name);
     }
   }
-  const std::string nearest = nearest_name(name, known);
+  std::string nearest = nearest_name(name, known);
+  // -S for -s (tty-clock's and cbonsai's screensaver flag is a capital): the other case.
+  if (name.size() == 2 && std::isalpha(static_cast<unsigned char>(name[1])) != 0) {
+    const char letter = name[1];
+    const std::string other(1, static_cast<char>(std::isupper(static_cast<unsigned char>(letter))
+                                                     ? std::tolower(letter)
+                                                     : std::toupper(letter)));
+    for (const CLI::Option* option : app.get_options()) {
+      const std::vector<std::string>& short_names = option->get_snames();
+      if (std::find(short_names.begin(), short_names.end(), other) != short_names.end()) {
+        nearest = "-" + other;
+        if (!option->get_lnames().empty()) {
+          nearest += " (--" + option->get_lnames().front() + ")";
+        }
+      }
+    }
+  }
   return "unknown option " + in_quotes(name) +
          (nearest.empty() ? "" : "; did you mean " + nearest + "?") +
          " (donut-tui --help lists them)";

@@ -516,6 +516,16 @@ TEST(Options, AMistypedOptionGetsASuggestion) {
   }
 }
 
+TEST(Options, AShortOptionInTheWrongCaseGetsASuggestion) {
+  // -S is tty-clock's and cbonsai's screensaver flag.
+  const auto capital = std::get<EarlyExit>(parse({"-S"}));
+  EXPECT_NE(capital.err.find("unknown option '-S'; did you mean -s (--screensaver)?"),
+            std::string::npos)
+      << capital.err;
+  const auto lower = std::get<EarlyExit>(parse({"-V"}));
+  EXPECT_EQ(lower.err.find("did you mean"), std::string::npos) << "no -v either: " << lower.err;
+}
+
 TEST(Options, AListWrittenWithSpacesIsExplained) {
   const auto early = std::get<EarlyExit>(parse({"--rates", "1", "2", "3"}));
   EXPECT_NE(early.err.find("unexpected argument '2'"), std::string::npos) << early.err;
