@@ -129,8 +129,9 @@ struct ViewState {
 };
 
 // Does what `action` does (one row of the action table in keys.cpp each). ToggleHelp opens the
-// help, then shows its next page, and closes it after the last page; the pages are those of the
-// terminal's cells. TurnByDrag turns the donut by `drag` (see Model::turn_by_drag).
+// help (where the terminal's cells have room for it, see help_box), then shows its next page, and
+// closes it after the last page; the pages are those of the terminal's cells. TurnByDrag turns the
+// donut by `drag` (see Model::turn_by_drag).
 void apply(Action action, Model& model, ViewState& view, std::size_t ramp_count,
            DragStep drag = {});
 // The setting `action` changes, whose field answers it in the status line; None for the others.
@@ -145,7 +146,9 @@ std::vector<std::string> help_lines();
 
 // The help overlay on a screen of `columns` x `rows`: a box over the picture, off the bottom row
 // (the status line's), as large as the key table needs and the screen allows. When the table
-// does not fit, its entries are wrapped at spaces and spread over pages; no entry is cut.
+// does not fit, its entries are wrapped at spaces and spread over pages; no entry is cut. Where
+// that would break words or take more than 12 pages (below 30x8, 80x5 and the like), there is
+// no box (height 0): the screen is too small for the help, which does not open.
 struct HelpBox {
   int left = 0;
   int top = 0;
@@ -157,6 +160,7 @@ struct HelpBox {
 HelpBox help_box(int columns, int rows);
 std::string_view help_title();  // for the box's top border
 int help_page_count(int columns, int rows);
+bool help_readable(int columns, int rows);  // whether there is a box (see help_box)
 
 // One line of a help page: the keys (only on an entry's first line) at column 0 of the text,
 // the description's part at `text_column`. Views into the key table.

@@ -139,7 +139,7 @@ void rate(Model& model, Axis axis, double delta) {
 void toggle_help(Model& model, ViewState& view, const ActionContext&) {
   const CellGrid screen = model.screen();  // the help is laid out in cells, whatever the mode
   if (!view.help) {
-    view.help = true;
+    view.help = help_readable(screen.columns, screen.rows);
     view.help_page = 0;
   } else if (view.help_page + 1 < help_page_count(screen.columns, screen.rows)) {
     ++view.help_page;
@@ -268,6 +268,23 @@ constexpr std::string_view kHelpTitle = " donut-tui keys ";
 // Below this many columns for the descriptions, an entry's description goes under its keys.
 constexpr int kNarrowestDescription = 16;
 constexpr int kHangingIndent = 2;
+// More pages than this (85 at 12x5) is no help to read: the help does not open (30x8 has 12).
+constexpr int kMostHelpPages = 12;
+
+// The longest word of the key table: a box narrower than it would break words.
+int longest_word() {
+  std::size_t longest = 0;
+  for (const KeyCommand& command : key_table()) {
+    for (const std::string_view text : {command.keys, command.description}) {
+      for (std::size_t start = 0; start < text.size();) {
+        const std::size_t end = std::min(text.find(' ', start), text.size());
+        longest = std::max(longest, end - start);
+        start = end + 1;
+      }
+    }
+  }
+  return static_cast<int>(longest);
+}
 
 int widest_keys() {
   std::size_t width = 0;
@@ -382,9 +399,17 @@ HelpBox help_box(int columns, int rows) {
   }
   box.height = std::min(lines + 2, most_rows);
   box.text_rows = box.height - 2;
+  if (box.text_width < longest_word() ||
+      paged_lines(box.text_width, box.text_rows, [](int, const HelpLine&) {}) > kMostHelpPages) {
+    return HelpBox{};  // too small for the help to read
+  }
   box.left = (columns - box.width) / 2;
   box.top = (rows - box.height) / 2;
   return box;
+}
+
+bool help_readable(int columns, int rows) {
+  return help_box(columns, rows).height > 0;
 }
 
 int help_page_count(int columns, int rows) {

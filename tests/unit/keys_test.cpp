@@ -343,8 +343,8 @@ std::vector<std::pair<std::string, std::string>> rejoined_help(int columns, int 
 
 TEST(HelpBox, EveryEntryCanBeReadWholeAtEverySize) {
   for (const auto& [columns, rows] :
-       {std::pair{80, 24}, std::pair{80, 20}, std::pair{30, 8}, std::pair{12, 5}, std::pair{40, 12},
-        std::pair{200, 60}, std::pair{66, 30}, std::pair{1000, 1000}}) {
+       {std::pair{80, 24}, std::pair{80, 20}, std::pair{30, 8}, std::pair{16, 24},
+        std::pair{40, 12}, std::pair{200, 60}, std::pair{66, 30}, std::pair{1000, 1000}}) {
     const HelpBox box = help_box(columns, rows);
     ASSERT_GT(box.height, 0) << columns << "x" << rows;
     EXPECT_LE(box.left + box.width, columns);
@@ -364,8 +364,7 @@ TEST(HelpBox, EveryEntryCanBeReadWholeAtEverySize) {
         }
       }
     }
-    // Nothing cut, nothing lost: the pages hold the table, entry by entry, broken at spaces
-    // (and inside words only where a word is wider than the box, at 12 columns).
+    // Nothing cut, nothing lost: the pages hold the table, entry by entry, broken at spaces.
     const auto entries = rejoined_help(columns, rows);
     ASSERT_EQ(entries.size(), key_table().size()) << columns << "x" << rows;
     const auto no_spaces = [](std::string_view text) {
@@ -393,6 +392,25 @@ TEST(HelpBox, EveryEntryCanBeReadWholeAtEverySize) {
   help_page(80, 22, 1, lines);
   ASSERT_FALSE(lines.empty());
   EXPECT_FALSE(lines.front().keys.empty()) << "page 2 starts with an entry";
+}
+
+TEST(HelpBox, TooSmallForTheHelpItDoesNotOpen) {
+  // 12x5 would take 85 pages, 12x24 would break words: no box, and ? leaves the help closed.
+  for (const auto& [columns, rows] : {std::pair{12, 5}, std::pair{12, 24}, std::pair{30, 7},
+                                      std::pair{80, 4}, std::pair{20, 8}}) {
+    EXPECT_FALSE(help_readable(columns, rows)) << columns << "x" << rows;
+    EXPECT_EQ(help_box(columns, rows).height, 0) << columns << "x" << rows;
+    EXPECT_EQ(help_page_count(columns, rows), 1);
+    Model model(DonutState{}, {columns, rows, 2.0});
+    ViewState view;
+    apply(Action::ToggleHelp, model, view, kRamps);
+    EXPECT_FALSE(view.help) << columns << "x" << rows;
+  }
+  // Where it reads: at most 12 pages, no word broken.
+  for (const auto& [columns, rows] : {std::pair{30, 8}, std::pair{16, 24}, std::pair{80, 5}}) {
+    EXPECT_TRUE(help_readable(columns, rows)) << columns << "x" << rows;
+    EXPECT_LE(help_page_count(columns, rows), 12) << columns << "x" << rows;
+  }
 }
 
 TEST(HelpBox, TheHelpKeyTurnsThePagesAndClosesAfterTheLast) {
