@@ -59,6 +59,12 @@ constexpr auto kUnfinishedSequenceWait = std::chrono::milliseconds(200);
 // SGR form, whichever a terminal took.
 constexpr std::string_view kMouseOn = "\033[?1002h\033[?1006h";
 constexpr std::string_view kMouseOff = "\033[?1006l\033[?1003l\033[?1002l\033[?1000l";
+// Bracketed paste (xterm's mode 2004; terminals without it ignore it): the terminal marks pasted
+// text, which the decoder ignores, so that a paste is no keystrokes.
+constexpr std::string_view kPasteOn = "\033[?2004h";
+constexpr std::string_view kPasteOff = "\033[?2004l";
+// A paste whose end marker never comes is over when the input has been quiet this long.
+constexpr auto kUnterminatedPasteWait = std::chrono::seconds(2);
 
 // Whether the terminal's terminfo entry says it reports the mouse (xterm's protocol).
 bool terminal_has_mouse() {
@@ -247,11 +253,11 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
       tee_->start(size());
     }
     // What the crash handler writes: leave the alternate screen, normal cursor and attributes, no
-    // mouse reports.
+    // mouse reports, no bracketed paste.
     SignalHandlers::set_crash_restore(
         without_padding(terminfo_string("sgr0") + terminfo_string("op") +
                         terminfo_string("cnorm")) +
-            std::string(mouse_ ? kMouseOff : "") +
+            std::string(mouse_ ? kMouseOff : "") + std::string(kPasteOff) +
             without_padding(terminfo_string("rmkx") + terminfo_string("rmcup")),
         modes, tee_ ? tee_->terminal_fd() : STDOUT_FILENO);
     cbreak();
@@ -270,7 +276,7 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
     // Enter the alternate screen before hiding the cursor: tmux otherwise keeps it hidden on exit.
     refresh();
     curs_set(0);
-    report_mouse(true);
+    switch_input_modes(true);
     screen_.start();
     send_output();
 
@@ -286,7 +292,7 @@ TerminalSession::~TerminalSession() {
 
 void TerminalSession::leave_full_screen() {
   curs_set(1);
-  report_mouse(false);
+  switch_input_modes(false);
   endwin();
   SignalHandlers::clear_crash_restore();
   delscreen(curses_);
@@ -364,19 +370,22 @@ std::optional<TerminalSession::Clock::time_point> TerminalSession::pending_input
     case InputDecoder::Pending::Escape: return last_byte_ + escape_delay_;
     case InputDecoder::Pending::Sequence:
       return last_byte_ + std::max<Clock::duration>(escape_delay_, kUnfinishedSequenceWait);
+    case InputDecoder::Pending::Paste:
+      return last_byte_ + std::max<Clock::duration>(escape_delay_, kUnterminatedPasteWait);
   }
   return std::nullopt;
 }
 
-void TerminalSession::report_mouse(bool on) const {
+void TerminalSession::switch_input_modes(bool on) const {
   if (mouse_) {
     write_to_terminal(on ? kMouseOn : kMouseOff);
   }
+  write_to_terminal(on ? kPasteOn : kPasteOff);
 }
 
 void TerminalSession::suspend() {
   curs_set(1);
-  report_mouse(false);
+  switch_input_modes(false);
   endwin();
   send_output();
   signals_.stop_process();
@@ -389,7 +398,7 @@ void TerminalSession::resume_after_stop() {
   clearok(curscr, TRUE);
   refresh();
   curs_set(0);
-  report_mouse(true);
+  switch_input_modes(true);
   screen_.start();
 }
 

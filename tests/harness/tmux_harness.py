@@ -526,8 +526,9 @@ class Tmux:
         self.started = True
         self.remember_members()
 
-    def start_wrapped(self, args, width=80, height=24, env=None, prefix=()):
-        """Runs [prefix...] BINARY args in the wrapper; returns the pane flags from before."""
+    def start_wrapped(self, args, width=80, height=24, env=None, prefix=(), before_go=None):
+        """Runs [prefix...] BINARY args in the wrapper; returns the pane flags from before.
+        `before_go()`, given, runs just before the program starts."""
         command = ["bash", "--norc", "--noprofile", "-c", WRAPPER, "wrapper", self.dir]
         # env(1) so that variables can also be removed (a "-u NAME" entry in prefix).
         self.start(command + ["env", *prefix, self.binary, *args], width, height, env)
@@ -537,6 +538,8 @@ class Tmux:
         if width >= 30:
             self.wait_screen(lambda s: s.contains(BEFORE_MARKER), 5.0, "the wrapper's first line")
         flags = self.pane_flags()
+        if before_go is not None:
+            before_go()
         open(os.path.join(self.dir, "go"), "w").close()
         return flags
 

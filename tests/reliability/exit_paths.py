@@ -11,9 +11,11 @@ Each case starts donut-tui in a wrapper shell in a private tmux pane, records th
 and `stty -g` before, waits for the donut, ends the program one way (a key, a signal from outside,
 a fault injected with DONUT_TUI_FAULT) and checks afterwards: the exit status (0 for q/Esc, 1 for
 an uncaught exception, 128+signal for a signal), the same `stty -g`, the same pane flags
-(#{alternate_on} 0, #{cursor_flag} 1, keypad, insert, origin, wrap, mouse, scroll region), the
-normal screen back with the wrapper's earlier line on it, no attributes left on, and nothing else
-on the screen but what the case allows (bash's report of a signal, the program's one error line).
+(#{alternate_on} 0, #{cursor_flag} 1, keypad, insert, origin, wrap, mouse, scroll region),
+bracketed paste switched on while it ran and off again at the end (tmux has no flag for it: the
+pane's output, through pipe-pane, says), the normal screen back with the wrapper's earlier line
+on it, no attributes left on, and nothing else on the screen but what the case allows (bash's
+report of a signal, the program's one error line).
 Three cases run the program through sh -c, to give it a stdin open only for writing or a file
 size limit for its frame log or recording: exit status 1 and one line. The crash_* cases run on a bare pty and
 check the bytes the crash handler writes.
@@ -28,6 +30,10 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from rel_lib import (SCALE, Tmux, TestSkipped, check, compile_terminfo,  # noqa: E402
                      run_cases, run_in_pty, wait_until)
+from tmux_harness import AFTER_MARKER  # noqa: E402
+
+PASTE_ON = b"\x1b[?2004h"
+PASTE_OFF = b"\x1b[?2004l"
 
 # name: (how it ends, expected exit status, extra args, environment, lines it may leave)
 #   how: "key:NAME..." (tmux key names, sent in one go), "type:TEXT" (sent as it is, as a terminal
@@ -100,6 +106,36 @@ def fault_binary():
     return os.path.abspath(path)
 
 
+def record_output(t):
+    """From now on the pane's output goes to a file too; returns a function that waits for the
+    wrapper's last line and gives back what the pane printed."""
+    path = os.path.join(t.dir, "output")
+    t.tmux("pipe-pane", "-O", "-t", t.session, "cat > '%s'" % path)
+
+    def read():
+        try:
+            with open(path, "rb") as output:
+                return output.read()
+        except OSError:
+            return b""
+
+    def printed():
+        wait_until(lambda: AFTER_MARKER.encode() in read(), 10 * SCALE,
+                   "the wrapper's last line in the pane's output")
+        return read()
+    return printed
+
+
+def paste_mode_problems(output):
+    """Bracketed paste was switched on, and off again after the last time."""
+    on, off = output.rfind(PASTE_ON), output.rfind(PASTE_OFF)
+    if on < 0:
+        return ["bracketed paste (?2004h) was never switched on"]
+    if off < on:
+        return ["bracketed paste left on: no ?2004l after the last ?2004h"]
+    return []
+
+
 def exit_case(name):
     how, expected_rc, args, env, allowed = CASES[name]
 
@@ -108,8 +144,10 @@ def exit_case(name):
             binary = fault_binary()
         with Tmux("exit-" + name.replace("_", "-"), binary) as t:
             prefix = ["%s=%s" % item for item in env.items()]
+            output = []
             before = t.start_wrapped([arg.replace("{dir}", t.dir) for arg in args], 80, 24,
-                                     prefix=prefix)
+                                     prefix=prefix,
+                                     before_go=lambda: output.append(record_output(t)))
             check(before["alternate_on"] == "0" and before["cursor_flag"] == "1",
                   "the pane does not start on the normal screen with a cursor: %s" % before)
             if how == "fault":
@@ -144,6 +182,7 @@ def exit_case(name):
                 lines = [row.strip() for row in screen.rows if row.strip().startswith("donut-tui")]
                 if len(lines) != 1:
                     problems.append("want exactly one 'donut-tui: ...' line, got %r" % lines)
+            problems += paste_mode_problems(output[0]())
             check(not problems, "after %s (%s):\n  %s" % (name, how, "\n  ".join(problems)),
                   screen)
             print("%s: exit status %d, terminal restored" % (name, rc))
@@ -202,20 +241,21 @@ def case_crash_padding(binary):
     bytes without the padding, which would show as text."""
     out = crash_output(binary, {"TERM": "vt100"})
     check(b"$<" not in out, "padding written as text: %r" % out[-200:])
-    restore = b"\x1b[m\x0f" + b"\x1b[?1l\x1b>"  # vt100's sgr0 without $<2>, then rmkx
+    restore = b"\x1b[m\x0f" + PASTE_OFF + b"\x1b[?1l\x1b>"  # vt100's sgr0 without $<2>, rmkx
     check(out.endswith(restore), "the crash did not end in vt100's restore bytes %r: %r"
           % (restore, out[-200:]))
 
 
 def case_crash_mouse(binary):
     """TERM=xterm-256color, which reports the mouse: the crash handler switches the mouse
-    reports off again (every tracking mode and the SGR form), before leaving the alternate
-    screen."""
+    reports off again (every tracking mode and the SGR form) and bracketed paste, before leaving
+    the alternate screen."""
     out = crash_output(binary, {"TERM": "xterm-256color"})
     on = b"\x1b[?1002h\x1b[?1006h"
     off = b"\x1b[?1006l\x1b[?1003l\x1b[?1002l\x1b[?1000l"
     check(on in out, "the mouse was never switched on: %r" % out[:300])
-    restore = off + b"\x1b[?1l\x1b>" + b"\x1b[?1049l\x1b[23;0;0t"  # then rmkx and rmcup
+    check(PASTE_ON in out, "bracketed paste was never switched on: %r" % out[:300])
+    restore = off + PASTE_OFF + b"\x1b[?1l\x1b>" + b"\x1b[?1049l\x1b[23;0;0t"  # rmkx, rmcup
     check(out.endswith(restore), "the crash did not end in %r: %r" % (restore, out[-200:]))
 
 

@@ -23,7 +23,8 @@ void check_terminal_usable();
 // One curses session, RAII: the constructor enters full-screen mode, the destructor (on every
 // path, exceptions included) leaves the terminal as it found it. With `mouse`, and where the
 // terminal's terminfo entry says it has a mouse, the terminal reports presses, releases and
-// drags (xterm's button-event tracking, in SGR form) while the session is in full-screen mode.
+// drags (xterm's button-event tracking, in SGR form) while the session is in full-screen mode;
+// bracketed paste is on then too, so that pasted text reads as no keys.
 // With a recording (--record), everything curses sends the terminal goes into it too (see
 // recording.hpp).
 class TerminalSession {
@@ -60,10 +61,12 @@ class TerminalSession {
  private:
   // When what the decoder holds unfinished is settled: a lone Esc after the escape delay.
   std::optional<Clock::time_point> pending_input_deadline() const;
-  void report_mouse(bool on) const;
+  // Mouse reports (where the session has them) and bracketed paste, on or off.
+  void switch_input_modes(bool on) const;
   // Hands what curses wrote to the terminal (and the recording); without one, curses has.
   void send_output();
-  // Back to the terminal as it was: normal screen and cursor, no mouse reports, tty modes.
+  // Back to the terminal as it was: normal screen and cursor, no mouse reports or bracketed
+  // paste, tty modes.
   void leave_full_screen();
 
   SignalHandlers& signals_;
