@@ -11,6 +11,7 @@ namespace donut {
 
 struct StatusExtras {
   double measured_fps = 0.0;  // 0 when unknown
+  bool still = false;         // every rate is 0: no frame rate to tell, the line says "still"
   StatusField featured = StatusField::None;
   bool colour_unavailable = false;  // the terminal cannot show the palette
   bool help_shown = false;          // the help is open: no "? help" hint
@@ -18,6 +19,7 @@ struct StatusExtras {
   int colour_levels = 0;  // fewer levels than the palette has (too few colour pairs): how many
   std::string_view mode_unavailable;  // a mode asked for that the locale cannot show
   std::string_view notice;            // a message for a while: a snapshot saved, or why not
+  std::string_view notice_short;      // the notice in fewer words, for a line too short for it
 };
 
 // The line, and how much of its start to emphasise (PAUSED).

@@ -165,10 +165,13 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
   const std::string_view colour = colour_palettes()[state.palette].name;
 
   // "PAUSED" or "30 fps", or "29/30 fps" (measured / target) when it cannot keep up: that one
-  // pushes the fields after it along while it lasts, as something is wrong.
+  // pushes the fields after it along while it lasts, as something is wrong. With every rate at
+  // 0 nothing is drawn until a key: "still", not a frame rate.
   const int state_width = std::max(6, digits(model.fps()) + 4);
   if (state.paused) {
     format(fields[kSlotState], kKeepPaused, state_width, "%s", "PAUSED");
+  } else if (extras.still) {
+    format(fields[kSlotState], kKeepFrameRate, state_width, "%s", "still");
   } else if (lagging) {
     format(fields[kSlotState], kKeepFrameRate, state_width, "%.0f/%d fps", measured_fps,
            model.fps());
@@ -265,7 +268,12 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
                          const StatusExtras& extras, StatusLine& line) {
   std::array<Field, kSlotCount> fields;
   compose_fields(model, ramp_name, extras, fields);
-  const std::array<bool, kSlotCount> kept = kept_slots(fields, width);
+  std::array<bool, kSlotCount> kept = kept_slots(fields, width);
+  if (!kept[kSlotNotice] && !extras.notice.empty() && !extras.notice_short.empty()) {
+    format(fields[kSlotNotice], kKeepNotice, 0, "%.*s",
+           static_cast<int>(extras.notice_short.size()), extras.notice_short.data());
+    kept = kept_slots(fields, width);
+  }
   line.clear();
   line.text.reserve(static_cast<std::size_t>(std::max(width, 0)));  // once: no line is longer
   const auto pad_to = [&line](int column) {

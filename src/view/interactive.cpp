@@ -49,10 +49,11 @@ struct Displayable {
   Options options;
   RampLibrary ramps;
   std::string_view mode_unavailable;  // the mode asked for, when it fell back to text
+  bool ramps_left_out = false;        // ramps with non-ASCII glyphs are not in the Tab cycle
 };
 
 Displayable displayable(const Options& options, const RampLibrary& ramps) {
-  Displayable shown{options, ramps, {}};
+  Displayable shown{options, ramps, {}, false};
   if (unicode_locale()) {
     return shown;
   }
@@ -67,6 +68,7 @@ Displayable displayable(const Options& options, const RampLibrary& ramps) {
       ascii.push_back(ramp);
     }
   }
+  shown.ramps_left_out = ascii.size() < ramps.size();
   shown.ramps = RampLibrary(std::move(ascii));
   shown.options.start.ramp = shown.ramps.find(asked.name());
   const ModeSpec& mode = mode_spec(options.start.mode);
@@ -159,6 +161,7 @@ class InteractiveLoop {
         frame_log_(frame_log),
         ramps_(shown.ramps),
         mode_unavailable_(shown.mode_unavailable),
+        ramps_left_out_(shown.ramps_left_out),
         terminal_(terminal),
         model_(options_.start, viewport_for(terminal.size(), options_.cell_aspect), options_.fps),
         period_(std::chrono::duration_cast<Clock::duration>(
@@ -225,6 +228,7 @@ class InteractiveLoop {
     }
     if (!notice_.text.empty() && now >= notice_.until) {
       notice_.text.clear();
+      notice_.short_text = {};
     }
     const TerminalSize size = terminal_.size();
     if (view_.redraw) {
@@ -234,7 +238,7 @@ class InteractiveLoop {
     Screen& screen = terminal_.screen();
     shown_ = {};
     if (too_small(size)) {
-      screen.draw_too_small(size);
+      screen.draw_too_small(size, notice_.text, notice_.short_text);
       return;
     }
     const LuminanceRamp& ramp = ramps_[model_.state().ramp];
@@ -246,6 +250,7 @@ class InteractiveLoop {
     if (view_.status_line) {
       StatusExtras extras;
       extras.measured_fps = frame_rate_.measured();
+      extras.still = !model_.paused() && !picture_moves();
       extras.featured = featured_.field;
       extras.colour_unavailable = palette != kPaletteOff && !colours.shown();
       extras.colour_levels =
@@ -254,6 +259,7 @@ class InteractiveLoop {
       extras.ramp_name_width = ramp_name_width_;
       extras.mode_unavailable = mode_unavailable_;
       extras.notice = notice_.text;
+      extras.notice_short = notice_.short_text;
       // One column short: the bottom-right cell stays unwritten (see screen.cpp).
       compose_status_line(model_, ramp.name(), frame.width() - 1, extras, status_);
     }
@@ -299,15 +305,27 @@ class InteractiveLoop {
     return due;
   }
 
-  // S: the picture on the screen into the working directory; the status line says where to, or
-  // why not.
+  void say(std::string text, std::string_view short_text = {}) {
+    notice_ = {std::move(text), short_text, Clock::now() + kFeaturedFor};
+  }
+
+  // S: the picture of the state the keys before it left (drawn first, so that `Tab S` in one
+  // burst saves the new ramp) into the working directory; the status line (or the too-small
+  // screen) says where to, or why not.
   void save_snapshot_of_screen() {
-    const std::string said =
-        shown_.frame == nullptr
-            ? std::string("cannot save: no picture on the screen")
-            : save_snapshot(*shown_.frame, shown_.palette, shown_.depth, ".", std::time(nullptr))
-                  .notice;
-    notice_ = {said, Clock::now() + kFeaturedFor};
+    draw(false, picture_moves());
+    if (shown_.frame == nullptr) {
+      say("cannot save: the screen is too small for a picture", "not saved");
+      return;
+    }
+    const CellFrame* frame = shown_.frame;
+    // An 8-colour terminal shows the block modes without background colours (they cannot be
+    // dimmed); the snapshot has them all the same, as --dump --colour writes it.
+    if (shown_.palette != kPaletteOff && model_.state().mode != RenderMode::Text &&
+        !terminal_.screen().colours().backgrounds()) {
+      frame = &renderer_.render(model_, ramps_[model_.state().ramp], true, true);
+    }
+    say(save_snapshot(*frame, shown_.palette, shown_.depth, ".", std::time(nullptr)).notice);
   }
 
   // Returns whether anything arrived that needs a redraw.
@@ -329,10 +347,17 @@ class InteractiveLoop {
         changed = true;
       } else if (const auto command = bindings_.command_for(*event)) {
         const StatusField field = field_changed_by(command->action);
-        const RenderMode mode_before = model_.state().mode;
+        const DonutState before = model_.state();
+        const bool help_before = view_.help;
         apply(command->action, model_, view_, ramps_.size(), command->drag);
-        if (field == StatusField::Mode && model_.state().mode == mode_before && !view_.unicode) {
-          notice_ = {"the other modes need a UTF-8 locale", Clock::now() + kFeaturedFor};
+        if (field == StatusField::Mode && model_.state().mode == before.mode && !view_.unicode) {
+          say("the other modes need a UTF-8 locale", "modes need UTF-8");
+        }
+        if (field == StatusField::Ramp && model_.state().ramp == before.ramp && ramps_left_out_) {
+          say("the other ramps need a UTF-8 locale", "ramps need UTF-8");
+        }
+        if (command->action == Action::ToggleHelp && !help_before && !view_.help) {
+          say("too small for the help", "too small");
         }
         if (field != StatusField::None) {
           featured_ = {field, Clock::now() + kFeaturedFor};
@@ -358,6 +383,7 @@ class InteractiveLoop {
   const RampLibrary& ramps_;
   const int ramp_name_width_ = longest_ramp_name(ramps_);
   const std::string_view mode_unavailable_;
+  const bool ramps_left_out_;
   TerminalSession& terminal_;
   Model model_;
   FrameRenderer renderer_;
@@ -372,6 +398,7 @@ class InteractiveLoop {
   } featured_;  // the setting a key just changed, shown first in the status line for a while
   struct {
     std::string text;
+    std::string_view short_text;  // for a line with no room for the text; empty: none
     Clock::time_point until;
   } notice_;  // a key's answer in words (a snapshot saved), shown in the status line for a while
   struct {

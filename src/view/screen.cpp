@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cwchar>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "donut/keys.hpp"
@@ -207,13 +208,23 @@ void Screen::draw(const CellFrame& frame, const StatusLine& status_line, const V
   shown_.valid = true;
 }
 
-void Screen::draw_too_small(TerminalSize size) {
+void Screen::draw_too_small(TerminalSize size, std::string_view notice,
+                            std::string_view short_notice) {
   rewrite_all();
   erase();
   const int middle = std::max(0, size.rows / 2 - 1);
   put_centered(middle, "too small", size.columns);
   if (size.rows > 1) {
     put_centered(middle + 1, "q quits", size.columns);
+  }
+  if (!notice.empty()) {
+    // On the bottom row, over "q quits" (or "too small") when there is no other.
+    const bool whole = static_cast<int>(notice.size()) <= size.columns || short_notice.empty();
+    const std::string_view said = whole ? notice : short_notice;
+    const int row = std::max(0, size.rows - 1);
+    move(row, 0);
+    clrtoeol();
+    put_centered(row, std::string(said), size.columns);
   }
   wnoutrefresh(stdscr);
   doupdate();

@@ -55,6 +55,10 @@ set(DONUT_E2E_SCENARIOS
   record                 # 20. --record: asciicast v2, valid when killed, replays to the same screen
   record_bytes           # 20b. the recording holds exactly the bytes the terminal got
   snapshot               # 21. S: the frame as --dump writes it, .ans in colour, errors said
+  snapshot_answers       # 21b. S too small says so; in 8 colours the snapshot is still --dump's
+  burst_snapshot         # 21c. m S, c S, Tab S in one write: the snapshot of the new setting
+  paste                  # 22. a bracketed paste is no keys: 2500 S save nothing, q does not quit
+  small_answers          # 23. ? too small, m and Tab without UTF-8 say why; 0 says still
 )
 
 foreach(scenario IN LISTS DONUT_E2E_SCENARIOS)

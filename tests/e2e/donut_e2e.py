@@ -1762,6 +1762,140 @@ def snapshot():
         check(not problems, "after q: " + "; ".join(problems), screen)
 
 
+def newest_snapshot(where, count):
+    """The path of the newest of `count` .txt snapshots in `where`, once there are that many."""
+    SUITE.wait_until(lambda: len(glob.glob(os.path.join(where, "donut-*.txt"))) == count, 5.0,
+                     "%d snapshot(s) in %s" % (count, where))
+    return max(glob.glob(os.path.join(where, "donut-*.txt")), key=os.path.getmtime)
+
+
+@scenario("paste")
+def paste():
+    """A paste (tmux paste-buffer -p, bracketed as the program asked) is no keystrokes: 2500
+    pasted S write no file, a pasted q does not quit, and the keys after it count (issue 16,
+    item 8)."""
+    with Tmux("paste") as t:
+        where = os.path.join(t.dir, "snapshots")
+        os.mkdir(where)
+        t.start_wrapped(["--paused"], 80, 24, prefix=["-C", where])
+        t.wait_status(lambda s: s["R"] == "2.00", what="R 2.00")
+        t.tmux("set-buffer", "-b", "pasted", "S" * 2500 + "mq+\x1b[A")
+        t.tmux("paste-buffer", "-p", "-b", "pasted", "-t", t.session)
+        t.type("+")
+        screen = t.wait_status(lambda s: s["R"] == "2.25", 5.0,
+                               "+ typed after the paste to make R 2.25")[0]
+        check(t.program_pid() is not None, "the pasted q quit", screen)
+        check(os.listdir(where) == [], "the paste saved %r" % os.listdir(where), screen)
+        check(parse_status(screen.last_row)["mode"] in (None, "text"),
+              "the pasted m changed the mode", screen)
+        t.type("q")
+        t.check_restored(0, "q after a paste")
+
+
+@scenario("burst_snapshot")
+def burst_snapshot():
+    """S in the same write as a key that changes a setting (m S, c S, Tab S) saves the picture
+    of the new setting, as --dump writes it: the keys apply in order (issue 16, item 15)."""
+    args = ["--paused", "--angles", "0.9,0.3,0.4", "--mode", "text"]
+    env = dict(os.environ, LC_ALL="C.UTF-8")
+    env.pop("COLORTERM", None)
+    names = ramp_names()
+    with Tmux("burst") as t:
+        where = os.path.join(t.dir, "snapshots")
+        os.mkdir(where)
+        t.start_wrapped(args, 80, 24, prefix=["-C", where, "-u", "COLORTERM", "LC_ALL=C.UTF-8"])
+        t.wait_donut()
+        t.type("mS")
+        saved = newest_snapshot(where, 1)
+        check(read_bytes(saved) == dump_bytes(args + ["--mode", "half"], env),
+              "m S saved another picture than --dump --mode half")
+        t.type("cS")
+        saved = newest_snapshot(where, 2)
+        coloured = dump_bytes(args + ["--mode", "half", "--colour", "gray"], env)
+        check(read_bytes(saved[:-len(".txt")] + ".ans") == coloured,
+              "c S saved another picture than --dump --colour gray")
+        t.type("\tS")
+        saved = newest_snapshot(where, 3)
+        check(read_bytes(saved[:-len(".txt")] + ".ans")
+              == dump_bytes(args + ["--mode", "half", "--colour", "gray", "--ramp", names[1]], env),
+              "Tab S saved another picture than --dump --ramp %s" % names[1])
+        t.type("q")
+        t.check_restored(0, "q after the snapshots")
+
+
+@scenario("snapshot_answers")
+def snapshot_answers():
+    """S on the too-small screen says it cannot save (issue 16, item 16); in 8 colours a
+    block mode's snapshot is still --dump --colour's picture, background colours and all."""
+    args = ["--paused", "--angles", "0.9,0.3,0.4", "--mode", "quadrant", "--colour", "gray"]
+    env = dict(os.environ, LC_ALL="C.UTF-8")
+    env.pop("COLORTERM", None)
+    with Tmux("snapanswers") as t:
+        where = os.path.join(t.dir, "snapshots")
+        os.mkdir(where)
+        t.start_wrapped(args, 80, 24, prefix=["-C", where, "-u", "COLORTERM", "LC_ALL=C.UTF-8",
+                                              "TERM=screen"])
+        t.wait_donut(glyphs=MODE_GLYPHS["quadrant"])
+        t.type("S")
+        saved = newest_snapshot(where, 1)
+        expected = dump_bytes(args, env)
+        check(re.search(rb"\x1b\[[0-9;]*48;", expected), "--dump has no background colours")
+        check(read_bytes(saved[:-len(".txt")] + ".ans") == expected,
+              "in 8 colours the .ans is not what --dump --colour gray writes")
+        t.resize(60, 4)
+        t.wait_screen(lambda s: s.contains("too small"), 5.0, "the too-small screen")
+        t.type("S")
+        screen = t.wait_screen(lambda s: s.contains("cannot save: the screen is too small"), 3.0,
+                               "S on the too-small screen to say it cannot save")
+        t.resize(10, 3)
+        t.type("S")
+        t.wait_screen(lambda s: s.width == 10 and s.contains("not saved"), 3.0,
+                      "S at 10x3 to say 'not saved'")
+        check(len(glob.glob(os.path.join(where, "donut-*.txt"))) == 1, "too small, but saved",
+              screen)
+        t.type("q")
+        t.check_restored(0, "q on the too-small screen")
+
+
+@scenario("small_answers")
+def small_answers():
+    """Keys that cannot do what they say answer why: ? at 12x5 (85 pages before), m at 40
+    columns in a non-UTF-8 locale (a short notice), Tab with only non-ASCII ramps besides
+    classic in a non-UTF-8 locale (issue 16, item 20); 0 makes the status line say still."""
+    with Tmux("smallanswers") as t:
+        ramps = os.path.join(t.dir, "tree", "assets", "ramps")
+        os.makedirs(ramps)
+        with open(os.path.join(ramps, "blocks.ramp"), "w", encoding="utf-8") as ramp:
+            ramp.write("glyphs = .\u2591\u2592\u2593\u2588\n")
+        t.binary = os.path.join(t.dir, "tree", "donut-tui")
+        subprocess.run(["cp", BINARY, t.binary], check=True)
+        t.start_wrapped(["--paused"], 40, 12, prefix=["-u", "LANG", "LC_ALL=C"])
+        t.wait_donut(min_height=0)
+        t.keys("Tab")
+        t.wait_screen(lambda s: "ramps need UTF-8" in s.last_row, 3.0,
+                      "Tab to say the other ramps need UTF-8")
+        t.type("m")
+        t.wait_screen(lambda s: "modes need UTF-8" in s.last_row, 3.0,
+                      "m at 40 columns to say the modes need UTF-8")
+        t.type(" 0")
+        t.wait_screen(lambda s: s.last_row.startswith("still"), 8.0,
+                      "'still' after 0 (once the notice has gone), not a frame rate")
+        t.resize(12, 5)
+        t.wait_screen(lambda s: s.width == 12 and not s.contains("too small"), 5.0, "12x5")
+        t.type("?")
+        screen = t.wait_screen(lambda s: "too small" in s.last_row, 3.0,
+                               "? at 12x5 to say the help does not fit")
+        check(not screen.contains("donut-tui keys") and not screen.contains("\u250c"),
+              "a help box at 12x5", screen)
+        t.resize(40, 12)
+        t.wait_screen(lambda s: s.width == 40 and s.last_row.startswith("still"), 5.0, "40x12")
+        t.type("?")
+        t.wait_screen(lambda s: s.contains("donut-tui keys"), 3.0, "the help at 40x12")
+        t.keys("Escape")
+        t.keys("Escape")
+        t.check_restored(0, "Esc, Esc")
+
+
 # ---------------------------------------------------------------------------------------------
 # pyte: the exact grid through a pty
 

@@ -382,5 +382,39 @@ TEST(StatusLine, ANoticeComesFirstAndMovesNoOtherField) {
   EXPECT_EQ(status_line(model, "classic", 30, saved), status_line(model, "classic", 30, plain()));
 }
 
+TEST(StatusLine, ANoticeTooLongForTheLineIsSaidInItsShortForm) {
+  // The UTF-8 notice at 40 columns (39 usable), paused: 43 columns with PAUSED.
+  DonutState state;
+  state.paused = true;
+  const Model model(state, {40, 12, 2.0});
+  StatusExtras utf8 = featuring(StatusField::Mode);
+  utf8.notice = "the other modes need a UTF-8 locale";
+  utf8.notice_short = "modes need UTF-8";
+  EXPECT_EQ(status_line(model, "classic", 39, utf8), "PAUSED  text      modes need UTF-8");
+  EXPECT_NE(status_line(model, "classic", 79, utf8).find("the other modes need a UTF-8 locale"),
+            std::string::npos)
+      << "the whole where it fits";
+  // Where neither fits, neither is shown; the short form is nothing without the notice.
+  EXPECT_EQ(status_line(model, "classic", 16, utf8), "PAUSED  text");
+  utf8.notice = {};
+  EXPECT_EQ(status_line(model, "classic", 39, utf8),
+            status_line(model, "classic", 39, featuring(StatusField::Mode)));
+}
+
+TEST(StatusLine, StillWhenNothingTurns) {
+  // After 0 every rate is 0 and nothing is drawn until a key: no "30 fps" then.
+  DonutState state;
+  state.rates = {0.0, 0.0, 0.0};
+  const Model model(state, {120, 30, 2.0});
+  StatusExtras still = plain();
+  still.still = true;
+  const std::string line = status_line(model, "classic", 79, still);
+  EXPECT_EQ(line.rfind("still   x  0.00 y  0.00 z  0.00", 0), 0U) << line;
+  EXPECT_EQ(line.find("fps"), std::string::npos) << line;
+  auto running = field_columns(status_line(model, "classic", 79, plain()));
+  running.erase("fps");
+  EXPECT_EQ(field_columns(line), running) << "in the frame rate's slot: nothing moves";
+}
+
 }  // namespace
 }  // namespace donut

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <string_view>
 
 #include "donut/cell_frame.hpp"
 #include "donut/keys.hpp"
@@ -41,7 +42,10 @@ class Screen {
   // the status line on the bottom row (its start emphasised as it says), and the help box on top
   // when the view shows it. One doupdate; curses sends only what changed.
   void draw(const CellFrame& frame, const StatusLine& status_line, const ViewState& view);
-  void draw_too_small(TerminalSize size);
+  // "too small" and "q quits" in the middle; a notice (a key's answer), when there is one, on
+  // the bottom row, in its short form when the whole does not fit.
+  void draw_too_small(TerminalSize size, std::string_view notice = {},
+                      std::string_view short_notice = {});
 
  private:
   struct Scratch;  // curses' cell type stays out of this header
