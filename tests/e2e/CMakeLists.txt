@@ -50,6 +50,7 @@ set(DONUT_E2E_SCENARIOS
   mouse                  # 18. drag turns, the wheel steps R, mouse reporting on and off again
   no_mouse               # 18b. --no-mouse: no reporting, and reports do nothing
   terminal_replies       # 18c. replies and reports are no keys, mouse on or off
+  split_report           # 18d. a mouse report split by a long pause: its tail is no keys
   screensaver            # 19. -s: no status line; replies and a resize do not end it, a key does
   screensaver_quits      # 19b. Esc, an arrow, F5, Alt+x, clicks and the wheel end it with 0
   record                 # 20. --record: asciicast v2, valid when killed, replays to the same screen

@@ -2090,6 +2090,32 @@ def terminal_replies():
             t.check_restored(0, "q after the replies")
 
 
+@scenario("split_report")
+def split_report():
+    """A mouse report split by a pause longer than the 200 ms the program waits for a
+    sequence's end (ESC [ < 64 ; 40 ; then 12M) is still no keys: the M does not switch the
+    mode, the 1 and the 2 do nothing, and the report it completes is the wheel stepping R
+    (issue 16, item 7). An X10 report split so (ESC [ M and a space, then q!) does not quit."""
+    with Tmux("splitreport") as t:
+        t.start_wrapped(["--paused", "--mode", "text"], 100, 30)
+        t.wait_status(lambda s: s["R"] == "2.00" and s["mode"] == "text", what="R 2.00, text")
+        # As hex: tmux takes an argument's trailing ';' for the end of its command.
+        t.tmux("send-keys", "-t", t.session, "-H", *("%02x" % ord(c) for c in "\x1b[<64;40;"))
+        time.sleep(0.6)  # past the 200 ms: the program drops the start, as a slow link makes it
+        t.type("12M")
+        screen, status = t.wait_status(lambda s: s["R"] == "2.25", 3.0,
+                                       "the completed wheel report to make R 2.25")
+        check(status["mode"] == "text", "the tail's M switched the mode", screen)
+        t.type("\x1b[M ")
+        time.sleep(0.6)
+        t.type("q!")
+        t.type("+")
+        t.wait_status(lambda s: s["R"] == "2.50", 3.0, "+ after the split X10 report")
+        check(not t.has_exited(), "the split X10 report's q quit")
+        t.type("q")
+        t.check_restored(0, "q after the split reports")
+
+
 @scenario("screensaver")
 def screensaver():
     """-s: the donut alone, spinning, with mouse reporting on; replies, focus and motion reports
