@@ -942,14 +942,27 @@ def suspend():
         t.wait_screen(lambda s: s.last_row == "" and s.rows[0].startswith("e2e$"), 5.0,
                       "the shell prompt")
         before = os.path.join(t.dir, "before")
+        # Bracketed paste (which tmux has no flag for) is read from the pane's output.
+        output = os.path.join(t.dir, "output")
+        t.tmux("pipe-pane", "-O", "-t", t.session, "cat > '%s'" % output)
+
+        def printed():
+            with open(output, "rb") as handle:
+                return handle.read()
         t.type("stty -g > %s; %s --colour gray" % (before, BINARY))
         t.keys("Enter")
         t.wait_donut(min_height=0)
         pid = t.program_pid()
         check(t.display("#{alternate_on}") == "1", "not on the alternate screen while running")
 
+        SUITE.wait_until(lambda: b"\x1b[?2004h" in printed(), 5.0, "bracketed paste on")
+        at_stop = len(printed())
         t.keys("C-z")
         screen = t.wait_screen(prompt_back, 3.0, "Ctrl-Z to give the prompt back")
+        SUITE.wait_until(lambda: b"Stopped" in printed()[at_stop:], 5.0, "'Stopped' in the output")
+        stopping = printed()[at_stop:]
+        check(0 <= stopping.find(b"\x1b[?2004l") < stopping.find(b"Stopped"),
+              "stopped, but bracketed paste was not switched off: %r" % stopping[-300:], screen)
         check(process_state(pid) == "T", "donut-tui is not stopped (state %s)"
               % process_state(pid), screen)
         check(t.display("#{alternate_on}") == "0", "stopped, but still on the alternate screen",
@@ -964,9 +977,13 @@ def suspend():
         check(read_file(stopped) == read_file(before), "tty modes at the prompt differ: %r vs %r"
               % (read_file(stopped), read_file(before)))
 
+        at_fg = len(printed())
         t.type("fg")
         t.keys("Enter")
         resumed = t.wait_donut(min_height=0)
+        SUITE.wait_until(lambda: printed()[at_fg:].rfind(b"\x1b[?2004h")
+                         > printed()[at_fg:].rfind(b"\x1b[?2004l"), 5.0,
+                         "bracketed paste on again after fg")
         check(resumed.last_row.startswith(STATUS_START), "resumed without the status line", resumed)
         check(t.display("#{alternate_on}") == "1", "resumed, but not on the alternate screen")
         check(t.display("#{cursor_flag}") == "0", "resumed, but the cursor is visible")
