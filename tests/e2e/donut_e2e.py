@@ -1895,7 +1895,7 @@ def small_answers():
         t.wait_screen(lambda s: "modes need UTF-8" in s.last_row, 3.0,
                       "m at 40 columns to say the modes need UTF-8")
         t.type(" 0")
-        t.wait_screen(lambda s: s.last_row.startswith("still"), 8.0,
+        t.wait_screen(lambda s: s.rows[-1].startswith("still"), 8.0,
                       "'still' after 0 (once the notice has gone), not a frame rate")
         t.resize(12, 5)
         t.wait_screen(lambda s: s.width == 12 and not s.contains("too small"), 5.0, "12x5")
@@ -1905,7 +1905,7 @@ def small_answers():
         check(not screen.contains("donut-tui keys") and not screen.contains("\u250c"),
               "a help box at 12x5", screen)
         t.resize(40, 12)
-        t.wait_screen(lambda s: s.width == 40 and s.last_row.startswith("still"), 5.0, "40x12")
+        t.wait_screen(lambda s: s.width == 40 and s.rows[-1].startswith("still"), 5.0, "40x12")
         t.type("?")
         t.wait_screen(lambda s: s.contains("donut-tui keys"), 3.0, "the help at 40x12")
         t.keys("Escape")

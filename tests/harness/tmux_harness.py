@@ -59,9 +59,10 @@ def read_file(path):
 
 CLASSIC_GLYPHS = set(".,-~:;=!*#$@")
 # The status line starts with the x (alpha) rate, after PAUSED (paused) or the frame rate
-# (spinning), which share the first slot; Screen.last_row leaves the frame rate out.
+# (spinning; "still" when every rate is 0), which share the first slot; Screen.last_row leaves
+# the frame rate out.
 STATUS_START = "x "
-FRAME_RATE_RE = re.compile(r"^\d+(?:/\d+)? fps +")
+FRAME_RATE_RE = re.compile(r"^(?:\d+(?:/\d+)? fps|still) +")
 # The status line's fields, each found on its own: they sit in fixed slots (numbers padded),
 # and blank slots leave gaps.
 RATE = r"(?:-?\d+\.\d\d|[-+]max)"
