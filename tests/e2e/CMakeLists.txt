@@ -51,11 +51,16 @@ set(DONUT_E2E_SCENARIOS
   mouse                  # 18. drag turns, the wheel steps R, mouse reporting on and off again
   no_mouse               # 18b. --no-mouse: no reporting, and reports do nothing
   terminal_replies       # 18c. replies and reports are no keys, mouse on or off
+  split_report           # 18d. a mouse report split by a long pause: its tail is no keys
   screensaver            # 19. -s: no status line; replies and a resize do not end it, a key does
   screensaver_quits      # 19b. Esc, an arrow, F5, Alt+x, clicks and the wheel end it with 0
   record                 # 20. --record: asciicast v2, valid when killed, replays to the same screen
   record_bytes           # 20b. the recording holds exactly the bytes the terminal got
   snapshot               # 21. S: the frame as --dump writes it, .ans in colour, errors said
+  snapshot_answers       # 21b. S too small says so; in 8 colours the snapshot is still --dump's
+  burst_snapshot         # 21c. m S, c S, Tab S in one write: the snapshot of the new setting
+  paste                  # 22. a bracketed paste is no keys: 2500 S save nothing, q does not quit
+  small_answers          # 23. ? too small, m and Tab without UTF-8 say why; 0 says still
 )
 
 # A scenario waits for what it expects until a generous deadline (the harness's PATIENCE, 30 s),

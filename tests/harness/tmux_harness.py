@@ -72,9 +72,10 @@ def read_file(path):
 
 CLASSIC_GLYPHS = set(".,-~:;=!*#$@")
 # The status line starts with the x (alpha) rate, after PAUSED (paused) or the frame rate
-# (spinning), which share the first slot; Screen.last_row leaves the frame rate out.
+# (spinning; "still" when every rate is 0), which share the first slot; Screen.last_row leaves
+# the frame rate out.
 STATUS_START = "x "
-FRAME_RATE_RE = re.compile(r"^\d+(?:/\d+)? fps +")
+FRAME_RATE_RE = re.compile(r"^(?:\d+(?:/\d+)? fps|still) +")
 # The status line's fields, each found on its own: they sit in fixed slots (numbers padded),
 # and blank slots leave gaps.
 RATE = r"(?:-?\d+\.\d\d|[-+]max)"
@@ -541,8 +542,9 @@ class Tmux:
         self.started = True
         self.remember_members()
 
-    def start_wrapped(self, args, width=80, height=24, env=None, prefix=()):
-        """Runs [prefix...] BINARY args in the wrapper; returns the pane flags from before."""
+    def start_wrapped(self, args, width=80, height=24, env=None, prefix=(), before_go=None):
+        """Runs [prefix...] BINARY args in the wrapper; returns the pane flags from before.
+        `before_go()`, given, runs just before the program starts."""
         command = ["bash", "--norc", "--noprofile", "-c", WRAPPER, "wrapper", self.dir]
         # env(1) so that variables can also be removed (a "-u NAME" entry in prefix).
         self.start(command + ["env", *prefix, self.binary, *args], width, height, env)
@@ -552,6 +554,8 @@ class Tmux:
         if width >= 30:
             self.wait_screen(lambda s: s.contains(BEFORE_MARKER), 5.0, "the wrapper's first line")
         flags = self.pane_flags()
+        if before_go is not None:
+            before_go()
         open(os.path.join(self.dir, "go"), "w").close()
         return flags
 
