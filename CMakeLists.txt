@@ -32,6 +32,7 @@ endif()
 
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)  # Debian: nlohmann-json3-dev
+find_package(Threads REQUIRED)  # the recording's drain thread
 set(CURSES_NEED_NCURSES TRUE)
 set(CURSES_NEED_WIDE TRUE)
 find_package(Curses REQUIRED)
@@ -78,7 +79,8 @@ add_library(donut_core STATIC
   src/core/text_file.cpp
   src/core/torus.cpp
   src/core/unicode_locale.cpp
-  src/core/utf8.cpp)
+  src/core/utf8.cpp
+  src/core/write_all.cpp)
 target_include_directories(donut_core PUBLIC include "${DONUT_GENERATED_DIR}")
 target_link_libraries(donut_core PUBLIC donut_project_options PRIVATE CLI11::CLI11
                                                                    nlohmann_json::nlohmann_json)
@@ -92,7 +94,7 @@ add_library(donut_view STATIC
   src/view/signals.cpp
   src/view/terminal.cpp
   src/view/terminfo.cpp)
-target_link_libraries(donut_view PUBLIC donut_core PRIVATE donut_ncursesw)
+target_link_libraries(donut_view PUBLIC donut_core PRIVATE donut_ncursesw Threads::Threads)
 
 # donut-tui, the program scripts/run starts and cmake --install installs, has no fault hook.
 add_executable(donut-tui src/main.cpp src/view/fault_injection.cpp)

@@ -165,7 +165,8 @@ add_executable(donut_unit_tests
   unit/rotation_test.cpp
   unit/snapshot_test.cpp
   unit/status_line_test.cpp
-  unit/torus_test.cpp)
+  unit/torus_test.cpp
+  unit/write_all_test.cpp)
 target_link_libraries(donut_unit_tests PRIVATE donut_core GTest::gtest_main nlohmann_json::nlohmann_json)
 add_dependencies(donut_unit_tests donut_docs)  # docs_test reads the man page
 target_compile_definitions(donut_unit_tests PRIVATE

@@ -11,6 +11,7 @@
 
 #include "donut/input_error.hpp"
 #include "donut/printable.hpp"
+#include "donut/write_all.hpp"
 
 namespace donut {
 namespace {
@@ -44,7 +45,8 @@ bool same_file(const std::string& a, const std::string& b) {
   return resolved(a) == resolved(b);
 }
 
-OutputFile::OutputFile(std::string path, std::string option, std::string_view purpose)
+OutputFile::OutputFile(std::string path, std::string option, std::string_view purpose,
+                       Existing existing)
     : path_(std::move(path)), option_(std::move(option)) {
   const std::string named = option_ + " " + in_quotes(path_);
   const auto not_regular = [&](mode_t mode) {
@@ -52,34 +54,75 @@ OutputFile::OutputFile(std::string path, std::string option, std::string_view pu
                       std::string(purpose) + " to");
   };
   struct stat status {};
-  if (::stat(path_.c_str(), &status) == 0 && !S_ISREG(status.st_mode)) {
+  const bool exists = ::stat(path_.c_str(), &status) == 0;
+  if (exists && !S_ISREG(status.st_mode)) {
     throw not_regular(status.st_mode);
   }
-  // O_NONBLOCK: should a FIFO take the file's place after the check, the open fails at once.
-  fd_ =
-      ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_NOCTTY | O_CLOEXEC, 0666);
-  if (fd_ < 0) {
+  if (existing == Existing::ReplacedAtCommit) {
+    committed_ = false;
+    open_replacement(exists ? status.st_mode : 0);
+  }
+  if (!fd_.valid()) {
+    // O_NONBLOCK: should a FIFO take the file's place after the check, the open fails at once.
+    const int emptied = committed_ ? O_TRUNC : 0;
+    fd_.reset(::open(path_.c_str(),
+                     O_WRONLY | O_CREAT | emptied | O_NONBLOCK | O_NOCTTY | O_CLOEXEC, 0666));
+  }
+  if (!fd_.valid()) {
     throw InputError(named + ": " + std::strerror(errno));
   }
-  const int checked = ::fstat(fd_, &status);
+  const int checked = ::fstat(fd_.get(), &status);
   const int error = errno;
   if (checked != 0 || !S_ISREG(status.st_mode)) {
-    ::close(fd_);
-    fd_ = -1;
+    discard_replacement();
+    fd_.reset();
     throw checked != 0 ? InputError(named + ": " + std::strerror(error))
                        : not_regular(status.st_mode);
   }
-  ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
+  ::fcntl(fd_.get(), F_SETFL, ::fcntl(fd_.get(), F_GETFL) & ~O_NONBLOCK);
 }
 
 OutputFile::~OutputFile() {
-  if (fd_ >= 0) {
-    ::close(fd_);
+  discard_replacement();
+}
+
+void OutputFile::open_replacement(mode_t existing_mode) {
+  // Through a symbolic link to the file it names, which is the one replaced.
+  target_ = path_;
+  std::error_code unresolved;
+  if (std::filesystem::is_symlink(path_, unresolved)) {
+    const std::filesystem::path named = std::filesystem::canonical(path_, unresolved);
+    if (!unresolved) {
+      target_ = named.string();
+    }
+  }
+  const std::filesystem::path target(target_);
+  const std::filesystem::path directory = target.has_parent_path() ? target.parent_path() : ".";
+  std::string pattern = (directory / ("." + target.filename().string() + ".XXXXXX")).string();
+  fd_.reset(::mkostemp(pattern.data(), O_CLOEXEC));
+  if (!fd_.valid()) {
+    return;  // the directory takes no new file: path_ itself, emptied at the commit
+  }
+  replacement_ = std::move(pattern);
+  // The permissions the file had, or those a file created the usual way would have.
+  mode_t mode = existing_mode & 07777;
+  if (existing_mode == 0) {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = 0666 & ~mask;
+  }
+  ::fchmod(fd_.get(), mode);
+}
+
+void OutputFile::discard_replacement() {
+  if (!replacement_.empty()) {
+    ::unlink(replacement_.c_str());
+    replacement_.clear();
   }
 }
 
 void OutputFile::write(std::string_view text) {
-  if (fd_ < 0 || error_ != 0) {
+  if (!fd_.valid() || error_ != 0) {
     return;
   }
   pending_.append(text);
@@ -89,35 +132,53 @@ void OutputFile::write(std::string_view text) {
 }
 
 void OutputFile::flush() {
-  std::size_t done = 0;
-  while (fd_ >= 0 && error_ == 0 && done < pending_.size()) {
-    const ssize_t written = ::write(fd_, pending_.data() + done, pending_.size() - done);
-    if (written > 0) {
-      done += static_cast<std::size_t>(written);
-    } else if (written == 0 || errno != EINTR) {
-      note_error(written == 0 ? EIO : errno);
-      // Back to the end of the last flush, so the file ends with a whole line (a recording
-      // stays valid up to its last whole event).
-      // (If that fails too, the first error is already the one to report.)
-      const int cut = ::ftruncate(fd_, kept_);
-      static_cast<void>(cut);
-    }
+  if (!fd_.valid() || error_ != 0 || !committed_) {
+    return;
   }
-  if (error_ == 0) {
-    kept_ += static_cast<off_t>(done);
+  if (const int error = write_all(fd_.get(), pending_); error != 0) {
+    note_error(error);
+    // Back to the end of the last flush, so the file ends with a whole line (a recording
+    // stays valid up to its last whole event).
+    // (If that fails too, the first error is already the one to report.)
+    const int cut = ::ftruncate(fd_.get(), kept_);
+    static_cast<void>(cut);
+  } else {
+    kept_ += static_cast<off_t>(pending_.size());
   }
   pending_.clear();
 }
 
+void OutputFile::commit() {
+  if (committed_) {
+    return;
+  }
+  committed_ = true;
+  if (replacement_.empty() && ::ftruncate(fd_.get(), 0) != 0) {
+    note_error(errno);
+  }
+  flush();
+  if (!replacement_.empty()) {
+    if (::rename(replacement_.c_str(), target_.c_str()) != 0) {
+      note_error(errno);
+      discard_replacement();
+    }
+    replacement_.clear();
+  }
+}
+
 std::string OutputFile::close(std::string_view lost) {
-  if (fd_ < 0) {
+  if (!fd_.valid()) {
+    return {};
+  }
+  if (!committed_) {  // nothing replaced, nothing written
+    discard_replacement();
+    fd_.reset();
     return {};
   }
   flush();
-  if (::close(fd_) != 0) {
+  if (fd_.reset() != 0) {
     note_error(errno);
   }
-  fd_ = -1;
   if (error_ == 0) {
     return {};
   }

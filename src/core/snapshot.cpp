@@ -12,6 +12,8 @@
 #include "donut/ansi_frame.hpp"
 #include "donut/palette.hpp"
 #include "donut/printable.hpp"
+#include "donut/unique_fd.hpp"
+#include "donut/write_all.hpp"
 
 namespace donut {
 namespace {
@@ -24,20 +26,12 @@ constexpr int kMostSuffixes = 1000;
 // Creates `path`, which must not exist yet, holding `text`; returns 0 or the errno that stopped
 // it (EEXIST when the name is taken), having removed what it made.
 int write_new_file(const fs::path& path, std::string_view text) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOCTTY | O_CLOEXEC, 0666);
-  if (fd < 0) {
+  UniqueFd file(::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOCTTY | O_CLOEXEC, 0666));
+  if (!file.valid()) {
     return errno;
   }
-  int error = 0;
-  while (error == 0 && !text.empty()) {
-    const ssize_t written = ::write(fd, text.data(), text.size());
-    if (written > 0) {
-      text.remove_prefix(static_cast<std::size_t>(written));
-    } else if (written == 0 || errno != EINTR) {
-      error = written == 0 ? EIO : errno;
-    }
-  }
-  if (::close(fd) != 0 && error == 0) {
+  int error = write_all(file.get(), text);
+  if (file.reset() != 0 && error == 0) {
     error = errno;
   }
   if (error != 0) {

@@ -398,22 +398,32 @@ int run_interactive(const Options& options, const RampLibrary& ramps) {
   std::optional<OutputFile> recording;
   if (!options.record.empty()) {
     check_room_for_recording();
-    recording.emplace(options.record, "--record", "the recording");
+    // An existing file is replaced only once the run has drawn its first frame.
+    recording.emplace(options.record, "--record", "the recording",
+                      OutputFile::Existing::ReplacedAtCommit);
   }
   int signal = 0;
   int read_error = 0;
+  int write_error = 0;
   {
     SignalHandlers signals;
     {
       TerminalSession terminal(signals, options.mouse, recording ? &*recording : nullptr);
       InteractiveLoop loop(shown, terminal, frame_log);
       read_error = loop.run();
+      terminal.end();
+      write_error = terminal.write_error();
     }
     signal = SignalHandlers::termination();
   }
   int status = 0;
   if (read_error != 0) {
     report(std::string("cannot read the keyboard (standard input): ") + std::strerror(read_error));
+    status = 1;
+  }
+  if (write_error != 0) {
+    report(std::string("cannot write to the terminal (standard output): ") +
+           std::strerror(write_error));
     status = 1;
   }
   if (const std::string problem = frame_log.close(); !problem.empty()) {

@@ -1,49 +1,35 @@
 #include "donut/view/recording.hpp"
 
 #include <fcntl.h>
-#include <sys/mman.h>
+#include <poll.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/resource.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
-#include <stdexcept>
 #include <string>
+#include <system_error>
 
 #include "donut/input_error.hpp"
+#include "donut/write_all.hpp"
 
 namespace donut::view {
 namespace {
 
-SystemError system_error(const std::string& what) {
-  return SystemError("--record: " + what + ": " + std::strerror(errno));
+SystemError system_error(const std::string& what, int error) {
+  return SystemError("--record: " + what + ": " + std::strerror(error));
 }
 
-void close_if_open(int& fd) {
-  if (fd >= 0) {
-    ::close(fd);
-    fd = -1;
-  }
-}
-
-// All of `bytes` to `fd`, however many writes that takes; gives up on an error (a terminal
-// that went away), as curses does.
-void write_all(int fd, std::string_view bytes) {
-  while (!bytes.empty()) {
-    const ssize_t written = ::write(fd, bytes.data(), bytes.size());
-    if (written > 0) {
-      bytes.remove_prefix(static_cast<std::size_t>(written));
-    } else if (written == 0 || errno != EINTR) {
-      return;
-    }
-  }
-}
-
-// Room for a frame on its way: a full repaint of 200x60 cells in colour is about this much.
+// The smallest file size limit a recording starts under: its header and first frames.
 constexpr rlim_t kRoomForFrames = rlim_t{64} << 10;
+// What the pipe is asked to hold (the system may give less), so that a frame's bytes are
+// mostly taken in one read.
+constexpr int kPipeSize = 1 << 20;
+constexpr std::size_t kReadChunk = std::size_t{64} << 10;
 
 }  // namespace
 
@@ -52,46 +38,90 @@ void check_room_for_recording() {
   if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
       limit.rlim_cur < kRoomForFrames) {
     throw InputError(
-        "--record needs a file size limit of at least 64 KiB (each frame passes "
-        "through a memory file), but ulimit -f allows " +
+        "--record needs a file size limit of at least 64 KiB (a recording's first frames "
+        "take that much), but ulimit -f allows " +
         std::to_string(limit.rlim_cur) +
         " bytes; raise it (ulimit -f unlimited) or leave out --record");
   }
 }
 
 RecordingTee::RecordingTee(OutputFile& recording) : recording_(recording) {
-  terminal_ = ::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3);
-  error_output_ = ::fcntl(STDERR_FILENO, F_DUPFD_CLOEXEC, 3);
-  sink_ = ::memfd_create("donut-tui-output", MFD_CLOEXEC);
-  if (terminal_ < 0 || error_output_ < 0 || sink_ < 0) {
-    const SystemError error = system_error("cannot set up the recording");
-    close_if_open(terminal_);
-    close_if_open(error_output_);
-    close_if_open(sink_);
-    throw error;
+  terminal_.reset(::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3));
+  error_output_.reset(::fcntl(STDERR_FILENO, F_DUPFD_CLOEXEC, 3));
+  int ends[2] = {-1, -1};
+  const bool piped = ::pipe2(ends, O_CLOEXEC) == 0;
+  const int error = errno;
+  if (!terminal_.valid() || !error_output_.valid() || !piped) {
+    throw system_error("cannot set up the recording", error);
   }
-  if (::dup2(sink_, STDOUT_FILENO) < 0 || ::dup2(terminal_, STDERR_FILENO) < 0) {
-    const SystemError error = system_error("cannot set up the recording");
+  pipe_.reset(ends[0]);
+  const UniqueFd pipe_input(ends[1]);  // standard output's copy is the only one kept
+  ::fcntl(pipe_.get(), F_SETFL, O_NONBLOCK);
+  ::fcntl(pipe_.get(), F_SETPIPE_SZ, kPipeSize);  // best effort: the drain keeps up anyway
+  chunk_.resize(kReadChunk);
+  if (::dup2(pipe_input.get(), STDOUT_FILENO) < 0 || ::dup2(terminal_.get(), STDERR_FILENO) < 0) {
+    const SystemError failed = system_error("cannot set up the recording", errno);
     put_back();
-    throw error;
+    throw failed;
   }
+  // The drain takes no signals: they stay the main thread's, as if it were alone.
+  sigset_t all;
+  sigset_t before;
+  sigfillset(&all);
+  ::pthread_sigmask(SIG_BLOCK, &all, &before);
+  try {
+    drain_ = std::thread([this] { drain(); });
+  } catch (const std::system_error& failed) {
+    ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
+    put_back();
+    throw system_error("cannot set up the recording", failed.code().value());
+  }
+  ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
 }
 
 RecordingTee::~RecordingTee() {
-  send();
   put_back();
+  send();
 }
 
 void RecordingTee::put_back() {
-  if (terminal_ >= 0) {
-    ::dup2(terminal_, STDOUT_FILENO);
+  // Standard output back to the terminal closes the pipe's input: the drain sees its end.
+  if (terminal_.valid()) {
+    ::dup2(terminal_.get(), STDOUT_FILENO);
   }
-  if (error_output_ >= 0) {
-    ::dup2(error_output_, STDERR_FILENO);
+  if (drain_.joinable()) {
+    drain_.join();
   }
-  close_if_open(terminal_);
-  close_if_open(error_output_);
-  close_if_open(sink_);
+  if (error_output_.valid()) {
+    ::dup2(error_output_.get(), STDERR_FILENO);
+  }
+  error_output_.reset();
+}
+
+void RecordingTee::drain() {
+  for (;;) {
+    pollfd readable{pipe_.get(), POLLIN, 0};
+    if (::poll(&readable, 1, -1) < 0 && errno != EINTR) {
+      return;
+    }
+    const std::lock_guard lock(mutex_);
+    if (!take_available()) {
+      return;
+    }
+  }
+}
+
+bool RecordingTee::take_available() {
+  for (;;) {
+    const ssize_t got = ::read(pipe_.get(), chunk_.data(), chunk_.size());
+    if (got > 0) {
+      drained_.append(chunk_.data(), static_cast<std::size_t>(got));
+    } else if (got == 0) {
+      return false;  // standard output is the terminal again
+    } else if (errno != EINTR) {
+      return errno == EAGAIN;  // all read, for now
+    }
+  }
 }
 
 void RecordingTee::start(TerminalSize size) {
@@ -103,30 +133,31 @@ void RecordingTee::start(TerminalSize size) {
 }
 
 void RecordingTee::send() {
-  struct stat status {};
-  if (sink_ < 0 || ::fstat(sink_, &status) != 0 || status.st_size <= 0) {
+  {
+    // All that curses' writes, which have returned, put in the pipe: what the drain took, and
+    // what it has not read yet.
+    const std::lock_guard lock(mutex_);
+    if (pipe_.valid()) {
+      take_available();
+    }
+    bytes_.swap(drained_);
+    drained_.clear();
+  }
+  if (bytes_.empty()) {
     return;
   }
-  bytes_.resize(static_cast<std::size_t>(status.st_size));
-  std::size_t got = 0;
-  while (got < bytes_.size()) {
-    const ssize_t read =
-        ::pread(sink_, bytes_.data() + got, bytes_.size() - got, static_cast<off_t>(got));
-    if (read <= 0 && !(read < 0 && errno == EINTR)) {
-      break;
-    }
-    got += read > 0 ? static_cast<std::size_t>(read) : 0;
+  if (const int error = write_all(terminal_.get(), bytes_); error != 0 && write_error_ == 0) {
+    write_error_ = error;
   }
-  bytes_.resize(got);
-  // Empty again, and curses' next write at its start (the offset is shared with stdout).
-  // (A memfd always shrinks; were it not to, the next frame would carry this one again.)
-  const int emptied = ::ftruncate(sink_, 0);
-  static_cast<void>(emptied);
-  ::lseek(sink_, 0, SEEK_SET);
-  write_all(terminal_, bytes_);
   if (writer_) {
     writer_->output(Clock::now(), bytes_);
   }
+  bytes_.clear();
+}
+
+void RecordingTee::send_frame() {
+  send();
+  recording_.commit();
 }
 
 void RecordingTee::resized(TerminalSize size) {

@@ -1,12 +1,17 @@
 #include "donut/view/signals.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <array>
 #include <atomic>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
+
+#include "donut/asciicast.hpp"
+#include "donut/write_all.hpp"
 
 namespace donut::view {
 namespace {
@@ -41,6 +46,11 @@ volatile sig_atomic_t g_continued = 0;
 std::string g_restore_bytes;
 termios g_restore_modes{};
 int g_restore_fd = STDOUT_FILENO;
+std::array<int, 2> g_restore_flags = {-1, -1};  // standard input's and output's, or -1
+// The recording's last event: the restore bytes, at the time of the crash.
+volatile sig_atomic_t g_recording_fd = -1;
+std::int64_t g_recording_start = 0;  // CLOCK_MONOTONIC, in nanoseconds
+std::string g_recording_tail;        // the event after its time
 volatile sig_atomic_t g_restore_armed = 0;
 
 extern "C" void on_termination(int signal) {
@@ -58,19 +68,32 @@ extern "C" void on_continue(int /*signal*/) {
   g_continued = 1;
 }
 
+// The recording's last line: "[", the time since its start, and the restore bytes' event.
+void record_restore() {
+  timespec now{};
+  ::clock_gettime(CLOCK_MONOTONIC, &now);
+  std::array<char, kEventTimeSize + 1> line{'['};
+  const std::int64_t since = std::int64_t{now.tv_sec} * 1'000'000'000 + now.tv_nsec;
+  const std::size_t length =
+      1 + format_event_time(since - g_recording_start,
+                            std::span<char, kEventTimeSize>(line.data() + 1, kEventTimeSize));
+  write_all(g_recording_fd, std::string_view(line.data(), length));
+  write_all(g_recording_fd, g_recording_tail);
+}
+
 extern "C" void on_crash(int signal) {
   if (g_restore_armed != 0) {
-    const char* bytes = g_restore_bytes.data();
-    std::size_t left = g_restore_bytes.size();
-    while (left > 0) {
-      const ssize_t written = ::write(g_restore_fd, bytes, left);
-      if (written <= 0) {
-        break;
-      }
-      bytes += written;
-      left -= static_cast<std::size_t>(written);
+    write_all(g_restore_fd, g_restore_bytes);
+    if (g_recording_fd >= 0) {
+      record_restore();
     }
     ::tcsetattr(STDIN_FILENO, TCSANOW, &g_restore_modes);
+    const std::array<int, 2> terminal = {STDIN_FILENO, g_restore_fd};
+    for (std::size_t stream = 0; stream < terminal.size(); ++stream) {
+      if (g_restore_flags[stream] >= 0) {
+        ::fcntl(terminal[stream], F_SETFL, g_restore_flags[stream]);
+      }
+    }
   }
   // SA_RESETHAND put the default action back; SA_NODEFER lets this raise land at once.
   ::raise(signal);
@@ -210,8 +233,26 @@ void SignalHandlers::set_crash_restore(const std::string& sequence, const termio
   g_restore_armed = 1;
 }
 
+void SignalHandlers::set_crash_descriptor_flags(int input_flags, int output_flags) {
+  g_restore_flags = {input_flags, output_flags};
+}
+
+void SignalHandlers::set_crash_recording(int fd, std::chrono::steady_clock::time_point start,
+                                         const std::string& tail) {
+  g_recording_fd = -1;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  // steady_clock is CLOCK_MONOTONIC, which is what the handler can ask for.
+  g_recording_start =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count();
+  g_recording_tail = tail;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  g_recording_fd = fd;
+}
+
 void SignalHandlers::clear_crash_restore() {
   g_restore_armed = 0;
+  g_recording_fd = -1;
+  g_restore_flags = {-1, -1};
 }
 
 void SignalHandlers::reraise(int signal) {

@@ -23,6 +23,7 @@
 #include "donut/view/recording.hpp"
 #include "donut/view/screen.hpp"
 #include "donut/view/terminfo.hpp"
+#include "donut/write_all.hpp"
 
 namespace donut::view {
 namespace {
@@ -78,15 +79,18 @@ std::vector<TerminalKey> terminfo_keys() {
 }
 
 // Straight to the terminal, past curses' buffer (empty between updates): a switch of the
-// terminal's modes, not part of the picture.
-void write_to_terminal(std::string_view bytes) {
-  while (!bytes.empty()) {
-    const ssize_t written = ::write(STDOUT_FILENO, bytes.data(), bytes.size());
-    if (written <= 0 && errno != EINTR) {
-      return;
-    }
-    bytes.remove_prefix(static_cast<std::size_t>(std::max<ssize_t>(written, 0)));
+// terminal's modes, not part of the picture. Returns 0 or the errno that stopped it.
+int write_to_terminal(std::string_view bytes) {
+  return write_all(STDOUT_FILENO, bytes);
+}
+
+// `fd`'s flags as they are, O_NONBLOCK cleared from them on the descriptor; -1 when unknown.
+int clear_nonblocking(int fd) {
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags >= 0 && (flags & O_NONBLOCK) != 0) {
+    ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
   }
+  return flags;
 }
 
 // Terminals announce 24-bit colour in COLORTERM while TERM stays xterm-256color or
@@ -144,6 +148,33 @@ int escape_delay_ms() {
 }
 
 }  // namespace
+
+BlockingTerminal::BlockingTerminal() {
+  take(STDOUT_FILENO);
+}
+
+BlockingTerminal::~BlockingTerminal() {
+  put_back(STDOUT_FILENO);
+}
+
+void BlockingTerminal::take(int output_fd) {
+  // Both read before either is changed: they are often one open file, which shares its flags.
+  const int input = ::fcntl(STDIN_FILENO, F_GETFL);
+  const int output = ::fcntl(output_fd, F_GETFL);
+  clear_nonblocking(STDIN_FILENO);
+  clear_nonblocking(output_fd);
+  input_flags_ = input;
+  output_flags_ = output;
+}
+
+void BlockingTerminal::put_back(int output_fd) const {
+  if (output_flags_ >= 0) {
+    ::fcntl(output_fd, F_SETFL, output_flags_);
+  }
+  if (input_flags_ >= 0) {
+    ::fcntl(STDIN_FILENO, F_SETFL, input_flags_);
+  }
+}
 
 void check_terminal_usable() {
   escape_delay_ms();  // a bad ESCDELAY is said before any file is created
@@ -248,12 +279,18 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
     }
     // What the crash handler writes: leave the alternate screen, normal cursor and attributes, no
     // mouse reports.
-    SignalHandlers::set_crash_restore(
-        without_padding(terminfo_string("sgr0") + terminfo_string("op") +
-                        terminfo_string("cnorm")) +
-            std::string(mouse_ ? kMouseOff : "") +
-            without_padding(terminfo_string("rmkx") + terminfo_string("rmcup")),
-        modes, tee_ ? tee_->terminal_fd() : STDOUT_FILENO);
+    const std::string restore = without_padding(terminfo_string("sgr0") + terminfo_string("op") +
+                                                terminfo_string("cnorm")) +
+                                std::string(mouse_ ? kMouseOff : "") +
+                                without_padding(terminfo_string("rmkx") + terminfo_string("rmcup"));
+    std::string ignored;  // the restore bytes end no sequence half-way
+    SignalHandlers::set_crash_restore(restore, modes, terminal_output());
+    SignalHandlers::set_crash_descriptor_flags(blocking_.input_flags(), blocking_.output_flags());
+    if (tee_ && tee_->writer()) {
+      SignalHandlers::set_crash_recording(
+          recording->fd(), tee_->writer()->start(),
+          AsciicastWriter::output_event_tail(without_input_modes(restore, ignored)));
+    }
     cbreak();
     noecho();
     nonl();
@@ -284,14 +321,36 @@ TerminalSession::~TerminalSession() {
   leave_full_screen();
 }
 
+void TerminalSession::end() {
+  leave_full_screen();
+}
+
 void TerminalSession::leave_full_screen() {
+  if (curses_ == nullptr) {
+    return;  // left already
+  }
   curs_set(1);
   report_mouse(false);
   endwin();
   SignalHandlers::clear_crash_restore();
   delscreen(curses_);
   curses_ = nullptr;
-  tee_.reset();  // the last bytes out, standard output back
+  if (tee_) {
+    tee_->send();  // the last bytes out, standard output back
+    note_write_error(tee_->write_error());
+  }
+  tee_.reset();
+  blocking_.put_back(STDOUT_FILENO);
+}
+
+void TerminalSession::note_write_error(int error) {
+  if (write_error_ == 0) {
+    write_error_ = error;
+  }
+}
+
+int TerminalSession::terminal_output() const {
+  return tee_ ? tee_->terminal_fd() : STDOUT_FILENO;
 }
 
 TerminalSize TerminalSession::size() const {
@@ -302,7 +361,9 @@ TerminalSize TerminalSession::size() const {
 }
 
 bool TerminalSession::wait(std::optional<Clock::time_point> deadline) {
-  send_output();  // the frame just drawn
+  if (tee_) {
+    tee_->send_frame();  // the frame just drawn
+  }
   const auto settle = pending_input_deadline();
   const bool settling = settle && (!deadline || *settle < *deadline);
   if (settling) {
@@ -368,9 +429,9 @@ std::optional<TerminalSession::Clock::time_point> TerminalSession::pending_input
   return std::nullopt;
 }
 
-void TerminalSession::report_mouse(bool on) const {
+void TerminalSession::report_mouse(bool on) {
   if (mouse_) {
-    write_to_terminal(on ? kMouseOn : kMouseOff);
+    note_write_error(write_to_terminal(on ? kMouseOn : kMouseOff));
   }
 }
 
@@ -379,11 +440,14 @@ void TerminalSession::suspend() {
   report_mouse(false);
   endwin();
   send_output();
+  blocking_.put_back(terminal_output());
   signals_.stop_process();
   resume_after_stop();
 }
 
 void TerminalSession::resume_after_stop() {
+  blocking_.take(terminal_output());  // what a program run meanwhile left, put back at the end
+  SignalHandlers::set_crash_descriptor_flags(blocking_.input_flags(), blocking_.output_flags());
   // A shell may have reset the tty while we were stopped.
   reset_prog_mode();
   clearok(curscr, TRUE);

@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <termios.h>
 
+#include <chrono>
 #include <string>
 
 namespace donut::view {
@@ -38,6 +39,13 @@ class SignalHandlers {
   // What the crash handler restores: bytes for the terminal (written to `terminal_fd`) and the
   // tty modes from before.
   static void set_crash_restore(const std::string& sequence, const termios& modes, int terminal_fd);
+  // And the descriptor flags standard input and the terminal's output had (O_NONBLOCK, say),
+  // -1 for none.
+  static void set_crash_descriptor_flags(int input_flags, int output_flags);
+  // And, with --record, the recording's last event, written to `fd`: `tail` (the restore
+  // sequence's event after its time) at the time since `start`.
+  static void set_crash_recording(int fd, std::chrono::steady_clock::time_point start,
+                                  const std::string& tail);
   static void clear_crash_restore();
 
   // After the terminal is restored: dies of `signal` as if it had never been caught.

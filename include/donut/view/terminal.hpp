@@ -20,6 +20,27 @@ class RecordingTee;
 // anything touches the terminal or creates a file.
 void check_terminal_usable();
 
+// Standard input and the terminal's output in blocking mode: another program may have left the
+// terminal O_NONBLOCK (its open file, flags and all, is shared), and curses' writes would then
+// fail. take() notes the flags as they are and clears O_NONBLOCK; put_back() restores them.
+// Constructed, it takes standard output's; destroyed, it puts them back.
+class BlockingTerminal {
+ public:
+  BlockingTerminal();
+  BlockingTerminal(const BlockingTerminal&) = delete;
+  BlockingTerminal& operator=(const BlockingTerminal&) = delete;
+  ~BlockingTerminal();
+
+  void take(int output_fd);
+  void put_back(int output_fd) const;
+  int input_flags() const { return input_flags_; }
+  int output_flags() const { return output_flags_; }
+
+ private:
+  int input_flags_ = -1;  // -1: not known, left alone
+  int output_flags_ = -1;
+};
+
 // One curses session, RAII: the constructor enters full-screen mode, the destructor (on every
 // path, exceptions included) leaves the terminal as it found it. With `mouse`, and where the
 // terminal's terminfo entry says it has a mouse, the terminal reports presses, releases and
@@ -56,17 +77,26 @@ class TerminalSession {
   void repaint_next_update();
   // After kResized: the recording notes the new size.
   void record_resize();
+  // Leaves full-screen mode now, as the destructor would (which then does nothing).
+  void end();
+  // The errno of the first write to the terminal that failed (curses' own aside), or 0.
+  int write_error() const { return write_error_; }
 
  private:
   // When what the decoder holds unfinished is settled: a lone Esc after the escape delay.
   std::optional<Clock::time_point> pending_input_deadline() const;
-  void report_mouse(bool on) const;
+  void report_mouse(bool on);
   // Hands what curses wrote to the terminal (and the recording); without one, curses has.
   void send_output();
   // Back to the terminal as it was: normal screen and cursor, no mouse reports, tty modes.
   void leave_full_screen();
+  void note_write_error(int error);
+  // Where the terminal's output goes: standard output, or the recording tee's copy of it.
+  int terminal_output() const;
 
   SignalHandlers& signals_;
+  // Before everything else and after it: the flags come back on every way out, throws included.
+  BlockingTerminal blocking_;
   std::unique_ptr<RecordingTee> tee_;  // before curses starts, after it ends
   struct screen* curses_ = nullptr;
   Screen screen_;
@@ -75,6 +105,7 @@ class TerminalSession {
   Clock::duration escape_delay_{};
   Clock::time_point last_byte_;  // when the decoder was last fed
   int read_error_ = 0;
+  int write_error_ = 0;
 };
 
 }  // namespace donut::view
