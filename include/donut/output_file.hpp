@@ -43,8 +43,8 @@ class OutputFile {
   int fd() const { return fd_.get(); }
   // Adds `text` to what goes out at the next flush (or when much has gathered).
   void write(std::string_view text);
-  // Sends what was written to the file now, in one write() where the system allows (before
-  // commit(), a ReplacedAtCommit file keeps it until then).
+  // Sends what was written to the file now, in one write() where the system allows (a
+  // ReplacedAtCommit file written in place keeps it until commit()).
   void flush();
   // ReplacedAtCommit: the file written takes the place of the one at `path`, and what was
   // written goes out. Once; nothing for an Emptied file.

@@ -98,7 +98,11 @@ void OutputFile::open_replacement(mode_t existing_mode) {
   }
   const std::filesystem::path target(target_);
   const std::filesystem::path directory = target.has_parent_path() ? target.parent_path() : ".";
-  std::string pattern = (directory / ("." + target.filename().string() + ".XXXXXX")).string();
+  // Hidden, and named after it: .NAME.XXXXXX.
+  std::string name = target.filename().string();
+  name.insert(0, 1, '.');
+  name.append(".XXXXXX");
+  std::string pattern = (directory / name).string();
   fd_.reset(::mkostemp(pattern.data(), O_CLOEXEC));
   if (!fd_.valid()) {
     return;  // the directory takes no new file: path_ itself, emptied at the commit
@@ -132,7 +136,8 @@ void OutputFile::write(std::string_view text) {
 }
 
 void OutputFile::flush() {
-  if (!fd_.valid() || error_ != 0 || !committed_) {
+  // Written in place, an existing file keeps its contents until the commit empties it.
+  if (!fd_.valid() || error_ != 0 || (!committed_ && replacement_.empty())) {
     return;
   }
   if (const int error = write_all(fd_.get(), pending_); error != 0) {

@@ -235,6 +235,7 @@ class InteractiveLoop {
     shown_ = {};
     if (too_small(size)) {
       screen.draw_too_small(size);
+      terminal_.frame_drawn();
       return;
     }
     const LuminanceRamp& ramp = ramps_[model_.state().ramp];
@@ -258,6 +259,7 @@ class InteractiveLoop {
       compose_status_line(model_, ramp.name(), frame.width() - 1, extras, status_);
     }
     screen.draw(frame, status_, view_);
+    terminal_.frame_drawn();
     shown_ = {&frame, colours.shown() ? palette : kPaletteOff,
               colours.depth() == ColourDepth::Direct ? ColourDepth::Direct : ColourDepth::Indexed};
     const auto drawn = Clock::now();

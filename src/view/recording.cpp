@@ -155,11 +155,6 @@ void RecordingTee::send() {
   bytes_.clear();
 }
 
-void RecordingTee::send_frame() {
-  send();
-  recording_.commit();
-}
-
 void RecordingTee::resized(TerminalSize size) {
   send();
   if (writer_) {

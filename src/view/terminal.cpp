@@ -251,6 +251,7 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
     ::unsetenv("COLUMNS");
   }
   if (recording != nullptr) {
+    recording_ = recording;
     tee_ = std::make_unique<RecordingTee>(*recording);
   }
   // curses reads the terminal's description from a file; without a descriptor left for it,
@@ -361,9 +362,7 @@ TerminalSize TerminalSession::size() const {
 }
 
 bool TerminalSession::wait(std::optional<Clock::time_point> deadline) {
-  if (tee_) {
-    tee_->send_frame();  // the frame just drawn
-  }
+  send_output();  // the frame just drawn
   const auto settle = pending_input_deadline();
   const bool settling = settle && (!deadline || *settle < *deadline);
   if (settling) {
@@ -460,6 +459,12 @@ void TerminalSession::resume_after_stop() {
 void TerminalSession::repaint_next_update() {
   screen_.rewrite_all();
   clearok(curscr, TRUE);
+}
+
+void TerminalSession::frame_drawn() {
+  if (recording_ != nullptr) {
+    recording_->commit();
+  }
 }
 
 void TerminalSession::record_resize() {

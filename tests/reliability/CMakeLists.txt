@@ -45,6 +45,16 @@ foreach(case IN LISTS DONUT_REL_EXIT_CASES)
                "DONUT_REL_FAULT_BINARY=$<TARGET_FILE:donut-tui-faults>")
 endforeach()
 
+# 1b. Terminal output and recording: a terminal left O_NONBLOCK and stalled, a file size limit,
+# what a recording carries, an existing --record file, a crash's last recorded event.
+set(DONUT_REL_OUTPUT_CASES nonblocking_stall nonblocking_stall_recording file_limit_screen
+    recording_modes record_keeps_file crash_recording)
+donut_reliability_tests(output terminal_output.py ${DONUT_REL_OUTPUT_CASES})
+foreach(case IN LISTS DONUT_REL_OUTPUT_CASES)
+  set_property(TEST reliability.output.${case} APPEND PROPERTY ENVIRONMENT
+               "DONUT_REL_FAULT_BINARY=$<TARGET_FILE:donut-tui-faults>")
+endforeach()
+
 # 2. Resize storms and tiny sizes.
 donut_reliability_tests(resize resize_storm.py
   burst paced paused_burst tiny start_tiny help_storm)

@@ -1,10 +1,15 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <csignal>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -139,6 +144,120 @@ TEST(OutputFile, AWriteThatFailsIsReportedWhenItCloses) {
                          "': the recording was not all written: File too large");
   EXPECT_EQ(fs::file_size(dir.path() / "big.cast"), 50U)
       << "cut back to the last whole flush, not left with half of the second";
+}
+
+TEST(Asciicast, InputModeSwitchesAreLeftOutOthersKept) {
+  std::string carried;
+  EXPECT_EQ(without_input_modes("a\033[?1002h\033[?1006hb\033[?2004lc", carried), "abc");
+  EXPECT_EQ(without_input_modes("\033[?1049;1000;25h", carried), "\033[?1049;25h")
+      << "the other modes of one sequence kept";
+  EXPECT_EQ(without_input_modes("\033[?1049h\033[?25l\033[2J\033[?1004l\033", carried),
+            "\033[?1049h\033[?25l\033[2J");
+  EXPECT_EQ(carried, "\033") << "perhaps a switch's start";
+  EXPECT_EQ(without_input_modes("[?10", carried), "");
+  EXPECT_EQ(without_input_modes("03h\033[?1h\033[?12$p", carried), "\033[?1h\033[?12$p")
+      << "a switch cut across outputs still left out; a request for a mode kept";
+  EXPECT_EQ(carried, "");
+}
+
+TEST(Asciicast, TheRecordingCarriesNoInputModes) {
+  Recording recording;
+  recording.writer.output(recording.start, "\033[?1049h\033[?100");
+  recording.writer.output(recording.start, "2h\033[?1006hpicture\033[?2004h");
+  const std::vector<std::string> lines = recording.lines();
+  ASSERT_EQ(lines.size(), 3U);
+  EXPECT_EQ(Json::parse(lines[1])[2], "\033[?1049h");
+  EXPECT_EQ(Json::parse(lines[2])[2], "picture");
+}
+
+TEST(Asciicast, EventTimesToTheMicrosecond) {
+  std::array<char, kEventTimeSize> out{};
+  const auto formatted = [&](std::int64_t nanoseconds) {
+    return std::string(out.data(), format_event_time(nanoseconds, out));
+  };
+  EXPECT_EQ(formatted(0), "0.000000");
+  EXPECT_EQ(formatted(1'499), "0.000001");
+  EXPECT_EQ(formatted(12'345'678'900), "12.345679");
+  EXPECT_EQ(formatted(-5), "0.000000");
+  EXPECT_EQ(formatted(86'400'000'000'000), "86400.000000");
+  // With the tail, a whole event, as the crash handler writes it.
+  std::string line = "[";
+  line += formatted(2'500'000);
+  line += AsciicastWriter::output_event_tail("\033[?1049l\033[?1006l");
+  const Json event = Json::parse(line);
+  EXPECT_EQ(event[0], 0.0025);
+  EXPECT_EQ(event[1], "o");
+  EXPECT_EQ(event[2], "\033[?1049l\033[?1006l");
+  EXPECT_TRUE(line.ends_with("]\n"));
+}
+
+std::string contents_of(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(OutputFile, AnExistingFileIsReplacedOnlyAtTheCommit) {
+  const TempDir dir;
+  const fs::path path = dir.write("old.cast", "earlier\n");
+  fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  {
+    OutputFile file(path.string(), "--record", "the recording",
+                    OutputFile::Existing::ReplacedAtCommit);
+    file.write("new\n");
+    file.flush();
+    EXPECT_EQ(contents_of(path), "earlier\n") << "untouched before the commit";
+  }
+  EXPECT_EQ(contents_of(path), "earlier\n") << "never committed: left as it was";
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1)
+      << "and nothing left beside it";
+  {
+    OutputFile file(path.string(), "--record", "the recording",
+                    OutputFile::Existing::ReplacedAtCommit);
+    file.write("new\n");
+    file.commit();
+    file.write("more\n");
+    EXPECT_EQ(file.close("lost"), "");
+  }
+  EXPECT_EQ(contents_of(path), "new\nmore\n");
+  EXPECT_EQ(fs::status(path).permissions(),
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+}
+
+TEST(OutputFile, AReplacementGoesThroughASymbolicLinkToItsFile) {
+  const TempDir dir;
+  const fs::path target = dir.write("target.cast", "earlier\n");
+  const fs::path link = dir.path() / "link.cast";
+  fs::create_symlink(target, link);
+  OutputFile file(link.string(), "--record", "the recording",
+                  OutputFile::Existing::ReplacedAtCommit);
+  file.write("new\n");
+  file.commit();
+  EXPECT_EQ(file.close("lost"), "");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(contents_of(target), "new\n");
+}
+
+TEST(OutputFile, WhereNoNewFileCanBeMadeTheFileItselfIsEmptiedAtTheCommit) {
+  if (::geteuid() == 0) {
+    GTEST_SKIP() << "root writes into any directory";
+  }
+  const TempDir dir;
+  const fs::path path = dir.write("old.cast", "earlier\n");
+  fs::permissions(dir.path(), fs::perms::owner_read | fs::perms::owner_exec);
+  {
+    OutputFile file(path.string(), "--record", "the recording",
+                    OutputFile::Existing::ReplacedAtCommit);
+    file.write("new\n");
+    file.flush();
+    EXPECT_EQ(contents_of(path), "earlier\n");
+    file.commit();
+    EXPECT_EQ(file.close("lost"), "");
+  }
+  EXPECT_EQ(contents_of(path), "new\n");
+  fs::permissions(dir.path(), fs::perms::owner_all);
 }
 
 }  // namespace

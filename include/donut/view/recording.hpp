@@ -42,8 +42,6 @@ class RecordingTee {
   void start(TerminalSize size);
   // Sends what curses has written since the last call to the terminal, then to the recording.
   void send();
-  // send(), after a frame: the recording file takes the place of the one it replaces.
-  void send_frame();
   // The terminal changed size (after what was sent before it).
   void resized(TerminalSize size);
   // The terminal itself, for bytes that must not wait (the crash handler's).

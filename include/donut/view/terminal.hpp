@@ -75,6 +75,9 @@ class TerminalSession {
   void resume_after_stop();
   // The next update repaints every cell (after a resize or Ctrl-L).
   void repaint_next_update();
+  // After each frame is drawn: the first one commits the recording (it replaces the file that
+  // --record named only now, when the run has surely started).
+  void frame_drawn();
   // After kResized: the recording notes the new size.
   void record_resize();
   // Leaves full-screen mode now, as the destructor would (which then does nothing).
@@ -97,6 +100,7 @@ class TerminalSession {
   SignalHandlers& signals_;
   // Before everything else and after it: the flags come back on every way out, throws included.
   BlockingTerminal blocking_;
+  OutputFile* recording_ = nullptr;
   std::unique_ptr<RecordingTee> tee_;  // before curses starts, after it ends
   struct screen* curses_ = nullptr;
   Screen screen_;
