@@ -524,8 +524,10 @@ std::vector<OptionRow> build_table() {
        .kind = ValueKind::Text,
        .summary = "record the run as an asciicast",
        .details = "record the run to FILE as an asciicast v2 recording (asciinema play FILE "
-                  "replays it): every byte sent to the terminal, and the resizes; a regular file, "
-                  "created or emptied (never the config file or the --ramp file)",
+                  "replays it): every byte sent to the terminal but the switches of mouse "
+                  "reports and bracketed paste, and the resizes; a regular file, created, or "
+                  "replaced once the first frame is drawn (never the config file or the --ramp "
+                  "file)",
        .runs = kRunInteractive,
        .completion = Completion::Files,
        .read = [](const OptionRow&, const std::string& text, const std::string& label,

@@ -237,14 +237,15 @@ void SignalHandlers::set_crash_descriptor_flags(int input_flags, int output_flag
   g_restore_flags = {input_flags, output_flags};
 }
 
-void SignalHandlers::set_crash_recording(int fd, std::chrono::steady_clock::time_point start,
-                                         const std::string& tail) {
+void SignalHandlers::set_crash_recording(int fd, std::chrono::steady_clock::time_point start) {
   g_recording_fd = -1;
   std::atomic_signal_fence(std::memory_order_seq_cst);
   // steady_clock is CLOCK_MONOTONIC, which is what the handler can ask for.
   g_recording_start =
       std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count();
-  g_recording_tail = tail;
+  std::string unfinished;  // none: the restore bytes end no sequence half-way
+  g_recording_tail =
+      AsciicastWriter::output_event_tail(without_input_modes(g_restore_bytes, unfinished));
   std::atomic_signal_fence(std::memory_order_seq_cst);
   g_recording_fd = fd;
 }

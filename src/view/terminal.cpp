@@ -280,17 +280,15 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
     }
     // What the crash handler writes: leave the alternate screen, normal cursor and attributes, no
     // mouse reports.
-    const std::string restore = without_padding(terminfo_string("sgr0") + terminfo_string("op") +
-                                                terminfo_string("cnorm")) +
-                                std::string(mouse_ ? kMouseOff : "") +
-                                without_padding(terminfo_string("rmkx") + terminfo_string("rmcup"));
-    std::string ignored;  // the restore bytes end no sequence half-way
-    SignalHandlers::set_crash_restore(restore, modes, terminal_output());
+    SignalHandlers::set_crash_restore(
+        without_padding(terminfo_string("sgr0") + terminfo_string("op") +
+                        terminfo_string("cnorm")) +
+            std::string(mouse_ ? kMouseOff : "") +
+            without_padding(terminfo_string("rmkx") + terminfo_string("rmcup")),
+        modes, tee_ ? tee_->terminal_fd() : STDOUT_FILENO);
     SignalHandlers::set_crash_descriptor_flags(blocking_.input_flags(), blocking_.output_flags());
     if (tee_ && tee_->writer()) {
-      SignalHandlers::set_crash_recording(
-          recording->fd(), tee_->writer()->start(),
-          AsciicastWriter::output_event_tail(without_input_modes(restore, ignored)));
+      SignalHandlers::set_crash_recording(recording->fd(), tee_->writer()->start());
     }
     cbreak();
     noecho();

@@ -81,7 +81,7 @@ CASES = {
     "screensaver_click": ("type:\x1b[<0;10;5M", 0, ["-s"], {}, None),
     "screensaver_sigterm": ("kill:SIGTERM", 128 + signal.SIGTERM, ["-s"], {}, None),
     "screensaver_segv": ("kill:SIGSEGV", 128 + signal.SIGSEGV, ["-s"], {}, None),
-    # With --record, curses writes into a memory file standard output is meanwhile: every way
+    # With --record, curses writes into a pipe standard output is meanwhile: every way
     # out still restores the terminal (the crash handler writes to the terminal itself).
     "q_recording": ("key:q", 0, ["--record", "{dir}/q.cast"], {}, None),
     "sigterm_recording": ("kill:SIGTERM", 128 + signal.SIGTERM, ["--record", "{dir}/t.cast"], {},
@@ -241,8 +241,8 @@ WRAPPED = {
         r"^donut-tui: --frame-log '.*/frames': the frame times were not all written: "
         r"File too large$"),
     # A recording that outgrows the file size limit (128 KiB in sh's 512-byte blocks, about a
-    # quarter of a second of spinning in colour at 240 fps; each frame curses writes, into a
-    # memory file emptied after every frame, stays below it).
+    # quarter of a second of spinning in colour at 240 fps; the screen itself is never limited:
+    # see terminal_output.py's file_limit_screen).
     "record_write_error": wrapped_exit(
         "record_write_error", ["--record", "{dir}/session.cast", "--fps", "240", "--colour", "ice"],
         'trap "" XFSZ; ulimit -f 256; exec "$0" "$@"', "q", 1,

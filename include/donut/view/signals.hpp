@@ -42,10 +42,9 @@ class SignalHandlers {
   // And the descriptor flags standard input and the terminal's output had (O_NONBLOCK, say),
   // -1 for none.
   static void set_crash_descriptor_flags(int input_flags, int output_flags);
-  // And, with --record, the recording's last event, written to `fd`: `tail` (the restore
-  // sequence's event after its time) at the time since `start`.
-  static void set_crash_recording(int fd, std::chrono::steady_clock::time_point start,
-                                  const std::string& tail);
+  // And, with --record (after set_crash_restore): the recording's last event, written to
+  // `fd`, is the restore sequence (as a recording keeps it), timed from `start`.
+  static void set_crash_recording(int fd, std::chrono::steady_clock::time_point start);
   static void clear_crash_restore();
 
   // After the terminal is restored: dies of `signal` as if it had never been caught.
