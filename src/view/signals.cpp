@@ -46,7 +46,7 @@ volatile sig_atomic_t g_continued = 0;
 std::string g_restore_bytes;
 termios g_restore_modes{};
 int g_restore_fd = STDOUT_FILENO;
-std::array<int, 2> g_restore_flags = {-1, -1};  // standard input's and output's, or -1
+std::array<int, 2> g_restore_flags = {-1, -1};  // standard input's, the terminal's output's
 // The recording's last event: the restore bytes, at the time of the crash.
 volatile sig_atomic_t g_recording_fd = -1;
 std::int64_t g_recording_start = 0;  // CLOCK_MONOTONIC, in nanoseconds

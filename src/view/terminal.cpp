@@ -163,11 +163,18 @@ void BlockingTerminal::take(int output_fd) {
   const int output = ::fcntl(output_fd, F_GETFL);
   clear_nonblocking(STDIN_FILENO);
   clear_nonblocking(output_fd);
-  input_flags_ = input;
-  output_flags_ = output;
+  if (!taken_) {  // taken still (a stop from outside, not ours): the flags noted first stay
+    input_flags_ = input;
+    output_flags_ = output;
+    taken_ = true;
+  }
 }
 
-void BlockingTerminal::put_back(int output_fd) const {
+void BlockingTerminal::put_back(int output_fd) {
+  if (!taken_) {
+    return;
+  }
+  taken_ = false;
   if (output_flags_ >= 0) {
     ::fcntl(output_fd, F_SETFL, output_flags_);
   }
@@ -287,9 +294,6 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
             without_padding(terminfo_string("rmkx") + terminfo_string("rmcup")),
         modes, tee_ ? tee_->terminal_fd() : STDOUT_FILENO);
     SignalHandlers::set_crash_descriptor_flags(blocking_.input_flags(), blocking_.output_flags());
-    if (tee_ && tee_->writer()) {
-      SignalHandlers::set_crash_recording(recording->fd(), tee_->writer()->start());
-    }
     cbreak();
     noecho();
     nonl();
@@ -460,8 +464,14 @@ void TerminalSession::repaint_next_update() {
 }
 
 void TerminalSession::frame_drawn() {
-  if (recording_ != nullptr) {
-    recording_->commit();
+  if (recording_ == nullptr || first_frame_drawn_) {
+    return;
+  }
+  first_frame_drawn_ = true;
+  recording_->commit();
+  // Only now is the file the recording's own (before, it may be the old one, kept).
+  if (tee_ && tee_->writer()) {
+    SignalHandlers::set_crash_recording(recording_->fd(), tee_->writer()->start());
   }
 }
 

@@ -45,7 +45,9 @@ class PtyRun:
     """donut-tui on a fresh pty (stdin and stdout), stderr on a pipe; read only when asked."""
 
     def __init__(self, argv, env, size=(24, 80), nonblocking=False, file_limit=None,
-                 open_files=None):
+                 open_files=None, stoppable=False):
+        """stoppable: a process group of its own in this session, not a session of its own (an
+        orphaned process group, whose stop signals the system discards)."""
         self.master, self.slave = os.openpty()
         fcntl.ioctl(self.slave, termios.TIOCSWINSZ, struct.pack("HHHH", size[0], size[1], 0, 0))
         if nonblocking:  # as a previous program on the shared terminal can leave it
@@ -54,6 +56,8 @@ class PtyRun:
         self.flags_before = fcntl.fcntl(self.slave, fcntl.F_GETFL)
 
         def limits():
+            if stoppable:
+                os.setpgid(0, 0)
             if file_limit is not None:
                 signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
                 resource.setrlimit(resource.RLIMIT_FSIZE, (file_limit, file_limit))
@@ -61,7 +65,8 @@ class PtyRun:
                 resource.setrlimit(resource.RLIMIT_NOFILE, (open_files, open_files))
         self.errors = tempfile.TemporaryFile()
         self.child = subprocess.Popen(argv, stdin=self.slave, stdout=self.slave,
-                                      stderr=self.errors, env=env, start_new_session=True,
+                                      stderr=self.errors, env=env,
+                                      start_new_session=not stoppable,
                                       preexec_fn=limits, close_fds=True)
         self.output = b""
         self.status = None
@@ -222,6 +227,38 @@ def nonblocking_stall(recording):
     return run
 
 
+def process_state(pid):
+    """The state letter /proc gives the process (T: stopped), or "" once it is gone."""
+    try:
+        with open("/proc/%d/stat" % pid) as handle:
+            return handle.read().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return ""
+
+
+def case_nonblocking_suspend(binary):
+    """The pty left O_NONBLOCK: while the run is stopped (SIGTSTP, as Ctrl-Z sends) the
+    terminal has its flags back, for the shell; continued, the run makes it blocking again; at
+    the end the flags are as they were."""
+    with PtyRun([binary, "--fps", "30"], environment(), nonblocking=True, stoppable=True) as run:
+        run.read_until(lambda: len(run.output) > 500, 10, "the first frame")
+        flags = lambda: fcntl.fcntl(run.slave, fcntl.F_GETFL)  # noqa: E731
+        check(not flags() & os.O_NONBLOCK, "running, the terminal is still non-blocking")
+        os.kill(run.child.pid, signal.SIGTSTP)
+        run.read_until(lambda: process_state(run.child.pid) == "T", 10, "the stop")
+        check(flags() == run.flags_before, "stopped, the flags are %#o, were %#o"
+              % (flags(), run.flags_before))
+        os.kill(run.child.pid, signal.SIGCONT)
+        run.read_until(lambda: not flags() & os.O_NONBLOCK, 10, "blocking again once continued")
+        run.type(b"q")
+        rc = run.finish()
+        check(rc == 0, "exit status %d: %s" % (rc, run.stderr()))
+        check(flags() == run.flags_before, "after the run the flags are %#o, were %#o"
+              % (flags(), run.flags_before))
+        check(not teardown_problems(run.output), "; ".join(teardown_problems(run.output)))
+        print("flags given back while stopped and at the end")
+
+
 class Emulator:
     """A screen (pyte's) fed with a run's output as it comes."""
 
@@ -346,6 +383,7 @@ def case_crash_recording(binary):
 CASES = {
     "nonblocking_stall": nonblocking_stall(False),
     "nonblocking_stall_recording": nonblocking_stall(True),
+    "nonblocking_suspend": case_nonblocking_suspend,
     "file_limit_screen": case_file_limit_screen,
     "recording_modes": case_recording_modes,
     "record_keeps_file": case_record_keeps_file,

@@ -13,8 +13,9 @@ namespace donut::view {
 // the process, the real-time ones included; see signals.cpp), suspend (TSTP) and continue (CONT)
 // are blocked except while the loop waits in ppoll with wait_mask(), so none can slip in between
 // check and wait. Crash signals (SEGV, ABRT, FPE, BUS, ILL, SYS, TRAP) write the saved restore
-// sequence, reset the tty modes and re-raise with the default action: that much is
-// async-signal-safe, curses is not. Only signals at their default action are taken over.
+// sequence (and, with --record, add it to the recording as its last event), reset the tty modes
+// and descriptor flags and re-raise with the default action: that much is async-signal-safe,
+// curses is not. Only signals at their default action are taken over.
 class SignalHandlers {
  public:
   SignalHandlers();

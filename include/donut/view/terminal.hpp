@@ -22,8 +22,9 @@ void check_terminal_usable();
 
 // Standard input and the terminal's output in blocking mode: another program may have left the
 // terminal O_NONBLOCK (its open file, flags and all, is shared), and curses' writes would then
-// fail. take() notes the flags as they are and clears O_NONBLOCK; put_back() restores them.
-// Constructed, it takes standard output's; destroyed, it puts them back.
+// fail. take() notes the flags as they are (unless it holds them already: a stop from outside
+// never gave them back) and clears O_NONBLOCK; put_back() restores them, once. Constructed, it
+// takes standard output's; destroyed, it puts them back.
 class BlockingTerminal {
  public:
   BlockingTerminal();
@@ -32,13 +33,14 @@ class BlockingTerminal {
   ~BlockingTerminal();
 
   void take(int output_fd);
-  void put_back(int output_fd) const;
+  void put_back(int output_fd);
   int input_flags() const { return input_flags_; }
   int output_flags() const { return output_flags_; }
 
  private:
   int input_flags_ = -1;  // -1: not known, left alone
   int output_flags_ = -1;
+  bool taken_ = false;  // between take() and put_back()
 };
 
 // One curses session, RAII: the constructor enters full-screen mode, the destructor (on every
@@ -100,7 +102,8 @@ class TerminalSession {
   SignalHandlers& signals_;
   // Before everything else and after it: the flags come back on every way out, throws included.
   BlockingTerminal blocking_;
-  OutputFile* recording_ = nullptr;
+  OutputFile* recording_ = nullptr;  // --record's file, or none
+  bool first_frame_drawn_ = false;
   std::unique_ptr<RecordingTee> tee_;  // before curses starts, after it ends
   struct screen* curses_ = nullptr;
   Screen screen_;
