@@ -203,7 +203,9 @@ def nonblocking_stall(recording):
                 run.type(b"q")
                 run.stall(stall)
                 rc = run.finish()
-                problems = ["exit status %d, want 0 (stderr: %r)" % (rc, run.stderr())] if rc else []
+                problems = []
+                if rc:
+                    problems.append("exit status %d, want 0 (stderr: %r)" % (rc, run.stderr()))
                 problems += teardown_problems(run.output)
                 if recording:
                     sent = INPUT_MODE_SWITCH.sub(b"", run.output)
