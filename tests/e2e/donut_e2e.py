@@ -1653,7 +1653,8 @@ def replay_screen(path, width, height, expected):
 @scenario("record_bytes")
 def record_bytes():
     """Through a pty: the recording holds exactly the bytes the terminal got, in order, from
-    the first to the last (the restore at the end included), and the run ends with status 0."""
+    the first to the last (the restore at the end included), but the switches of its input
+    modes (mouse and focus reports, bracketed paste), and the run ends with status 0."""
     import pexpect
     with tempfile.TemporaryDirectory(prefix="donut-e2e-record-") as directory:
         path = os.path.join(directory, "session.cast")
@@ -1685,7 +1686,8 @@ def record_bytes():
     check((header["width"], header["height"], header["env"]["TERM"]) == (80, 24, "xterm-256color"),
           "header %r" % header)
     recorded = "".join(event[2] for event in events if event[1] == "o").encode("utf-8")
-    sent = b"".join(got)
+    check(b"\x1b[?1002h" in b"".join(got), "the terminal was not sent the mouse on")
+    sent = re.sub(rb"\x1b\[\?(?:9|100[0-6]|101[56]|2004)[hl]", b"", b"".join(got))
     check(recorded == sent, "the recording (%d bytes) is not what the terminal got (%d bytes); "
           "they part at byte %d" % (len(recorded), len(sent),
                                     next((i for i, (a, b) in enumerate(zip(recorded, sent))
