@@ -44,6 +44,9 @@ bool is_input_mode(std::string_view number) {
 // The DECSET or DECRST sequence `parameters` + `final` keeps once the input modes are out of
 // it: empty when it switched only those.
 std::string kept_switch(std::string_view parameters, char final) {
+  if (parameters.empty()) {
+    return std::string("\033[?") + final;  // no mode named: not one of ours either
+  }
   std::string kept;
   while (!parameters.empty()) {
     const std::size_t end = std::min(parameters.find(';'), parameters.size());

@@ -158,6 +158,7 @@ TEST(Asciicast, InputModeSwitchesAreLeftOutOthersKept) {
   EXPECT_EQ(without_input_modes("03h\033[?1h\033[?12$p", carried), "\033[?1h\033[?12$p")
       << "a switch cut across outputs still left out; a request for a mode kept";
   EXPECT_EQ(carried, "");
+  EXPECT_EQ(without_input_modes("\033[?h", carried), "\033[?h");
 }
 
 TEST(Asciicast, TheRecordingCarriesNoInputModes) {
