@@ -241,6 +241,7 @@ class InteractiveLoop {
     shown_ = {};
     if (too_small(size)) {
       screen.draw_too_small(size, notice_.text, notice_.short_text);
+      terminal_.frame_drawn();
       return;
     }
     const LuminanceRamp& ramp = ramps_[model_.state().ramp];
@@ -270,6 +271,7 @@ class InteractiveLoop {
       compose_status_line(model_, ramp.name(), frame.width() - 1, extras, status_);
     }
     screen.draw(frame, status_, view_);
+    terminal_.frame_drawn();
     shown_ = {&frame, colours.shown() ? palette : kPaletteOff,
               colours.depth() == ColourDepth::Direct ? ColourDepth::Direct : ColourDepth::Indexed};
     const auto drawn = Clock::now();
@@ -431,10 +433,13 @@ int run_interactive(const Options& options, const RampLibrary& ramps) {
   std::optional<OutputFile> recording;
   if (!options.record.empty()) {
     check_room_for_recording();
-    recording.emplace(options.record, "--record", "the recording");
+    // An existing file is replaced only once the run has drawn its first frame.
+    recording.emplace(options.record, "--record", "the recording",
+                      OutputFile::Existing::ReplacedAtCommit);
   }
   int signal = 0;
   int read_error = 0;
+  int write_error = 0;
   {
     SignalHandlers signals;
     {
@@ -442,6 +447,8 @@ int run_interactive(const Options& options, const RampLibrary& ramps) {
       try {
         InteractiveLoop loop(shown, terminal, frame_log);
         read_error = loop.run();
+        terminal.end();
+        write_error = terminal.write_error();
       } catch (const std::bad_alloc&) {
         // The picture's buffers follow the terminal's size (up to drawn_size()): said as such,
         // not as main's "try a smaller --size", which the interactive run does not take.
@@ -453,6 +460,11 @@ int run_interactive(const Options& options, const RampLibrary& ramps) {
   int status = 0;
   if (read_error != 0) {
     report(std::string("cannot read the keyboard (standard input): ") + std::strerror(read_error));
+    status = 1;
+  }
+  if (write_error != 0) {
+    report(std::string("cannot write to the terminal (standard output): ") +
+           std::strerror(write_error));
     status = 1;
   }
   if (const std::string problem = frame_log.close(); !problem.empty()) {

@@ -24,6 +24,7 @@
 #include "donut/view/recording.hpp"
 #include "donut/view/screen.hpp"
 #include "donut/view/terminfo.hpp"
+#include "donut/write_all.hpp"
 
 namespace donut::view {
 namespace {
@@ -85,15 +86,18 @@ std::vector<TerminalKey> terminfo_keys() {
 }
 
 // Straight to the terminal, past curses' buffer (empty between updates): a switch of the
-// terminal's modes, not part of the picture.
-void write_to_terminal(std::string_view bytes) {
-  while (!bytes.empty()) {
-    const ssize_t written = ::write(STDOUT_FILENO, bytes.data(), bytes.size());
-    if (written <= 0 && errno != EINTR) {
-      return;
-    }
-    bytes.remove_prefix(static_cast<std::size_t>(std::max<ssize_t>(written, 0)));
+// terminal's modes, not part of the picture. Returns 0 or the errno that stopped it.
+int write_to_terminal(std::string_view bytes) {
+  return write_all(STDOUT_FILENO, bytes);
+}
+
+// `fd`'s flags as they are, O_NONBLOCK cleared from them on the descriptor; -1 when unknown.
+int clear_nonblocking(int fd) {
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags >= 0 && (flags & O_NONBLOCK) != 0) {
+    ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
   }
+  return flags;
 }
 
 // Terminals announce 24-bit colour in COLORTERM while TERM stays xterm-256color or
@@ -211,6 +215,40 @@ void endwin_unseen() {
 
 }  // namespace
 
+BlockingTerminal::BlockingTerminal() {
+  take(STDOUT_FILENO);
+}
+
+BlockingTerminal::~BlockingTerminal() {
+  put_back(STDOUT_FILENO);
+}
+
+void BlockingTerminal::take(int output_fd) {
+  // Both read before either is changed: they are often one open file, which shares its flags.
+  const int input = ::fcntl(STDIN_FILENO, F_GETFL);
+  const int output = ::fcntl(output_fd, F_GETFL);
+  clear_nonblocking(STDIN_FILENO);
+  clear_nonblocking(output_fd);
+  if (!taken_) {  // taken still (a stop from outside, not ours): the flags noted first stay
+    input_flags_ = input;
+    output_flags_ = output;
+    taken_ = true;
+  }
+}
+
+void BlockingTerminal::put_back(int output_fd) {
+  if (!taken_) {
+    return;
+  }
+  taken_ = false;
+  if (output_flags_ >= 0) {
+    ::fcntl(output_fd, F_SETFL, output_flags_);
+  }
+  if (input_flags_ >= 0) {
+    ::fcntl(STDIN_FILENO, F_SETFL, input_flags_);
+  }
+}
+
 void check_terminal_usable() {
   escape_delay_ms();  // a bad ESCDELAY is said before any file is created
   if (::isatty(STDIN_FILENO) == 0) {
@@ -287,6 +325,7 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
       TerminalSize{positive_environment_number("COLUMNS"), positive_environment_number("LINES")});
   tell_curses_size(drawn_size(claimed_));
   if (recording != nullptr) {
+    recording_ = recording;
     tee_ = std::make_unique<RecordingTee>(*recording);
   }
   // curses reads the terminal's description from a file; without a descriptor left for it,
@@ -333,6 +372,7 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
             std::string(mouse_ ? kMouseOff : "") + std::string(kPasteOff) + scroll_region_reset() +
             without_padding(terminfo_string("rmkx") + terminfo_string("rmcup")),
         modes, terminal_fd());
+    SignalHandlers::set_crash_descriptor_flags(blocking_.input_flags(), blocking_.output_flags());
     cbreak();
     noecho();
     nonl();
@@ -360,7 +400,14 @@ TerminalSession::~TerminalSession() {
   leave_full_screen();
 }
 
+void TerminalSession::end() {
+  leave_full_screen();
+}
+
 void TerminalSession::leave_full_screen() {
+  if (curses_ == nullptr) {
+    return;  // left already
+  }
   curs_set(1);
   switch_input_modes(false);
   restore_scroll_region();
@@ -368,7 +415,18 @@ void TerminalSession::leave_full_screen() {
   SignalHandlers::clear_crash_restore();
   delscreen(curses_);
   curses_ = nullptr;
-  tee_.reset();  // the last bytes out, standard output back
+  if (tee_) {
+    tee_->send();  // the last bytes out, standard output back
+    note_write_error(tee_->write_error());
+  }
+  tee_.reset();
+  blocking_.put_back(STDOUT_FILENO);
+}
+
+void TerminalSession::note_write_error(int error) {
+  if (write_error_ == 0) {
+    write_error_ = error;
+  }
 }
 
 int TerminalSession::terminal_fd() const {
@@ -498,11 +556,11 @@ std::optional<TerminalSession::Clock::time_point> TerminalSession::pending_input
   return std::nullopt;
 }
 
-void TerminalSession::switch_input_modes(bool on) const {
+void TerminalSession::switch_input_modes(bool on) {
   if (mouse_) {
-    write_to_terminal(on ? kMouseOn : kMouseOff);
+    note_write_error(write_to_terminal(on ? kMouseOn : kMouseOff));
   }
-  write_to_terminal(on ? kPasteOn : kPasteOff);
+  note_write_error(write_to_terminal(on ? kPasteOn : kPasteOff));
 }
 
 void TerminalSession::suspend() {
@@ -511,11 +569,14 @@ void TerminalSession::suspend() {
   restore_scroll_region();
   endwin();
   send_output();
+  blocking_.put_back(terminal_fd());
   signals_.stop_process();
   resume_after_stop();
 }
 
 void TerminalSession::resume_after_stop() {
+  blocking_.take(terminal_fd());  // what a program run meanwhile left, put back at the end
+  SignalHandlers::set_crash_descriptor_flags(blocking_.input_flags(), blocking_.output_flags());
   // A shell may have reset the tty while we were stopped.
   reset_prog_mode();
   follow_terminal_size();  // refresh() would take LINES and COLUMNS as they were
@@ -529,6 +590,18 @@ void TerminalSession::resume_after_stop() {
 void TerminalSession::repaint_next_update() {
   screen_.rewrite_all();
   clearok(curscr, TRUE);
+}
+
+void TerminalSession::frame_drawn() {
+  if (recording_ == nullptr || first_frame_drawn_) {
+    return;
+  }
+  first_frame_drawn_ = true;
+  recording_->commit();
+  // Only now is the file the recording's own (before, it may be the old one, kept).
+  if (tee_ && tee_->writer()) {
+    SignalHandlers::set_crash_recording(recording_->fd(), tee_->writer()->start());
+  }
 }
 
 void TerminalSession::record_resize() {

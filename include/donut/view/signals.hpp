@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <termios.h>
 
+#include <chrono>
 #include <string>
 
 namespace donut::view {
@@ -12,8 +13,9 @@ namespace donut::view {
 // the process, the real-time ones included; see signals.cpp), suspend (TSTP) and continue (CONT)
 // are blocked except while the loop waits in ppoll with wait_mask(), so none can slip in between
 // check and wait. Crash signals (SEGV, ABRT, FPE, BUS, ILL, SYS, TRAP) write the saved restore
-// sequence, reset the tty modes and re-raise with the default action: that much is
-// async-signal-safe, curses is not. Only signals at their default action are taken over.
+// sequence (and, with --record, add it to the recording as its last event), reset the tty modes
+// and descriptor flags and re-raise with the default action: that much is async-signal-safe,
+// curses is not. Only signals at their default action are taken over.
 class SignalHandlers {
  public:
   SignalHandlers();
@@ -38,6 +40,12 @@ class SignalHandlers {
   // What the crash handler restores: bytes for the terminal (written to `terminal_fd`) and the
   // tty modes from before.
   static void set_crash_restore(const std::string& sequence, const termios& modes, int terminal_fd);
+  // And the descriptor flags standard input and the terminal's output had (O_NONBLOCK, say),
+  // -1 for none.
+  static void set_crash_descriptor_flags(int input_flags, int output_flags);
+  // And, with --record (after set_crash_restore): the recording's last event, written to
+  // `fd`, is the restore sequence (as a recording keeps it), timed from `start`.
+  static void set_crash_recording(int fd, std::chrono::steady_clock::time_point start);
   static void clear_crash_restore();
 
   // After the terminal is restored: dies of `signal` as if it had never been caught.

@@ -23,6 +23,29 @@ class RecordingTee;
 // anything touches the terminal or creates a file.
 void check_terminal_usable();
 
+// Standard input and the terminal's output in blocking mode: another program may have left the
+// terminal O_NONBLOCK (its open file, flags and all, is shared), and curses' writes would then
+// fail. take() notes the flags as they are (unless it holds them already: a stop from outside
+// never gave them back) and clears O_NONBLOCK; put_back() restores them, once. Constructed, it
+// takes standard output's; destroyed, it puts them back.
+class BlockingTerminal {
+ public:
+  BlockingTerminal();
+  BlockingTerminal(const BlockingTerminal&) = delete;
+  BlockingTerminal& operator=(const BlockingTerminal&) = delete;
+  ~BlockingTerminal();
+
+  void take(int output_fd);
+  void put_back(int output_fd);
+  int input_flags() const { return input_flags_; }
+  int output_flags() const { return output_flags_; }
+
+ private:
+  int input_flags_ = -1;  // -1: not known, left alone
+  int output_flags_ = -1;
+  bool taken_ = false;  // between take() and put_back()
+};
+
 // One curses session, RAII: the constructor enters full-screen mode, the destructor (on every
 // path, exceptions included) leaves the terminal as it found it. With `mouse`, and where the
 // terminal's terminfo entry says it has a mouse, the terminal reports presses, releases and
@@ -64,16 +87,23 @@ class TerminalSession {
   void resume_after_stop();
   // The next update repaints every cell (after a resize or Ctrl-L).
   void repaint_next_update();
-  // After kResized: the recording notes the new size, if it is new.
-  void record_resize();
   // "out of memory <doing> at 3000x3000 (drawn in 500x500); make the terminal smaller, ..."
   std::string out_of_memory(std::string_view doing, TerminalSize drawn) const;
+  // After each frame is drawn: the first one commits the recording (it replaces the file that
+  // --record named only now, when the run has surely started).
+  void frame_drawn();
+  // After kResized: the recording notes the new size, if it is new.
+  void record_resize();
+  // Leaves full-screen mode now, as the destructor would (which then does nothing).
+  void end();
+  // The errno of the first write to the terminal that failed (curses' own aside), or 0.
+  int write_error() const { return write_error_; }
 
  private:
   // When what the decoder holds unfinished is settled: a lone Esc after the escape delay.
   std::optional<Clock::time_point> pending_input_deadline() const;
   // Mouse reports (where the session has them) and bracketed paste, on or off.
-  void switch_input_modes(bool on) const;
+  void switch_input_modes(bool on);
   // The terminal curses draws on (standard output, or what it was before a recording's tee).
   int terminal_fd() const;
   // After a SIGWINCH (before getch() sees it): curses resized to the terminal's new size, up to
@@ -91,8 +121,13 @@ class TerminalSession {
   // Back to the terminal as it was: normal screen and cursor, no mouse reports or bracketed
   // paste, tty modes.
   void leave_full_screen();
+  void note_write_error(int error);
 
   SignalHandlers& signals_;
+  // Before everything else and after it: the flags come back on every way out, throws included.
+  BlockingTerminal blocking_;
+  OutputFile* recording_ = nullptr;  // --record's file, or none
+  bool first_frame_drawn_ = false;
   std::unique_ptr<RecordingTee> tee_;  // before curses starts, after it ends
   struct screen* curses_ = nullptr;
   TerminalSize claimed_;        // the terminal's size as it says (or LINES and COLUMNS); 0 unknown
@@ -104,6 +139,7 @@ class TerminalSession {
   Clock::duration escape_delay_{};
   Clock::time_point last_byte_;  // when the decoder was last fed
   int read_error_ = 0;
+  int write_error_ = 0;
 };
 
 }  // namespace donut::view
