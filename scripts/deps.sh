@@ -27,6 +27,9 @@ BUILD_PACKAGES=(cmake make g++ libncurses-dev ncurses-base libcli11-dev nlohmann
 TEST_PACKAGES=(libgtest-dev libbenchmark-dev tmux python3 python3-pexpect python3-pyte valgrind
   clang-format groff-base bash-completion asciinema)
 CI_PACKAGES=(clang-tidy)
+# scripts/screenshots and the screenshot tests: xterm with DejaVu Sans Mono on Xvfb, shot with
+# ImageMagick's import.
+SCREENSHOT_PACKAGES=(xvfb xterm imagemagick fonts-dejavu-core)
 
 # Configures and builds the tree at $1 with the CMake preset $2 (CMakePresets.json: release is
 # build/). Configuring every time is cheap, picks up packages installed since, and mends a
