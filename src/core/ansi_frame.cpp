@@ -8,6 +8,7 @@ namespace {
 struct Colours {
   std::int16_t foreground = kNoShade;
   std::int16_t background = kNoShade;
+  bool reverse = false;  // the glyph in the terminal's background colour on `foreground`
   friend constexpr bool operator==(const Colours&, const Colours&) = default;
 };
 
@@ -33,9 +34,17 @@ std::string to_ansi(const CellFrame& frame, const std::vector<PaletteColour>& co
       Colours wanted;
       if (!blank && levels > 0) {
         wanted = {level_of(cell.foreground, levels), level_of(cell.background, levels)};
+        // A glyph in the terminal's own background colour (see Cell): reverse video, the
+        // background's colour as the foreground.
+        if (cell.foreground == kNoShade && cell.glyph != U' ') {
+          wanted = {wanted.background, kNoShade, wanted.background != kNoShade};
+        }
       }
       if (wanted != current) {
         text += "\x1b[0";  // from scratch: nothing of the last cell's colours is left over
+        if (wanted.reverse) {
+          text += ";7";
+        }
         for (const auto& [level, background] :
              {std::pair{wanted.foreground, false}, std::pair{wanted.background, true}}) {
           if (level != kNoShade) {

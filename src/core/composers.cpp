@@ -1,6 +1,7 @@
 #include "donut/composers.hpp"
 
 #include <array>
+#include <bit>
 
 namespace donut {
 namespace {
@@ -21,12 +22,18 @@ constexpr std::array<unsigned, 8> kBrailleDotBits = {0x01, 0x08, 0x02, 0x10,
 template <int kWide, int kTall>
 struct CellPixels {
   unsigned covered = 0;
+  unsigned covered_above = 0;  // the top row's pixels whose neighbour above is covered
   std::array<std::uint8_t, static_cast<std::size_t>(kWide* kTall)> shades{};
 };
 
 template <int kWide, int kTall>
 CellPixels<kWide, kTall> gather(const Raster& raster, int cell_x, int cell_y) {
   CellPixels<kWide, kTall> pixels;
+  for (int c = 0; c < kWide && cell_y > 0; ++c) {
+    pixels.covered_above |= raster.covered(cell_x * kWide + c, cell_y * kTall - 1)
+                                ? 1U << static_cast<unsigned>(c)
+                                : 0U;
+  }
   for (int r = 0; r < kTall; ++r) {
     for (int c = 0; c < kWide; ++c) {
       const int x = cell_x * kWide + c;
@@ -70,25 +77,49 @@ Colouring colouring_of(const CompositionStyle& style, bool can_split) {
 }
 
 // In colour, the covered pixels draw the glyph in their mean shade and the rest keeps the
-// terminal's background; with Split, a cell covered whole splits into its brighter pixels (the
-// glyph) and the others (the background), each in its mean shade.
+// terminal's background; with Split, a cell covered whole splits into its brighter pixels and the
+// others, each in its mean shade.
+//
+// Fonts' block glyphs need not fill the cell: xterm with DejaVu Sans Mono leaves the cell's top
+// pixel row out of every block, and the background shows there. So with Split the background
+// holds the cell's top row: a cell of one shade is a space on it, and a split cell draws as its
+// glyph the group without the top row's brightest pixel. A cell the surface covers in part draws
+// its uncovered pixels as a glyph in the terminal's own background colour (foreground kNoShade)
+// on the covered pixels' mean where that puts fewer wrong lines at the top than the plain way:
+// a wrong line is one unlike both its pixel and the pixel above it. Terminals that draw block
+// elements themselves show the same picture.
 template <int kWide, int kTall>
 Cell coloured_cell(const CellPixels<kWide, kTall>& pixels, char32_t (*glyph)(unsigned),
                    Colouring colouring) {
   constexpr unsigned kWhole = (1U << static_cast<unsigned>(kWide * kTall)) - 1;
-  if (pixels.covered != kWhole || colouring == Colouring::Mean) {
-    return {glyph(pixels.covered), mean_shade(pixels.shades, pixels.covered), kNoShade};
+  constexpr unsigned kTopRow = (1U << static_cast<unsigned>(kWide)) - 1;
+  const std::int16_t mean = mean_shade(pixels.shades, pixels.covered);
+  if (colouring == Colouring::Mean) {
+    return {glyph(pixels.covered), mean, kNoShade};
   }
-  const std::int16_t mean = mean_shade(pixels.shades, kWhole);
+  if (pixels.covered != kWhole) {
+    // The top line in the terminal's background is wrong over a covered pixel below a covered
+    // one; in the mean's colour, over an empty pixel below an empty one.
+    const unsigned top = pixels.covered & kTopRow;
+    const int wrong_plain = std::popcount(top & pixels.covered_above);
+    const int wrong_reversed = std::popcount(kTopRow & ~top & ~pixels.covered_above);
+    return wrong_reversed < wrong_plain ? Cell{glyph(kWhole & ~pixels.covered), kNoShade, mean}
+                                        : Cell{glyph(pixels.covered), mean, kNoShade};
+  }
   unsigned bright = 0;
   for (std::size_t bit = 0; bit < pixels.shades.size(); ++bit) {
     bright |= pixels.shades[bit] > mean ? 1U << bit : 0U;
   }
   if (bright == 0) {
-    return {glyph(kWhole), mean, kNoShade};  // one shade all over
+    return {U' ', kNoShade, mean};  // one shade all over
   }
-  return {glyph(bright), mean_shade(pixels.shades, bright),
-          mean_shade(pixels.shades, kWhole & ~bright)};
+  std::size_t top = 0;  // the top row's brightest pixel, which the background holds
+  for (std::size_t bit = 1; bit < static_cast<std::size_t>(kWide); ++bit) {
+    top = pixels.shades[bit] > pixels.shades[top] ? bit : top;
+  }
+  const unsigned drawn = (bright >> top & 1U) != 0 ? kWhole & ~bright : bright;
+  return {glyph(drawn), mean_shade(pixels.shades, drawn),
+          mean_shade(pixels.shades, kWhole & ~drawn)};
 }
 
 // Without colour, the dither decides which covered pixels are drawn.

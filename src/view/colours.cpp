@@ -74,7 +74,8 @@ bool TerminalColours::available(std::size_t palette) const {
 void TerminalColours::use(std::size_t palette, bool backgrounds) {
   // Eight colours have no dim or bold for the background: a background level would be as bright
   // as the brightest foreground of its hue.
-  backgrounds = backgrounds && depth_ != ColourDepth::Eight;
+  // The block modes' backgrounds also draw glyphs in reverse video (see Cell).
+  backgrounds = backgrounds && depth_ != ColourDepth::Eight && (term_attrs() & A_REVERSE) != 0;
   if (set_up_ && palette == palette_ && backgrounds == backgrounds_) {
     return;
   }
@@ -123,16 +124,21 @@ void TerminalColours::set_up_pairs() {
 }
 
 TerminalColours::Style TerminalColours::style_of(const Cell& cell) const {
-  if (colours_.empty() || cell.foreground == kNoShade) {
+  if (colours_.empty() || (cell.foreground == kNoShade && cell.background == kNoShade)) {
     return {};
   }
   const std::size_t levels = colours_.size();
+  const std::size_t slots = backgrounds_ ? levels + 1 : 1;
+  if (cell.foreground == kNoShade) {
+    // The glyph in the terminal's own background colour on the shade: its pair, reversed.
+    const std::size_t level = palette_level(static_cast<std::uint8_t>(cell.background), levels);
+    return {A_REVERSE, static_cast<int>(1 + level * slots)};
+  }
   const std::size_t level = palette_level(static_cast<std::uint8_t>(cell.foreground), levels);
   const std::size_t slot =
       !backgrounds_ || cell.background == kNoShade
           ? 0
           : 1 + palette_level(static_cast<std::uint8_t>(cell.background), levels);
-  const std::size_t slots = backgrounds_ ? levels + 1 : 1;
   return {intensity_[level], static_cast<int>(1 + level * slots + slot)};
 }
 

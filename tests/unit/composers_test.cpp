@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -71,6 +72,8 @@ TEST(Dither, SpreadsTheDrawnPixelsOfAMiddleShadeEvenly) {
 }
 
 TEST(HalfBlocks, ColourIsExactTheUpperPixelAndTheLowerOne) {
+  // The upper pixel is always the background where it is covered (a font's block glyphs may
+  // leave the cell's top row out), the lower one the lower half block's colour.
   const CompositionStyle colour{nullptr, true};
   for (int upper : {-1, 0, 40, 200, 255}) {
     for (int lower : {-1, 0, 40, 200, 255}) {
@@ -80,21 +83,112 @@ TEST(HalfBlocks, ColourIsExactTheUpperPixelAndTheLowerOne) {
       ASSERT_EQ(frame.width(), 1);
       ASSERT_EQ(frame.height(), 1);
       const Cell cell = frame.at(0, 0);
+      const auto up = static_cast<std::int16_t>(upper);
+      const auto low = static_cast<std::int16_t>(lower);
       if (upper < 0 && lower < 0) {
         EXPECT_EQ(cell, Cell{});
       } else if (lower < 0) {
-        EXPECT_EQ(cell, (Cell{U'\u2580', static_cast<std::int16_t>(upper), kNoShade}));
+        EXPECT_EQ(cell, (Cell{U'\u2580', up, kNoShade}));
       } else if (upper < 0) {
-        EXPECT_EQ(cell, (Cell{U'\u2584', static_cast<std::int16_t>(lower), kNoShade}));
+        EXPECT_EQ(cell, (Cell{U'\u2584', low, kNoShade}));
       } else if (upper == lower) {
-        EXPECT_EQ(cell, (Cell{U'\u2588', static_cast<std::int16_t>(upper), kNoShade}));
+        EXPECT_EQ(cell, (Cell{U' ', kNoShade, up}));
       } else {
-        // The brighter half draws the glyph, the other is the background: both exact.
-        const bool upper_brighter = upper > lower;
-        EXPECT_EQ(cell.glyph, upper_brighter ? U'\u2580' : U'\u2584');
-        EXPECT_EQ(cell.foreground, std::max(upper, lower));
-        EXPECT_EQ(cell.background, std::min(upper, lower));
+        EXPECT_EQ(cell, (Cell{U'\u2584', low, up}));
       }
+    }
+  }
+}
+
+TEST(HalfBlocks, AnUpperPixelBelowTheSurfaceIsTheBackgroundOfAnEmptyLowerHalf) {
+  // Two cells, one above the other: the lower cell's upper pixel is covered, its lower one not.
+  // Its top pixel row, which a font's half block may leave out, must not show the terminal's
+  // background between two covered pixels: the lower half is the glyph, in that background.
+  CellFrame frame;
+  compose_half(raster_of(1, 4, [](int, int y) { return y < 3 ? 100 + 40 * y : -1; }),
+               {nullptr, true}, frame);
+  ASSERT_EQ(frame.height(), 2);
+  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2584', 140, 100}));
+  EXPECT_EQ(frame.at(0, 1), (Cell{U'\u2584', kNoShade, 180}));
+  // Nothing above: the plain way, the upper half block in its colour.
+  compose_half(raster_of(1, 4, [](int, int y) { return y == 2 ? 102 : -1; }), {nullptr, true},
+               frame);
+  EXPECT_EQ(frame.at(0, 1), (Cell{U'\u2580', 102, kNoShade}));
+}
+
+// The pixels a 2x2 cell's glyph draws.
+unsigned quadrant_pattern(const Cell& cell) {
+  unsigned pattern = 0;
+  while (pattern < 16 && quadrant_glyph(pattern) != cell.glyph) {
+    ++pattern;
+  }
+  return pattern;
+}
+
+// The shade each pixel of a 2x2 cell shows: the glyph's pixels its foreground, the others its
+// background; -1 for the terminal's own background.
+std::array<int, 4> quadrant_pixels(const Cell& cell) {
+  const unsigned pattern = quadrant_pattern(cell);
+  std::array<int, 4> shown{};
+  for (unsigned bit = 0; bit < 4; ++bit) {
+    shown[bit] = (pattern >> bit & 1U) != 0 ? cell.foreground : cell.background;
+  }
+  return shown;
+}
+
+TEST(Blocks, InColourTheBackgroundHoldsTheTopRowAndThePictureIsTheSame) {
+  // Every pattern of four shades out of three (and none): each pixel shows its group's mean,
+  // the groups the brighter pixels and the rest as before; and in a cell covered whole the top
+  // row's brighter pixel is never the glyph's, so a font whose blocks leave the top row out
+  // still shows it right.
+  const std::array<int, 4> values = {-1, 20, 130, 250};
+  for (int code = 0; code < 256; ++code) {
+    std::array<int, 4> shades{};
+    for (int bit = 0; bit < 4; ++bit) {
+      shades[static_cast<std::size_t>(bit)] =
+          values[static_cast<std::size_t>(code >> (2 * bit) & 3)];
+    }
+    CellFrame frame;
+    compose_quadrant(
+        raster_of(2, 2, [&](int x, int y) { return shades[static_cast<std::size_t>(y * 2 + x)]; }),
+        {nullptr, true}, frame);
+    const Cell cell = frame.at(0, 0);
+    const std::array<int, 4> shown = quadrant_pixels(cell);
+    int covered = 0;
+    int sum = 0;
+    for (int shade : shades) {
+      covered += shade >= 0 ? 1 : 0;
+      sum += shade >= 0 ? shade : 0;
+    }
+    for (std::size_t bit = 0; bit < 4; ++bit) {
+      EXPECT_EQ(shown[bit] < 0, shades[bit] < 0) << code << " pixel " << bit;
+      if (covered < 4 && shades[bit] >= 0) {
+        EXPECT_EQ(shown[bit], (sum + covered / 2) / covered) << code << " pixel " << bit;
+      }
+      if (covered == 4) {
+        // Brighter than the mean or not: the same group, shown in that group's mean.
+        const int mean = (sum + 2) / 4;
+        int group_sum = 0;
+        int group_count = 0;
+        for (int other : shades) {
+          if ((other > mean) == (shades[bit] > mean)) {
+            group_sum += other;
+            ++group_count;
+          }
+        }
+        EXPECT_EQ(shown[bit], (group_sum + group_count / 2) / group_count)
+            << code << " pixel " << bit;
+      }
+    }
+    if (covered == 4) {
+      // The top row's brighter pixel is the background's, and both are when they match.
+      const unsigned pattern = quadrant_pattern(cell);
+      const unsigned brighter = shades[1] > shades[0] ? 1U : 0U;
+      EXPECT_EQ(pattern >> brighter & 1U, 0U) << code;
+      if (shown[0] == shown[1]) {
+        EXPECT_EQ(pattern & 3U, 0U) << code;
+      }
+      EXPECT_NE(cell.background, kNoShade) << code;
     }
   }
 }

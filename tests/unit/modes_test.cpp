@@ -203,8 +203,13 @@ TEST(SubCellModes, AFrameHasTheTerminalsCellsAndOnlyTheModesGlyphs) {
       int drawn = 0;
       for (int y = 0; y < frame.height(); ++y) {
         for (int x = 0; x < frame.width(); ++x) {
-          const char32_t glyph = frame.at(x, y).glyph;
+          const Cell& cell = frame.at(x, y);
+          const char32_t glyph = cell.glyph;
+          // A space on a background shade is a cell of one colour (the colour block modes).
           if (glyph == U' ') {
+            drawn += cell.background != kNoShade ? 1 : 0;
+            EXPECT_TRUE(cell.background == kNoShade || (colour && mode != RenderMode::Braille))
+                << name_of(mode);
             continue;
           }
           ++drawn;
@@ -214,7 +219,9 @@ TEST(SubCellModes, AFrameHasTheTerminalsCellsAndOnlyTheModesGlyphs) {
           EXPECT_TRUE(mode == RenderMode::Braille ? braille : blocks || sextant)
               << name_of(mode) << " U+" << std::hex << static_cast<unsigned>(glyph);
           EXPECT_TRUE(mode == RenderMode::Sextant || !sextant) << name_of(mode);
-          EXPECT_EQ(frame.at(x, y).foreground != kNoShade, colour) << name_of(mode);
+          // In colour a glyph has a shade, or is the terminal's background on one.
+          EXPECT_EQ(cell.foreground != kNoShade || cell.background != kNoShade, colour)
+              << name_of(mode);
         }
       }
       EXPECT_GT(drawn, 57 * 19 / 5) << name_of(mode);
