@@ -8,10 +8,14 @@
 
 namespace donut {
 
-// Colours for the picture by brightness, dimmest first, made for a dark background, in three
-// depths: xterm's 256-colour numbers (through the colour cube and the gray ramp), 24-bit colours
-// interpolated through those, and a coarser set for 8-colour terminals (colour 0-7 drawn dim,
-// normal or bold). The first palette, "off", has none: the terminal's own colours.
+// Colours for the picture by brightness, dimmest first, made for a dark background. Each palette
+// is a few anchor colours, interpolated in OKLCh (Ottosson's OKLab in polar form: lightness,
+// chroma, hue) so that lightness rises strictly, hue and chroma change smoothly, and the steps
+// between neighbours are perceptually equal; from that path come its three depths: 24-bit
+// colours, xterm's 256-colour numbers (16-255, the colour cube and the gray ramp) and, for
+// 8-colour terminals, colours 0-7 drawn dim, normal or bold, each the nearest perceptual match
+// to the path with lightness still rising. The first palette, "off", has none: the terminal's
+// own colours.
 enum class Intensity { Dim, Normal, Bold };
 
 struct PaletteColour8 {
@@ -21,9 +25,27 @@ struct PaletteColour8 {
 
 struct ColourPalette {
   std::string_view name;
+  std::vector<int> anchors;  // 0xRRGGBB, dimmest first
+  std::vector<int> colours24;
   std::vector<short> colours256;
   std::vector<PaletteColour8> colours8;
 };
+
+// A colour in OKLab: lightness 0 (black) to 1 (white), a (green to red), b (blue to yellow).
+struct OkLab {
+  double lightness = 0.0;
+  double a = 0.0;
+  double b = 0.0;
+};
+
+// 0xRRGGBB (sRGB) in OKLab, and back (rounded to the nearest colour, clamped to the gamut).
+OkLab oklab_of(int rgb);
+int rgb_of(const OkLab& colour);
+// The perceptual difference of two colours (deltaE in OKLab: the Euclidean distance).
+double oklab_distance(const OkLab& one, const OkLab& other);
+// Chroma and hue (radians, -pi to pi) of an OKLab colour.
+double chroma_of(const OkLab& colour);
+double hue_of(const OkLab& colour);
 
 const std::vector<ColourPalette>& colour_palettes();
 inline constexpr std::size_t kPaletteOff = 0;  // the first palette: no colours
@@ -34,6 +56,9 @@ std::size_t find_palette(std::string_view name);
 // xterm's colour `index` (16 to 255) as 0xRRGGBB, for terminals that take direct colours:
 // 16-231 a 6x6x6 cube, 232-255 a gray ramp.
 int xterm_rgb(short index);
+// What an 8-colour terminal shows for colour 0-7 at an intensity, as 0xRRGGBB: xterm's default
+// colours, bold as the bright ones and dim as half the normal.
+int eight_colour_rgb(const PaletteColour8& colour);
 
 // What a terminal takes: 8 colours, 256 numbered ones, or any 24-bit colour.
 enum class ColourDepth { Eight, Indexed, Direct };

@@ -1,53 +1,252 @@
 #include "donut/palette.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <numbers>
+#include <utility>
 
 namespace donut {
 namespace {
+
+// How much more chroma counts than lightness in choosing among 8 colours: a gray start would
+// otherwise take dim red, the nearest in lightness.
+constexpr double kEightChromaWeight = 6.0;
 
 int channel(int rgb, int shift) {
   return rgb >> shift & 0xFF;
 }
 
-// The colour a fraction `at` (0 to 1) of the way along the 256-colour list, each step of the
-// list an equal part of the way.
-int interpolated_rgb(const std::vector<short>& colours, double at) {
-  const double position = at * static_cast<double>(colours.size() - 1);
-  const auto below = std::min(static_cast<std::size_t>(position), colours.size() - 2);
-  const double fraction = position - static_cast<double>(below);
-  const int from = xterm_rgb(colours[below]);
-  const int to = xterm_rgb(colours[below + 1]);
-  int rgb = 0;
-  for (int shift : {16, 8, 0}) {
-    const double value =
-        channel(from, shift) + fraction * (channel(to, shift) - channel(from, shift));
-    rgb |= static_cast<int>(std::lround(value)) << shift;
+// sRGB's transfer function, a channel 0 to 1 each way.
+double linear_of(double encoded) {
+  return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
+}
+double encoded_of(double linear) {
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+}
+
+struct LinearRgb {
+  double red = 0.0;
+  double green = 0.0;
+  double blue = 0.0;
+};
+
+// Ottosson's OKLab (2020): linear sRGB to cone responses, their cube roots, then to L, a, b.
+OkLab oklab_of_linear(const LinearRgb& rgb) {
+  const double l =
+      std::cbrt(0.4122214708 * rgb.red + 0.5363325363 * rgb.green + 0.0514459929 * rgb.blue);
+  const double m =
+      std::cbrt(0.2119034982 * rgb.red + 0.6806995451 * rgb.green + 0.1073969566 * rgb.blue);
+  const double s =
+      std::cbrt(0.0883024619 * rgb.red + 0.2817188376 * rgb.green + 0.6299787005 * rgb.blue);
+  return {0.2104542553 * l + 0.7936177850 * m - 0.0040720468 * s,
+          1.9779984951 * l - 2.4285922050 * m + 0.4505937099 * s,
+          0.0259040371 * l + 0.7827717662 * m - 0.8086757660 * s};
+}
+
+LinearRgb linear_of_oklab(const OkLab& colour) {
+  const double l =
+      std::pow(colour.lightness + 0.3963377774 * colour.a + 0.2158037573 * colour.b, 3);
+  const double m =
+      std::pow(colour.lightness - 0.1055613458 * colour.a - 0.0638541728 * colour.b, 3);
+  const double s =
+      std::pow(colour.lightness - 0.0894841775 * colour.a - 1.2914855480 * colour.b, 3);
+  return {4.0767416621 * l - 3.3077115913 * m + 0.2309699292 * s,
+          -1.2684380046 * l + 2.6097574011 * m - 0.3413193965 * s,
+          -0.0041960863 * l - 0.7034186147 * m + 1.7076147010 * s};
+}
+
+bool in_gamut(const OkLab& colour) {
+  constexpr double kSlack = 1e-9;
+  const LinearRgb rgb = linear_of_oklab(colour);
+  return std::min({rgb.red, rgb.green, rgb.blue}) >= -kSlack &&
+         std::max({rgb.red, rgb.green, rgb.blue}) <= 1.0 + kSlack;
+}
+
+// The colour of this lightness, chroma and hue, its chroma cut back (hue and lightness kept)
+// until sRGB can show it.
+OkLab shown_colour(double lightness, double chroma, double hue) {
+  const auto at = [&](double c) { return OkLab{lightness, c * std::cos(hue), c * std::sin(hue)}; };
+  if (in_gamut(at(chroma))) {
+    return at(chroma);
   }
-  return rgb;
+  double inside = 0.0;
+  double outside = chroma;
+  for (int step = 0; step < 40; ++step) {
+    const double middle = (inside + outside) / 2.0;
+    (in_gamut(at(middle)) ? inside : outside) = middle;
+  }
+  return at(inside);
+}
+
+// The anchors joined in OKLCh, each stretch an equal part of `samples` + 1 points: lightness
+// and chroma linear along a stretch, hue the short way round (a gray anchor takes its
+// neighbour's hue).
+std::vector<OkLab> path_through(const std::vector<int>& anchors, std::size_t samples) {
+  std::vector<OkLab> path;
+  const std::size_t stretches = anchors.size() - 1;
+  for (std::size_t i = 0; i <= samples; ++i) {
+    const double position =
+        static_cast<double>(i) / static_cast<double>(samples) * static_cast<double>(stretches);
+    const std::size_t from = std::min(static_cast<std::size_t>(position), stretches - 1);
+    const double fraction = position - static_cast<double>(from);
+    const OkLab start = oklab_of(anchors[from]);
+    const OkLab end = oklab_of(anchors[from + 1]);
+    constexpr double kGray = 1e-4;
+    double start_hue = hue_of(start);
+    double end_hue = hue_of(end);
+    start_hue = chroma_of(start) < kGray ? end_hue : start_hue;
+    end_hue = chroma_of(end) < kGray ? start_hue : end_hue;
+    const double turn = std::remainder(end_hue - start_hue, 2.0 * std::numbers::pi);
+    path.push_back(shown_colour(start.lightness + fraction * (end.lightness - start.lightness),
+                                chroma_of(start) + fraction * (chroma_of(end) - chroma_of(start)),
+                                start_hue + fraction * turn));
+  }
+  return path;
+}
+
+// `count` colours along `path` at equal perceptual distances, its ends included.
+std::vector<OkLab> evenly_along(const std::vector<OkLab>& path, std::size_t count) {
+  std::vector<double> travelled = {0.0};
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    travelled.push_back(travelled.back() + oklab_distance(path[i - 1], path[i]));
+  }
+  std::vector<OkLab> picked;
+  std::size_t below = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double wanted =
+        travelled.back() * static_cast<double>(k) / static_cast<double>(count - 1);
+    while (below + 2 < path.size() && travelled[below + 1] < wanted) {
+      ++below;
+    }
+    const double length = travelled[below + 1] - travelled[below];
+    const double fraction =
+        length > 0.0 ? std::clamp((wanted - travelled[below]) / length, 0.0, 1.0) : 0.0;
+    const OkLab& from = path[below];
+    const OkLab& to = path[below + 1];
+    picked.push_back({from.lightness + fraction * (to.lightness - from.lightness),
+                      from.a + fraction * (to.a - from.a), from.b + fraction * (to.b - from.b)});
+  }
+  return picked;
+}
+
+// For each colour of `wanted`, the nearest of `choices` (OKLab distance, chroma weighed
+// `chroma_weight` times: few choices should keep the hue before the lightness), skipping any
+// that is not lighter than the last one taken: the indexes into `choices`, lightness rising.
+std::vector<std::size_t> nearest_rising(const std::vector<OkLab>& wanted,
+                                        const std::vector<OkLab>& choices, double chroma_weight) {
+  std::vector<std::size_t> taken;
+  for (const OkLab& colour : wanted) {
+    std::size_t best = 0;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+      const double dl = choices[i].lightness - colour.lightness;
+      const double da = choices[i].a - colour.a;
+      const double db = choices[i].b - colour.b;
+      const double distance = dl * dl + chroma_weight * (da * da + db * db);
+      if (distance < best_distance) {
+        best = i;
+        best_distance = distance;
+      }
+    }
+    if (taken.empty() || choices[best].lightness > choices[taken.back()].lightness) {
+      taken.push_back(best);
+    }
+  }
+  return taken;
+}
+
+ColourPalette palette_of(std::string_view name, std::vector<int> anchors) {
+  ColourPalette palette{name, std::move(anchors), {}, {}, {}};
+  if (palette.anchors.size() < 2) {
+    return palette;
+  }
+  const std::vector<OkLab> path = path_through(palette.anchors, 4096);
+  for (const OkLab& colour : evenly_along(path, kDirectLevels)) {
+    palette.colours24.push_back(rgb_of(colour));
+  }
+  // The finer depths are matched against many points of the path, so that every colour near it
+  // has its chance.
+  const std::vector<OkLab> fine = evenly_along(path, 512);
+  std::vector<OkLab> xterm_colours;
+  for (short index = 16; index < 256; ++index) {
+    xterm_colours.push_back(oklab_of(xterm_rgb(index)));
+  }
+  for (std::size_t i : nearest_rising(fine, xterm_colours, 1.0)) {
+    palette.colours256.push_back(static_cast<short>(16 + i));
+  }
+  // Eight colours: 1-7 at each intensity (black does not show on black; bold black is gray on
+  // some terminals only).
+  std::vector<PaletteColour8> eight;
+  for (short colour = 1; colour < 8; ++colour) {
+    for (Intensity intensity : {Intensity::Dim, Intensity::Normal, Intensity::Bold}) {
+      eight.push_back({colour, intensity});
+    }
+  }
+  std::vector<OkLab> eight_colours;
+  for (const PaletteColour8& colour : eight) {
+    eight_colours.push_back(oklab_of(eight_colour_rgb(colour)));
+  }
+  for (std::size_t i : nearest_rising(fine, eight_colours, kEightChromaWeight)) {
+    palette.colours8.push_back(eight[i]);
+  }
+  return palette;
 }
 
 }  // namespace
 
+OkLab oklab_of(int rgb) {
+  return oklab_of_linear({linear_of(channel(rgb, 16) / 255.0), linear_of(channel(rgb, 8) / 255.0),
+                          linear_of(channel(rgb, 0) / 255.0)});
+}
+
+int rgb_of(const OkLab& colour) {
+  const LinearRgb linear = linear_of_oklab(colour);
+  int rgb = 0;
+  for (double value : {linear.red, linear.green, linear.blue}) {
+    const double encoded = encoded_of(std::clamp(value, 0.0, 1.0));
+    rgb = rgb << 8 | static_cast<int>(std::lround(encoded * 255.0));
+  }
+  return rgb;
+}
+
+double oklab_distance(const OkLab& one, const OkLab& other) {
+  return std::hypot(one.lightness - other.lightness, one.a - other.a, one.b - other.b);
+}
+
+double chroma_of(const OkLab& colour) {
+  return std::hypot(colour.a, colour.b);
+}
+
+double hue_of(const OkLab& colour) {
+  return std::atan2(colour.b, colour.a);
+}
+
 const std::vector<ColourPalette>& colour_palettes() {
-  using enum Intensity;
-  // 8-colour numbers: 1 red, 3 yellow, 4 blue, 6 cyan, 7 white. The 256-colour lists brighten
-  // step by step (luma) from a colour that still shows on black.
+  // The anchors, dimmest first: a start that still shows on black, the hue turning one way.
   static const std::vector<ColourPalette> palettes = {
-      {"off", {}, {}},
-      {"gray",
-       {237, 238, 239, 240, 241, 242, 243, 244, 245, 246, 247, 248, 249, 250, 251, 252, 253, 254,
-        255},
-       {{7, Dim}, {7, Normal}, {7, Bold}}},
-      {"amber",
-       {88, 124, 160, 196, 130, 166, 202, 172, 208, 178, 214, 220, 221, 226, 227, 228, 229, 230},
-       {{1, Normal}, {1, Bold}, {3, Normal}, {3, Bold}}},
-      {"ice",
-       {24, 25, 26, 31, 32, 33, 38, 39, 44, 45, 81, 51, 87, 123, 159, 195},
-       {{4, Normal}, {4, Bold}, {6, Normal}, {6, Bold}}},
+      palette_of("off", {}),
+      palette_of("gray", {0x3A3A3A, 0xFFFFFF}),
+      palette_of("amber", {0x870000, 0xD75F00, 0xFFAF00, 0xFFFFD7}),
+      palette_of("ice", {0x1060A0, 0x00AAFF, 0x87FFFF, 0xE0FFFF}),
   };
   return palettes;
+}
+
+int eight_colour_rgb(const PaletteColour8& colour) {
+  static constexpr std::array<int, 8> kNormal = {0x000000, 0xCD0000, 0x00CD00, 0xCDCD00,
+                                                 0x0000EE, 0xCD00CD, 0x00CDCD, 0xE5E5E5};
+  static constexpr std::array<int, 8> kBright = {0x7F7F7F, 0xFF0000, 0x00FF00, 0xFFFF00,
+                                                 0x5C5CFF, 0xFF00FF, 0x00FFFF, 0xFFFFFF};
+  const auto index = static_cast<std::size_t>(colour.colour & 7);
+  switch (colour.intensity) {
+    case Intensity::Bold: return kBright[index];
+    case Intensity::Dim: return kNormal[index] >> 1 & 0x7F7F7F;
+    case Intensity::Normal: break;
+  }
+  return kNormal[index];
 }
 
 int xterm_rgb(short index) {
@@ -89,11 +288,8 @@ std::vector<PaletteColour> palette_colours(const ColourPalette& palette, ColourD
       }
       break;
     case ColourDepth::Direct:
-      if (palette.colours256.size() >= 2) {
-        for (std::size_t i = 0; i < kDirectLevels; ++i) {
-          all.push_back(
-              {interpolated_rgb(palette.colours256, static_cast<double>(i) / (kDirectLevels - 1))});
-        }
+      for (int colour : palette.colours24) {
+        all.push_back({colour});
       }
       break;
   }

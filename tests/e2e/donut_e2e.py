@@ -661,8 +661,8 @@ def colour():
         lines = t.capture(escapes=True)
         problems = colour_problems(lines, eight_colour_gray)
         check(not problems, "gray in 8 colours: %s\n%s" % (problems, "\n".join(lines)))
-        # Amber is red and yellow, ice blue and cyan.
-        for name, hues in (("amber", (1, 3)), ("ice", (4, 6))):
+        # Amber is red and yellow, ice blue and cyan, each up to white at its palest.
+        for name, hues in (("amber", (1, 3, 7)), ("ice", (4, 6, 7))):
             lines = press_c_for(t, name)
             problems = eight_colour_hues(lines, hues)
             check(not problems, "%s in 8 colours: %s\n%s" % (name, problems, "\n".join(lines)))

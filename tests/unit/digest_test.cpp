@@ -1,7 +1,9 @@
 // The pictures do not change by accident: a digest of a few --dump frames per mode. The text
 // mode's are those of the program before sub-cell modes came (the frames were compared byte for
 // byte); the other modes' pictures are checked by their properties in modes_test.cpp. A change
-// that alters a picture on purpose updates these, and says why.
+// that alters a picture on purpose updates these, and says why: the colour cases changed when
+// the colour block modes put a cell's top row in its background (no seams in xterm) and the
+// palettes came to be interpolated in OKLCh.
 
 #include <gtest/gtest.h>
 
@@ -57,13 +59,13 @@ TEST(Digest, FramesOfEveryModeAreAsTheyWere) {
       {RenderMode::Text, 80, 24, 45, 2.0, "off", 0xc24b658ba75fdaebULL},
       {RenderMode::Text, 200, 60, 100, 3.0, "off", 0x221b63d5c561821ULL},
       {RenderMode::Half, 80, 24, 45, 2.0, "off", 0x3e362831343a13e1ULL},
-      {RenderMode::Half, 80, 24, 45, 2.0, "amber", 0xff3f311f9f802ae1ULL},
+      {RenderMode::Half, 80, 24, 45, 2.0, "amber", 0xf483eef6f6582d46ULL},
       {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0x14490668f3c4ce43ULL},
-      {RenderMode::Quadrant, 120, 40, 200, 1.5, "gray", 0xdb71ea564592a845ULL},
+      {RenderMode::Quadrant, 120, 40, 200, 1.5, "gray", 0x461568fce4f45756ULL},
       {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0xec3178eeab9d5750ULL},
-      {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0x3c3369e8a8e6e2bbULL},
+      {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0x886025a268db4d84ULL},
       {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0x5e798fcf7092e296ULL},
-      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0xd885fc81d63ba8f5ULL},
+      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x71730bba8a489786ULL},
   };
   for (const Case& c : cases) {
     EXPECT_EQ(digest_of(c), c.digest)

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -59,9 +61,9 @@ TEST(Palette, OffComesFirstAndEveryOtherHasBothColourSets) {
   EXPECT_EQ(find_palette("plaid"), palettes.size());
 }
 
-// The dimmest colour of each palette still shows on black, and the colours brighten in order:
-// luma from xterm's RGB (Rec. 709 weights).
-TEST(Palette, ColoursBrightenInOrderFromAVisibleStart) {
+// The dimmest colour of each palette still shows on black (luma from xterm's RGB, Rec. 709
+// weights), and the colours lighten in order (OKLab lightness).
+TEST(Palette, ColoursLightenInOrderFromAVisibleStart) {
   const auto luma = [](int rgb) {
     return 0.2126 * (rgb >> 16 & 0xFF) + 0.7152 * (rgb >> 8 & 0xFF) + 0.0722 * (rgb & 0xFF);
   };
@@ -69,40 +71,109 @@ TEST(Palette, ColoursBrightenInOrderFromAVisibleStart) {
     const ColourPalette& palette = colour_palettes()[i];
     double previous = 0.0;
     for (short colour : palette.colours256) {
-      const double now = luma(xterm_rgb(colour));
+      const double now = oklab_of(xterm_rgb(colour)).lightness;
       EXPECT_GT(now, previous) << palette.name << " colour " << colour;
       previous = now;
     }
     EXPECT_GE(luma(xterm_rgb(palette.colours256.front())), 25.0)
         << palette.name << ": its dimmest colour is too dark to see on black";
+    EXPECT_GE(luma(palette.colours24.front()), 25.0) << palette.name;
   }
 }
 
-// Luma of 0xRRGGBB (Rec. 709 weights).
-double rgb_luma(int rgb) {
-  return 0.2126 * (rgb >> 16 & 0xFF) + 0.7152 * (rgb >> 8 & 0xFF) + 0.0722 * (rgb & 0xFF);
+TEST(OkLab, OttossonsReferenceValuesAndBack) {
+  const OkLab white = oklab_of(0xFFFFFF);
+  EXPECT_NEAR(white.lightness, 1.0, 1e-4);
+  EXPECT_NEAR(white.a, 0.0, 1e-4);
+  EXPECT_NEAR(white.b, 0.0, 1e-4);
+  EXPECT_NEAR(oklab_of(0x000000).lightness, 0.0, 1e-9);
+  const OkLab red = oklab_of(0xFF0000);  // sRGB red as Ottosson's post gives it
+  EXPECT_NEAR(red.lightness, 0.627955, 1e-4);
+  EXPECT_NEAR(red.a, 0.224863, 1e-4);
+  EXPECT_NEAR(red.b, 0.125846, 1e-4);
+  for (int rgb : {0x000000, 0xFFFFFF, 0xFF0000, 0x00FF00, 0x0000FF, 0x870000, 0x1060A0, 0x7F7F7F}) {
+    EXPECT_EQ(rgb_of(oklab_of(rgb)), rgb) << std::hex << rgb;
+  }
+  EXPECT_NEAR(oklab_distance(white, oklab_of(0x000000)), 1.0, 1e-4);
 }
 
-// 24 bits look smoother than 256 colours: at least 32 levels against at least 16, each
-// brightening in order and starting from a colour that shows on black.
-TEST(Palette, EnoughLevelsAtEachDepthBrighteningInOrder) {
+// 24 bits look smoother than 256 colours: 32 levels against at least 10 (the colour cube is
+// coarse, and only colours near the palette's path and lighter than the last are taken).
+TEST(Palette, EnoughLevelsAtEachDepthLighteningInOrder) {
   for (std::size_t i = 1; i < colour_palettes().size(); ++i) {
     const ColourPalette& palette = colour_palettes()[i];
     const auto indexed = palette_colours(palette, ColourDepth::Indexed);
     const auto direct = palette_colours(palette, ColourDepth::Direct);
-    EXPECT_GE(indexed.size(), 16U) << palette.name;
+    const auto eight = palette_colours(palette, ColourDepth::Eight);
+    EXPECT_GE(indexed.size(), 10U) << palette.name;
     EXPECT_EQ(direct.size(), kDirectLevels) << palette.name;
     EXPECT_GE(kDirectLevels, 32U);
-    double previous = 0.0;
-    for (const PaletteColour& colour : direct) {
-      const double now = rgb_luma(colour.value);
-      EXPECT_GT(now, previous) << palette.name;
-      previous = now;
+    EXPECT_GE(eight.size(), 3U) << palette.name;
+    EXPECT_EQ(eight.size(), palette.colours8.size());
+    const auto rising = [&](auto rgb_of_colour, const std::vector<PaletteColour>& colours,
+                            const char* depth) {
+      double previous = -1.0;
+      for (const PaletteColour& colour : colours) {
+        const double now = oklab_of(rgb_of_colour(colour)).lightness;
+        EXPECT_GT(now, previous) << palette.name << " at " << depth;
+        previous = now;
+      }
+    };
+    rising([](const PaletteColour& c) { return c.value; }, direct, "24 bits");
+    rising([](const PaletteColour& c) { return xterm_rgb(static_cast<short>(c.value)); }, indexed,
+           "256 colours");
+    rising(
+        [](const PaletteColour& c) {
+          return eight_colour_rgb({static_cast<short>(c.value), c.intensity});
+        },
+        eight, "8 colours");
+    // The 256 colours follow the 24-bit ones from end to end.
+    EXPECT_LT(oklab_distance(oklab_of(direct.front().value),
+                             oklab_of(xterm_rgb(static_cast<short>(indexed.front().value)))),
+              0.08)
+        << palette.name;
+    EXPECT_LT(oklab_distance(oklab_of(direct.back().value),
+                             oklab_of(xterm_rgb(static_cast<short>(indexed.back().value)))),
+              0.08)
+        << palette.name;
+  }
+}
+
+// The 24-bit palettes are smooth: every step between neighbours within a quarter of the mean
+// step (perceptually equal, as far as 8 bits a channel allow), chroma changing by little at a
+// time, and the hue turning one way only (where there is colour enough to have a hue).
+TEST(Palette, TwentyFourBitStepsAreEqualAndHueAndChromaSmooth) {
+  for (std::size_t i = 1; i < colour_palettes().size(); ++i) {
+    const ColourPalette& palette = colour_palettes()[i];
+    std::vector<OkLab> colours;
+    for (int rgb : palette.colours24) {
+      colours.push_back(oklab_of(rgb));
     }
-    // The 24-bit palette runs through the 256-colour one: the same ends.
-    EXPECT_EQ(direct.front().value, xterm_rgb(static_cast<short>(indexed.front().value)));
-    EXPECT_EQ(direct.back().value, xterm_rgb(static_cast<short>(indexed.back().value)));
-    EXPECT_EQ(palette_colours(palette, ColourDepth::Eight).size(), palette.colours8.size());
+    ASSERT_EQ(colours.size(), kDirectLevels);
+    double total = 0.0;
+    for (std::size_t k = 1; k < colours.size(); ++k) {
+      total += oklab_distance(colours[k - 1], colours[k]);
+    }
+    const double mean = total / static_cast<double>(colours.size() - 1);
+    double turned = 0.0;
+    for (std::size_t k = 1; k < colours.size(); ++k) {
+      const double step = oklab_distance(colours[k - 1], colours[k]);
+      EXPECT_GT(step, 0.75 * mean) << palette.name << " step " << k;
+      EXPECT_LT(step, 1.25 * mean) << palette.name << " step " << k;
+      EXPECT_LT(std::abs(chroma_of(colours[k]) - chroma_of(colours[k - 1])), 0.02)
+          << palette.name << " step " << k;
+      turned += std::remainder(hue_of(colours[k]) - hue_of(colours[k - 1]), 2.0 * std::numbers::pi);
+    }
+    constexpr double kHued = 0.04;     // chroma below this has no hue worth the name
+    constexpr double kWobble = 0.035;  // 2 degrees: what rounding to 8 bits may do
+    for (std::size_t k = 1; k < colours.size(); ++k) {
+      if (chroma_of(colours[k]) < kHued || chroma_of(colours[k - 1]) < kHued) {
+        continue;
+      }
+      const double turn =
+          std::remainder(hue_of(colours[k]) - hue_of(colours[k - 1]), 2.0 * std::numbers::pi);
+      EXPECT_GE(turned >= 0.0 ? turn : -turn, -kWobble) << palette.name << " step " << k;
+    }
   }
 }
 
@@ -116,7 +187,7 @@ TEST(Palette, FewerLevelsArePickedEvenlyFromDimmestToBrightest) {
       EXPECT_EQ(picked.front().value, ice.front().value);
     }
     for (std::size_t k = 1; k < picked.size(); ++k) {
-      EXPECT_GT(rgb_luma(picked[k].value), rgb_luma(picked[k - 1].value));
+      EXPECT_GT(oklab_of(picked[k].value).lightness, oklab_of(picked[k - 1].value).lightness);
     }
   }
   EXPECT_EQ(evenly_picked(ice, 100).size(), ice.size());
