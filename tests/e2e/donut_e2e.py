@@ -733,14 +733,22 @@ MODE_GLYPHS = {
 MODE_ORDER = ["text", "half", "quadrant", "sextant", "braille"]
 
 
-def mode_problems(screen, mode):
-    """What is wrong with a picture in `mode`: glyphs of another mode, or too few cells."""
+def mode_problems(screen, mode, lines=None):
+    """What is wrong with a picture in `mode`: glyphs of another mode, or too few cells. With
+    `lines` (the same screen captured with escapes, in colour) a space on a background colour is
+    a drawn cell too: the colour block modes draw a cell of one colour so, and their glyphs are
+    then fewer (half mode in colour draws with the lower half block alone)."""
     cells = nonblank_cells(screen.picture())
     strange = sorted({ch for _, _, ch in cells if ch not in MODE_GLYPHS[mode]})
     problems = ["%s: glyphs of no %s cell: %r" % (mode, mode, "".join(strange))] if strange else []
-    if len(cells) < 0.10 * screen.width * screen.height:
-        problems.append("%s: only %d cells drawn" % (mode, len(cells)))
-    if len({ch for _, _, ch in cells}) < min(4, len(MODE_GLYPHS[mode])):
+    drawn = len(cells)
+    if lines is not None:
+        drawn += sum(1 for glyph, _, _, background in picture_cells(lines)
+                     if glyph == " " and background is not None)
+    if drawn < 0.10 * screen.width * screen.height:
+        problems.append("%s: only %d cells drawn" % (mode, drawn))
+    fewest = 1 if lines is not None else min(4, len(MODE_GLYPHS[mode]))
+    if len({ch for _, _, ch in cells}) < fewest:
         problems.append("%s: too few different glyphs" % mode)
     return problems
 
@@ -759,8 +767,10 @@ def modes():
             for mode in MODE_ORDER[1:] + MODE_ORDER[:1]:
                 t.type("m")
                 screen, _ = t.wait_status(lambda s, m=mode: s["mode"] == m, 3.0, "m to " + mode)
-                screen = t.wait_screen(lambda s, m=mode: not mode_problems(s, m), 3.0,
-                                       "the %s glyphs" % mode)
+                screen = t.wait_screen(
+                    lambda s, m=mode, c=colour: not mode_problems(
+                        s, m, t.capture(escapes=True) if c else None), 3.0,
+                    "the %s glyphs" % mode)
                 lines = t.capture(escapes=True)
                 check(uncoloured(lines) != colour, "%s: coloured is %s, want %s"
                       % (mode, not uncoloured(lines), colour), screen)
