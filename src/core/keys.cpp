@@ -38,7 +38,7 @@ const std::vector<KeyCommand>& key_table() {
        "turn the light about the view axis, 15 degrees",
        {{'<', Action::OrbitLightLeft}, {'>', Action::OrbitLightRight}}},
       {"c / C",
-       "colour: off, gray, amber, ice / back",
+       "colour: off, gray, amber, ice, fire, green / back",
        {{'c', Action::NextPalette}, {'C', Action::PreviousPalette}}},
       {"m / M",
        "mode: text, half, quadrant, sextant, braille / back",

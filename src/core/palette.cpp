@@ -231,6 +231,8 @@ const std::vector<ColourPalette>& colour_palettes() {
       palette_of("gray", {0x3A3A3A, 0xFFFFFF}),
       palette_of("amber", {0x870000, 0xD75F00, 0xFFAF00, 0xFFFFD7}),
       palette_of("ice", {0x1060A0, 0x00AAFF, 0x87FFFF, 0xE0FFFF}),
+      palette_of("fire", {0x800000, 0xE02000, 0xFF8C00, 0xFFE060, 0xFFFFF0}),
+      palette_of("green", {0x005F00, 0x00C000, 0x80FF80, 0xE8FFE8}),  // as cmatrix's rain
   };
   return palettes;
 }

@@ -645,7 +645,7 @@ def colour():
         plain = t.capture(escapes=True)
         check(uncoloured(plain), "colour is off by default, but the picture is coloured:\n"
               + "\n".join(plain))
-        for name in ("gray", "amber", "ice"):
+        for name in ("gray", "amber", "ice", "fire", "green"):
             lines = press_c_for(t, name)
             problems = colour_problems(lines, xterm_luma)
             check(not problems, "%s in 256 colours: %s\n%s" % (name, problems, "\n".join(lines)))
