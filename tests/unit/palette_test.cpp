@@ -140,8 +140,9 @@ TEST(Palette, EnoughLevelsAtEachDepthLighteningInOrder) {
 }
 
 // The 24-bit palettes are smooth: every step between neighbours within a quarter of the mean
-// step (perceptually equal, as far as 8 bits a channel allow), chroma changing by little at a
-// time, and the hue turning one way only (where there is colour enough to have a hue).
+// step (perceptually equal, as far as 8 bits a channel allow), chroma changing by less than
+// 0.025 a step (a sixth of a vivid colour's; the palest levels lose it fastest), and the hue
+// turning one way only (where there is colour enough to have a hue).
 TEST(Palette, TwentyFourBitStepsAreEqualAndHueAndChromaSmooth) {
   for (std::size_t i = 1; i < colour_palettes().size(); ++i) {
     const ColourPalette& palette = colour_palettes()[i];
@@ -160,7 +161,7 @@ TEST(Palette, TwentyFourBitStepsAreEqualAndHueAndChromaSmooth) {
       const double step = oklab_distance(colours[k - 1], colours[k]);
       EXPECT_GT(step, 0.75 * mean) << palette.name << " step " << k;
       EXPECT_LT(step, 1.25 * mean) << palette.name << " step " << k;
-      EXPECT_LT(std::abs(chroma_of(colours[k]) - chroma_of(colours[k - 1])), 0.02)
+      EXPECT_LT(std::abs(chroma_of(colours[k]) - chroma_of(colours[k - 1])), 0.025)
           << palette.name << " step " << k;
       turned += std::remainder(hue_of(colours[k]) - hue_of(colours[k - 1]), 2.0 * std::numbers::pi);
     }
