@@ -186,6 +186,7 @@ ColourPalette palette_of(std::string_view name, std::vector<int> anchors) {
     }
   }
   std::vector<OkLab> eight_colours;
+  eight_colours.reserve(eight.size());
   for (const PaletteColour8& colour : eight) {
     eight_colours.push_back(oklab_of(eight_colour_rgb(colour)));
   }
