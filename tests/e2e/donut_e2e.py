@@ -677,7 +677,7 @@ def colour():
         plain = t.capture(escapes=True)
         check(uncoloured(plain), "colour is off by default, but the picture is coloured:\n"
               + "\n".join(plain))
-        for name in ("gray", "amber", "ice"):
+        for name in ("gray", "amber", "ice", "fire", "green"):
             lines = press_c_for(t, name)
             problems = colour_problems(lines, xterm_luma)
             check(not problems, "%s in 256 colours: %s\n%s" % (name, problems, "\n".join(lines)))
@@ -693,8 +693,8 @@ def colour():
         lines = t.capture(escapes=True)
         problems = colour_problems(lines, eight_colour_gray)
         check(not problems, "gray in 8 colours: %s\n%s" % (problems, "\n".join(lines)))
-        # Amber is red and yellow, ice blue and cyan.
-        for name, hues in (("amber", (1, 3)), ("ice", (4, 6))):
+        # Amber is red and yellow, ice blue and cyan, each up to white at its palest.
+        for name, hues in (("amber", (1, 3, 7)), ("ice", (4, 6, 7))):
             lines = press_c_for(t, name)
             problems = eight_colour_hues(lines, hues)
             check(not problems, "%s in 8 colours: %s\n%s" % (name, problems, "\n".join(lines)))
@@ -765,14 +765,22 @@ MODE_GLYPHS = {
 MODE_ORDER = ["text", "half", "quadrant", "sextant", "braille"]
 
 
-def mode_problems(screen, mode):
-    """What is wrong with a picture in `mode`: glyphs of another mode, or too few cells."""
+def mode_problems(screen, mode, lines=None):
+    """What is wrong with a picture in `mode`: glyphs of another mode, or too few cells. With
+    `lines` (the same screen captured with escapes, in colour) a space on a background colour is
+    a drawn cell too: the colour block modes draw a cell of one colour so, and their glyphs are
+    then fewer (half mode in colour draws with the lower half block alone)."""
     cells = nonblank_cells(screen.picture())
     strange = sorted({ch for _, _, ch in cells if ch not in MODE_GLYPHS[mode]})
     problems = ["%s: glyphs of no %s cell: %r" % (mode, mode, "".join(strange))] if strange else []
-    if len(cells) < 0.10 * screen.width * screen.height:
-        problems.append("%s: only %d cells drawn" % (mode, len(cells)))
-    if len({ch for _, _, ch in cells}) < min(4, len(MODE_GLYPHS[mode])):
+    drawn = len(cells)
+    if lines is not None:
+        drawn += sum(1 for glyph, _, _, background in picture_cells(lines)
+                     if glyph == " " and background is not None)
+    if drawn < 0.10 * screen.width * screen.height:
+        problems.append("%s: only %d cells drawn" % (mode, drawn))
+    fewest = 1 if lines is not None else min(4, len(MODE_GLYPHS[mode]))
+    if len({ch for _, _, ch in cells}) < fewest:
         problems.append("%s: too few different glyphs" % mode)
     return problems
 
@@ -791,8 +799,10 @@ def modes():
             for mode in MODE_ORDER[1:] + MODE_ORDER[:1]:
                 t.type("m")
                 screen, _ = t.wait_status(lambda s, m=mode: s["mode"] == m, 3.0, "m to " + mode)
-                screen = t.wait_screen(lambda s, m=mode: not mode_problems(s, m), 3.0,
-                                       "the %s glyphs" % mode)
+                screen = t.wait_screen(
+                    lambda s, m=mode, c=colour: not mode_problems(
+                        s, m, t.capture(escapes=True) if c else None), 3.0,
+                    "the %s glyphs" % mode)
                 lines = t.capture(escapes=True)
                 check(uncoloured(lines) != colour, "%s: coloured is %s, want %s"
                       % (mode, not uncoloured(lines), colour), screen)
