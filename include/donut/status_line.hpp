@@ -17,6 +17,7 @@ struct StatusExtras {
   int ramp_name_width = 0;          // the longest ramp name there is (see longest_ramp_name)
   int colour_levels = 0;  // fewer levels than the palette has (too few colour pairs): how many
   std::string_view mode_unavailable;  // a mode asked for that the locale cannot show
+  std::string_view locale_note;       // and why, when a locale asked for is missing
   std::string_view notice;            // a message for a while: a snapshot saved, or why not
 };
 

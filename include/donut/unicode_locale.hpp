@@ -14,6 +14,11 @@ bool unicode_locale();
 std::string character_set();
 std::string ctype_locale();
 
+// "LANG='en_US.UTF-8' is not installed here" when the variable that decides LC_CTYPE names a
+// locale that glibc cannot make, else "": why the UTF-8 locale asked for is not in force, said
+// in these words by the messages and the status line alike.
+std::string missing_locale_note();
+
 // What to say when a ramp's glyphs (`what` is "ramp 'NAME' has non-ASCII glyphs") or a mode's
 // ("--mode braille draws Unicode glyphs") cannot be shown in this locale: the InputError message,
 // naming the locale and how to fix it.

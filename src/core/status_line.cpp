@@ -189,9 +189,11 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
     format(fields[kSlotMode], kKeepMode, longest_mode_name(), "%.*s", static_cast<int>(mode.size()),
            mode.data());
   } else {
-    format(fields[kSlotMode], kKeepModeMissing, longest_mode_name(), "%.*s (%.*s needs UTF-8)",
-           static_cast<int>(mode.size()), mode.data(),
-           static_cast<int>(extras.mode_unavailable.size()), extras.mode_unavailable.data());
+    format(fields[kSlotMode], kKeepModeMissing, longest_mode_name(),
+           "%.*s (%.*s needs UTF-8%s%.*s)", static_cast<int>(mode.size()), mode.data(),
+           static_cast<int>(extras.mode_unavailable.size()), extras.mode_unavailable.data(),
+           extras.locale_note.empty() ? "" : "; ", static_cast<int>(extras.locale_note.size()),
+           extras.locale_note.data());
   }
   format(fields[kSlotRamp], kKeepRamp, 5 + extras.ramp_name_width, "ramp %.*s",
          static_cast<int>(ramp_name.size()), ramp_name.data());

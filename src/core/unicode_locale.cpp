@@ -24,11 +24,7 @@ std::string ctype_locale() {
   return name == nullptr ? "?" : name;
 }
 
-namespace {
-
-// "LANG='en_US.UTF-8'" when the variable that decides LC_CTYPE names a locale that is not
-// installed (glibc cannot make one of it), else "".
-std::string locale_asked_but_missing() {
+std::string missing_locale_note() {
   for (const char* variable : {"LC_ALL", "LC_CTYPE", "LANG"}) {
     const char* value = std::getenv(variable);
     if (value != nullptr && *value != '\0') {
@@ -37,18 +33,16 @@ std::string locale_asked_but_missing() {
         ::freelocale(probe);
         return "";
       }
-      return std::string(variable) + "=" + in_quotes(value);
+      return std::string(variable) + "=" + in_quotes(value) + " is not installed here";
     }
   }
   return "";
 }
 
-}  // namespace
-
 std::string needs_unicode_message(const std::string& what, const std::string& otherwise) {
-  const std::string missing = locale_asked_but_missing();
+  const std::string missing = missing_locale_note();
   return what + ", which need a UTF-8 locale (" + ctype_locale() + " uses " + character_set() +
-         (missing.empty() ? "" : "; " + missing + " is not installed here, see locale -a") +
+         (missing.empty() ? "" : "; " + missing + ", see locale -a") +
          "; for example LC_ALL=C.UTF-8), or " + otherwise;
 }
 

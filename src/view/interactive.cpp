@@ -49,10 +49,11 @@ struct Displayable {
   Options options;
   RampLibrary ramps;
   std::string_view mode_unavailable;  // the mode asked for, when it fell back to text
+  std::string locale_note;            // and why, when the locale asked for is missing
 };
 
 Displayable displayable(const Options& options, const RampLibrary& ramps) {
-  Displayable shown{options, ramps, {}};
+  Displayable shown{options, ramps, {}, {}};
   if (unicode_locale()) {
     return shown;
   }
@@ -72,6 +73,7 @@ Displayable displayable(const Options& options, const RampLibrary& ramps) {
   const ModeSpec& mode = mode_spec(options.start.mode);
   if (mode.needs_unicode) {
     shown.mode_unavailable = mode.name;
+    shown.locale_note = missing_locale_note();
     shown.options.start.mode = RenderMode::Text;
   }
   return shown;
@@ -159,6 +161,7 @@ class InteractiveLoop {
         frame_log_(frame_log),
         ramps_(shown.ramps),
         mode_unavailable_(shown.mode_unavailable),
+        locale_note_(shown.locale_note),
         terminal_(terminal),
         model_(options_.start, viewport_for(terminal.size(), options_.cell_aspect), options_.fps),
         period_(std::chrono::duration_cast<Clock::duration>(
@@ -253,6 +256,7 @@ class InteractiveLoop {
       extras.help_shown = view_.help;
       extras.ramp_name_width = ramp_name_width_;
       extras.mode_unavailable = mode_unavailable_;
+      extras.locale_note = locale_note_;
       extras.notice = notice_.text;
       // One column short: the bottom-right cell stays unwritten (see screen.cpp).
       compose_status_line(model_, ramp.name(), frame.width() - 1, extras, status_);
@@ -358,6 +362,7 @@ class InteractiveLoop {
   const RampLibrary& ramps_;
   const int ramp_name_width_ = longest_ramp_name(ramps_);
   const std::string_view mode_unavailable_;
+  const std::string locale_note_;
   TerminalSession& terminal_;
   Model model_;
   FrameRenderer renderer_;

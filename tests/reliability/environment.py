@@ -221,12 +221,23 @@ def case_other_category_unknown(binary):
 
 def case_locale_not_installed(binary):
     """A UTF-8 locale asked for that is not installed: the refusal of a Unicode mode says so,
-    naming the variable, besides the locale in force."""
+    naming the variable, besides the locale in force; the interactive run's status line says the
+    same."""
     result = run_in_pty([binary, "--dump", "--mode", "braille"],
                         base_env(LC_ALL=None, LC_CTYPE=None, LANG="xx_XX.UTF-8"))
     problems = refusal_problems(result, want_rc=2)
     if "LANG='xx_XX.UTF-8' is not installed" not in result["err"]:
         problems.append("the missing locale is not named: %r" % result["err"])
+    # The interactive run falls back to text, and its status line names the locale as --dump does.
+    note = "LANG='xx_XX.UTF-8' is not installed here"
+    with Tmux("locale-missing-status", binary) as t:
+        before = t.start_wrapped(["--paused", "--mode", "braille"], 200, 30,
+                                 prefix=["-u", "LC_ALL", "-u", "LC_CTYPE", "LANG=xx_XX.UTF-8"])
+        t.wait_screen(lambda s: s.contains("text (braille needs UTF-8; %s)" % note), 5.0,
+                      "the status line to name the missing locale as --dump does")
+        t.type("q")
+        rc, screen, after = t.restore_problems(0, before)
+        problems.extend("the interactive run, after q: " + problem for problem in after)
     for installed in ("C", "POSIX"):
         said = run_in_pty([binary, "--dump", "--mode", "braille"],
                           base_env(LC_ALL=None, LC_CTYPE=None, LANG=installed))["err"]

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <tuple>
@@ -10,6 +11,7 @@
 #include "donut/keys.hpp"
 #include "donut/palette.hpp"
 #include "donut/status_line.hpp"
+#include "donut/unicode_locale.hpp"
 
 namespace donut {
 namespace {
@@ -201,6 +203,35 @@ TEST(StatusLine, TurningColourOnMovesNothingWhereItsSlotFits) {
       EXPECT_EQ(now, was) << width << ":\n" << off << "\n" << on;
     }
   }
+}
+
+// A mode the locale cannot show: the status line says why in the words the messages use, the
+// missing locale named when the one asked for is not installed.
+TEST(StatusLine, AModeTheLocaleCannotShowSaysWhyAsTheMessagesDo) {
+  const Model model(DonutState{}, {120, 30, 2.0});
+  StatusExtras extras = plain();
+  extras.mode_unavailable = "braille";
+  EXPECT_NE(status_line(model, "classic", 200, extras).find(" text (braille needs UTF-8) "),
+            std::string::npos);
+  std::map<std::string, std::string> saved;
+  for (const char* variable : {"LC_ALL", "LC_CTYPE", "LANG"}) {
+    if (const char* value = std::getenv(variable)) {
+      saved[variable] = value;
+    }
+    ::unsetenv(variable);
+  }
+  ::setenv("LANG", "xx_XX.UTF-8", 1);
+  const std::string note = missing_locale_note();
+  const std::string message = needs_unicode_message("--mode braille draws Unicode glyphs", "x");
+  ::unsetenv("LANG");
+  for (const auto& [variable, value] : saved) {
+    ::setenv(variable.c_str(), value.c_str(), 1);
+  }
+  EXPECT_EQ(note, "LANG='xx_XX.UTF-8' is not installed here");
+  EXPECT_NE(message.find(note), std::string::npos) << message;
+  extras.locale_note = note;
+  const std::string line = status_line(model, "classic", 200, extras);
+  EXPECT_NE(line.find(" text (braille needs UTF-8; " + note + ") "), std::string::npos) << line;
 }
 
 TEST(StatusLine, PausedIsEmphasised) {
