@@ -32,6 +32,16 @@ endif()
 
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)  # Debian: nlohmann-json3-dev
+# toml++ reads the config file (Debian: libtomlplusplus-dev). Compiled in from its headers rather
+# than linked to its shared library: a copy of the binary on its own still runs, and the static
+# C++ runtime stays the only one in the process.
+find_package(tomlplusplus 3 CONFIG REQUIRED)
+get_target_property(DONUT_TOMLPLUSPLUS_INCLUDE_DIRS tomlplusplus::tomlplusplus
+                    INTERFACE_INCLUDE_DIRECTORIES)
+add_library(donut_tomlplusplus INTERFACE)
+target_include_directories(donut_tomlplusplus SYSTEM INTERFACE ${DONUT_TOMLPLUSPLUS_INCLUDE_DIRS})
+target_compile_definitions(donut_tomlplusplus INTERFACE TOML_HEADER_ONLY=1
+                                                        TOML_ENABLE_FORMATTERS=0)
 set(CURSES_NEED_NCURSES TRUE)
 set(CURSES_NEED_WIDE TRUE)
 find_package(Curses REQUIRED)
@@ -81,7 +91,8 @@ add_library(donut_core STATIC
   src/core/utf8.cpp)
 target_include_directories(donut_core PUBLIC include "${DONUT_GENERATED_DIR}")
 target_link_libraries(donut_core PUBLIC donut_project_options PRIVATE CLI11::CLI11
-                                                                   nlohmann_json::nlohmann_json)
+                                                                   nlohmann_json::nlohmann_json
+                                                                   donut_tomlplusplus)
 
 # The view: curses session, signals, drawing, the interactive loop.
 add_library(donut_view STATIC

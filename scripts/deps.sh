@@ -21,7 +21,8 @@ install_missing_packages() {
     { $sudo apt-get update && $sudo apt-get install -y --no-install-recommends "${missing[@]}"; }
 }
 
-BUILD_PACKAGES=(cmake make g++ libncurses-dev ncurses-base libcli11-dev nlohmann-json3-dev)
+BUILD_PACKAGES=(cmake make g++ libncurses-dev ncurses-base libcli11-dev nlohmann-json3-dev
+  libtomlplusplus-dev)
 # groff-base renders the man page (groff -man), bash-completion runs the completion's test,
 # asciinema replays the recordings.
 TEST_PACKAGES=(libgtest-dev libbenchmark-dev tmux python3 python3-pexpect python3-pyte valgrind

@@ -1,128 +1,191 @@
 #include "donut/config_file.hpp"
 
-#include <CLI/CLI.hpp>
+#include <sys/stat.h>
+
+#include <toml++/toml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <map>
-#include <sstream>
-#include <system_error>
 #include <utility>
 
 #include "donut/input_error.hpp"
 #include "donut/printable.hpp"
 #include "donut/text_file.hpp"
+#include "donut/utf8.hpp"
 
 namespace donut {
 namespace {
 
-bool is_quote(char c) {
-  return c == '"' || c == '\'';
-}
-
-// One line's setting, as CLI11 reads it: the option and the values.
-struct LineSetting {
-  const OptionRow* row = nullptr;
-  std::vector<std::string> values;
-};
-
-// Every option's long names as a CLI11 app reads them from a config file: CLI11 finds the key,
-// refuses the options that are not config keys, and splits arrays and quotes.
-class ConfigReader {
- public:
-  ConfigReader() {
-    app_.set_help_flag();
-    app_.allow_config_extras(CLI::config_extras_mode::error);
-    for (const OptionRow& row : option_table()) {
-      add(row, row.long_name());
-      if (!row.alias.empty()) {
-        add(row, std::string(row.alias));
-      }
-    }
-  }
-
-  // The setting on `line` (a key = value line); throws CLI::ConfigError for a key CLI11 refuses.
-  std::optional<LineSetting> read(const std::string& line) {
-    app_.clear();
-    std::istringstream input(line);
-    app_.parse_from_stream(input);
-    for (const auto& [option, row] : options_) {
-      if (option->count() > 0) {
-        return LineSetting{row, option->results()};
-      }
-    }
-    return std::nullopt;
-  }
-
- private:
-  void add(const OptionRow& row, const std::string& name) {
-    CLI::Option* option = app_.add_option(name)
-                              ->expected(1, CLI::detail::expected_max_vector_size)
-                              ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-                              ->configurable(row.config_key);
-    options_.emplace_back(option, &row);
-  }
-
-  CLI::App app_;
-  std::vector<std::pair<CLI::Option*, const OptionRow*>> options_;
-};
-
-// What is wrong with the shape of a `key = value` line (its key, in `key`), or empty. CLI11
-// would read a line without '=' as a flag set to true, and cut a string at a '#'.
-std::string shape_problem(std::string_view content, std::string& key) {
-  if (content.front() == '[') {
-    return "sections ([...]) are not used; write every key = value at the top level";
-  }
-  const auto equals = content.find('=');
-  if (equals == std::string_view::npos) {
-    return "expected key = value, got " + in_quotes(content);
-  }
-  std::string_view name = trimmed(content.substr(0, equals));
-  if (name.size() >= 2 && is_quote(name.front()) && name.back() == name.front()) {
-    name = name.substr(1, name.size() - 2);
-  }
-  key = name;
-  const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
-  // A letter first: CLI11 would take "--radius" for radius.
-  const bool plain = !name.empty() && letter(name.front()) &&
-                     std::all_of(name.begin(), name.end(), [&letter](char c) {
-                       return letter(c) || (c >= '0' && c <= '9') || c == '-' || c == '_';
-                     });
-  if (!plain) {
-    return "expected key = value, got " + in_quotes(content) +
-           " (keys are option names without the dashes)";
-  }
-  std::string_view value = content.substr(equals + 1);
-  value = trimmed(value.substr(0, value.find('#')));
-  if (value.empty()) {
-    return in_quotes(key) + " has no value";
-  }
-  if (value.front() == '[' && value.back() != ']') {
-    return "the array for " + in_quotes(key) + " must end on its line, with ']'";
-  }
-  if (is_quote(value.front()) && (value.size() < 2 || value.back() != value.front())) {
-    return "the string for " + in_quotes(key) +
-           " is not closed on its line (a '#' starts a comment, even within quotes)";
-  }
-  return {};
-}
-
 std::string refused_key(const std::string& key) {
   const std::string name = "--" + key;
   const OptionRow* row = find_option(name);
-  if (row == nullptr || (row->long_name() != name && row->alias != name)) {
-    std::vector<std::string> keys;
-    for (const OptionRow& option : option_table()) {
-      if (option.config_key) {
-        keys.push_back(option.key());
-      }
-    }
-    const std::string nearest = nearest_name(key, keys);
-    return "unknown key " + in_quotes(key) +
-           (nearest.empty() ? "" : "; did you mean " + nearest + "?") +
-           " (donut-tui --print-config lists the keys)";
+  if (row != nullptr && (row->long_name() == name || row->alias == name)) {
+    return in_quotes(key) + " cannot be set in a config file; give " + row->long_name() +
+           " on the command line";
   }
-  return in_quotes(key) + " cannot be set in a config file; give " + row->long_name() +
-         " on the command line";
+  const std::size_t dashes = std::min(key.find_first_not_of('-'), key.size());
+  if (const OptionRow* undashed = find_config_key(key.substr(dashes));
+      dashes > 0 && undashed != nullptr) {
+    return "unknown key " + in_quotes(key) +
+           "; keys are option names without the dashes: " + undashed->key();
+  }
+  std::vector<std::string> keys;
+  for (const OptionRow& option : option_table()) {
+    if (option.config_key) {
+      keys.push_back(option.key());
+    }
+  }
+  const std::string nearest = nearest_name(key, keys);
+  return "unknown key " + in_quotes(key) +
+         (nearest.empty() ? "" : "; did you mean " + nearest + "?") +
+         " (donut-tui --print-config lists the keys)";
+}
+
+// The line (from 1) of the first carriage return that no line feed follows, or 0. TOML ends a
+// line with LF or CR LF only; toml++ would say "expected '\n' after '\r'" without saying why.
+std::size_t lone_carriage_return(std::string_view text) {
+  for (std::size_t at = text.find('\r'); at != std::string_view::npos;
+       at = text.find('\r', at + 1)) {
+    if (at + 1 == text.size() || text[at + 1] != '\n') {
+      return static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n')) + 1;
+    }
+  }
+  return 0;
+}
+
+// toml++'s "Error while parsing key-value pair: expected '=', saw '3'" as the rest of one line:
+// what is wrong, and what to do.
+std::string syntax_problem(const toml::parse_error& error) {
+  std::string description(error.description());
+  if (const auto colon = description.find(": ");
+      description.rfind("Error while parsing ", 0) == 0 && colon != std::string::npos) {
+    description.erase(0, colon + 2);
+  }
+  if (description.rfind("Encountered", 0) == 0) {
+    description.front() = 'e';
+  }
+  // What to do, by what toml++ says is wrong.
+  constexpr std::pair<std::string_view, std::string_view> kFixes[] = {
+      {"redefine", "keep one"},
+      {"could not determine value type",
+       "a text goes in quotes (ramp = \"my ramp\"), a flag is true or false"},
+      {"control characters",
+       "a string ends on its line, and a control character in it is written \\u001B"},
+      {"utf-8", "save the file as UTF-8"},
+  };
+  for (const auto& [says, fix] : kFixes) {
+    if (description.find(says) != std::string::npos) {
+      return description + "; " + std::string(fix);
+    }
+  }
+  return description +
+         "; the file is TOML: key = value lines, a text in quotes (donut-tui --print-config "
+         "writes one)";
+}
+
+// What a TOML value is, for messages about one of the wrong type.
+std::string described(const toml::node& node) {
+  if (const auto* text = node.as_string()) {
+    return "the string " + in_quotes(text->get());
+  }
+  if (const auto* number = node.as_integer()) {
+    return "the number " + std::to_string(number->get());
+  }
+  if (const auto* number = node.as_floating_point()) {
+    return "the number " + number_text(number->get());
+  }
+  if (const auto* flag = node.as_boolean()) {
+    return flag->get() ? "true" : "false";
+  }
+  return node.is_array() ? "an array" : node.is_table() ? "a table" : "a date or time";
+}
+
+std::optional<std::string> number_of(const toml::node& node) {
+  if (const auto* number = node.as_integer()) {
+    return std::to_string(number->get());
+  }
+  if (const auto* number = node.as_floating_point()) {
+    return number_text(number->get());
+  }
+  return std::nullopt;
+}
+
+// The value as the option takes it on the command line; `label` ("config file 'F', line 2:
+// radius") names it when it is of a type the option does not take.
+std::string option_text(const OptionRow& row, const toml::node& node, const std::string& label) {
+  const auto wrong = [&](const std::string& expected) {
+    return InputError(label + " expects " + expected + ", got " + described(node));
+  };
+  if (row.kind == ValueKind::Flag) {
+    if (const auto* flag = node.as_boolean()) {
+      return flag->get() ? "true" : "false";
+    }
+    throw wrong("true or false");
+  }
+  if (row.kind == ValueKind::Number || row.kind == ValueKind::Numbers) {
+    if (auto number = number_of(node)) {
+      return *number;
+    }
+  }
+  if (row.kind == ValueKind::Numbers) {
+    if (const auto* array = node.as_array()) {
+      std::string joined;
+      for (const toml::node& item : *array) {
+        const auto number = number_of(item);
+        if (!number) {
+          throw InputError(label + " expects numbers in its array, like [1, 0.5, 0], got " +
+                           described(item));
+        }
+        joined += (joined.empty() ? "" : ",") + *number;
+      }
+      return joined;
+    }
+  }
+  if (row.kind == ValueKind::Number) {
+    throw wrong("a number");
+  }
+  const auto* text = node.as_string();
+  if (text == nullptr) {
+    throw wrong(row.kind == ValueKind::Numbers ? "an array of numbers or a name in quotes"
+                                               : "a text in quotes");
+  }
+  if (text->get().find('\0') != std::string::npos) {
+    throw InputError(label + " " + in_quotes(text->get()) + " has a NUL character; remove it");
+  }
+  return text->get();
+}
+
+// A key of the file and the line it is on.
+struct Entry {
+  std::string key;
+  std::size_t line = 0;
+  const toml::node* node = nullptr;
+};
+
+// `text` as a TOML basic string ("..."), or nothing when it is not UTF-8, which TOML cannot hold.
+std::optional<std::string> basic_string(std::string_view text) {
+  std::string written = "\"";
+  for (std::size_t i = 0; i < text.size();) {
+    const Utf8Character character = utf8_character_at(text, i);
+    if (character.length == 0) {
+      return std::nullopt;
+    }
+    const char32_t code = character.code_point;
+    if (code == '"' || code == '\\') {
+      written += '\\';
+      written += static_cast<char>(code);
+    } else if (is_control(code)) {
+      constexpr std::string_view kHex = "0123456789ABCDEF";
+      written += "\\u00";
+      written += kHex[(code >> 4U) & 0xFU];
+      written += kHex[code & 0xFU];
+    } else {
+      written += text.substr(i, character.length);
+    }
+    i += character.length;
+  }
+  return written + '"';
 }
 
 }  // namespace
@@ -143,58 +206,56 @@ std::string config_location(const std::string& source, std::size_t line) {
 }
 
 std::vector<ConfigValue> parse_config(std::string_view text, const std::string& source) {
-  ConfigReader reader;
+  if (const std::size_t line = lone_carriage_return(text); line != 0) {
+    throw InputError(config_location(source, line) +
+                     "a carriage return without a line feed after it; TOML lines end in LF or "
+                     "CR LF (tr '\\r' '\\n' converts a file from old Mac line ends)");
+  }
+  toml::table table;
+  try {
+    table = toml::parse(text, std::string_view(source));
+  } catch (const toml::parse_error& error) {
+    throw InputError(config_location(source, error.source().begin.line) + syntax_problem(error));
+  }
+  std::vector<Entry> entries;
+  for (const auto& [key, node] : table) {
+    entries.push_back({std::string(key.str()), key.source().begin.line, &node});
+  }
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return a.line < b.line; });
   std::vector<ConfigValue> values;
   std::map<const OptionRow*, std::size_t> first_line;
-  std::size_t line_number = 0;
-  for (const std::string_view line : text_lines(text)) {
-    ++line_number;
-    const std::string_view content = trimmed(line);
-    if (content.empty() || content.front() == '#') {
-      continue;
+  for (const Entry& entry : entries) {
+    const std::string at = config_location(source, entry.line);
+    if (entry.node->is_table()) {
+      throw InputError(at +
+                       "sections ([...]) and dotted keys are not used; write every key = value "
+                       "at the top level");
     }
-    const std::string at = config_location(source, line_number);
-    std::string key;
-    if (const std::string problem = shape_problem(content, key); !problem.empty()) {
-      throw InputError(at + problem);
+    const OptionRow* row = find_config_key(entry.key);
+    if (row == nullptr) {
+      throw InputError(at + refused_key(entry.key));
     }
-    std::optional<LineSetting> setting;
-    try {
-      setting = reader.read(std::string(content));
-    } catch (const CLI::ConfigError&) {
-      throw InputError(at + refused_key(key));
-    } catch (const CLI::Error& error) {
-      throw InputError(at + error.what());
-    }
-    if (!setting) {
-      throw InputError(at + in_quotes(key) + " has no value");
-    }
-    const OptionRow& row = *setting->row;
-    if (const auto seen = first_line.find(&row); seen != first_line.end()) {
-      throw InputError(at + in_quotes(key) + " is set twice (first on line " +
+    if (const auto seen = first_line.find(row); seen != first_line.end()) {
+      throw InputError(at + in_quotes(entry.key) + " is set twice (first on line " +
                        std::to_string(seen->second) + "); keep one");
     }
-    first_line.emplace(&row, line_number);
-    std::string joined;
-    if (row.kind == ValueKind::Numbers) {
-      for (const std::string& value : setting->values) {
-        joined += (joined.empty() ? "" : ",") + value;
-      }
-    } else if (setting->values.size() != 1) {
-      throw InputError(at + in_quotes(key) + " takes one value, got " +
-                       std::to_string(setting->values.size()) + "; put a text in quotes");
-    } else {
-      joined = setting->values.front();
-    }
-    values.push_back({&row, std::move(joined), line_number});
+    first_line.emplace(row, entry.line);
+    values.push_back({row, option_text(*row, *entry.node, at + row->key()), entry.line});
   }
   return values;
 }
 
+bool names_no_file(int error) {
+  return error == ENOENT || error == ENOTDIR;
+}
+
 std::optional<std::vector<ConfigValue>> read_config_file(const std::filesystem::path& path,
                                                          bool required) {
-  std::error_code error;
-  if (!required && !std::filesystem::exists(std::filesystem::symlink_status(path, error))) {
+  // Only a file that is not there is no error for the default one: one that cannot be looked at
+  // (a directory on the way that may not be searched, a loop of links) is reported as --config's.
+  struct stat status {};
+  if (!required && ::lstat(path.c_str(), &status) != 0 && names_no_file(errno)) {
     return std::nullopt;
   }
   return parse_config(read_small_file(path, kMaxConfigFileBytes, "config file"), path.string());
@@ -209,29 +270,25 @@ std::string config_line(const OptionRow& row, const std::string& text, const std
   } else if (row.kind == ValueKind::Numbers && text.find(',') != std::string::npos) {
     canonical.clear();
     for (const double value : parse_numbers(text, 3, label)) {
-      canonical += (canonical.empty() ? "" : ",") + number_text(value);
-      written += (written.empty() ? "[" : ", ") + number_text(value);
+      const std::string number = number_text(value);
+      canonical += (canonical.empty() ? "" : ",") + number;
+      written += written.empty() ? "[" : ", ";
+      written += number;
     }
     written += "]";
   } else if (row.kind == ValueKind::Flag) {
     written = canonical;
+  } else if (const auto quoted = basic_string(text)) {
+    written = *quoted;
   } else {
-    const char quote = text.find_first_of("\"\\") == std::string::npos ? '"' : '\'';
-    written = quote + text + quote;
-  }
-  std::string line = row.key() + " = " + written;
-  bool reads_back = false;
-  try {
-    const auto values = parse_config(line, "");
-    reads_back =
-        values.size() == 1 && values.front().row == &row && values.front().text == canonical;
-  } catch (const InputError&) {
-    reads_back = false;
-  }
-  if (!reads_back) {
     throw InputError(label + " " + in_quotes(text) +
-                     " cannot be written in a config file (a '#', both kinds of quote or a "
-                     "control character in it)");
+                     " cannot be written in a config file: it is not UTF-8, and a TOML file "
+                     "holds only UTF-8 text");
+  }
+  const std::string line = row.key() + " = " + written;
+  const auto values = parse_config(line, "");
+  if (values.size() != 1 || values.front().row != &row || values.front().text != canonical) {
+    throw InputError(label + " " + in_quotes(text) + " does not read back from a config file");
   }
   return line;
 }

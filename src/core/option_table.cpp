@@ -464,7 +464,8 @@ std::vector<OptionRow> build_table() {
   add({.names = "--dump",
        .summary = "print a frame as text instead of running",
        .details = "print one frame and exit: UTF-8 text, exactly H lines of W cells in the --mode "
-                  "asked for, and with --colour the SGR sequences that colour it as cat shows it "
+                  "asked for, and with --colour (on the command line: not the config file's) the "
+                  "SGR sequences that colour it as cat shows it "
                   "(24-bit when COLORTERM is truecolor or 24bit, else 256 colours); works with "
                   "stdout piped",
        .runs = kRunDump,

@@ -256,9 +256,24 @@ void keep_samples_or_density(Settings& settings) {
   throw InputError(samples->second.label + " sets the counts exactly; leave out " + leave_out);
 }
 
+// The ramp as --print-config writes it: a file (named by a path, or by a bare name that no ramp
+// of the library has) by its absolute path, so that it is the same file wherever the config file
+// goes; a name as it is.
+std::string printed_ramp(const Setting& setting, const std::string& program) {
+  const std::string& value = setting.text;
+  bool file = looks_like_ramp_path(value);
+  if (std::error_code error; !file && std::filesystem::exists(value, error)) {
+    // A name of the library wins a tie with a file, as --ramp has it.
+    const FoundRamps found = find_ramps(value, current_executable(program), setting.label);
+    file = found.library[found.asked].source() == value;
+  }
+  return file ? std::filesystem::absolute(value).lexically_normal().string() : value;
+}
+
 // --print-config's text: every config key, as `key = value` where it is set, else commented
 // out with its default (or what happens without it).
-std::string printed_config(const Settings& settings, bool colour_off_for_no_color) {
+std::string printed_config(const Settings& settings, bool colour_off_for_no_color,
+                           const std::string& program) {
   std::string text = "# donut-tui " + std::string(kVersion) +
                      " settings, as donut-tui --print-config writes them: the keys set, and the\n"
                      "# others commented out with their defaults. The command line overrides "
@@ -275,11 +290,8 @@ std::string printed_config(const Settings& settings, bool colour_off_for_no_colo
                                : "# " + config_line(row, fallback, row.long_name()) + "\n";
       continue;
     }
-    std::string value = setting->second.text;
-    if (&row == &row_named("--ramp") && looks_like_ramp_path(value)) {
-      // Absolute, so that it is the same file wherever the config file goes.
-      value = std::filesystem::absolute(value).lexically_normal().string();
-    }
+    const std::string value = &row == &row_named("--ramp") ? printed_ramp(setting->second, program)
+                                                           : setting->second.text;
     text += config_line(row, value, setting->second.label) + "\n";
     if (&row == &row_named("--colour") && colour_off_for_no_color) {
       text += "# (NO_COLOR is set: no colour while it is)\n";
@@ -288,24 +300,28 @@ std::string printed_config(const Settings& settings, bool colour_off_for_no_colo
   return text;
 }
 
-Options options_from(Settings settings, Run run, const OptionEnvironment& environment) {
+Options options_from(Settings settings, Run run, const OptionEnvironment& environment,
+                     const std::string& program) {
   keep_samples_or_density(settings);
-  // NO_COLOR turns off a colour the file asked for; one asked for on the command line stays.
+  // NO_COLOR turns off a colour the file asked for; one asked for on the command line stays. So
+  // does --dump, whose text goes to files and pipes: coloured only when its command line says.
   const auto colour = settings.find(&row_named("--colour"));
-  const bool colour_off_for_no_color =
-      environment.no_color && colour != settings.end() && colour->second.from_file;
+  const bool colour_from_file = colour != settings.end() && colour->second.from_file;
+  const bool colour_off_for_no_color = environment.no_color && colour_from_file;
+  const bool file_colour_off = colour_off_for_no_color || (colour_from_file && run == kRunDump);
   Options options;
   for (const OptionRow& row : option_table()) {
     const auto setting = settings.find(&row);
-    if (setting == settings.end() || row.read == nullptr ||
-        (setting == colour && colour_off_for_no_color)) {
-      continue;
+    if (setting != settings.end() && row.read != nullptr) {
+      row.read(row, setting->second.text, setting->second.label, options);
     }
-    row.read(row, setting->second.text, setting->second.label, options);
+  }
+  if (file_colour_off) {
+    options.start.palette = kPaletteOff;  // read all the same: a bad name is an error
   }
   options.dump_depth = environment.direct_colour ? ColourDepth::Direct : ColourDepth::Indexed;
   if (run == kRunPrintConfig) {
-    options.printed_config = printed_config(settings, colour_off_for_no_color);
+    options.printed_config = printed_config(settings, colour_off_for_no_color, program);
   }
   return options;
 }
@@ -461,7 +477,7 @@ std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::strin
       default: break;
     }
     const auto config_file = add_config_file(settings, environment);
-    Options options = options_from(std::move(settings), run, environment);
+    Options options = options_from(std::move(settings), run, environment, args.at(0));
     refuse_overwriting_inputs(options, config_file);
     return options;
   } catch (const InputError& error) {

@@ -7,7 +7,7 @@ Cases: interactive (the file's settings in the status line, the command line ove
 restores the terminal), no_color (NO_COLOR turns the file's colour off, not the command
 line's), bad_file (a bad line is refused before the terminal is touched: one line naming the
 file and the line, exit 2), print_config (--print-config written to the config file reads back
-as the same settings and the same --dump), print_config_over_itself (--print-config added to the
+as the same settings and the same --dump; the file's colour not in --dump's text), print_config_over_itself (--print-config added to the
 config file it reads is refused; > makes it), ramp_next_to_it (a relative ramp path in the file is
 next to the file, wherever donut-tui is started).
 
@@ -158,7 +158,10 @@ def case_print_config(binary):
         check(again == printed, "--print-config of its own output differs:\n%s\n---\n%s"
               % (printed, again))
         dump = ["--dump", "--size", "60x20", "--frames", "3"]
-        from_file = run(binary, dump, env)
+        # --dump colours only when its command line asks, whatever the file says.
+        plain = run(binary, dump, env)
+        check("\x1b" not in plain, "--dump with colour in the config file wrote SGR codes")
+        from_file = run(binary, [*dump, "--colour", "ice"], env)
         no_file = environment(os.path.join(directory, "nothing-here"))
         from_line = run(binary, [*dump, *settings], no_file)
         check(from_file == from_line, "--dump from the config file differs from the same options "

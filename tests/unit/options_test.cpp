@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +15,7 @@
 #include <variant>
 #include <vector>
 
+#include "donut/config_file.hpp"
 #include "donut/input_error.hpp"
 #include "donut/lighting.hpp"
 #include "donut/option_table.hpp"
@@ -652,6 +657,69 @@ TEST(ConfigFile, ConfigNamesAnotherFileWhichMustExist) {
             std::string::npos);
 }
 
+// The default config file is no error only when it is not there: one that cannot be looked at is
+// an error naming it, as --config's is.
+TEST(ConfigFile, TheDefaultOneThatCannotBeLookedAtIsAnError) {
+  EXPECT_TRUE(names_no_file(ENOENT));
+  EXPECT_TRUE(names_no_file(ENOTDIR));  // ~/.config is a file
+  EXPECT_FALSE(names_no_file(EACCES));
+  EXPECT_FALSE(names_no_file(ELOOP));
+  EXPECT_FALSE(names_no_file(ENAMETOOLONG));
+  testing::TempDir home;
+  std::filesystem::create_directory_symlink(home.path() / "loop", home.path() / "loop");
+  OptionEnvironment looped;
+  looped.xdg_config_home = (home.path() / "loop").string();
+  const auto refused = parse_in(looped, {});
+  ASSERT_TRUE(std::holds_alternative<EarlyExit>(refused)) << "a loop of links taken for no file";
+  EXPECT_EQ(std::get<EarlyExit>(refused).err,
+            "donut-tui: config file '" + (home.path() / "loop/donut-tui/config.toml").string() +
+                "': Too many levels of symbolic links\n");
+}
+
+// A config file in a directory the user may not search: "Permission denied", naming it. Root
+// searches any directory, so as root the check runs in a child process that is user nobody.
+TEST(ConfigFile, TheDefaultOneInADirectoryThatMayNotBeSearchedIsAnError) {
+  const ConfigHome config("radius = 4\n");
+  const std::filesystem::path locked = config.home.path() / "donut-tui";
+  std::filesystem::permissions(config.home.path(), std::filesystem::perms::owner_all |
+                                                       std::filesystem::perms::group_exec |
+                                                       std::filesystem::perms::others_exec);
+  std::filesystem::permissions(locked, std::filesystem::perms::owner_read |
+                                           std::filesystem::perms::group_read |
+                                           std::filesystem::perms::others_read);
+  std::array<int, 2> pipe_ends{};
+  ASSERT_EQ(::pipe(pipe_ends.data()), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::close(pipe_ends[0]);
+    const uid_t nobody = 65534;
+    if (::geteuid() == 0 && (::setgid(nobody) != 0 || ::setuid(nobody) != 0)) {
+      ::_exit(3);
+    }
+    const auto parsed = parse_in(config.environment, {});
+    const std::string said =
+        std::holds_alternative<EarlyExit>(parsed)
+            ? std::get<EarlyExit>(parsed).err
+            : "accepted, R " + std::to_string(std::get<Options>(parsed).start.major_radius);
+    const bool written =
+        ::write(pipe_ends[1], said.data(), said.size()) == static_cast<ssize_t>(said.size());
+    ::_exit(written ? 0 : 4);
+  }
+  ::close(pipe_ends[1]);
+  std::string said;
+  std::array<char, 512> buffer{};
+  for (ssize_t got = 0; (got = ::read(pipe_ends[0], buffer.data(), buffer.size())) > 0;) {
+    said.append(buffer.data(), static_cast<std::size_t>(got));
+  }
+  ::close(pipe_ends[0]);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  std::filesystem::permissions(locked, std::filesystem::perms::owner_all);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "child status " << status;
+  EXPECT_EQ(said, "donut-tui: config file '" + config.path() + "': Permission denied\n");
+}
+
 TEST(ConfigFile, HelpAndVersionReadNone) {
   const ConfigHome broken("this is not a config file\n");
   for (const char* mode : {"--help", "--version"}) {
@@ -675,6 +743,23 @@ TEST(ConfigFile, NoColorTurnsOffTheFilesColourButNotTheCommandLines) {
   no_file.no_color = true;
   EXPECT_EQ(std::get<Options>(parse_in(no_file, {"--color", "gray"})).start.palette,
             find_palette("gray"));
+}
+
+// --dump's text goes to files and pipes: coloured only when its command line asks, whatever the
+// config file says; the interactive run takes the file's colour.
+TEST(ConfigFile, DumpTakesNoColourFromTheFile) {
+  const ConfigHome config("colour = \"ice\"\n");
+  EXPECT_EQ(std::get<Options>(parse_in(config.environment, {"--dump"})).start.palette, kPaletteOff);
+  EXPECT_EQ(std::get<Options>(parse_in(config.environment, {"--dump", "--colour", "amber"}))
+                .start.palette,
+            find_palette("amber"));
+  EXPECT_EQ(std::get<Options>(parse_in(config.environment, {})).start.palette, find_palette("ice"));
+  EXPECT_EQ(std::get<Options>(parse_in(config.environment, {"--benchmark", "1"})).start.palette,
+            find_palette("ice"));
+  const std::string printed_colour =
+      std::get<Options>(parse_in(config.environment, {"--print-config"}))
+          .printed_config.value_or("");
+  EXPECT_NE(printed_colour.find("\ncolour = \"ice\"\n"), std::string::npos) << printed_colour;
 }
 
 TEST(ConfigFile, RecordAndFrameLogNeverOverwriteAFileReadOrEachOther) {
@@ -724,7 +809,7 @@ TEST(ConfigFile, ANulInAValueIsShownNotCutShort) {
   const auto parsed = parse_in(config.environment, {});
   ASSERT_TRUE(std::holds_alternative<EarlyExit>(parsed));
   const std::string& err = std::get<EarlyExit>(parsed).err;
-  EXPECT_NE(err.find("line 1: radius expects a number, got '3\\x00'"), std::string::npos) << err;
+  EXPECT_NE(err.find("line 1: expected digit, saw '\\u0000'"), std::string::npos) << err;
   EXPECT_EQ(err.find('\0'), std::string::npos);
 }
 
@@ -783,6 +868,12 @@ TEST_P(BadConfigFiles, AreRefusedNamingTheFileAndTheLine) {
   }
 }
 
+// What the messages about a file that is not TOML say to do.
+const std::string kTomlHint =
+    "; the file is TOML: key = value lines, a text in quotes (donut-tui --print-config writes one)";
+const std::string kValueHint =
+    "; a text goes in quotes (ramp = \"my ramp\"), a flag is true or false";
+
 INSTANTIATE_TEST_SUITE_P(
     Table, BadConfigFiles,
     ::testing::Values(
@@ -791,17 +882,40 @@ INSTANTIATE_TEST_SUITE_P(
                   "lists the keys)"},
         BadConfig{"frobnicate = 1\n",
                   "line 1: unknown key 'frobnicate' (donut-tui --print-config lists the keys)"},
-        BadConfig{"\n\nradius 3\n", "line 3: expected key = value, got 'radius 3'"},
-        BadConfig{"paused\n", "line 1: expected key = value, got 'paused'"},
+        BadConfig{"\n\nradius 3\n", "line 3: expected '=', saw '3'" + kTomlHint},
+        BadConfig{"paused\n", "line 1: expected '=', saw '\\n'" + kTomlHint},
         BadConfig{"= 3\n",
-                  "line 1: expected key = value, got '= 3' (keys are option names without the "
-                  "dashes)"},
+                  "line 1: expected keys, tables, whitespace or comments, saw '='" + kTomlHint},
         BadConfig{"--radius = 3\n",
-                  "line 1: expected key = value, got '--radius = 3' (keys are option names without "
-                  "the dashes)"},
-        BadConfig{"[donut]\nradius = 3\n",
-                  "line 1: sections ([...]) are not used; write every key = value at the top "
-                  "level"},
+                  "line 1: unknown key '--radius'; keys are option names without the dashes: "
+                  "radius"},
+        BadConfig{"# a section\n[donut]\nradius = 3\n",
+                  "line 2: sections ([...]) and dotted keys are not used; write every key = "
+                  "value at the top level"},
+        BadConfig{"mode.x = 1\n",
+                  "line 1: sections ([...]) and dotted keys are not used; write every key = "
+                  "value at the top level"},
+        BadConfig{"radius = 3\rmode = \"half\"\r",
+                  "line 1: a carriage return without a line feed after it; TOML lines end in LF "
+                  "or CR LF (tr '\\r' '\\n' converts a file from old Mac line ends)"},
+        BadConfig{"radius = 3\nfps = 30\rmode = \"half\"\r",
+                  "line 2: a carriage return without a line feed after it; TOML lines end in LF "
+                  "or CR LF (tr '\\r' '\\n' converts a file from old Mac line ends)"},
+        BadConfig{"mode = 3\n", "line 1: mode expects a text in quotes, got the number 3"},
+        BadConfig{"radius = \"3\"\n", "line 1: radius expects a number, got the string '3'"},
+        BadConfig{"paused = \"true\"\n",
+                  "line 1: paused expects true or false, got the string 'true'"},
+        BadConfig{"paused = 1\n", "line 1: paused expects true or false, got the number 1"},
+        BadConfig{"rates = [1, \"a\", 2]\n",
+                  "line 1: rates expects numbers in its array, like [1, 0.5, 0], got the string "
+                  "'a'"},
+        BadConfig{"light = 1979-05-27\n",
+                  "line 1: light expects an array of numbers or a name in quotes, got a date or "
+                  "time"},
+        BadConfig{"ramp = \"a\\u0000b\"\n",
+                  "line 1: ramp 'a\\x00b' has a NUL character; remove it"},
+        BadConfig{"fps = inf\n", "line 1: fps expects a whole number, got 'inf'"},
+        BadConfig{"radius = nan\n", "line 1: radius expects a finite number, got 'nan'"},
         BadConfig{"# fine\nradius = 0\n", "line 2: radius 0 is out of range; use 1 to 10"},
         BadConfig{"fps = 30.5\n", "line 1: fps expects a whole number, got '30.5'"},
         BadConfig{"rates = [1, 2]\n",
@@ -810,11 +924,11 @@ INSTANTIATE_TEST_SUITE_P(
                   "line 1: colour 'plaid' is unknown; use one of off, gray, amber, ice"},
         BadConfig{"color = \"plaid\"\n",
                   "line 1: colour 'plaid' is unknown; use one of off, gray, amber, ice"},
-        BadConfig{"paused = yes\n", "line 1: paused expects true or false, got 'yes'"},
+        BadConfig{"paused = yes\n", "line 1: could not determine value type" + kValueHint},
         BadConfig{"light = [0, 0, 0]\n",
                   "line 1: light 0,0,0 has no direction; give a non-zero X,Y,Z"},
         BadConfig{"radius = 3\n\nradius = 4\n",
-                  "line 3: 'radius' is set twice (first on line 1); keep one"},
+                  "line 3: cannot redefine existing integer 'radius'; keep one"},
         BadConfig{"colour = \"ice\"\ncolor = \"gray\"\n",
                   "line 2: 'color' is set twice (first on line 1); keep one"},
         BadConfig{"dump = true\n",
@@ -828,18 +942,45 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"screensaver = true\n",
                   "line 1: 'screensaver' cannot be set in a config file; give --screensaver on "
                   "the command line"},
-        BadConfig{"radius =\n", "line 1: 'radius' has no value"},
-        BadConfig{"radius = # nothing\n", "line 1: 'radius' has no value"},
-        BadConfig{"rates = []\n", "line 1: 'rates' has no value"},
-        BadConfig{"rates = [1, 0.5,\n  0]\n",
-                  "line 1: the array for 'rates' must end on its line, with ']'"},
-        BadConfig{"ramp = \"a#b.ramp\"\n",
-                  "line 1: the string for 'ramp' is not closed on its line (a '#' starts a "
-                  "comment, even within quotes)"},
-        BadConfig{"ramp = my ramp\n",
-                  "line 1: 'ramp' takes one value, got 2; put a text in quotes"},
+        BadConfig{"radius =\n", "line 1: expected value, saw '\\n'" + kTomlHint},
+        BadConfig{"radius = # nothing\n", "line 1: expected value, saw '#'" + kTomlHint},
+        BadConfig{"rates = []\n",
+                  "line 1: rates expects 3 comma-separated numbers like 1,0.5,0, got ''"},
+        BadConfig{"ramp = my ramp\n", "line 1: could not determine value type" + kValueHint},
         BadConfig{"samples = \"90x90\"\ndensity = 2\n",
                   "line 1: samples sets the counts exactly; leave out density"}));
+
+// What TOML allows is read as TOML says: escapes, digit separators, signs, other bases, the other
+// kinds of string, arrays over several lines, a '#' within quotes.
+TEST(ConfigFile, ReadsWhatTomlAllows) {
+  const ConfigHome config(
+      "mode = \"h\\u0061lf\"\n"
+      "ramp = \"a\\\\b#1.ramp\"\n"
+      "fps = 1_0\n"
+      "radius = +3\n"
+      "colour = \"\"\"ice\"\"\"\n"
+      "projection = '''orthographic'''\n"
+      "rates = [\n  1, # x\n  0.5,\n  -0.25,\n]\n"
+      "samples = \"90x90\" # counts\n"
+      "'cell-aspect' = 2.5e0\n");
+  const auto parsed = parse_in(config.environment, {});
+  ASSERT_TRUE(std::holds_alternative<Options>(parsed)) << std::get<EarlyExit>(parsed).err;
+  const Options& options = std::get<Options>(parsed);
+  EXPECT_EQ(options.start.mode, RenderMode::Half);
+  EXPECT_EQ(options.ramp,
+            (std::filesystem::path(config.path()).parent_path() / "a\\b#1.ramp").string());
+  EXPECT_EQ(options.fps, 10);
+  EXPECT_EQ(options.start.major_radius, 3.0);
+  EXPECT_EQ(options.start.palette, find_palette("ice"));
+  EXPECT_EQ(options.start.projection, Projection::Orthographic);
+  EXPECT_EQ(options.start.rates, (AngularRates{1, 0.5, -0.25}));
+  EXPECT_EQ(options.start.samples, (SampleCounts{90, 90}));
+  EXPECT_EQ(options.cell_aspect, 2.5);
+  const ConfigHome hex("fps = 0x1E\n");
+  EXPECT_EQ(std::get<Options>(parse_in(hex.environment, {})).fps, 30);
+  const ConfigHome octal("fps = 0o74\n");
+  EXPECT_EQ(std::get<Options>(parse_in(octal.environment, {})).fps, 60);
+}
 
 TEST(ConfigFile, AcceptsCrlfAByteOrderMarkAndTrailingComments) {
   const ConfigHome config("\xEF\xBB\xBFradius = 3 # R\r\n\t mode = \"half\"\t\r\n# end\r\n");
@@ -857,7 +998,10 @@ const std::map<std::string, std::vector<std::string>>& non_defaults() {
       {"--radius", {"3.25", "1", "9.999999999999998"}},
       {"--density", {"0.5", "0.01"}},
       {"--samples", {"90x315", "4X100000"}},
-      {"--ramp", {"smooth", "/tmp/some where/mine.ramp", "/tmp/it's.ramp"}},
+      {"--ramp",
+       {"smooth", "/tmp/some where/mine.ramp", "/tmp/it's.ramp", "/tmp/a#b.ramp",
+        "/tmp/\"both'.ramp", "/tmp/back\\slash.ramp", "/tmp/tab\there\x1B[0m.ramp",
+        "/tmp/\u00FCn\u00EFcode\u200B.ramp", "/tmp/\\u0061.ramp", "/tmp/c1\u0085.ramp"}},
       {"--fps", {"60", "0240"}},
       {"--cell-aspect", {"2.2", "0.25"}},
       {"--light", {"0,3,-4", "above", "1e-300,1e300,-1", "0,1,-1"}},
@@ -952,12 +1096,32 @@ TEST(PrintConfig, WritesARelativeRampPathAsAnAbsoluteOne) {
   EXPECT_NE(text.find("\nramp = \"" + absolute + "\"\n"), std::string::npos) << text;
 }
 
+// A ramp file named by its bare name (it is no ramp of the library) is written by its path, so
+// that the config file reads it from any directory; a name of the library stays a name, as it
+// wins over a file of that name.
+TEST(PrintConfig, WritesARampFileNamedByItsBareNameByItsPath) {
+  const testing::TempDir directory;
+  directory.write("mine", "glyphs = .:oO@\n");
+  directory.write("classic", "glyphs = .#\n");
+  const std::filesystem::path previous = std::filesystem::current_path();
+  std::filesystem::current_path(directory.path());
+  const std::string text = printed({}, {"--ramp", "mine"});
+  const std::string named = printed({}, {"--ramp", "classic"});
+  std::filesystem::current_path(previous);
+  const std::string path = (std::filesystem::canonical(directory.path()) / "mine").string();
+  EXPECT_NE(text.find("\nramp = \"" + path + "\"\n"), std::string::npos) << text;
+  EXPECT_NE(named.find("\nramp = \"classic\"\n"), std::string::npos) << named;
+  const ConfigHome config(text);
+  EXPECT_EQ(std::get<Options>(parse_in(config.environment, {})).ramp, path);
+}
+
 TEST(PrintConfig, RefusesAValueAConfigFileCannotHold) {
-  const auto early = std::get<EarlyExit>(parse({"--ramp", "/tmp/a#b.ramp", "--print-config"}));
+  // A TOML file holds UTF-8 text only; a path may be any bytes.
+  const auto early = std::get<EarlyExit>(parse({"--ramp", "/tmp/a\xFF.ramp", "--print-config"}));
   EXPECT_EQ(early.code, kExitUsage);
-  EXPECT_NE(early.err.find("--ramp '/tmp/a#b.ramp' cannot be written in a config file"),
-            std::string::npos)
-      << early.err;
+  EXPECT_EQ(early.err,
+            "donut-tui: --ramp '/tmp/a\\xff.ramp' cannot be written in a config file: it is not "
+            "UTF-8, and a TOML file holds only UTF-8 text\n");
 }
 
 TEST(OptionTable, ItsDefaultsAreWhatTheProgramDoesWithoutTheOption) {
