@@ -71,6 +71,45 @@ std::string read_file_name(const std::string& text, const std::string& label) {
   return text;
 }
 
+// The field a reader fills: one of Options', or one of the start state's.
+template <class T>
+T& field(Options& options, T Options::*member) {
+  return options.*member;
+}
+template <class T>
+T& field(Options& options, T DonutState::*member) {
+  return options.start.*member;
+}
+
+// Readers made from the field they fill, for the rows whose value goes straight into one: a
+// number within the row's bounds, a whole one, a flag (or its opposite, for a --no- option), a
+// file name.
+template <auto Member>
+void number_into(const OptionRow& row, const std::string& text, const std::string& label,
+                 Options& options) {
+  field(options, Member) = row.number(text, label);
+}
+template <auto Member>
+void integer_into(const OptionRow& row, const std::string& text, const std::string& label,
+                  Options& options) {
+  field(options, Member) = row.integer(text, label);
+}
+template <auto Member>
+void flag_into(const OptionRow&, const std::string& text, const std::string& label,
+               Options& options) {
+  field(options, Member) = read_flag(text, label);
+}
+template <auto Member>
+void flag_off_into(const OptionRow&, const std::string& text, const std::string& label,
+                   Options& options) {
+  field(options, Member) = !read_flag(text, label);
+}
+template <auto Member>
+void file_name_into(const OptionRow&, const std::string& text, const std::string& label,
+                    Options& options) {
+  field(options, Member) = read_file_name(text, label);
+}
+
 constexpr std::array<std::pair<std::string_view, Projection>, 2> kProjections = {
     {{"perspective", Projection::Perspective}, {"orthographic", Projection::Orthographic}}};
 
@@ -266,30 +305,26 @@ std::vector<OptionRow> build_table() {
          const auto values = row.numbers(text, 3, label);
          options.start.angles = wrapped({values[0], values[1], values[2]});
        }});
-  add(with_bounds(
-      {.names = "--radius",
-       .value_name = "R",
-       .kind = ValueKind::Number,
-       .summary = "major radius (the tube's is 1)",
-       .details = "the major radius; the tube radius is 1",
-       .default_value = number_text(start.major_radius),
-       .runs = kSettingRuns,
-       .config_key = true,
-       .read = [](const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) { options.start.major_radius = row.number(text, label); }},
-      {kMinMajorRadius, kMaxMajorRadius}));
-  add(with_bounds(
-      {.names = "--density",
-       .value_name = "D",
-       .kind = ValueKind::Number,
-       .summary = "sampling density times automatic",
-       .details = "linear sampling density, times the automatic one",
-       .default_value = number_text(start.density),
-       .runs = kSettingRuns,
-       .config_key = true,
-       .read = [](const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) { options.start.density = row.number(text, label); }},
-      {kMinDensity, kMaxDensity}));
+  add(with_bounds({.names = "--radius",
+                   .value_name = "R",
+                   .kind = ValueKind::Number,
+                   .summary = "major radius (the tube's is 1)",
+                   .details = "the major radius; the tube radius is 1",
+                   .default_value = number_text(start.major_radius),
+                   .runs = kSettingRuns,
+                   .config_key = true,
+                   .read = number_into<&DonutState::major_radius>},
+                  {kMinMajorRadius, kMaxMajorRadius}));
+  add(with_bounds({.names = "--density",
+                   .value_name = "D",
+                   .kind = ValueKind::Number,
+                   .summary = "sampling density times automatic",
+                   .details = "linear sampling density, times the automatic one",
+                   .default_value = number_text(start.density),
+                   .runs = kSettingRuns,
+                   .config_key = true,
+                   .read = number_into<&DonutState::density>},
+                  {kMinDensity, kMaxDensity}));
   add(with_bounds({.names = "--samples",
                    .value_name = "TxP",
                    .kind = ValueKind::Text,
@@ -320,32 +355,27 @@ std::vector<OptionRow> build_table() {
        .details = "list the ramps with their glyphs and files, and exit",
        .runs = kRunListRamps,
        .selects = kRunListRamps,
-       .read = [](const OptionRow&, const std::string& text, const std::string& label,
-                  Options& options) { options.list_ramps = read_flag(text, label); }});
-  add(with_bounds(
-      {.names = "--fps",
-       .value_name = "N",
-       .kind = ValueKind::Number,
-       .summary = "frames per second",
-       .details = "frames per second",
-       .default_value = std::to_string(defaults.fps),
-       .runs = kSettingRuns,
-       .config_key = true,
-       .read = [](const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) { options.fps = row.integer(text, label); }},
-      {kMinFps, kMaxFps}));
-  add(with_bounds(
-      {.names = "--cell-aspect",
-       .value_name = "RATIO",
-       .kind = ValueKind::Number,
-       .summary = "cell height / width",
-       .details = "height / width of a terminal cell, so that circles look round",
-       .default_value = number_text(defaults.cell_aspect),
-       .runs = kSettingRuns,
-       .config_key = true,
-       .read = [](const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) { options.cell_aspect = row.number(text, label); }},
-      {kMinCellAspect, kMaxCellAspect}));
+       .read = flag_into<&Options::list_ramps>});
+  add(with_bounds({.names = "--fps",
+                   .value_name = "N",
+                   .kind = ValueKind::Number,
+                   .summary = "frames per second",
+                   .details = "frames per second",
+                   .default_value = std::to_string(defaults.fps),
+                   .runs = kSettingRuns,
+                   .config_key = true,
+                   .read = integer_into<&Options::fps>},
+                  {kMinFps, kMaxFps}));
+  add(with_bounds({.names = "--cell-aspect",
+                   .value_name = "RATIO",
+                   .kind = ValueKind::Number,
+                   .summary = "cell height / width",
+                   .details = "height / width of a terminal cell, so that circles look round",
+                   .default_value = number_text(defaults.cell_aspect),
+                   .runs = kSettingRuns,
+                   .config_key = true,
+                   .read = number_into<&Options::cell_aspect>},
+                  {kMinCellAspect, kMaxCellAspect}));
   add({.names = "--light",
        .value_name = "X,Y,Z|NAME",
        .kind = ValueKind::Numbers,
@@ -358,31 +388,27 @@ std::vector<OptionRow> build_table() {
        .completion = Completion::Choices,
        .choices = light_names(),
        .read = read_light});
-  add(with_bounds(
-      {.names = "--ambient",
-       .value_name = "A",
-       .kind = ValueKind::Number,
-       .summary = "fill light from the viewer's side",
-       .details = "a fill light from the viewer's side, so that the side the light "
-                  "misses still shows its shape",
-       .unset = preset_ambients(),
-       .runs = kSettingRuns,
-       .config_key = true,
-       .read = [](const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) { options.start.ambient = row.number(text, label); }},
-      {0.0, 1.0}));
-  add(with_bounds(
-      {.names = "--specular",
-       .value_name = "S",
-       .kind = ValueKind::Number,
-       .summary = "strength of the highlight",
-       .details = "the strength of a specular highlight (Blinn-Phong)",
-       .default_value = number_text(start.specular),
-       .runs = kSettingRuns,
-       .config_key = true,
-       .read = [](const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) { options.start.specular = row.number(text, label); }},
-      {0.0, 1.0}));
+  add(with_bounds({.names = "--ambient",
+                   .value_name = "A",
+                   .kind = ValueKind::Number,
+                   .summary = "fill light from the viewer's side",
+                   .details = "a fill light from the viewer's side, so that the side the light "
+                              "misses still shows its shape",
+                   .unset = preset_ambients(),
+                   .runs = kSettingRuns,
+                   .config_key = true,
+                   .read = number_into<&DonutState::ambient>},
+                  {0.0, 1.0}));
+  add(with_bounds({.names = "--specular",
+                   .value_name = "S",
+                   .kind = ValueKind::Number,
+                   .summary = "strength of the highlight",
+                   .details = "the strength of a specular highlight (Blinn-Phong)",
+                   .default_value = number_text(start.specular),
+                   .runs = kSettingRuns,
+                   .config_key = true,
+                   .read = number_into<&DonutState::specular>},
+                  {0.0, 1.0}));
   add({.names = "--projection",
        .value_name = "KIND",
        .kind = ValueKind::Text,
@@ -438,29 +464,25 @@ std::vector<OptionRow> build_table() {
        .summary = "start without the status line",
        .runs = kSettingRuns,
        .config_key = true,
-       .read = [](const OptionRow&, const std::string& text, const std::string& label,
-                  Options& options) { options.status_line = !read_flag(text, label); }});
+       .read = flag_off_into<&Options::status_line>});
   add({.names = "--paused",
        .summary = "start paused",
        .details = "start paused (--dump and --benchmark move on 1/fps a frame all the same)",
        .runs = kSettingRuns,
        .config_key = true,
-       .read = [](const OptionRow&, const std::string& text, const std::string& label,
-                  Options& options) { options.start.paused = read_flag(text, label); }});
+       .read = flag_into<&DonutState::paused>});
   add({.names = "--no-mouse",
        .summary = "leave the mouse to the terminal",
        .details = "leave the mouse to the terminal (to select text, say): no mouse actions",
        .runs = kRunInteractive | kRunPrintConfig,
        .config_key = true,
-       .read = [](const OptionRow&, const std::string& text, const std::string& label,
-                  Options& options) { options.mouse = !read_flag(text, label); }});
+       .read = flag_off_into<&Options::mouse>});
   add({.names = "-s,--screensaver",
        .summary = "a screensaver: any key or click quits",
        .details = "a screensaver: no status line, no help, the rates wander, and any key or click "
                   "quits (a resize does not)",
        .runs = kRunInteractive,
-       .read = [](const OptionRow&, const std::string& text, const std::string& label,
-                  Options& options) { options.screensaver = read_flag(text, label); }});
+       .read = flag_into<&Options::screensaver>});
   add({.names = "--dump",
        .summary = "print a frame as text instead of running",
        .details = "print one frame and exit: UTF-8 text, exactly H lines of W cells in the --mode "
@@ -470,20 +492,17 @@ std::vector<OptionRow> build_table() {
                   "stdout piped",
        .runs = kRunDump,
        .selects = kRunDump,
-       .read = [](const OptionRow&, const std::string& text, const std::string& label,
-                  Options& options) { options.dump = read_flag(text, label); }});
-  add(with_bounds(
-      {.names = "--frames",
-       .value_name = "N",
-       .kind = ValueKind::Number,
-       .summary = "with --dump: print the Nth frame",
-       .details = "with --dump: print the Nth frame, N-1 frames (of 1/fps s) after "
-                  "the start",
-       .default_value = std::to_string(defaults.frames),
-       .runs = kRunDump,
-       .read = [](const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) { options.frames = row.integer(text, label); }},
-      {1, kMaxFrames}));
+       .read = flag_into<&Options::dump>});
+  add(with_bounds({.names = "--frames",
+                   .value_name = "N",
+                   .kind = ValueKind::Number,
+                   .summary = "with --dump: print the Nth frame",
+                   .details = "with --dump: print the Nth frame, N-1 frames (of 1/fps s) after "
+                              "the start",
+                   .default_value = std::to_string(defaults.frames),
+                   .runs = kRunDump,
+                   .read = integer_into<&Options::frames>},
+                  {1, kMaxFrames}));
   add({.names = "--size",
        .value_name = "WxH",
        .kind = ValueKind::Text,
@@ -496,19 +515,17 @@ std::vector<OptionRow> build_table() {
        .runs = kRunDump | kRunBenchmark,
        .runs_note = " (a terminal has its own size)",
        .read = read_size});
-  add(with_bounds(
-      {.names = "--benchmark",
-       .value_name = "N",
-       .kind = ValueKind::Number,
-       .summary = "time N frames headless",
-       .details = "render N whole frames headless and print frames per second and "
-                  "the median and 99th-percentile frame time; a run of more than two "
-                  "seconds shows its progress on stderr when that is a terminal",
-       .runs = kRunBenchmark,
-       .selects = kRunBenchmark,
-       .read = [](const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) { options.benchmark_frames = row.integer(text, label); }},
-      {1, kMaxBenchmarkFrames}));
+  add(with_bounds({.names = "--benchmark",
+                   .value_name = "N",
+                   .kind = ValueKind::Number,
+                   .summary = "time N frames headless",
+                   .details = "render N whole frames headless and print frames per second and "
+                              "the median and 99th-percentile frame time; a run of more than two "
+                              "seconds shows its progress on stderr when that is a terminal",
+                   .runs = kRunBenchmark,
+                   .selects = kRunBenchmark,
+                   .read = integer_into<&Options::benchmark_frames>},
+                  {1, kMaxBenchmarkFrames}));
   add({.names = "--frame-log",
        .value_name = "FILE",
        .kind = ValueKind::Text,
@@ -518,8 +535,7 @@ std::vector<OptionRow> build_table() {
                   "file or the --record file)",
        .runs = kRunInteractive,
        .completion = Completion::Files,
-       .read = [](const OptionRow&, const std::string& text, const std::string& label,
-                  Options& options) { options.frame_log = read_file_name(text, label); }});
+       .read = file_name_into<&Options::frame_log>});
   add({.names = "--record",
        .value_name = "FILE",
        .kind = ValueKind::Text,
@@ -529,8 +545,7 @@ std::vector<OptionRow> build_table() {
                   "created or emptied (never the config file or the --ramp file)",
        .runs = kRunInteractive,
        .completion = Completion::Files,
-       .read = [](const OptionRow&, const std::string& text, const std::string& label,
-                  Options& options) { options.record = read_file_name(text, label); }});
+       .read = file_name_into<&Options::record>});
   return rows;
 }
 
