@@ -285,7 +285,7 @@ std::string config_line(const OptionRow& row, const std::string& text, const std
                      " cannot be written in a config file: it is not UTF-8, and a TOML file "
                      "holds only UTF-8 text");
   }
-  const std::string line = row.key() + " = " + written;
+  std::string line = row.key() + " = " + written;
   const auto values = parse_config(line, "");
   if (values.size() != 1 || values.front().row != &row || values.front().text != canonical) {
     throw InputError(label + " " + in_quotes(text) + " does not read back from a config file");
