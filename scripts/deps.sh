@@ -24,7 +24,7 @@ install_missing_packages() {
 # ncurses-term has the direct-colour terminfo entries (tmux-direct, xterm-direct) that 24-bit
 # colour under COLORTERM=truecolor needs at run time.
 BUILD_PACKAGES=(cmake make g++ libncurses-dev ncurses-base ncurses-term libcli11-dev
-  nlohmann-json3-dev)
+  nlohmann-json3-dev libtomlplusplus-dev)
 # groff-base renders the man page (groff -man), bash-completion runs the completion's test,
 # asciinema replays the recordings.
 TEST_PACKAGES=(libgtest-dev libbenchmark-dev tmux python3 python3-pexpect python3-pyte valgrind

@@ -21,6 +21,7 @@ struct StatusExtras {
   // (Debian: ncurses-term): the colours shown instead, 256 or 8; 0 when nothing fell back.
   int direct_colour_fallback = 0;
   std::string_view mode_unavailable;  // a mode asked for that the locale cannot show
+  std::string_view locale_note;       // and why, when a locale asked for is missing
   std::string_view notice;            // a message for a while: a snapshot saved, or why not
   std::string_view notice_short;      // the notice in fewer words, for a line too short for it
 };

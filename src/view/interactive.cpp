@@ -51,10 +51,11 @@ struct Displayable {
   RampLibrary ramps;
   std::string_view mode_unavailable;  // the mode asked for, when it fell back to text
   bool ramps_left_out = false;        // ramps with non-ASCII glyphs are not in the Tab cycle
+  std::string locale_note;            // and why, when the locale asked for is missing
 };
 
 Displayable displayable(const Options& options, const RampLibrary& ramps) {
-  Displayable shown{options, ramps, {}, false};
+  Displayable shown{options, ramps, {}, false, {}};
   if (unicode_locale()) {
     return shown;
   }
@@ -75,6 +76,7 @@ Displayable displayable(const Options& options, const RampLibrary& ramps) {
   const ModeSpec& mode = mode_spec(options.start.mode);
   if (mode.needs_unicode) {
     shown.mode_unavailable = mode.name;
+    shown.locale_note = missing_locale_note();
     shown.options.start.mode = RenderMode::Text;
   }
   return shown;
@@ -164,6 +166,7 @@ class InteractiveLoop {
         ramps_(shown.ramps),
         mode_unavailable_(shown.mode_unavailable),
         ramps_left_out_(shown.ramps_left_out),
+        locale_note_(shown.locale_note),
         terminal_(terminal),
         model_(options_.start, viewport_for(terminal.size(), options_.cell_aspect), options_.fps),
         period_(std::chrono::duration_cast<Clock::duration>(
@@ -265,6 +268,7 @@ class InteractiveLoop {
       extras.help_shown = view_.help;
       extras.ramp_name_width = ramp_name_width_;
       extras.mode_unavailable = mode_unavailable_;
+      extras.locale_note = locale_note_;
       extras.notice = notice_.text;
       extras.notice_short = notice_.short_text;
       // One column short: the bottom-right cell stays unwritten (see screen.cpp).
@@ -392,6 +396,7 @@ class InteractiveLoop {
   const int ramp_name_width_ = longest_ramp_name(ramps_);
   const std::string_view mode_unavailable_;
   const bool ramps_left_out_;
+  const std::string locale_note_;
   TerminalSession& terminal_;
   Model model_;
   FrameRenderer renderer_;
