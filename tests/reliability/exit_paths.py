@@ -28,7 +28,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rel_lib import (Tmux, TestSkipped, check, compile_terminfo,  # noqa: E402
+from rel_lib import (SCALE, Tmux, TestSkipped, check, compile_terminfo,  # noqa: E402
                      run_cases, run_in_pty, wait_until)
 from tmux_harness import AFTER_MARKER  # noqa: E402
 

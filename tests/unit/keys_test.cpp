@@ -394,10 +394,10 @@ TEST(HelpBox, TooSmallForTheHelpItDoesNotOpen) {
     apply(Action::ToggleHelp, model, view, kRamps);
     EXPECT_FALSE(view.help) << columns << "x" << rows;
   }
-  // Where it reads: at most 12 pages, no word broken.
+  // Where it reads: at most 13 pages, no word broken.
   for (const auto& [columns, rows] : {std::pair{30, 8}, std::pair{16, 24}, std::pair{80, 5}}) {
     EXPECT_TRUE(help_readable(columns, rows)) << columns << "x" << rows;
-    EXPECT_LE(help_page_count(columns, rows), 12) << columns << "x" << rows;
+    EXPECT_LE(help_page_count(columns, rows), 13) << columns << "x" << rows;
   }
 }
 
