@@ -23,6 +23,11 @@ struct Scene {
   bool plain_light() const { return ambient == 0.0 && specular == 0.0; }
 };
 
+// Pass 1, the projection, is built for AVX2 and for any processor on x86 (for any processor
+// alone elsewhere). Automatic takes AVX2 where the processor has it; both give the same bits.
+enum class ProjectionPass { Automatic, Portable, Avx2 };
+bool projection_pass_available(ProjectionPass pass);  // Avx2: on x86 with AVX2 only
+
 // Draws the pristine cloud turned by T(angles) into a raster: in each pixel the nearest sample
 // wins, then it is lit (surface_brightness() in lighting.hpp, in float). Samples facing away from
 // the viewer are skipped: on a closed surface a nearer front-facing sample always hides them.
@@ -39,6 +44,9 @@ class Rasterizer {
   // The transform and projection without the depth test, for the per-stage benchmarks.
   void transform_only(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
                       Raster& raster);
+  // Forces one build of pass 1, for the test that compares them; one that is not available here
+  // leaves the choice automatic.
+  void use_projection_pass(ProjectionPass pass);
 
  private:
   template <bool kDepthTest, bool kShaded>
@@ -52,6 +60,7 @@ class Rasterizer {
   std::vector<float> illumination_;
   std::vector<std::int32_t> pixel_;
   std::vector<std::pair<int, int>> arcs_;  // per ring or circle: its arc's first sample, length
+  ProjectionPass pass_ = ProjectionPass::Automatic;
 };
 
 // One-off convenience: a Rasterizer used once.

@@ -6,6 +6,10 @@
 
 #include "donut/rotation.hpp"
 
+#if defined(__x86_64__) || defined(__i386__)
+#define DONUT_HAS_AVX2_PASS 1  // see project_run_avx2
+#endif
+
 namespace donut {
 namespace {
 
@@ -121,12 +125,14 @@ template <bool kPerspective, bool kShaded, typename Run>
   }
 }
 
-// Pass 1 built twice, for AVX2 and for any x86-64, one picked at run time: twice the lanes where
-// the processor has them. (No FMA in either, so both give the same bits.) Chosen by hand rather
-// than with target_clones, which clang does not take on templates.
+// On x86, pass 1 built twice, for AVX2 and for any x86-64, one picked at run time: twice the
+// lanes where the processor has them. (No FMA in either, so both give the same bits.) Chosen by
+// hand rather than with target_clones, which clang does not take on templates. Elsewhere, the
+// portable pass alone, which the compiler vectorises for that processor's baseline.
 using ProjectRunFunction = void (*)(const FrameProjection&, const void*, int, float*, float*,
                                     std::int32_t*);
 
+#ifdef DONUT_HAS_AVX2_PASS
 template <bool kPerspective, bool kShaded, typename Run>
 [[gnu::target("avx2")]] void project_run_avx2(const FrameProjection& frame, const void* run,
                                               int length, float* depths, float* lights,
@@ -134,6 +140,7 @@ template <bool kPerspective, bool kShaded, typename Run>
   project_run<kPerspective, kShaded>(frame, *static_cast<const Run*>(run), length, depths, lights,
                                      pixels);
 }
+#endif
 
 template <bool kPerspective, bool kShaded, typename Run>
 void project_run_portable(const FrameProjection& frame, const void* run, int length, float* depths,
@@ -142,11 +149,23 @@ void project_run_portable(const FrameProjection& frame, const void* run, int len
                                      pixels);
 }
 
-template <bool kPerspective, bool kShaded, typename Run>
-ProjectRunFunction project_run_for_this_processor() {
+bool processor_has_avx2() {
+#ifdef DONUT_HAS_AVX2_PASS
   static const bool avx2 = __builtin_cpu_supports("avx2") != 0;
-  return avx2 ? project_run_avx2<kPerspective, kShaded, Run>
-              : project_run_portable<kPerspective, kShaded, Run>;
+  return avx2;
+#else
+  return false;
+#endif
+}
+
+template <bool kPerspective, bool kShaded, typename Run>
+ProjectRunFunction project_run_function([[maybe_unused]] bool avx2) {
+#ifdef DONUT_HAS_AVX2_PASS
+  if (avx2) {
+    return project_run_avx2<kPerspective, kShaded, Run>;
+  }
+#endif
+  return project_run_portable<kPerspective, kShaded, Run>;
 }
 
 // Pass 2: the nearest sample in each pixel wins. Samples that land nowhere go to the spare
@@ -186,6 +205,14 @@ double fast_atan2(double y, double x) {
 }
 
 }  // namespace
+
+bool projection_pass_available(ProjectionPass pass) {
+  return pass != ProjectionPass::Avx2 || processor_has_avx2();
+}
+
+void Rasterizer::use_projection_pass(ProjectionPass pass) {
+  pass_ = projection_pass_available(pass) ? pass : ProjectionPass::Automatic;
+}
 
 FacingWave facing_wave(double a, double b) {
   return {std::sqrt(a * a + b * b), fast_atan2(b, a)};
@@ -285,13 +312,15 @@ void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles
   frame.height = static_cast<float>(raster.height());
   frame.stride = raster.width();
   frame.spare_pixel = static_cast<std::int32_t>(raster.spare_pixel());
+  const bool avx2 =
+      pass_ == ProjectionPass::Avx2 || (pass_ == ProjectionPass::Automatic && processor_has_avx2());
 
   // Projects and depth-tests one arc of `length` samples from `begin` of a wrapped run.
   const auto draw_arc = [&](const auto& run, int length) {
     const int blocks = (length + kProjectBlock - 1) / kProjectBlock * kProjectBlock;
     using Run = std::decay_t<decltype(run)>;
-    (perspective ? project_run_for_this_processor<true, kShaded, Run>()
-                 : project_run_for_this_processor<false, kShaded, Run>())(
+    (perspective ? project_run_function<true, kShaded, Run>(avx2)
+                 : project_run_function<false, kShaded, Run>(avx2))(
         frame, &run, blocks, depth_.data(), illumination_.data(), pixel_.data());
     if constexpr (kDepthTest) {
       depth_test(pixel_.data(), depth_.data(), illumination_.data(), length, raster.depth_data(),

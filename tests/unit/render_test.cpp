@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <sstream>
 #include <string>
@@ -275,6 +277,48 @@ TEST(Render, BothOrientationsMatchTheSeedsPerSampleMethod) {
       }
     }
   }
+}
+
+// Pass 1 is built for AVX2 and for any processor; the first is what x86 machines run, the
+// second what every other one does, so the two must draw the same bits: both orientations, both
+// projections, the seed's light and a shaded one.
+TEST(Render, PortableAndAvx2ProjectionPassesDrawTheSameBits) {
+  if (!projection_pass_available(ProjectionPass::Avx2)) {
+    GTEST_SKIP() << "no AVX2 pass on this processor";
+  }
+  const RasterGeometry geometry{160, 50, 2.0};
+  const std::size_t pixels = static_cast<std::size_t>(geometry.width * geometry.height);
+  Rasterizer portable, avx2;
+  portable.use_projection_pass(ProjectionPass::Portable);
+  avx2.use_projection_pass(ProjectionPass::Avx2);
+  int compared = 0;
+  for (const SampleCounts counts :
+       {SampleCounts{90, 314}, SampleCounts{314, 90}, SampleCounts{601, 600}, SampleCounts{5, 4}}) {
+    const PristineCloud cloud(2.0, counts);
+    for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+      const ScreenMapping mapping = fit_to_raster(2.0, projection, geometry);
+      for (const Scene& scene : {Scene{mapping, kLightFromViewer},
+                                 Scene{mapping, light_presets().back().toward, 0.25, 0.6}}) {
+        for (const EulerAngles& angles : test_orientations(8)) {
+          Raster by_portable(geometry), by_avx2(geometry);
+          portable.draw(cloud, angles, scene, by_portable);
+          avx2.draw(cloud, angles, scene, by_avx2);
+          const auto same = [&](const float* a, const float* b) {
+            return std::equal(a, a + pixels, b, [](float x, float y) {
+              return std::bit_cast<std::uint32_t>(x) == std::bit_cast<std::uint32_t>(y);
+            });
+          };
+          EXPECT_TRUE(same(by_portable.depth_data(), by_avx2.depth_data()) &&
+                      same(by_portable.illumination_data(), by_avx2.illumination_data()))
+              << counts.theta << "x" << counts.phi << " "
+              << (scene.plain_light() ? "plain " : "shaded ")
+              << describe(2.0, projection, geometry, angles);
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 4 * 2 * 2 * 8);
 }
 
 TEST(Render, EmptyAndTinyRastersAreSafe) {
