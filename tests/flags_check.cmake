@@ -1,9 +1,9 @@
-# Every C++ source of the project compiles as standard C++20 (no GNU extensions) and, with GCC,
-# with its extra warnings. Reads the build's compile_commands.json.
+# Every C++ source of the project compiles as standard C++20 (no GNU extensions), with -Wundef
+# and -Wmissing-declarations and, with GCC, with its extra warnings. Reads the build's compile_commands.json.
 file(READ "${BUILD_DIR}/compile_commands.json" commands)
 string(JSON count LENGTH "${commands}")
 math(EXPR last "${count} - 1")
-set(wanted -std=c++20)
+set(wanted -std=c++20 -Wundef -Wmissing-declarations)
 if(COMPILER_ID STREQUAL "GNU")
   list(APPEND wanted -Wduplicated-cond -Wduplicated-branches -Wlogical-op -Wuseless-cast)
 endif()

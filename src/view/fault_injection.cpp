@@ -1,6 +1,6 @@
 #include "donut/view/fault_injection.hpp"
 
-#if DONUT_FAULT_INJECTION
+#ifdef DONUT_FAULT_INJECTION
 #include <csignal>
 #include <cstdlib>
 #include <stdexcept>
@@ -9,7 +9,7 @@
 
 namespace donut::view {
 
-#if DONUT_FAULT_INJECTION
+#ifdef DONUT_FAULT_INJECTION
 
 void inject_fault_if_asked() {
   const char* fault = std::getenv("DONUT_TUI_FAULT");

@@ -43,22 +43,24 @@ termios g_restore_modes{};
 int g_restore_fd = STDOUT_FILENO;
 volatile sig_atomic_t g_restore_armed = 0;
 
-extern "C" void on_termination(int signal) {
+// Handlers with C language linkage, as sigaction expects; static, for this file alone.
+extern "C" {
+static void on_termination(int signal) {
   g_termination = signal;
 }
-extern "C" void on_first_termination(int signal) {
+static void on_first_termination(int signal) {
   if (g_termination == 0) {
     g_termination = signal;
   }
 }
-extern "C" void on_suspend(int /*signal*/) {
+static void on_suspend(int /*signal*/) {
   g_suspend = 1;
 }
-extern "C" void on_continue(int /*signal*/) {
+static void on_continue(int /*signal*/) {
   g_continued = 1;
 }
 
-extern "C" void on_crash(int signal) {
+static void on_crash(int signal) {
   if (g_restore_armed != 0) {
     const char* bytes = g_restore_bytes.data();
     std::size_t left = g_restore_bytes.size();
@@ -75,6 +77,7 @@ extern "C" void on_crash(int signal) {
   // SA_RESETHAND put the default action back; SA_NODEFER lets this raise land at once.
   ::raise(signal);
 }
+}  // extern "C"
 
 void install(int signal, void (*handler)(int), int flags) {
   struct sigaction action {};

@@ -67,6 +67,12 @@ void* operator new(std::size_t size, std::align_val_t alignment, const std::noth
 void* operator new[](std::size_t size, std::align_val_t alignment, const std::nothrow_t&) noexcept {
   return counted_aligned_allocation(size, alignment);
 }
+// The sized forms are in <new> only with sized deallocation, which clang 14 does not turn on by
+// default; declared here too, so that each replacement follows a declaration.
+void operator delete(void* p, std::size_t) noexcept;
+void operator delete[](void* p, std::size_t) noexcept;
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept;
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept;
 void operator delete(void* p) noexcept {
   std::free(p);
 }

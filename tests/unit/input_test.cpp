@@ -8,14 +8,16 @@
 
 namespace donut {
 
-std::ostream& operator<<(std::ostream& out, const KeyPress& key) {
+// How GoogleTest prints the events: in namespace donut, where it looks for them, and static, for
+// this test alone.
+static std::ostream& operator<<(std::ostream& out, const KeyPress& key) {
   return out << "key " << key.code;
 }
-std::ostream& operator<<(std::ostream& out, const MouseReport& report) {
+static std::ostream& operator<<(std::ostream& out, const MouseReport& report) {
   return out << "mouse motion " << static_cast<int>(report.motion) << " button "
              << static_cast<int>(report.button) << " at " << report.column << "," << report.row;
 }
-std::ostream& operator<<(std::ostream& out, const Resize&) {
+static std::ostream& operator<<(std::ostream& out, const Resize&) {
   return out << "resize";
 }
 
