@@ -6,13 +6,23 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+include(CTest)  # BUILD_TESTING, ON unless a packager turns it off
+
 option(DONUT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(DONUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(DONUT_BUILD_TESTS "Build the tests" ON)
+option(DONUT_BUILD_TESTS "Build the tests" ${BUILD_TESTING})
 option(DONUT_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 option(DONUT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
-option(DONUT_STATIC_RUNTIME "Link libstdc++ and libgcc into donut-tui, for a faster start" ON)
-option(DONUT_CLANG_TIDY "Add the test style.clang_tidy: clang-tidy 14 over src/ (.clang-tidy)" OFF)
+option(DONUT_STATIC_RUNTIME "Link libstdc++ and libgcc into donut-tui, for a faster start" OFF)
+# The man page and the completion are written by running donut-tui-docs, a program built here:
+# cross-compiled, it runs through CMAKE_CROSSCOMPILING_EMULATOR, or not at all without one.
+if(CMAKE_CROSSCOMPILING AND NOT CMAKE_CROSSCOMPILING_EMULATOR)
+  set(donut_docs_default OFF)
+else()
+  set(donut_docs_default ON)
+endif()
+option(DONUT_BUILD_DOCS "Write the man page and the bash completion (runs donut-tui-docs)"
+       ${donut_docs_default})
 
 include(GNUInstallDirs)
 include(cmake/CompilerWarnings.cmake)
@@ -45,6 +55,15 @@ set(DONUT_GENERATED_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated")
 configure_file(include/donut/version.hpp.in "${DONUT_GENERATED_DIR}/donut/version.hpp" @ONLY)
 configure_file(include/donut/install_paths.hpp.in "${DONUT_GENERATED_DIR}/donut/install_paths.hpp"
                @ONLY)
+
+# With CMAKE_CXX_CLANG_TIDY (the ci preset sets it), clang-tidy checks the program's sources in
+# src/ as they compile, with the checks in .clang-tidy, and a finding fails the build. The
+# compiler's own warnings are the compiler's to give (clang knows some of GCC's options not, and
+# -Werror would make its own warnings errors). The tests, benchmarks and fuzzers are not checked.
+if(CMAKE_CXX_CLANG_TIDY)
+  list(APPEND CMAKE_CXX_CLANG_TIDY --quiet --extra-arg=-Wno-unknown-warning-option
+       --extra-arg=-Wno-error)
+endif()
 
 # The core: geometry, transform, model, rasterizer, ramps, keys, options. No curses in it.
 add_library(donut_core STATIC
@@ -143,27 +162,36 @@ endif()
 add_executable(donut-tui-docs src/tools/donut_docs.cpp)
 target_link_libraries(donut-tui-docs PRIVATE donut_core)
 set(DONUT_DOC_DIR "${CMAKE_BINARY_DIR}/doc")
-file(MAKE_DIRECTORY "${DONUT_DOC_DIR}")
 set(DONUT_MAN_PAGE "${DONUT_DOC_DIR}/donut-tui.1")
 set(DONUT_COMPLETION "${DONUT_DOC_DIR}/donut-tui.bash")
-set(DONUT_MAN_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/doc/donut-tui.1.in"
-                      "${CMAKE_CURRENT_SOURCE_DIR}/doc/config.example.toml")
-add_custom_command(OUTPUT "${DONUT_MAN_PAGE}"
-                   COMMAND donut-tui-docs man ${DONUT_MAN_SOURCES} "${DONUT_MAN_PAGE}"
-                   DEPENDS donut-tui-docs ${DONUT_MAN_SOURCES} COMMENT "Writing the man page")
-add_custom_command(OUTPUT "${DONUT_COMPLETION}"
-                   COMMAND donut-tui-docs completion "${DONUT_COMPLETION}"
-                   DEPENDS donut-tui-docs COMMENT "Writing the bash completion")
-add_custom_target(donut_docs ALL DEPENDS "${DONUT_MAN_PAGE}" "${DONUT_COMPLETION}")
+if(DONUT_BUILD_DOCS)
+  file(MAKE_DIRECTORY "${DONUT_DOC_DIR}")
+  set(DONUT_MAN_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/doc/donut-tui.1.in"
+                        "${CMAKE_CURRENT_SOURCE_DIR}/doc/config.example.toml")
+  # CMake 3.25 does not put the emulator before a target's name in a custom command by itself.
+  set(docs_program ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:donut-tui-docs>)
+  add_custom_command(OUTPUT "${DONUT_MAN_PAGE}"
+                     COMMAND ${docs_program} man ${DONUT_MAN_SOURCES} "${DONUT_MAN_PAGE}"
+                     DEPENDS donut-tui-docs ${DONUT_MAN_SOURCES} COMMENT "Writing the man page")
+  add_custom_command(OUTPUT "${DONUT_COMPLETION}"
+                     COMMAND ${docs_program} completion "${DONUT_COMPLETION}"
+                     DEPENDS donut-tui-docs COMMENT "Writing the bash completion")
+  add_custom_target(donut_docs ALL DEPENDS "${DONUT_MAN_PAGE}" "${DONUT_COMPLETION}")
+endif()
+
+set(CMAKE_CXX_CLANG_TIDY "")  # the program's sources end here
 
 install(TARGETS donut-tui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES ${DONUT_RAMP_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/donut-tui/ramps)
-install(FILES "${DONUT_MAN_PAGE}" DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
-install(FILES "${DONUT_COMPLETION}" DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
-        RENAME donut-tui)
+if(DONUT_BUILD_DOCS)
+  install(FILES "${DONUT_MAN_PAGE}" DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES "${DONUT_COMPLETION}" DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+          RENAME donut-tui)
+endif()
 
 if(DONUT_BUILD_TESTS)
-  enable_testing()
+  enable_testing()  # include(CTest) did it unless BUILD_TESTING is off
   add_subdirectory(tests)
 endif()
 

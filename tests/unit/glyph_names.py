@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Checks the block and braille glyph tables against the Unicode character names.
 
-Usage: glyph_names.py GLYPH_TABLE_BINARY
+Usage: glyph_names.py [EMULATOR...] GLYPH_TABLE_BINARY
 
 The binary prints "MODE WIDE TALL PATTERN HEX" lines, where bit r * WIDE + c of PATTERN is the
 pixel in row r (from the top) and column c (from the left). Each code point's name, from
@@ -43,7 +43,7 @@ def cells_named(name, wide, tall):
 
 
 def main():
-    table = subprocess.run([sys.argv[1]], check=True, capture_output=True, text=True).stdout
+    table = subprocess.run(sys.argv[1:], check=True, capture_output=True, text=True).stdout
     problems, checked = [], 0
     for line in table.splitlines():
         mode, wide, tall, pattern, code = line.split()
