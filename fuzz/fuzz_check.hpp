@@ -1,8 +1,13 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string_view>
+
+// What libFuzzer calls, defined by each target (declared, as -Wmissing-prototypes asks).
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
 // A property a fuzz target checks: on failure, say which and abort, so libFuzzer keeps the input.
 #define DONUT_FUZZ_CHECK(condition)                                                         \
