@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /* donut.c's two published algorithms, headless, written from the author's descriptions: the 2006
  * article "Donut math: how donut.c works" and the 2021 article "donut.c without a math library"
  * (a1k0n.net). They are what donut-tui's frame compute is measured against (bench/run).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /* donut.c as published in 2006, headless: see donut_c.h. */
 #include <math.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /* donut.c without a math library (2021), headless: see donut_c.h. */
 #include "donut_c.h"
 #include "donut_c_plot.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /* CTest bench.donut_c_agreement (label unit): the two donut.c programs draw donut.c's frames.
  *
  * The 2006 program's first frame is checked against what the geometry says (a ring face-on,

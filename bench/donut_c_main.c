@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /* donut.c headless: draws N frames (2000 unless told) as fast as it can into its screen buffer,
  * no sleeping and no terminal, so timing the whole process times the drawing. Prints one line:
  * the median and mean time per frame and a checksum of every frame (so no frame can be left

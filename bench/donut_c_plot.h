@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /* What both donut.c programs do with one point of the torus once its sines and cosines are known
  * (the 2006 article's equations): turn it, project it, keep it if it is the nearest in its cell,
  * light it. Inlined into each program's loops, so the compiler sees the same code in both. */

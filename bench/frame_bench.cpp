@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Frame compute benchmarks (issues 3 and 11): per stage and whole, the seed's method and donut.c's
 // two published programs in the same harness, every render mode, and the scaling sweeps. Before any
 // benchmark runs, the seed's method is checked to draw the same picture as the fast path, so that

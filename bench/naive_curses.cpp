@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The simplest correct ncurses program that draws donut-tui's donut: bench/run measures
 // donut-tui's CPU at 30 fps side by side with it. Every 1/30 s it advances the model, computes
 // the frame (text mode, the classic ramp, the default spin) the straightforward way, point by

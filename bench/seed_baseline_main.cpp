@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The seed's method (baseline_renderer.hpp) as a whole process, for bench/run's pairs: N frames
 // of W x H cells at T x P samples, 1/30 s of default spin apart, as `donut-tui --benchmark N
 // --size WxH --samples TxP` draws them. Prints one line with the median and mean per frame.

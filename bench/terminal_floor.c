@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /* A 30 fps loop on a terminal that computes and draws nothing: it waits in ppoll() on its
  * terminal until the next 1/30 s deadline, as donut-tui does (a frame that is late starts the
  * count again from now, as donut-tui's does, instead of catching up), and then writes BYTES bytes

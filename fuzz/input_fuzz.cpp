@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: donut::InputDecoder on arbitrary bytes, as a terminal might send them.
 //
 // Input: the bytes; a NUL byte stands for the input going quiet (expire()). Checks, besides no

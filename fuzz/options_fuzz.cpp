@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: donut::parse_command_line on a command line made from the input, one
 // argument per line (see fuzz_args.hpp).
 //

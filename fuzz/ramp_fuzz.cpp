@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: donut::parse_ramp on arbitrary bytes.
 //
 // Besides "no crash, no sanitizer report, no exception but InputError", it checks:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: the whole picture path with whatever the command line and the keys allow.
 //
 // Input: a command line (one argument per line, as in options_fuzz) up to the first NUL byte,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/ansi_frame.hpp"
 
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/asciicast.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/cell_frame.hpp"
 
 #include <algorithm>

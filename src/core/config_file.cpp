@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/config_file.hpp"
 
 #include <CLI/CLI.hpp>

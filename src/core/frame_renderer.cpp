@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/frame_renderer.hpp"
 
 namespace donut {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/input.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/lighting.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/option_table.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/options.hpp"
 
 #include <CLI/CLI.hpp>

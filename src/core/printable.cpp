@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/printable.hpp"
 
 #include <cstdio>

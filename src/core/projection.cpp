@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/projection.hpp"
 
 #include <algorithm>

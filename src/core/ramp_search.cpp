@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/ramp_search.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/raster.hpp"
 
 #include <algorithm>

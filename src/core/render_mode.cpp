@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/render_mode.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/rotation.hpp"
 
 #include <cmath>

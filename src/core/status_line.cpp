@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/status_line.hpp"
 
 #include "donut/lighting.hpp"

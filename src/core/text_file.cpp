@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/text_file.hpp"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/unicode_locale.hpp"
 
 #include <langinfo.h>

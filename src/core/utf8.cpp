@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/utf8.hpp"
 
 namespace donut {

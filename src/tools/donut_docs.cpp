@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // donut-tui-docs: writes the man page and the bash completion from the option, key and mode
 // tables, so that neither can drift from the program. The build runs it; it is not installed.
 //   donut-tui-docs man TEMPLATE EXAMPLE_CONFIG OUTPUT

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/view/colours.hpp"
 
 #include <curses.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/view/fault_injection.hpp"
 
 #ifdef DONUT_FAULT_INJECTION

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/view/recording.hpp"
 
 #include <fcntl.h>

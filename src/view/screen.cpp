@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/view/screen.hpp"
 
 #include <curses.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/view/signals.hpp"
 
 #include <unistd.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/view/terminfo.hpp"
 
 #include <curses.h>

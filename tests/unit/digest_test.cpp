@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The pictures do not change by accident: a digest of a few --dump frames per mode. The text
 // mode's are those of the program before sub-cell modes came (the frames were compared byte for
 // byte); the other modes' pictures are checked by their properties in modes_test.cpp. A change

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Prints every pixel pattern of the block and braille modes with the code point it is drawn as,
 // one "MODE WIDE TALL PATTERN HEX" line each, for glyph_names.py to check against Unicode.
 

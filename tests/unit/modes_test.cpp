@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The text mode's picture properties, at pixel level, for every sub-cell mode: the raster is the
 // cells times the mode's pixels, the donut round on screen, filling it, one empty cell kept on
 // every side, no holes against ray casting, no drift.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 
 // An independent picture of the torus for the renderer's tests: exact rays, no sampling.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 
 // What the renderer's property tests share: a picture drawn at a geometry, the orientations to
