@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/frame_renderer.hpp"
 
 #include "donut/mode_drawing.hpp"

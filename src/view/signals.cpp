@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "donut/view/signals.hpp"
 
 #include <fcntl.h>
@@ -53,21 +54,6 @@ std::int64_t g_recording_start = 0;  // CLOCK_MONOTONIC, in nanoseconds
 std::string g_recording_tail;        // the event after its time
 volatile sig_atomic_t g_restore_armed = 0;
 
-extern "C" void on_termination(int signal) {
-  g_termination = signal;
-}
-extern "C" void on_first_termination(int signal) {
-  if (g_termination == 0) {
-    g_termination = signal;
-  }
-}
-extern "C" void on_suspend(int /*signal*/) {
-  g_suspend = 1;
-}
-extern "C" void on_continue(int /*signal*/) {
-  g_continued = 1;
-}
-
 // The recording's last line: "[", the time since its start, and the restore bytes' event.
 void record_restore() {
   timespec now{};
@@ -81,7 +67,24 @@ void record_restore() {
   write_all(g_recording_fd, g_recording_tail);
 }
 
-extern "C" void on_crash(int signal) {
+// Handlers with C language linkage, as sigaction expects; static, for this file alone.
+extern "C" {
+static void on_termination(int signal) {
+  g_termination = signal;
+}
+static void on_first_termination(int signal) {
+  if (g_termination == 0) {
+    g_termination = signal;
+  }
+}
+static void on_suspend(int /*signal*/) {
+  g_suspend = 1;
+}
+static void on_continue(int /*signal*/) {
+  g_continued = 1;
+}
+
+static void on_crash(int signal) {
   if (g_restore_armed != 0) {
     write_all(g_restore_fd, g_restore_bytes);
     if (g_recording_fd >= 0) {
@@ -98,6 +101,7 @@ extern "C" void on_crash(int signal) {
   // SA_RESETHAND put the default action back; SA_NODEFER lets this raise land at once.
   ::raise(signal);
 }
+}  // extern "C"
 
 void install(int signal, void (*handler)(int), int flags) {
   struct sigaction action {};
