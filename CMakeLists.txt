@@ -63,8 +63,8 @@ target_compile_definitions(donut_ncursesw INTERFACE NCURSES_WIDECHAR=1 _XOPEN_SO
 
 set(DONUT_INSTALLED_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/donut-tui")
 set(DONUT_GENERATED_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated")
-configure_file(include/donut/version.hpp.in "${DONUT_GENERATED_DIR}/donut/version.hpp" @ONLY)
-configure_file(include/donut/install_paths.hpp.in "${DONUT_GENERATED_DIR}/donut/install_paths.hpp"
+configure_file(src/options/version.hpp.in "${DONUT_GENERATED_DIR}/donut/version.hpp" @ONLY)
+configure_file(src/ramps/install_paths.hpp.in "${DONUT_GENERATED_DIR}/donut/install_paths.hpp"
                @ONLY)
 
 # With CMAKE_CXX_CLANG_TIDY (the ci preset sets it), clang-tidy checks the program's sources in
@@ -76,60 +76,13 @@ if(CMAKE_CXX_CLANG_TIDY)
        --extra-arg=-Wno-error)
 endif()
 
-# The core: geometry, transform, model, rasterizer, ramps, keys, options. No curses in it.
-add_library(donut_core STATIC
-  src/core/angles.cpp
-  src/core/ansi_frame.cpp
-  src/core/asciicast.cpp
-  src/core/cell_frame.cpp
-  src/core/composers.cpp
-  src/core/config_file.cpp
-  src/core/frame_renderer.cpp
-  src/core/headless.cpp
-  src/core/input.cpp
-  src/core/keys.cpp
-  src/core/lighting.cpp
-  src/core/mode_drawing.cpp
-  src/core/model.cpp
-  src/core/option_table.cpp
-  src/core/options.cpp
-  src/core/output_file.cpp
-  src/core/palette.cpp
-  src/core/printable.cpp
-  src/core/projection.cpp
-  src/core/ramp.cpp
-  src/core/ramp_search.cpp
-  src/core/raster.cpp
-  src/core/rasterizer.cpp
-  src/core/render_mode.cpp
-  src/core/rotation.cpp
-  src/core/sampling.cpp
-  src/core/snapshot.cpp
-  src/core/status_line.cpp
-  src/core/text_file.cpp
-  src/core/torus.cpp
-  src/core/unicode_locale.cpp
-  src/core/utf8.cpp
-  src/core/write_all.cpp)
-target_include_directories(donut_core PUBLIC include "${DONUT_GENERATED_DIR}")
-target_link_libraries(donut_core PUBLIC donut_project_options PRIVATE CLI11::CLI11
-                                                                   nlohmann_json::nlohmann_json
-                                                                   donut_tomlplusplus)
-
-# The view: curses session, signals, drawing, the interactive loop.
-add_library(donut_view STATIC
-  src/view/colours.cpp
-  src/view/interactive.cpp
-  src/view/recording.cpp
-  src/view/screen.cpp
-  src/view/signals.cpp
-  src/view/terminal.cpp
-  src/view/terminfo.cpp)
-target_link_libraries(donut_view PUBLIC donut_core PRIVATE donut_ncursesw Threads::Threads)
+# The layers, each a static library in its own folder (src/CMakeLists.txt says which links
+# which); donut_core is all of them but the view, for the tests and tools.
+add_subdirectory(src)
 
 # donut-tui, the program scripts/run starts and cmake --install installs, has no fault hook.
 add_executable(donut-tui src/main.cpp src/view/fault_injection.cpp)
-target_link_libraries(donut-tui PRIVATE donut_view)
+target_link_libraries(donut-tui PRIVATE donut_app donut_view)
 set_target_properties(donut-tui PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 # The C++ runtime linked in, not loaded: the dynamic loader's symbol lookups for libstdc++ are
 # most of what starting donut-tui costs beyond starting any process. (Not with the sanitizers,
@@ -164,7 +117,7 @@ add_dependencies(donut-tui donut_assets)
 # The same program with DONUT_TUI_FAULT, for the exit-path tests only; never installed.
 if(DONUT_BUILD_TESTS)
   add_executable(donut-tui-faults src/main.cpp src/view/fault_injection.cpp)
-  target_link_libraries(donut-tui-faults PRIVATE donut_view)
+  target_link_libraries(donut-tui-faults PRIVATE donut_app donut_view)
   target_compile_definitions(donut-tui-faults PRIVATE DONUT_FAULT_INJECTION=1)
   donut_link_runtime(donut-tui-faults)
   set_target_properties(donut-tui-faults PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

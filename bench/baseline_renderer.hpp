@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "donut/angles.hpp"
-#include "donut/composers.hpp"
-#include "donut/model.hpp"
-#include "donut/ramp.hpp"
-#include "donut/raster.hpp"
-#include "donut/rasterizer.hpp"
-#include "donut/torus.hpp"
+#include "donut/frame/composers.hpp"
+#include "donut/math/angles.hpp"
+#include "donut/ramps/ramp.hpp"
+#include "donut/render/raster.hpp"
+#include "donut/render/rasterizer.hpp"
+#include "donut/scene/model.hpp"
+#include "donut/surface/torus.hpp"
 
 namespace donut::bench {
 

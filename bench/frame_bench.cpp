@@ -15,13 +15,13 @@
 #include <vector>
 
 #include "baseline_renderer.hpp"
-#include "donut/composers.hpp"
-#include "donut/frame_renderer.hpp"
-#include "donut/model.hpp"
-#include "donut/ramp.hpp"
-#include "donut/ramp_search.hpp"
-#include "donut/rasterizer.hpp"
-#include "donut/render_mode.hpp"
+#include "donut/frame/composers.hpp"
+#include "donut/frame/frame_renderer.hpp"
+#include "donut/ramps/ramp.hpp"
+#include "donut/ramps/ramp_search.hpp"
+#include "donut/render/rasterizer.hpp"
+#include "donut/scene/model.hpp"
+#include "donut/scene/render_mode.hpp"
 #include "donut_c.h"
 
 namespace donut::bench {

@@ -16,9 +16,9 @@
 #include <cstring>
 
 #include "baseline_renderer.hpp"
-#include "donut/frame_renderer.hpp"
-#include "donut/model.hpp"
-#include "donut/ramp_search.hpp"
+#include "donut/frame/frame_renderer.hpp"
+#include "donut/ramps/ramp_search.hpp"
+#include "donut/scene/model.hpp"
 
 int main(int argc, char** argv) {
   const bool fast_picture = argc > 1 && std::strcmp(argv[1], "--fast-picture") == 0;

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "baseline_renderer.hpp"
-#include "donut/model.hpp"
-#include "donut/ramp_search.hpp"
+#include "donut/ramps/ramp_search.hpp"
+#include "donut/scene/model.hpp"
 
 namespace {
 

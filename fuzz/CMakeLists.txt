@@ -11,8 +11,8 @@ endif()
 set(DONUT_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all
                           -fno-omit-frame-pointer)
 
-get_target_property(donut_core_sources donut_core SOURCES)
-list(TRANSFORM donut_core_sources PREPEND "${PROJECT_SOURCE_DIR}/")
+# Every layer's sources but the view's (src/CMakeLists.txt gathers them).
+get_property(donut_core_sources GLOBAL PROPERTY DONUT_CORE_SOURCES)
 add_library(donut_core_fuzz STATIC ${donut_core_sources})
 target_include_directories(donut_core_fuzz PUBLIC "${PROJECT_SOURCE_DIR}/include"
                                                   "${DONUT_GENERATED_DIR}")

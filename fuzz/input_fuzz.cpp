@@ -16,7 +16,7 @@
 #include <variant>
 #include <vector>
 
-#include "donut/input.hpp"
+#include "donut/input/input.hpp"
 #include "fuzz_check.hpp"
 
 namespace {

@@ -16,11 +16,11 @@
 #include <variant>
 #include <vector>
 
-#include "donut/angles.hpp"
-#include "donut/input_error.hpp"
-#include "donut/model.hpp"
-#include "donut/options.hpp"
-#include "donut/sampling.hpp"
+#include "donut/math/angles.hpp"
+#include "donut/options/options.hpp"
+#include "donut/scene/model.hpp"
+#include "donut/scene/sampling.hpp"
+#include "donut/text/input_error.hpp"
 #include "fuzz_args.hpp"
 #include "fuzz_check.hpp"
 

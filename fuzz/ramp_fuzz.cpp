@@ -16,8 +16,8 @@
 #include <string>
 #include <string_view>
 
-#include "donut/input_error.hpp"
-#include "donut/ramp.hpp"
+#include "donut/ramps/ramp.hpp"
+#include "donut/text/input_error.hpp"
 #include "fuzz_check.hpp"
 
 namespace {

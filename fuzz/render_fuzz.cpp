@@ -17,12 +17,12 @@
 #include <variant>
 #include <vector>
 
-#include "donut/frame_renderer.hpp"
-#include "donut/keys.hpp"
-#include "donut/model.hpp"
-#include "donut/options.hpp"
-#include "donut/ramp.hpp"
-#include "donut/sampling.hpp"
+#include "donut/frame/frame_renderer.hpp"
+#include "donut/input/keys.hpp"
+#include "donut/options/options.hpp"
+#include "donut/ramps/ramp.hpp"
+#include "donut/scene/model.hpp"
+#include "donut/scene/sampling.hpp"
 #include "fuzz_args.hpp"
 #include "fuzz_check.hpp"
 

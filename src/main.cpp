@@ -13,12 +13,12 @@
 #include <variant>
 #include <vector>
 
-#include "donut/headless.hpp"
-#include "donut/input_error.hpp"
-#include "donut/options.hpp"
-#include "donut/printable.hpp"
-#include "donut/ramp_search.hpp"
-#include "donut/unicode_locale.hpp"
+#include "donut/app/headless.hpp"
+#include "donut/options/options.hpp"
+#include "donut/ramps/ramp_search.hpp"
+#include "donut/text/input_error.hpp"
+#include "donut/text/printable.hpp"
+#include "donut/text/unicode_locale.hpp"
 #include "donut/view/interactive.hpp"
 #include "donut/view/signals.hpp"
 

@@ -197,3 +197,5 @@ target_link_libraries(donut_alloc_tests PRIVATE donut_core GTest::gtest_main)
 gtest_discover_tests(donut_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 donut_isolate_config_home()
+
+include(layering.cmake)

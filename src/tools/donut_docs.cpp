@@ -12,11 +12,11 @@
 #include <string_view>
 #include <vector>
 
+#include "donut/frame/mode_drawing.hpp"
+#include "donut/input/keys.hpp"
 #include "donut/install_paths.hpp"
-#include "donut/keys.hpp"
-#include "donut/mode_drawing.hpp"
-#include "donut/option_table.hpp"
-#include "donut/render_mode.hpp"
+#include "donut/options/option_table.hpp"
+#include "donut/scene/render_mode.hpp"
 #include "donut/version.hpp"
 
 namespace {
@@ -236,7 +236,7 @@ std::string completion() {
   }
   return "# bash completion for donut-tui, written by donut-tui-docs from donut-tui's option "
          "table\n"
-         "# (src/core/option_table.cpp); do not edit.\n"
+         "# (src/options/option_table.cpp); do not edit.\n"
          "_donut_tui() {\n"
          "    local cur prev words cword split\n"
          "    _init_completion -s || return\n"

@@ -15,8 +15,8 @@
 #include <string>
 #include <system_error>
 
-#include "donut/input_error.hpp"
-#include "donut/write_all.hpp"
+#include "donut/files/write_all.hpp"
+#include "donut/text/input_error.hpp"
 
 namespace donut::view {
 namespace {

@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "donut/keys.hpp"
-#include "donut/palette.hpp"
+#include "donut/colour/palette.hpp"
+#include "donut/input/keys.hpp"
 #include "donut/view/terminfo.hpp"
 
 namespace donut::view {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "donut/asciicast.hpp"
-#include "donut/write_all.hpp"
+#include "donut/files/asciicast.hpp"
+#include "donut/files/write_all.hpp"
 
 namespace donut::view {
 namespace {

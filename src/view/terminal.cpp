@@ -18,14 +18,14 @@
 #include <utility>
 #include <vector>
 
-#include "donut/input_error.hpp"
-#include "donut/palette.hpp"
-#include "donut/printable.hpp"
-#include "donut/unicode_locale.hpp"
+#include "donut/colour/palette.hpp"
+#include "donut/files/write_all.hpp"
+#include "donut/text/input_error.hpp"
+#include "donut/text/printable.hpp"
+#include "donut/text/unicode_locale.hpp"
 #include "donut/view/recording.hpp"
 #include "donut/view/screen.hpp"
 #include "donut/view/terminfo.hpp"
-#include "donut/write_all.hpp"
 
 namespace donut::view {
 namespace {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // No heap allocation per frame in steady state (issue 3). This executable replaces the global
 // operator new and delete with counting ones, which is why it is not part of donut_unit_tests.
 
@@ -10,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "donut/frame_renderer.hpp"
-#include "donut/model.hpp"
-#include "donut/ramp.hpp"
-#include "donut/status_line.hpp"
+#include "donut/frame/frame_renderer.hpp"
+#include "donut/ramps/ramp.hpp"
+#include "donut/scene/model.hpp"
+#include "donut/ui/status_line.hpp"
 
 // The replacements below pair malloc with free on purpose; GCC sees them inlined into gtest's
 // new/delete pairs and takes them for a mismatch.

@@ -28,7 +28,7 @@ import environment  # noqa: E402
 from rel_lib import SCALE, TestFailure, check, read_file, run_cases  # noqa: E402
 
 PEAK_LIMIT_KIB = 64 * 1024
-DRAWN_CELLS = 250_000  # kMaxScreenCells (include/donut/terminal_size.hpp)
+DRAWN_CELLS = 250_000  # kMaxScreenCells (include/donut/options/terminal_size.hpp)
 HUGE = [(3000, 3000), (30000, 30000)]  # (rows, columns)
 ENTER_ALTERNATE = b"\x1b[?1049h"
 LEAVE_ALTERNATE = b"\x1b[?1049l"

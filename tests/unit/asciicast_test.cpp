@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "donut/asciicast.hpp"
-#include "donut/input_error.hpp"
-#include "donut/output_file.hpp"
+#include "donut/files/asciicast.hpp"
+#include "donut/files/output_file.hpp"
+#include "donut/text/input_error.hpp"
 #include "temp_dir.hpp"
 
 namespace donut {

@@ -6,7 +6,7 @@
 #include <set>
 #include <vector>
 
-#include "donut/composers.hpp"
+#include "donut/frame/composers.hpp"
 
 namespace donut {
 namespace {

@@ -13,8 +13,8 @@
 #include <sstream>
 #include <string>
 
-#include "donut/headless.hpp"
-#include "donut/palette.hpp"
+#include "donut/app/headless.hpp"
+#include "donut/colour/palette.hpp"
 
 namespace donut {
 namespace {

@@ -5,9 +5,9 @@
 #include <sstream>
 #include <string>
 
-#include "donut/keys.hpp"
-#include "donut/option_table.hpp"
-#include "donut/render_mode.hpp"
+#include "donut/input/keys.hpp"
+#include "donut/options/option_table.hpp"
+#include "donut/scene/render_mode.hpp"
 
 namespace donut {
 namespace {

@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "donut/input_error.hpp"
+#include "donut/text/input_error.hpp"
 
 namespace donut::testing {
 

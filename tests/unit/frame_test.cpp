@@ -10,13 +10,13 @@
 #include <sstream>
 #include <vector>
 
-#include "donut/ansi_frame.hpp"
-#include "donut/composers.hpp"
-#include "donut/frame_renderer.hpp"
-#include "donut/headless.hpp"
-#include "donut/input_error.hpp"
-#include "donut/palette.hpp"
-#include "donut/status_line.hpp"
+#include "donut/app/headless.hpp"
+#include "donut/colour/palette.hpp"
+#include "donut/frame/ansi_frame.hpp"
+#include "donut/frame/composers.hpp"
+#include "donut/frame/frame_renderer.hpp"
+#include "donut/text/input_error.hpp"
+#include "donut/ui/status_line.hpp"
 
 namespace donut {
 namespace {

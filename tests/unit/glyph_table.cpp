@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "donut/composers.hpp"
+#include "donut/frame/composers.hpp"
 
 int main() {
   struct Table {

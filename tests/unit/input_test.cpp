@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "donut/input.hpp"
+#include "donut/input/input.hpp"
 
 namespace donut {
 

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <string>
 
-#include "donut/keys.hpp"
-#include "donut/lighting.hpp"
-#include "donut/palette.hpp"
+#include "donut/colour/palette.hpp"
+#include "donut/input/keys.hpp"
+#include "donut/scene/lighting.hpp"
 
 namespace donut {
 namespace {

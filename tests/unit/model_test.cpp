@@ -6,12 +6,12 @@
 #include <cstring>
 #include <set>
 
-#include "donut/frame_renderer.hpp"
-#include "donut/keys.hpp"
-#include "donut/model.hpp"
-#include "donut/palette.hpp"
-#include "donut/rotation.hpp"
-#include "donut/sampling.hpp"
+#include "donut/colour/palette.hpp"
+#include "donut/frame/frame_renderer.hpp"
+#include "donut/input/keys.hpp"
+#include "donut/math/rotation.hpp"
+#include "donut/scene/model.hpp"
+#include "donut/scene/sampling.hpp"
 
 namespace donut {
 namespace {

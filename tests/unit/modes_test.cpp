@@ -7,9 +7,9 @@
 
 #include <string>
 
-#include "donut/frame_renderer.hpp"
-#include "donut/model.hpp"
-#include "donut/render_mode.hpp"
+#include "donut/frame/frame_renderer.hpp"
+#include "donut/scene/model.hpp"
+#include "donut/scene/render_mode.hpp"
 #include "render_checks.hpp"
 
 namespace donut {

@@ -16,15 +16,15 @@
 #include <variant>
 #include <vector>
 
-#include "donut/config_file.hpp"
-#include "donut/input_error.hpp"
-#include "donut/lighting.hpp"
-#include "donut/option_table.hpp"
-#include "donut/options.hpp"
-#include "donut/palette.hpp"
-#include "donut/printable.hpp"
-#include "donut/sampling.hpp"
-#include "donut/utf8.hpp"
+#include "donut/colour/palette.hpp"
+#include "donut/options/config_file.hpp"
+#include "donut/options/option_table.hpp"
+#include "donut/options/options.hpp"
+#include "donut/scene/lighting.hpp"
+#include "donut/scene/sampling.hpp"
+#include "donut/text/input_error.hpp"
+#include "donut/text/printable.hpp"
+#include "donut/text/utf8.hpp"
 #include "temp_dir.hpp"
 
 namespace donut {

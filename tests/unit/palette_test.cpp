@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "donut/palette.hpp"
+#include "donut/colour/palette.hpp"
 
 namespace donut {
 namespace {

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <string>
 
-#include "donut/input_error.hpp"
 #include "donut/install_paths.hpp"
-#include "donut/ramp_search.hpp"
+#include "donut/ramps/ramp_search.hpp"
+#include "donut/text/input_error.hpp"
 #include "error_of.hpp"
 #include "temp_dir.hpp"
 

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "donut/input_error.hpp"
-#include "donut/ramp.hpp"
+#include "donut/ramps/ramp.hpp"
+#include "donut/text/input_error.hpp"
 #include "error_of.hpp"
 #include "temp_dir.hpp"
 

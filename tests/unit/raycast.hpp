@@ -6,9 +6,9 @@
 #include <cmath>
 #include <optional>
 
-#include "donut/projection.hpp"
-#include "donut/rotation.hpp"
-#include "donut/torus.hpp"
+#include "donut/math/rotation.hpp"
+#include "donut/scene/projection.hpp"
+#include "donut/surface/torus.hpp"
 
 namespace donut::testing {
 

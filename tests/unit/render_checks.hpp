@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "donut/projection.hpp"
-#include "donut/rasterizer.hpp"
-#include "donut/rotation.hpp"
-#include "donut/sampling.hpp"
+#include "donut/math/rotation.hpp"
+#include "donut/render/rasterizer.hpp"
+#include "donut/scene/projection.hpp"
+#include "donut/scene/sampling.hpp"
 #include "raycast.hpp"
 
 namespace donut::testing {

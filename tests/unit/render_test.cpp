@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "donut/composers.hpp"
-#include "donut/model.hpp"
-#include "donut/rasterizer.hpp"
-#include "donut/rotation.hpp"
-#include "donut/sampling.hpp"
+#include "donut/frame/composers.hpp"
+#include "donut/math/rotation.hpp"
+#include "donut/render/rasterizer.hpp"
+#include "donut/scene/model.hpp"
+#include "donut/scene/sampling.hpp"
 #include "raycast.hpp"
 #include "render_checks.hpp"
 

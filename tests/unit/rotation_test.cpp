@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "donut/rotation.hpp"
+#include "donut/math/rotation.hpp"
 
 namespace donut {
 namespace {

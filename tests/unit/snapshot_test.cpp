@@ -10,13 +10,13 @@
 #include <sstream>
 #include <string>
 
-#include "donut/ansi_frame.hpp"
-#include "donut/frame_renderer.hpp"
-#include "donut/headless.hpp"
-#include "donut/model.hpp"
-#include "donut/palette.hpp"
-#include "donut/ramp_search.hpp"
-#include "donut/snapshot.hpp"
+#include "donut/app/headless.hpp"
+#include "donut/colour/palette.hpp"
+#include "donut/frame/ansi_frame.hpp"
+#include "donut/frame/frame_renderer.hpp"
+#include "donut/frame/snapshot.hpp"
+#include "donut/ramps/ramp_search.hpp"
+#include "donut/scene/model.hpp"
 #include "temp_dir.hpp"
 
 namespace donut {

@@ -9,10 +9,10 @@
 #include <tuple>
 #include <vector>
 
-#include "donut/keys.hpp"
-#include "donut/palette.hpp"
-#include "donut/status_line.hpp"
-#include "donut/unicode_locale.hpp"
+#include "donut/colour/palette.hpp"
+#include "donut/input/keys.hpp"
+#include "donut/text/unicode_locale.hpp"
+#include "donut/ui/status_line.hpp"
 
 namespace donut {
 namespace {

@@ -1,4 +1,5 @@
-#include "donut/terminal_size.hpp"
+// SPDX-License-Identifier: MIT
+#include "donut/options/terminal_size.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "donut/angles.hpp"
-#include "donut/torus.hpp"
+#include "donut/math/angles.hpp"
+#include "donut/surface/torus.hpp"
 
 namespace donut {
 namespace {

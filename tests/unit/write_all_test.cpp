@@ -1,4 +1,5 @@
-#include "donut/write_all.hpp"
+// SPDX-License-Identifier: MIT
+#include "donut/files/write_all.hpp"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -14,7 +15,7 @@
 #include <string>
 #include <thread>
 
-#include "donut/unique_fd.hpp"
+#include "donut/files/unique_fd.hpp"
 
 namespace donut {
 namespace {

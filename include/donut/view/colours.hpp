@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "donut/cell_frame.hpp"
-#include "donut/palette.hpp"
+#include "donut/colour/palette.hpp"
+#include "donut/frame/cell_frame.hpp"
 
 namespace donut::view {
 

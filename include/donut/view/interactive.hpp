@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "donut/options.hpp"
-#include "donut/ramp.hpp"
+#include "donut/options/options.hpp"
+#include "donut/ramps/ramp.hpp"
 
 namespace donut::view {
 

@@ -8,9 +8,9 @@
 #include <thread>
 #include <vector>
 
-#include "donut/asciicast.hpp"
-#include "donut/output_file.hpp"
-#include "donut/unique_fd.hpp"
+#include "donut/files/asciicast.hpp"
+#include "donut/files/output_file.hpp"
+#include "donut/files/unique_fd.hpp"
 #include "donut/view/screen.hpp"
 
 namespace donut::view {

@@ -4,11 +4,11 @@
 #include <memory>
 #include <string_view>
 
-#include "donut/cell_frame.hpp"
-#include "donut/keys.hpp"
-#include "donut/render_mode.hpp"
-#include "donut/status_line.hpp"
-#include "donut/terminal_size.hpp"
+#include "donut/frame/cell_frame.hpp"
+#include "donut/input/keys.hpp"
+#include "donut/options/terminal_size.hpp"
+#include "donut/scene/render_mode.hpp"
+#include "donut/ui/status_line.hpp"
 #include "donut/view/colours.hpp"
 
 namespace donut::view {

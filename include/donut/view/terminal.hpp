@@ -7,9 +7,9 @@
 #include <string>
 #include <string_view>
 
-#include "donut/input.hpp"
-#include "donut/output_file.hpp"
-#include "donut/terminal_size.hpp"
+#include "donut/files/output_file.hpp"
+#include "donut/input/input.hpp"
+#include "donut/options/terminal_size.hpp"
 #include "donut/view/screen.hpp"
 #include "donut/view/signals.hpp"
 

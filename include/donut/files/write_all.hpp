@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string_view>
+
+namespace donut {
+
+// All of `bytes` to `fd`, however many writes that takes: short writes go on where they
+// stopped, EINTR is tried again, and a descriptor in non-blocking mode (EAGAIN, as a terminal
+// that another program left O_NONBLOCK) is waited for in poll() until it takes more, sleeping,
+// never spinning. Returns 0, or the errno that stopped it (EIO for a descriptor that takes
+// nothing and reports an error or a hang-up). errno itself is left as it was.
+// Async-signal-safe (write and poll only, nothing allocated): the crash handler uses it too.
+int write_all(int fd, std::string_view bytes) noexcept;
+
+}  // namespace donut

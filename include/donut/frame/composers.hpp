@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+
+#include "donut/frame/cell_frame.hpp"
+#include "donut/ramps/ramp.hpp"
+#include "donut/render/raster.hpp"
+
+namespace donut {
+
+// How a composer chooses cells: the ramp for text mode's glyphs, and whether the frame will be
+// shown in colour. With colour, shades carry the brightness; without, the block and braille
+// composers dither it into the shape. Without `backgrounds` (8-colour terminals, whose
+// background colours cannot be dimmed or brightened) no cell takes a background colour.
+struct CompositionStyle {
+  const LuminanceRamp* ramp = nullptr;
+  bool colour = false;
+  bool backgrounds = true;
+};
+
+// Composers: a raster in, cells out. Each keeps the frame's storage, so it does not allocate once
+// warmed up. The raster is the cells times the mode's pixels (see render_mode.hpp); a cell with
+// no surface in it stays blank, with the terminal's own background.
+
+// One pixel per cell: the ramp's glyph for its brightness, the brightness as the shade.
+void compose_text(const Raster& raster, const CompositionStyle& style, CellFrame& frame);
+// 1x2, 2x2, 2x3 pixels per cell in block elements; 2x4 in braille dots.
+void compose_half(const Raster& raster, const CompositionStyle& style, CellFrame& frame);
+void compose_quadrant(const Raster& raster, const CompositionStyle& style, CellFrame& frame);
+void compose_sextant(const Raster& raster, const CompositionStyle& style, CellFrame& frame);
+void compose_braille(const Raster& raster, const CompositionStyle& style, CellFrame& frame);
+
+// A pixel's brightness as a shade, 0 to 255: unlit (or not a number) is 0, 1 and above is 255.
+inline std::uint8_t shade_of(float brightness) {
+  if (!(brightness > 0.0F)) {
+    return 0;
+  }
+  const float clamped = brightness < 1.0F ? brightness : 1.0F;
+  // + 0.5 then truncation rounds: the value is never negative here.
+  // NOLINTBEGIN(bugprone-incorrect-roundings)
+  return static_cast<std::uint8_t>(clamped * 255.0F + 0.5F);
+  // NOLINTEND(bugprone-incorrect-roundings)
+}
+
+// The ordered dither: whether a covered pixel at raster position (x, y) with this shade is drawn.
+// A 4x4 Bayer matrix; even an unlit surface keeps one pixel in sixteen, so its shape shows.
+bool dithered_on(int x, int y, std::uint8_t shade);
+
+// The code point for a pattern of pixels in a cell: bit r * wide + c is the pixel in row r
+// (from the top) and column c (from the left).
+char32_t half_glyph(unsigned pattern);      // 1x2: 2 bits
+char32_t quadrant_glyph(unsigned pattern);  // 2x2: 4 bits
+char32_t sextant_glyph(unsigned pattern);   // 2x3: 6 bits
+char32_t braille_glyph(unsigned pattern);   // 2x4: 8 bits
+
+}  // namespace donut

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstddef>
+#include <ctime>
+#include <filesystem>
+#include <string>
+
+#include "donut/colour/palette.hpp"
+#include "donut/frame/cell_frame.hpp"
+
+namespace donut {
+
+// What saving a snapshot did: the status line's answer, and the file written (empty when none).
+struct SnapshotSaved {
+  std::string notice;  // "saved donut-20260512-143005.txt", or "cannot save: <reason>"
+  std::filesystem::path text_file;
+};
+
+// Saves `frame` into `directory` as donut-YYYYmmdd-HHMMSS.txt (the local time `when`), as --dump
+// writes it, and with a palette on (an index into colour_palettes()) the same name .ans, as
+// --dump --colour writes it. A name already taken gets -1, -2, ... added; nothing is
+// overwritten, and nothing is left behind when a file cannot be written in full.
+SnapshotSaved save_snapshot(const CellFrame& frame, std::size_t palette, ColourDepth depth,
+                            const std::filesystem::path& directory, std::time_t when);
+
+}  // namespace donut

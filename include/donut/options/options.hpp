@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "donut/colour/palette.hpp"
+#include "donut/math/vec3.hpp"
+#include "donut/scene/model.hpp"
+#include "donut/scene/projection.hpp"
+
+namespace donut {
+
+inline constexpr double kMinCellAspect = 0.25;
+inline constexpr double kMaxCellAspect = 4.0;
+inline constexpr int kMaxFrameSide = 1000;     // --size, either way
+inline constexpr int kMaxFrames = 10'000'000;  // --frames
+inline constexpr int kMaxBenchmarkFrames = 1'000'000;
+inline constexpr RasterGeometry kDefaultDumpSize{80, 24, 2.0};
+
+// What the command line (and the config file) ask for, validated.
+struct Options {
+  DonutState start;
+  std::string ramp = "classic";        // a name from the library or a file path
+  std::string ramp_origin = "--ramp";  // where `ramp` came from, for messages about it
+  std::string mode_origin = "--mode";  // and the mode
+  int fps = kDefaultFps;
+  double cell_aspect = 2.0;
+  bool status_line = true;
+  bool mouse = true;         // --no-mouse turns it off
+  bool screensaver = false;  // -s, --screensaver
+  bool list_ramps = false;
+  bool dump = false;
+  int frames = 1;
+  std::optional<int> benchmark_frames;
+  int width = kDefaultDumpSize.width;  // --size, for --dump and --benchmark
+  int height = kDefaultDumpSize.height;
+  ColourDepth dump_depth = ColourDepth::Indexed;  // --dump --colour: 24-bit where COLORTERM says
+  std::string frame_log;  // --frame-log: when each frame was drawn, for pacing measurements
+  std::string record;     // --record: an asciicast v2 recording of what the terminal was sent
+  // --print-config: the settings as a config file, to print once the ramp is found.
+  std::optional<std::string> printed_config;
+};
+
+// Help, version or a bad command line: print this and exit.
+struct EarlyExit {
+  int code = 0;
+  std::string out;
+  std::string err;
+};
+
+// What the options read from the environment. Empty by default: no config file, NO_COLOR unset.
+struct OptionEnvironment {
+  std::string xdg_config_home;  // XDG_CONFIG_HOME ("" when unset)
+  std::string home;             // HOME
+  bool no_color = false;        // NO_COLOR set and not empty
+  bool direct_colour = false;   // COLORTERM announces 24-bit colour
+
+  static OptionEnvironment of_this_process();
+};
+
+// The command line `args` (the program's name first), after the config file that `environment`
+// points to (or --config names).
+std::variant<Options, EarlyExit> parse_command_line(const std::vector<std::string>& args,
+                                                    const OptionEnvironment& environment = {});
+std::string_view version();
+
+// Value parsers; they throw InputError naming `option`.
+double parse_number(std::string_view text, const std::string& option);
+int parse_integer(std::string_view text, const std::string& option);
+std::vector<double> parse_numbers(std::string_view text, std::size_t count,
+                                  const std::string& option);
+std::pair<int, int> parse_dimensions(std::string_view text, const std::string& option,
+                                     std::string_view example);
+
+}  // namespace donut

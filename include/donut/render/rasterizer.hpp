@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "donut/math/angles.hpp"
+#include "donut/math/vec3.hpp"
+#include "donut/render/raster.hpp"
+#include "donut/scene/scene.hpp"
+#include "donut/surface/torus.hpp"
+
+namespace donut {
+
+// Pass 1, the projection, is built for AVX2 and for any processor on x86 (for any processor
+// alone elsewhere). Automatic takes AVX2 where the processor has it; both give the same bits.
+enum class ProjectionPass { Automatic, Portable, Avx2 };
+bool projection_pass_available(ProjectionPass pass);  // Avx2: on x86 with AVX2 only
+
+// Draws the pristine cloud turned by T(angles) into a raster: in each pixel the nearest sample
+// wins, then it is lit (surface_brightness() in lighting.hpp, in float). Samples facing away from
+// the viewer are skipped: on a closed surface a nearer front-facing sample always hides them.
+//
+// T is applied once per ring (see PristineCloud). Per ring, the front-facing samples form one
+// arc of the tube circle, found in closed form, so the per-sample loop runs over that arc only;
+// it is split into a branch-free pass that projects a run of samples, which the compiler
+// vectorises, and a pass that depth-tests them into the raster.
+// The scratch space is kept between frames, so drawing does not allocate once warmed up.
+class Rasterizer {
+ public:
+  void draw(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
+            Raster& raster);
+  // The transform and projection without the depth test, for the per-stage benchmarks.
+  void transform_only(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
+                      Raster& raster);
+  // Forces one build of pass 1, for the test that compares them; one that is not available here
+  // leaves the choice automatic.
+  void use_projection_pass(ProjectionPass pass);
+
+ private:
+  template <bool kDepthTest, bool kShaded>
+  void draw_runs(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
+                 Raster& raster);
+
+  std::vector<float> radial_x_;  // every ring's radial direction, turned, wrapped
+  std::vector<float> radial_y_;
+  std::vector<float> radial_z_;
+  std::vector<float> depth_;
+  std::vector<float> illumination_;
+  std::vector<std::int32_t> pixel_;
+  std::vector<std::pair<int, int>> arcs_;  // per ring or circle: its arc's first sample, length
+  ProjectionPass pass_ = ProjectionPass::Automatic;
+};
+
+// One-off convenience: a Rasterizer used once.
+void rasterize(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
+               Raster& raster);
+
+// The same picture by the seed's method, point by point: each sample's point and normal point go
+// through T and the illumination is their difference. Slower; kept to check Rasterizer.
+void rasterize_per_sample(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
+                          Raster& raster);
+
+// The samples j of a circle of `count` that may face the viewer, as up to two runs [begin, end).
+struct SampleRuns {
+  int begin[2] = {0, 0};
+  int end[2] = {0, 0};
+  int runs = 0;
+};
+
+// Front-facing means a sin(phi) + b cos(phi) + c <= 0 (see rasterizer.cpp); the runs cover every
+// sample for which float rounding could still say so.
+SampleRuns front_facing_runs(double a, double b, double c, int count);
+
+// a sin(x) + b cos(x) = amplitude sin(x + phase), amplitude >= 0 and phase in [-pi, 2 pi], x
+// the angle along the circle. Circles that share a phase need it found once: along the circles
+// around the axis (x = theta), (a, b) is sin phi times the frame's.
+struct FacingWave {
+  double amplitude;
+  double phase;
+};
+FacingWave facing_wave(double a, double b);
+FacingWave scaled_wave(const FacingWave& wave, double factor);  // of (factor a, factor b)
+SampleRuns front_facing_runs(const FacingWave& wave, double c, int count);
+
+}  // namespace donut

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <optional>
+
+#include "donut/math/angles.hpp"
+#include "donut/scene/lighting.hpp"
+#include "donut/scene/projection.hpp"
+#include "donut/scene/render_mode.hpp"
+#include "donut/scene/scene.hpp"
+#include "donut/surface/torus.hpp"
+
+namespace donut {
+
+inline constexpr double kDefaultMajorRadius = 2.0;
+inline constexpr double kMinMajorRadius = 1.0;
+inline constexpr double kMaxMajorRadius = 10.0;
+inline constexpr double kMaxRate = 10.0;  // rad/s, either way
+inline constexpr double kMinDensity = 0.01;
+inline constexpr double kMaxDensity = 8.0;
+inline constexpr int kDefaultFps = 30;
+inline constexpr int kMinFps = 1;
+inline constexpr int kMaxFps = 240;
+// A tumble about all three axes, near donut.c's 1.2 rad/s about x and 0.6 rad/s about z.
+inline constexpr AngularRates kDefaultRates{1.2, 0.35, 0.6};
+
+enum class Axis { Alpha, Beta, Gamma };
+
+// What a screensaver turns at, `seconds` after it started: `around` plus a slow, smooth drift
+// of up to kWanderDrift each way, 0 at the start (sums of sines whose periods have irrational
+// ratios, so the tumble never repeats), within +-kMaxRate. The same time gives the same rates.
+inline constexpr double kWanderDrift = 1.0;  // rad/s
+AngularRates wandering_rates(const AngularRates& around, double seconds);
+
+// Everything a user can steer; the start state is one of these, and reset returns to it.
+struct DonutState {
+  EulerAngles angles;  // the running totals, wrapped to [0, 2pi)
+  AngularRates rates = kDefaultRates;
+  double major_radius = kDefaultMajorRadius;
+  double density = 1.0;                 // linear sampling density asked for, times the base counts
+  std::optional<SampleCounts> samples;  // base counts; automatic from the viewport when empty
+  Projection projection = Projection::Perspective;
+  Vec3d toward_light = kLightFromViewer;  // unit vector from the surface towards the light
+  int light = 0;                          // index into light_presets(), or -1 for another direction
+  std::optional<double> ambient;  // the fill light from the viewer's side, 0 to 1; empty: the
+                                  // light preset's own
+  double specular = 0.0;          // the highlight's strength, 0 to 1
+  RenderMode mode = RenderMode::Text;
+  std::size_t ramp = 0;     // index into the ramp library
+  std::size_t palette = 0;  // index into colour_palettes(); kPaletteOff (0) is off
+  bool paused = false;
+};
+
+// The donut: the state above, the pristine cloud it implies and the screen it is fitted to (the
+// terminal's cells, drawn at the pixels of the mode). Time moves only through advance() and
+// step(); drawing never changes the model.
+class Model {
+ public:
+  Model(const DonutState& start, CellGrid screen, int fps = kDefaultFps);
+
+  // Adds rate * seconds to the angle totals, unless paused.
+  void advance(double seconds);
+  // One frame (1 / fps seconds) of rotation, paused or not.
+  void step();
+  // Back to the start state, except that a paused donut stays paused and a spinning one spins.
+  void reset();
+
+  void toggle_pause() { state_.paused = !state_.paused; }
+  // Moves the rate to the next multiple of |delta| in delta's direction, within +-kMaxRate.
+  void change_rate(Axis axis, double delta);
+  void stop_rotation();
+  // Each rate within +-kMaxRate.
+  void set_rates(const AngularRates& rates);
+  void nudge(const EulerAngles& delta);
+  // Turns the donut as a trackball turns under a drag of `columns` right and `rows` down (cells):
+  // about the axis in the view plane at right angles to the drag, so that the side nearest the
+  // viewer moves the way of the drag, by the drag's length on screen over the bounding radius.
+  void turn_by_drag(int columns, int rows);
+  void change_major_radius(double delta);
+  void scale_density(double factor);
+  void toggle_projection();
+  // Steps (+1 or -1) through the light presets, the palettes, the ramps and the modes; a mode
+  // that needs Unicode is skipped unless `unicode`.
+  void cycle_light(int steps);
+  void cycle_palette(int steps);
+  void cycle_ramp(int steps, std::size_t ramp_count);
+  void cycle_mode(int steps, bool unicode);
+  // Turns the light about the view axis (counterclockwise as seen, for a positive angle).
+  void orbit_light(double radians);
+  void set_screen(CellGrid screen);
+
+  const DonutState& state() const { return state_; }
+  const EulerAngles& angles() const { return state_.angles; }
+  const AngularRates& rates() const { return state_.rates; }
+  bool paused() const { return state_.paused; }
+  int fps() const { return fps_; }
+  CellGrid screen() const { return screen_; }
+  // The raster the picture is drawn into: the screen's cells at the mode's pixels.
+  RasterGeometry viewport() const { return viewport_; }
+  const ScreenMapping& mapping() const { return mapping_; }
+  // What the rasterizer needs besides the cloud: the mapping and the light.
+  Scene scene() const;
+  const PristineCloud& cloud() const { return cloud_; }
+  // The density drawn: the one asked for, or less where the sample limit stops it. A resize to
+  // a huge terminal and back does not lose what was asked for.
+  double density() const { return std::min(state_.density, density_limit()); }
+  bool density_at_limit() const { return state_.density >= density_limit(); }
+
+ private:
+  // Refits to the viewport and rebuilds the cloud when R, the density or the viewport changed.
+  void refit();
+  double density_limit() const;
+
+  DonutState start_;
+  DonutState state_;
+  CellGrid screen_;
+  RasterGeometry viewport_;
+  int fps_;
+  ScreenMapping mapping_;
+  PristineCloud cloud_;
+};
+
+}  // namespace donut

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+
+#include "donut/scene/projection.hpp"
+#include "donut/surface/torus.hpp"
+
+namespace donut {
+
+// Neighbouring samples land at most this many pixels apart where the torus is nearest. Tests
+// against ray casting from 20x6 to 400x150 find no holes up to 0.7 and the first at 0.8.
+inline constexpr double kMaxSampleSpacingPixels = 0.6;
+// Frame time grows with the sample count: this many take about 3.5 ms on the README's machine,
+// which keeps the keys responsive at any density. Modes with several pixels a cell may take more
+// (render_mode.hpp): 12 million, about 10 ms.
+inline constexpr std::int64_t kMaxSamples = 4'000'000;
+inline constexpr int kMaxSamplesPerCircle = 100'000;
+
+// The fewest samples that cover the torus as `mapping` draws it without holes.
+SampleCounts automatic_sample_counts(double major_radius, const ScreenMapping& mapping);
+
+// The largest density `base` can take within `max_samples` and kMaxSamplesPerCircle.
+double max_density(SampleCounts base, std::int64_t max_samples = kMaxSamples);
+
+// Scales both counts by a linear density, keeping at least a few samples each way and at most
+// `max_samples` in all.
+SampleCounts scaled_counts(SampleCounts base, double density,
+                           std::int64_t max_samples = kMaxSamples);
+
+}  // namespace donut

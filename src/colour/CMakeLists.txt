@@ -1,0 +1,3 @@
+# colour: the palettes, xterm's colours, SGR sequences (OKLab goes here).
+donut_layer(colour DEPENDS  SOURCES
+  palette.cpp)

@@ -1,0 +1,9 @@
+# frame: cells, the composers and how each mode draws, the ANSI frame, snapshots, and the
+# frame renderer (model -> raster -> cells).
+donut_layer(frame DEPENDS render ramps SOURCES
+  ansi_frame.cpp
+  cell_frame.cpp
+  composers.cpp
+  frame_renderer.cpp
+  mode_drawing.cpp
+  snapshot.cpp)

@@ -1,0 +1,499 @@
+// SPDX-License-Identifier: MIT
+#include "donut/input/keys.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace donut {
+
+const std::vector<KeyCommand>& key_table() {
+  static const std::vector<KeyCommand> table = {
+      {"q / Q / Esc",
+       "quit (Esc closes the help first)",
+       {{'q', Action::Quit}, {'Q', Action::Quit}, {key::kEscape, Action::CloseHelpOrQuit}}},
+      {"space / p", "pause or resume", {{' ', Action::TogglePause}, {'p', Action::TogglePause}}},
+      {".", "step one frame (also while paused)", {{'.', Action::Step}}},
+      {"x y z / X Y Z",
+       "rate about x, y or z (alpha, beta, gamma; rad/s) down / up",
+       {{'x', Action::AlphaRateDown},
+        {'y', Action::BetaRateDown},
+        {'z', Action::GammaRateDown},
+        {'X', Action::AlphaRateUp},
+        {'Y', Action::BetaRateUp},
+        {'Z', Action::GammaRateUp}}},
+      {"0", "stop all rotation", {{'0', Action::StopRotation}}},
+      {"- / + or =",
+       "major radius R smaller / bigger",
+       {{'-', Action::RadiusSmaller}, {'+', Action::RadiusBigger}, {'=', Action::RadiusBigger}}},
+      {"[ / ]",
+       "sampling density down / up",
+       {{'[', Action::DensityDown}, {']', Action::DensityUp}}},
+      {"Tab / Shift-Tab",
+       "next / previous ramp",
+       {{key::kTab, Action::NextRamp}, {key::kBackTab, Action::PreviousRamp}}},
+      {"o", "perspective / orthographic projection", {{'o', Action::ToggleProjection}}},
+      {"l / L",
+       "light: front, above, upper-left, right, behind / back",
+       {{'l', Action::NextLight}, {'L', Action::PreviousLight}}},
+      {"< / >",
+       "turn the light about the view axis, 15 degrees",
+       {{'<', Action::OrbitLightLeft}, {'>', Action::OrbitLightRight}}},
+      {"c / C",
+       "colour: off, gray, amber, ice, fire, green / back",
+       {{'c', Action::NextPalette}, {'C', Action::PreviousPalette}}},
+      {"m / M",
+       "mode: text, half, quadrant, sextant, braille / back",
+       {{'m', Action::NextMode}, {'M', Action::PreviousMode}}},
+      {"arrows",
+       "nudge alpha (up, down) or beta (left, right)",
+       {{key::kUp, Action::NudgeUp},
+        {key::kDown, Action::NudgeDown},
+        {key::kLeft, Action::NudgeLeft},
+        {key::kRight, Action::NudgeRight}}},
+      {"left drag / wheel",
+       "turn the donut like a trackball / R bigger, smaller",
+       {{Gesture::LeftDrag, Action::TurnByDrag},
+        {Gesture::WheelUp, Action::RadiusBigger},
+        {Gesture::WheelDown, Action::RadiusSmaller}}},
+      {"r", "reset to the start (pausing aside)", {{'r', Action::Reset}}},
+      {"i", "show / hide the status line", {{'i', Action::ToggleStatusLine}}},
+      {"? / h / F1",
+       "show this help, its next page, or hide it",
+       {{'?', Action::ToggleHelp}, {'h', Action::ToggleHelp}, {key::kF1, Action::ToggleHelp}}},
+      {"Ctrl-L", "redraw the screen", {{key::kCtrlL, Action::Redraw}}},
+      // Capital: a stray key should not write files.
+      {"S", "snapshot: the picture to donut-*.txt (and .ans)", {{'S', Action::SaveSnapshot}}},
+  };
+  return table;
+}
+
+std::optional<Action> action_for(const Trigger& trigger) {
+  for (const KeyCommand& command : key_table()) {
+    for (const KeyBinding& binding : command.bindings) {
+      if (binding.trigger == trigger) {
+        return binding.action;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Command> InputBindings::command_for(const InputEvent& event) {
+  if (const auto* key = std::get_if<KeyPress>(&event)) {
+    if (screensaver_) {
+      return Command{Action::Quit, {}};
+    }
+    if (const auto action = action_for(key->code)) {
+      return Command{*action, {}};
+    }
+  } else if (const auto* report = std::get_if<MouseReport>(&event); report != nullptr && mouse_) {
+    return mouse_command(*report);
+  }
+  return std::nullopt;
+}
+
+std::optional<Command> InputBindings::mouse_command(const MouseReport& report) {
+  if (screensaver_) {
+    return report.motion == MouseMotion::Press ? std::optional(Command{Action::Quit, {}})
+                                               : std::nullopt;
+  }
+  std::optional<Gesture> gesture;
+  DragStep drag;
+  if (report.motion == MouseMotion::Release) {
+    dragging_ = false;
+  } else if (report.button == MouseButton::Left) {
+    // A press starts a drag, and so does a move with the button held whose press we missed.
+    if (report.motion == MouseMotion::Move && dragging_) {
+      drag = {report.column - drag_column_, report.row - drag_row_};
+      gesture = Gesture::LeftDrag;
+    }
+    dragging_ = true;
+    drag_column_ = report.column;
+    drag_row_ = report.row;
+  } else if (report.motion == MouseMotion::Press && report.button == MouseButton::WheelUp) {
+    gesture = Gesture::WheelUp;
+  } else if (report.motion == MouseMotion::Press && report.button == MouseButton::WheelDown) {
+    gesture = Gesture::WheelDown;
+  }
+  if (!gesture || (*gesture == Gesture::LeftDrag && drag.columns == 0 && drag.rows == 0)) {
+    return std::nullopt;
+  }
+  if (const auto action = action_for(*gesture)) {
+    return Command{*action, drag};
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// What an action does; `context` has what the loop knows besides the model and the view.
+struct ActionContext {
+  std::size_t ramp_count;
+  DragStep drag;
+};
+using Effect = void (*)(Model&, ViewState&, const ActionContext&);
+
+void rate(Model& model, Axis axis, double delta) {
+  model.change_rate(axis, delta);
+}
+
+void toggle_help(Model& model, ViewState& view, const ActionContext&) {
+  const CellGrid screen = model.screen();  // the help is laid out in cells, whatever the mode
+  if (!view.help) {
+    view.help = help_readable(screen.columns, screen.rows);
+    view.help_page = 0;
+  } else if (view.help_page + 1 < help_page_count(screen.columns, screen.rows)) {
+    ++view.help_page;
+  } else {
+    view.help = false;
+  }
+}
+
+void close_help_or_quit(Model&, ViewState& view, const ActionContext&) {
+  if (view.help) {
+    view.help = false;
+    view.help_page = 0;
+  } else {
+    view.quit = true;
+  }
+}
+
+// One row per action, in the enum's order: what it does, and the setting whose field in the
+// status line answers it. The key table binds keys and gestures to these.
+struct ActionRow {
+  Action action;
+  StatusField answer;
+  Effect effect;
+};
+
+using enum Action;
+using F = StatusField;
+const std::array<ActionRow, kActionCount> kActions = {{
+    {Quit, F::None, [](Model&, ViewState& v, const ActionContext&) { v.quit = true; }},
+    {CloseHelpOrQuit, F::None, close_help_or_quit},
+    {TogglePause, F::None, [](Model& m, ViewState&, const ActionContext&) { m.toggle_pause(); }},
+    {Step, F::None, [](Model& m, ViewState&, const ActionContext&) { m.step(); }},
+    {AlphaRateDown, F::None,
+     [](Model& m, ViewState&, const ActionContext&) { rate(m, Axis::Alpha, -kRateStep); }},
+    {AlphaRateUp, F::None,
+     [](Model& m, ViewState&, const ActionContext&) { rate(m, Axis::Alpha, kRateStep); }},
+    {BetaRateDown, F::None,
+     [](Model& m, ViewState&, const ActionContext&) { rate(m, Axis::Beta, -kRateStep); }},
+    {BetaRateUp, F::None,
+     [](Model& m, ViewState&, const ActionContext&) { rate(m, Axis::Beta, kRateStep); }},
+    {GammaRateDown, F::None,
+     [](Model& m, ViewState&, const ActionContext&) { rate(m, Axis::Gamma, -kRateStep); }},
+    {GammaRateUp, F::None,
+     [](Model& m, ViewState&, const ActionContext&) { rate(m, Axis::Gamma, kRateStep); }},
+    {StopRotation, F::None, [](Model& m, ViewState&, const ActionContext&) { m.stop_rotation(); }},
+    {RadiusSmaller, F::Radius,
+     [](Model& m, ViewState&, const ActionContext&) { m.change_major_radius(-kRadiusStep); }},
+    {RadiusBigger, F::Radius,
+     [](Model& m, ViewState&, const ActionContext&) { m.change_major_radius(kRadiusStep); }},
+    {DensityDown, F::Density,
+     [](Model& m, ViewState&, const ActionContext&) { m.scale_density(1.0 / kDensityStep); }},
+    {DensityUp, F::Density,
+     [](Model& m, ViewState&, const ActionContext&) { m.scale_density(kDensityStep); }},
+    {NextRamp, F::Ramp,
+     [](Model& m, ViewState&, const ActionContext& c) { m.cycle_ramp(1, c.ramp_count); }},
+    {PreviousRamp, F::Ramp,
+     [](Model& m, ViewState&, const ActionContext& c) { m.cycle_ramp(-1, c.ramp_count); }},
+    {ToggleProjection, F::Projection,
+     [](Model& m, ViewState&, const ActionContext&) { m.toggle_projection(); }},
+    {NextLight, F::Light, [](Model& m, ViewState&, const ActionContext&) { m.cycle_light(1); }},
+    {PreviousLight, F::Light,
+     [](Model& m, ViewState&, const ActionContext&) { m.cycle_light(-1); }},
+    // Seen from the viewer, '<' turns the light counterclockwise.
+    {OrbitLightLeft, F::Light,
+     [](Model& m, ViewState&, const ActionContext&) { m.orbit_light(kLightOrbitStep); }},
+    {OrbitLightRight, F::Light,
+     [](Model& m, ViewState&, const ActionContext&) { m.orbit_light(-kLightOrbitStep); }},
+    {NextPalette, F::Colour,
+     [](Model& m, ViewState&, const ActionContext&) { m.cycle_palette(1); }},
+    {PreviousPalette, F::Colour,
+     [](Model& m, ViewState&, const ActionContext&) { m.cycle_palette(-1); }},
+    {NextMode, F::Mode,
+     [](Model& m, ViewState& v, const ActionContext&) { m.cycle_mode(1, v.unicode); }},
+    {PreviousMode, F::Mode,
+     [](Model& m, ViewState& v, const ActionContext&) { m.cycle_mode(-1, v.unicode); }},
+    // Seen face-on, the near side of the donut moves the way the arrow points.
+    {NudgeUp, F::None,
+     [](Model& m, ViewState&, const ActionContext&) {
+       m.nudge({kNudgeStep, 0.0, 0.0});
+     }},
+    {NudgeDown, F::None,
+     [](Model& m, ViewState&, const ActionContext&) {
+       m.nudge({-kNudgeStep, 0.0, 0.0});
+     }},
+    {NudgeLeft, F::None,
+     [](Model& m, ViewState&, const ActionContext&) { m.nudge({0.0, kNudgeStep, 0.0}); }},
+    {NudgeRight, F::None,
+     [](Model& m, ViewState&, const ActionContext&) { m.nudge({0.0, -kNudgeStep, 0.0}); }},
+    {TurnByDrag, F::None,
+     [](Model& m, ViewState&,
+        const ActionContext& c) { m.turn_by_drag(c.drag.columns, c.drag.rows); }},
+    {Reset, F::None, [](Model& m, ViewState&, const ActionContext&) { m.reset(); }},
+    {ToggleStatusLine, F::None,
+     [](Model&, ViewState& v, const ActionContext&) { v.status_line = !v.status_line; }},
+    {ToggleHelp, F::None, toggle_help},
+    {Redraw, F::None, [](Model&, ViewState& v, const ActionContext&) { v.redraw = true; }},
+    {SaveSnapshot, F::None, [](Model&, ViewState& v, const ActionContext&) { v.snapshot = true; }},
+}};
+
+const ActionRow& row_of(Action action) {
+  return kActions[static_cast<std::size_t>(action)];
+}
+
+}  // namespace
+
+bool action_table_in_order() {
+  for (std::size_t i = 0; i < kActions.size(); ++i) {
+    if (static_cast<std::size_t>(kActions[i].action) != i) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void apply(Action action, Model& model, ViewState& view, std::size_t ramp_count, DragStep drag) {
+  row_of(action).effect(model, view, {ramp_count, drag});
+}
+
+StatusField field_changed_by(Action action) {
+  return row_of(action).answer;
+}
+
+namespace {
+
+constexpr std::string_view kHelpTitle = " donut-tui keys ";
+// Below this many columns for the descriptions, an entry's description goes under its keys.
+constexpr int kNarrowestDescription = 16;
+constexpr int kHangingIndent = 2;
+// More pages than this (85 at 12x5) is no help to read: the help does not open (30x8 has 13).
+constexpr int kMostHelpPages = 13;
+
+// The longest word of the key table: a box narrower than it would break words.
+int longest_word() {
+  std::size_t longest = 0;
+  for (const KeyCommand& command : key_table()) {
+    for (const std::string_view text : {command.keys, command.description}) {
+      for (std::size_t start = 0; start < text.size();) {
+        const std::size_t end = std::min(text.find(' ', start), text.size());
+        longest = std::max(longest, end - start);
+        start = end + 1;
+      }
+    }
+  }
+  return static_cast<int>(longest);
+}
+
+int widest_keys() {
+  std::size_t width = 0;
+  for (const KeyCommand& command : key_table()) {
+    width = std::max(width, command.keys.size());
+  }
+  return static_cast<int>(width);
+}
+
+// The longest start of `rest` that ends at a space and fits `width` (at least one character,
+// split mid-word when a word is wider); takes it and the space after it off `rest`.
+std::string_view take_piece(std::string_view& rest, int width) {
+  const auto room = static_cast<std::size_t>(std::max(width, 1));
+  std::size_t end = rest.size();
+  if (end > room) {
+    end = rest.rfind(' ', room);
+    if (end == std::string_view::npos || end == 0) {
+      end = room;
+    }
+  }
+  const std::string_view piece = rest.substr(0, end);
+  rest.remove_prefix(end);
+  if (!rest.empty() && rest.front() == ' ') {
+    rest.remove_prefix(1);
+  }
+  return piece;
+}
+
+// Calls emit(HelpLine) for each line of one key table entry at `text_width` columns: keys and
+// description side by side when there is room, else the description under its keys.
+template <typename Emit>
+void entry_lines(const KeyCommand& command, int text_width, Emit&& emit) {
+  const int keys_column = widest_keys() + 2;
+  std::string_view description = command.description;
+  if (text_width - keys_column >= kNarrowestDescription) {
+    std::string_view keys = command.keys;
+    do {
+      emit(HelpLine{keys, keys_column, take_piece(description, text_width - keys_column)});
+      keys = {};
+    } while (!description.empty());
+    return;
+  }
+  std::string_view keys = command.keys;
+  std::string_view last_keys;
+  while (!keys.empty()) {
+    last_keys = take_piece(keys, text_width);
+    if (!keys.empty()) {
+      emit(HelpLine{last_keys, 0, {}});
+    }
+  }
+  // The description starts beside the last line of keys when its first word fits there.
+  const int beside = static_cast<int>(last_keys.size()) + 2;
+  const std::size_t first_word = std::min(description.find(' '), description.size());
+  if (text_width - beside >= static_cast<int>(first_word)) {
+    emit(HelpLine{last_keys, beside, take_piece(description, text_width - beside)});
+  } else {
+    emit(HelpLine{last_keys, 0, {}});
+  }
+  while (!description.empty()) {
+    emit(HelpLine{{}, kHangingIndent, take_piece(description, text_width - kHangingIndent)});
+  }
+}
+
+int entry_line_count(const KeyCommand& command, int text_width) {
+  int count = 0;
+  entry_lines(command, text_width, [&count](const HelpLine&) { ++count; });
+  return count;
+}
+
+// Calls emit(page, HelpLine) for every line of the help, `rows` lines a page. An entry that
+// would straddle two pages starts the next one, unless it is longer than a page.
+template <typename Emit>
+int paged_lines(int text_width, int rows, Emit&& emit) {
+  int page = 0;
+  int used = 0;
+  for (const KeyCommand& command : key_table()) {
+    if (used > 0 && used + entry_line_count(command, text_width) > rows) {
+      ++page;
+      used = 0;
+    }
+    entry_lines(command, text_width, [&](const HelpLine& line) {
+      if (used == rows) {
+        ++page;
+        used = 0;
+      }
+      emit(page, line);
+      ++used;
+    });
+  }
+  return page + 1;
+}
+
+}  // namespace
+
+HelpBox help_box(int columns, int rows) {
+  // As wide as the widest entry with keys and description side by side, or the title.
+  const int keys_column = widest_keys() + 2;
+  int natural = static_cast<int>(kHelpTitle.size());
+  for (const KeyCommand& command : key_table()) {
+    natural = std::max(natural, keys_column + static_cast<int>(command.description.size()));
+  }
+  HelpBox box;
+  box.width = std::min(natural + 4, columns);
+  const int most_rows = rows - 1;  // the bottom row is the status line's
+  if (box.width < 8 || most_rows < 3) {
+    return HelpBox{};
+  }
+  box.text_width = box.width - 4;
+  int lines = 0;
+  for (const KeyCommand& command : key_table()) {
+    lines += entry_line_count(command, box.text_width);
+  }
+  box.height = std::min(lines + 2, most_rows);
+  box.text_rows = box.height - 2;
+  if (box.text_width < longest_word() ||
+      paged_lines(box.text_width, box.text_rows, [](int, const HelpLine&) {}) > kMostHelpPages) {
+    return HelpBox{};  // too small for the help to read
+  }
+  box.left = (columns - box.width) / 2;
+  box.top = (rows - box.height) / 2;
+  return box;
+}
+
+bool help_readable(int columns, int rows) {
+  return help_box(columns, rows).height > 0;
+}
+
+int help_page_count(int columns, int rows) {
+  const HelpBox box = help_box(columns, rows);
+  if (box.height == 0) {
+    return 1;
+  }
+  return paged_lines(box.text_width, box.text_rows, [](int, const HelpLine&) {});
+}
+
+void help_page(int columns, int rows, int page, std::vector<HelpLine>& lines) {
+  lines.clear();
+  const HelpBox box = help_box(columns, rows);
+  if (box.height == 0) {
+    return;
+  }
+  paged_lines(box.text_width, box.text_rows, [&](int on, const HelpLine& line) {
+    if (on == page) {
+      lines.push_back(line);
+    }
+  });
+}
+
+HelpFooter help_footer(int page, int pages, int room) {
+  std::string_view keys = "?";
+  for (const KeyCommand& command : key_table()) {
+    if (command.bindings.front().action == Action::ToggleHelp) {
+      keys = command.keys;
+    }
+  }
+  const std::string_view key = keys.substr(0, keys.find(' '));
+  // The page as "page 1/3:" or "1/3", then what the keys do there; the longest that fits.
+  std::array<char, 24> long_page{};
+  std::array<char, 16> short_page{};
+  std::snprintf(long_page.data(), long_page.size(), "page %d/%d:", page + 1, pages);
+  std::snprintf(short_page.data(), short_page.size(), "%d/%d", page + 1, pages);
+  struct Candidate {
+    const char* page;
+    std::string_view keys;
+    const char* action;
+  };
+  const bool last = page + 1 >= pages;
+  const std::array<Candidate, 4> single = {{{"", keys, " or Esc closes"},
+                                            {"", key, " or Esc closes"},
+                                            {"", "", "Esc closes"},
+                                            {"", "", ""}}};
+  const std::array<Candidate, 4> paged = {
+      {{long_page.data(), key, last ? " or Esc closes" : " next, Esc closes"},
+       {short_page.data(), key, last ? " or Esc closes" : " next, Esc closes"},
+       {short_page.data(), key, last ? " closes" : " next"},
+       {short_page.data(), "", ""}}};
+  HelpFooter footer;
+  for (const Candidate& candidate : pages <= 1 ? single : paged) {
+    const bool apart = *candidate.page != '\0' && !candidate.keys.empty();
+    const int written = std::snprintf(
+        footer.text.data(), footer.text.size(), " %s%s%.*s%s ", candidate.page, apart ? " " : "",
+        static_cast<int>(candidate.keys.size()), candidate.keys.data(), candidate.action);
+    if (written > 2 && written <= room && written < static_cast<int>(footer.text.size())) {
+      footer.length = written;
+      return footer;
+    }
+  }
+  footer.text[0] = '\0';
+  return footer;
+}
+
+std::string_view help_title() {
+  return kHelpTitle;
+}
+
+std::vector<std::string> help_lines() {
+  std::size_t width = 0;
+  for (const KeyCommand& command : key_table()) {
+    width = std::max(width, command.keys.size());
+  }
+  std::vector<std::string> lines;
+  for (const KeyCommand& command : key_table()) {
+    std::string line(command.keys);
+    line.resize(width + 2, ' ');
+    line += command.description;
+    lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
+}  // namespace donut

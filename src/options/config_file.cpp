@@ -1,0 +1,297 @@
+// SPDX-License-Identifier: MIT
+#include "donut/options/config_file.hpp"
+
+#include <sys/stat.h>
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <map>
+#include <utility>
+
+#include "donut/files/text_file.hpp"
+#include "donut/text/input_error.hpp"
+#include "donut/text/printable.hpp"
+#include "donut/text/utf8.hpp"
+
+namespace donut {
+namespace {
+
+std::string refused_key(const std::string& key) {
+  const std::string name = "--" + key;
+  const OptionRow* row = find_option(name);
+  if (row != nullptr && (row->long_name() == name || row->alias == name)) {
+    return in_quotes(key) + " cannot be set in a config file; give " + row->long_name() +
+           " on the command line";
+  }
+  const std::size_t dashes = std::min(key.find_first_not_of('-'), key.size());
+  if (const OptionRow* undashed = find_config_key(key.substr(dashes));
+      dashes > 0 && undashed != nullptr) {
+    return "unknown key " + in_quotes(key) +
+           "; keys are option names without the dashes: " + undashed->key();
+  }
+  std::vector<std::string> keys;
+  for (const OptionRow& option : option_table()) {
+    if (option.config_key) {
+      keys.push_back(option.key());
+    }
+  }
+  const std::string nearest = nearest_name(key, keys);
+  return "unknown key " + in_quotes(key) +
+         (nearest.empty() ? "" : "; did you mean " + nearest + "?") +
+         " (donut-tui --print-config lists the keys)";
+}
+
+// The line (from 1) of the first carriage return that no line feed follows, or 0. TOML ends a
+// line with LF or CR LF only; toml++ would say "expected '\n' after '\r'" without saying why.
+std::size_t lone_carriage_return(std::string_view text) {
+  for (std::size_t at = text.find('\r'); at != std::string_view::npos;
+       at = text.find('\r', at + 1)) {
+    if (at + 1 == text.size() || text[at + 1] != '\n') {
+      return static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n')) + 1;
+    }
+  }
+  return 0;
+}
+
+// toml++'s "Error while parsing key-value pair: expected '=', saw '3'" as the rest of one line:
+// what is wrong, and what to do.
+std::string syntax_problem(const toml::parse_error& error) {
+  std::string description(error.description());
+  if (const auto colon = description.find(": ");
+      description.rfind("Error while parsing ", 0) == 0 && colon != std::string::npos) {
+    description.erase(0, colon + 2);
+  }
+  if (description.rfind("Encountered", 0) == 0) {
+    description.front() = 'e';
+  }
+  // What to do, by what toml++ says is wrong.
+  constexpr std::pair<std::string_view, std::string_view> kFixes[] = {
+      {"redefine", "keep one"},
+      {"could not determine value type",
+       "a text goes in quotes (ramp = \"my ramp\"), a flag is true or false"},
+      {"control characters",
+       "a string ends on its line, and a control character in it is written \\u001B"},
+      {"utf-8", "save the file as UTF-8"},
+  };
+  for (const auto& [says, fix] : kFixes) {
+    if (description.find(says) != std::string::npos) {
+      return description + "; " + std::string(fix);
+    }
+  }
+  return description +
+         "; the file is TOML: key = value lines, a text in quotes (donut-tui --print-config "
+         "writes one)";
+}
+
+// What a TOML value is, for messages about one of the wrong type.
+std::string described(const toml::node& node) {
+  if (const auto* text = node.as_string()) {
+    return "the string " + in_quotes(text->get());
+  }
+  if (const auto* number = node.as_integer()) {
+    return "the number " + std::to_string(number->get());
+  }
+  if (const auto* number = node.as_floating_point()) {
+    return "the number " + number_text(number->get());
+  }
+  if (const auto* flag = node.as_boolean()) {
+    return flag->get() ? "true" : "false";
+  }
+  return node.is_array() ? "an array" : node.is_table() ? "a table" : "a date or time";
+}
+
+std::optional<std::string> number_of(const toml::node& node) {
+  if (const auto* number = node.as_integer()) {
+    return std::to_string(number->get());
+  }
+  if (const auto* number = node.as_floating_point()) {
+    return number_text(number->get());
+  }
+  return std::nullopt;
+}
+
+// The value as the option takes it on the command line; `label` ("config file 'F', line 2:
+// radius") names it when it is of a type the option does not take.
+std::string option_text(const OptionRow& row, const toml::node& node, const std::string& label) {
+  const auto wrong = [&](const std::string& expected) {
+    return InputError(label + " expects " + expected + ", got " + described(node));
+  };
+  if (row.kind == ValueKind::Flag) {
+    if (const auto* flag = node.as_boolean()) {
+      return flag->get() ? "true" : "false";
+    }
+    throw wrong("true or false");
+  }
+  if (row.kind == ValueKind::Number || row.kind == ValueKind::Numbers) {
+    if (auto number = number_of(node)) {
+      return *number;
+    }
+  }
+  if (row.kind == ValueKind::Numbers) {
+    if (const auto* array = node.as_array()) {
+      std::string joined;
+      for (const toml::node& item : *array) {
+        const auto number = number_of(item);
+        if (!number) {
+          throw InputError(label + " expects numbers in its array, like [1, 0.5, 0], got " +
+                           described(item));
+        }
+        joined += (joined.empty() ? "" : ",") + *number;
+      }
+      return joined;
+    }
+  }
+  if (row.kind == ValueKind::Number) {
+    throw wrong("a number");
+  }
+  const auto* text = node.as_string();
+  if (text == nullptr) {
+    throw wrong(row.kind == ValueKind::Numbers ? "an array of numbers or a name in quotes"
+                                               : "a text in quotes");
+  }
+  if (text->get().find('\0') != std::string::npos) {
+    throw InputError(label + " " + in_quotes(text->get()) + " has a NUL character; remove it");
+  }
+  return text->get();
+}
+
+// A key of the file and the line it is on.
+struct Entry {
+  std::string key;
+  std::size_t line = 0;
+  const toml::node* node = nullptr;
+};
+
+// `text` as a TOML basic string ("..."), or nothing when it is not UTF-8, which TOML cannot hold.
+std::optional<std::string> basic_string(std::string_view text) {
+  std::string written = "\"";
+  for (std::size_t i = 0; i < text.size();) {
+    const Utf8Character character = utf8_character_at(text, i);
+    if (character.length == 0) {
+      return std::nullopt;
+    }
+    const char32_t code = character.code_point;
+    if (code == '"' || code == '\\') {
+      written += '\\';
+      written += static_cast<char>(code);
+    } else if (is_control(code)) {
+      constexpr std::string_view kHex = "0123456789ABCDEF";
+      written += "\\u00";
+      written += kHex[(code >> 4U) & 0xFU];
+      written += kHex[code & 0xFU];
+    } else {
+      written += text.substr(i, character.length);
+    }
+    i += character.length;
+  }
+  return written + '"';
+}
+
+}  // namespace
+
+std::optional<std::filesystem::path> default_config_path(const OptionEnvironment& environment) {
+  const std::filesystem::path config_home = environment.xdg_config_home;
+  if (!config_home.empty() && config_home.is_absolute()) {
+    return config_home / "donut-tui" / "config.toml";
+  }
+  if (!environment.home.empty()) {
+    return std::filesystem::path(environment.home) / ".config" / "donut-tui" / "config.toml";
+  }
+  return std::nullopt;
+}
+
+std::string config_location(const std::string& source, std::size_t line) {
+  return "config file " + in_quotes(source) + ", line " + std::to_string(line) + ": ";
+}
+
+std::vector<ConfigValue> parse_config(std::string_view text, const std::string& source) {
+  if (const std::size_t line = lone_carriage_return(text); line != 0) {
+    throw InputError(config_location(source, line) +
+                     "a carriage return without a line feed after it; TOML lines end in LF or "
+                     "CR LF (tr '\\r' '\\n' converts a file from old Mac line ends)");
+  }
+  toml::table table;
+  try {
+    table = toml::parse(text, std::string_view(source));
+  } catch (const toml::parse_error& error) {
+    throw InputError(config_location(source, error.source().begin.line) + syntax_problem(error));
+  }
+  std::vector<Entry> entries;
+  for (const auto& [key, node] : table) {
+    entries.push_back({std::string(key.str()), key.source().begin.line, &node});
+  }
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return a.line < b.line; });
+  std::vector<ConfigValue> values;
+  std::map<const OptionRow*, std::size_t> first_line;
+  for (const Entry& entry : entries) {
+    const std::string at = config_location(source, entry.line);
+    if (entry.node->is_table()) {
+      throw InputError(at +
+                       "sections ([...]) and dotted keys are not used; write every key = value "
+                       "at the top level");
+    }
+    const OptionRow* row = find_config_key(entry.key);
+    if (row == nullptr) {
+      throw InputError(at + refused_key(entry.key));
+    }
+    if (const auto seen = first_line.find(row); seen != first_line.end()) {
+      throw InputError(at + in_quotes(entry.key) + " is set twice (first on line " +
+                       std::to_string(seen->second) + "); keep one");
+    }
+    first_line.emplace(row, entry.line);
+    values.push_back({row, option_text(*row, *entry.node, at + row->key()), entry.line});
+  }
+  return values;
+}
+
+bool names_no_file(int error) {
+  return error == ENOENT || error == ENOTDIR;
+}
+
+std::optional<std::vector<ConfigValue>> read_config_file(const std::filesystem::path& path,
+                                                         bool required) {
+  // Only a file that is not there is no error for the default one: one that cannot be looked at
+  // (a directory on the way that may not be searched, a loop of links) is reported as --config's.
+  struct stat status {};
+  if (!required && ::lstat(path.c_str(), &status) != 0 && names_no_file(errno)) {
+    return std::nullopt;
+  }
+  return parse_config(read_small_file(path, kMaxConfigFileBytes, "config file"), path.string());
+}
+
+std::string config_line(const OptionRow& row, const std::string& text, const std::string& label) {
+  std::string canonical = text;
+  std::string written;
+  if (row.kind == ValueKind::Number) {
+    canonical = number_text(parse_number(text, label));
+    written = canonical;
+  } else if (row.kind == ValueKind::Numbers && text.find(',') != std::string::npos) {
+    canonical.clear();
+    for (const double value : parse_numbers(text, 3, label)) {
+      const std::string number = number_text(value);
+      canonical += (canonical.empty() ? "" : ",") + number;
+      written += written.empty() ? "[" : ", ";
+      written += number;
+    }
+    written += "]";
+  } else if (row.kind == ValueKind::Flag) {
+    written = canonical;
+  } else if (const auto quoted = basic_string(text)) {
+    written = *quoted;
+  } else {
+    throw InputError(label + " " + in_quotes(text) +
+                     " cannot be written in a config file: it is not UTF-8, and a TOML file "
+                     "holds only UTF-8 text");
+  }
+  std::string line = row.key() + " = " + written;
+  const auto values = parse_config(line, "");
+  if (values.size() != 1 || values.front().row != &row || values.front().text != canonical) {
+    throw InputError(label + " " + in_quotes(text) + " does not read back from a config file");
+  }
+  return line;
+}
+
+}  // namespace donut
