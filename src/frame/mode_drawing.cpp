@@ -10,11 +10,11 @@ namespace donut {
 namespace {
 
 constexpr std::array<ModeDrawing, 5> kDrawings = {{
-    {RenderMode::Text, compose_text, "the ramp"},
-    {RenderMode::Half, compose_half, "half blocks"},
-    {RenderMode::Quadrant, compose_quadrant, "quadrant blocks"},
-    {RenderMode::Sextant, compose_sextant, "sextant blocks"},
-    {RenderMode::Braille, compose_braille, "braille dots"},
+    {RenderMode::Text, compose_text, "the ramp", false},
+    {RenderMode::Half, compose_half, "half blocks", true},
+    {RenderMode::Quadrant, compose_quadrant, "quadrant blocks", true},
+    {RenderMode::Sextant, compose_sextant, "sextant blocks", true},
+    {RenderMode::Braille, compose_braille, "braille dots", false},
 }};
 
 // Indexed by mode, as render_modes() is: a row out of place, or one missing, does not build.

@@ -18,6 +18,7 @@
 #include "donut/colour/palette.hpp"
 #include "donut/files/output_file.hpp"
 #include "donut/frame/frame_renderer.hpp"
+#include "donut/frame/mode_drawing.hpp"
 #include "donut/frame/snapshot.hpp"
 #include "donut/input/keys.hpp"
 #include "donut/scene/model.hpp"
@@ -251,7 +252,7 @@ class InteractiveLoop {
     const LuminanceRamp& ramp = ramps_[model_.state().ramp];
     const std::size_t palette = model_.state().palette;
     TerminalColours& colours = screen.colours();
-    colours.use(palette, model_.state().mode != RenderMode::Text);
+    colours.use(palette, mode_drawing(model_.state().mode).two_colours);
     const CellFrame& frame = renderer_.render(model_, ramp, colours.shown(), colours.backgrounds());
     status_.clear();
     if (view_.status_line) {
@@ -334,7 +335,7 @@ class InteractiveLoop {
     const CellFrame* frame = shown_.frame;
     // An 8-colour terminal shows the block modes without background colours (they cannot be
     // dimmed); the snapshot has them all the same, as --dump --colour writes it.
-    if (shown_.palette != kPaletteOff && model_.state().mode != RenderMode::Text &&
+    if (shown_.palette != kPaletteOff && mode_drawing(model_.state().mode).two_colours &&
         !terminal_.screen().colours().backgrounds()) {
       frame = &renderer_.render(model_, ramps_[model_.state().ramp], true, true);
     }

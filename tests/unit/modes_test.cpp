@@ -8,6 +8,7 @@
 #include <string>
 
 #include "donut/frame/frame_renderer.hpp"
+#include "donut/frame/mode_drawing.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/scene/render_mode.hpp"
 #include "render_checks.hpp"
@@ -186,6 +187,30 @@ TEST(SubCellModes, NoDriftAfterManyFrames) {
     FrameRenderer a, b;
     EXPECT_EQ(a.render(model, ramp).to_text(), b.render(fresh, ramp).to_text()) << name_of(mode);
     EXPECT_EQ(model.cloud().counts(), fresh.cloud().counts());
+  }
+}
+
+// The view asks for background colour pairs only for the modes whose cells carry two colours:
+// the others would lose levels on a terminal short of pairs and gain nothing.
+TEST(ModeDrawing, TwoColoursACellExactlyWhereTheComposerUsesBackgrounds) {
+  const LuminanceRamp ramp("t", {".", "o", "@"}, "t");
+  for (const ModeSpec& spec : render_modes()) {
+    DonutState start;
+    start.mode = spec.mode;
+    start.angles = {0.7, 0.3, 0.2};
+    const Model model(start, {57, 19, 2.0});
+    FrameRenderer with;
+    FrameRenderer without;
+    const CellFrame& two = with.render(model, ramp, true, true);
+    const CellFrame& one = without.render(model, ramp, true, false);
+    bool uses_backgrounds = false;
+    for (int y = 0; y < two.height(); ++y) {
+      for (int x = 0; x < two.width(); ++x) {
+        uses_backgrounds = uses_backgrounds || two.at(x, y).background != kNoShade ||
+                           !(two.at(x, y) == one.at(x, y));
+      }
+    }
+    EXPECT_EQ(mode_drawing(spec.mode).two_colours, uses_backgrounds) << spec.name;
   }
 }
 

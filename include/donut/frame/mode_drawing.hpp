@@ -18,6 +18,9 @@ struct ModeDrawing {
   RenderMode mode;
   Composer compose;
   std::string_view glyphs;  // what it draws with, for the help and the README
+  // Whether a cell carries two colours (a glyph and its background): where it does not, the view
+  // asks for no background pairs, which would leave fewer levels on terminals short of pairs.
+  bool two_colours;
 };
 
 const ModeDrawing& mode_drawing(RenderMode mode);
