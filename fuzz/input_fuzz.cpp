@@ -47,7 +47,9 @@ std::vector<InputEvent> decode(InputDecoder& decoder, std::string_view bytes) {
   for (const char byte : bytes) {
     if (byte == '\0') {
       decoder.expire();
-      DONUT_FUZZ_CHECK(decoder.pending() == InputDecoder::Pending::Nothing);
+      const InputDecoder::Pending pending = decoder.pending();
+      DONUT_FUZZ_CHECK(pending == InputDecoder::Pending::Nothing ||
+                       pending == InputDecoder::Pending::Stalled);
     } else {
       decoder.feed(static_cast<unsigned char>(byte));
     }

@@ -160,8 +160,8 @@ std::optional<InputEvent> InputDecoder::take() {
 
 InputDecoder::Pending InputDecoder::pending() const {
   switch (state_) {
-    case State::Ground:
-    case State::Stalled: return Pending::Nothing;  // settled: only its tail would continue it
+    case State::Ground: return Pending::Nothing;
+    case State::Stalled: return Pending::Stalled;
     case State::Escape: return Pending::Escape;
     case State::Paste: return Pending::Paste;
     default: return Pending::Sequence;
@@ -170,17 +170,17 @@ InputDecoder::Pending InputDecoder::pending() const {
 
 void InputDecoder::expire() {
   switch (state_) {
-    case State::Ground:
-    case State::Stalled: return;
+    case State::Ground: return;
+    case State::Stalled: break;  // its tail never came: forgotten
     case State::Escape: emit(KeyPress{key::kEscape}); break;
     case State::Csi:
     case State::Ss3:
     case State::X10Mouse:
       if (length_ == 2) {
-        emit(KeyPress{key::kOther});  // Alt+[ or Alt+O: nothing came after the introducer
-      }
-      if (state_ == State::Ss3 && length_ == 2) {
-        break;  // Alt+O and a letter typed later are two keys
+        // Alt+[ or Alt+O: nothing came after the introducer. Read as a key, it is over: what
+        // comes later is keys too, never its tail.
+        emit(KeyPress{key::kOther});
+        break;
       }
       // A mouse report or a key split by a slow link: its tail may come yet (issue 16, item 7).
       stalled_from_ = state_;
@@ -326,9 +326,6 @@ bool InputDecoder::continues_stalled(unsigned char byte) const {
           return true;
         }
         return (byte == 'M' || byte == 'm') && sgr_numbers(sequence.substr(3)).has_value();
-      }
-      if (sequence.size() == 2 && byte == 'M') {
-        return true;  // an X10 mouse report
       }
       [[fallthrough]];
     case State::Ss3:

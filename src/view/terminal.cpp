@@ -56,6 +56,10 @@ void disable_flow_control() {
 // An escape sequence begun is sent in one piece: when the input goes quiet this long before its
 // end (or the escape delay, if that is longer), what came is dropped.
 constexpr auto kUnfinishedSequenceWait = std::chrono::milliseconds(200);
+// A sequence so dropped (stalled) swallows the bytes that continue it, a mouse report's tail
+// delayed by a slow link, until the input has been quiet this long since its last byte; a key
+// typed after that is a key, whatever it is.
+constexpr auto kStalledSequenceMemory = std::chrono::seconds(2);
 
 // xterm's mouse modes: button-event tracking (presses, releases, motion with a button held) in
 // SGR form (no limit at 223 columns; X10 reports are read too). Off: every tracking mode and the
@@ -539,7 +543,13 @@ std::optional<InputEvent> TerminalSession::read_event() {
       return Resize{};
     }
     if (code >= 0 && code <= 0xFF) {
-      last_byte_ = Clock::now();
+      const auto now = Clock::now();
+      // A stall is forgotten by the time of the byte after it: exact, and no wake-up for it.
+      if (decoder_.pending() == InputDecoder::Pending::Stalled &&
+          now - last_byte_ >= kStalledSequenceMemory) {
+        decoder_.expire();
+      }
+      last_byte_ = now;
       decoder_.feed(static_cast<unsigned char>(code));
     }
   }
@@ -547,7 +557,8 @@ std::optional<InputEvent> TerminalSession::read_event() {
 
 std::optional<TerminalSession::Clock::time_point> TerminalSession::pending_input_deadline() const {
   switch (decoder_.pending()) {
-    case InputDecoder::Pending::Nothing: return std::nullopt;
+    case InputDecoder::Pending::Nothing:
+    case InputDecoder::Pending::Stalled: return std::nullopt;  // read_event() forgets it lazily
     case InputDecoder::Pending::Escape: return last_byte_ + escape_delay_;
     case InputDecoder::Pending::Sequence:
       return last_byte_ + std::max<Clock::duration>(escape_delay_, kUnfinishedSequenceWait);

@@ -229,7 +229,10 @@ Events split_by_a_stall(InputDecoder& decoder, std::string_view first, std::stri
   while (const auto event = decoder.take()) {
     events.push_back(*event);
   }
-  EXPECT_EQ(decoder.pending(), InputDecoder::Pending::Nothing) << "stalled after " << first;
+  const InputDecoder::Pending pending = decoder.pending();
+  EXPECT_TRUE(pending == InputDecoder::Pending::Nothing ||
+              pending == InputDecoder::Pending::Stalled)
+      << "waits after " << first;
   const Events rest = decode(decoder, later);
   events.insert(events.end(), rest.begin(), rest.end());
   return events;
@@ -246,20 +249,14 @@ TEST(InputDecoder, TheTailOfAStalledReportIsNeverKeys) {
               (Events{wheel, KeyPress{'q'}}))
         << first;
   }
-  // Split twice, and split right after ESC [ (Alt+[ for all the decoder knew then).
+  // Split twice.
   InputDecoder twice;
   EXPECT_EQ(split_by_a_stall(twice, "\x1b[<64;", "40"), Events{});
   EXPECT_EQ(split_by_a_stall(twice, "", ";12M"), Events{wheel});
-  InputDecoder after_introducer;
-  EXPECT_EQ(split_by_a_stall(after_introducer, "\x1b[", "<64;40;12M"),
-            (Events{KeyPress{key::kOther}, wheel}));
   // X10: ESC [ M and a space, then q and ! (q would quit).
   InputDecoder x10;
   EXPECT_EQ(split_by_a_stall(x10, "\x1b[M ", "q!q"),
             (Events{mouse(MouseMotion::Press, MouseButton::Left, 80, 0), KeyPress{'q'}}));
-  InputDecoder x10_early;
-  EXPECT_EQ(split_by_a_stall(x10_early, "\x1b[", "M q!"),
-            (Events{KeyPress{key::kOther}, mouse(MouseMotion::Press, MouseButton::Left, 80, 0)}));
   // Other sequences: a modified key, a cursor report, SS3's modified F1.
   InputDecoder csi;
   EXPECT_EQ(split_by_a_stall(csi, "\x1b[1;", "5A"), keys({key::kOther}));
@@ -281,12 +278,39 @@ TEST(InputDecoder, WhatDoesNotContinueAStalledSequenceIsReadAsItIs) {
   EXPECT_EQ(split_by_a_stall(decoder, "\x1b[", "q"), keys({key::kOther, 'q'})) << "Alt+[, q";
   // A lone Esc is still Esc, whatever follows it later.
   EXPECT_EQ(split_by_a_stall(decoder, "\x1b", "1"), keys({key::kEscape, '1'}));
-  // A stalled sequence waits for nothing: expiring it again changes nothing.
-  EXPECT_EQ(decode(decoder, "\x1b[<0;5"), Events{});
+}
+
+TEST(InputDecoder, AltBracketIsAKeyAndNothingAfterItIsItsTail) {
+  // ESC [ alone was read as Alt+[ (a key): what comes later, however soon, is keys (issue 16,
+  // item 7: the space and the q typed after it were swallowed as its tail).
+  InputDecoder decoder;
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[", " q"), keys({key::kOther, ' ', 'q'}));
+  EXPECT_EQ(decoder.pending(), InputDecoder::Pending::Nothing);
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[", "0+"), keys({key::kOther, '0', '+'}));
+  // So is a report split right after its ESC [: its tail reads as keys, as it did before stalls
+  // were remembered.
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[", "M q"), keys({key::kOther, 'M', ' ', 'q'}));
+}
+
+TEST(InputDecoder, AStallIsForgottenWhenItExpiresAgain) {
+  // The SGR head ESC [ < 64 ; 40 ; and, past the bound (the caller's second expire()), 0: the key
+  // that stops the rotation, not the report's tail; and the q after it quits.
+  InputDecoder decoder;
+  EXPECT_EQ(decode(decoder, "\x1b[<64;40;"), Events{});
   decoder.expire();
+  EXPECT_EQ(decoder.pending(), InputDecoder::Pending::Stalled);
   decoder.expire();
   EXPECT_EQ(decoder.take(), std::nullopt);
-  EXPECT_EQ(decode(decoder, ";5M"), Events{mouse(MouseMotion::Press, MouseButton::Left, 4, 4)});
+  EXPECT_EQ(decoder.pending(), InputDecoder::Pending::Nothing);
+  EXPECT_EQ(decode(decoder, "0q"), keys({'0', 'q'}));
+  // Within the bound the tail is still swallowed, and makes its report.
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[<64;40;", "12M"),
+            Events{mouse(MouseMotion::Press, MouseButton::WheelUp, 39, 11)});
+  // Another CSI's head: a space after the bound is the space key.
+  EXPECT_EQ(decode(decoder, "\x1b[1;"), Events{});
+  decoder.expire();
+  decoder.expire();
+  EXPECT_EQ(decode(decoder, " q"), keys({' ', 'q'}));
 }
 
 TEST(InputDecoder, APasteIsNoKeys) {

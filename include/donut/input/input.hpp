@@ -65,11 +65,13 @@ struct TerminalKey {
 // strings) is swallowed whole, so none of its bytes reads as a key. A key no binding has (Alt+x,
 // F5) comes out as key::kOther. A bracketed paste (ESC [ 200 ~ to ESC [ 201 ~) is ignored whole:
 // pasted text is no keystrokes. A CSI, SS3 or X10 mouse sequence dropped because the input went
-// quiet before its end is remembered: when the input resumes with bytes that continue it, they
-// are read with it, never as keys, however late they come. What continues it: for an SGR mouse
-// report, digits, ';' and an M or m that makes a report of them; for an X10 report, its missing
-// bytes; for another CSI or SS3, a parameter or intermediate byte (and then the rest, to the final
-// byte). Any other byte (a letter at once, an Esc) ends the wait and is read as it is. Nothing is
+// quiet before its end is remembered (stalled): when the input resumes with bytes that continue
+// it, they are read with it, never as keys. What continues it: for an SGR mouse report, digits,
+// ';' and an M or m that makes a report of them; for an X10 report, its missing bytes; for another
+// CSI or SS3, a parameter or intermediate byte (and then the rest, to the final byte). Any other
+// byte (a letter at once, an Esc) ends the wait and is read as it is. A stall is forgotten when
+// expire() is called on it (the caller's bound: the input quiet for longer), and ESC [ or ESC O
+// alone never stalls: it was read as a key (Alt+[, Alt+O), so what follows is keys too. Nothing is
 // allocated after construction.
 class InputDecoder {
  public:
@@ -82,11 +84,13 @@ class InputDecoder {
 
   // What an unfinished input waits for: a lone Esc is the Esc key unless more follows within
   // the escape delay; a sequence begun is dropped when the input goes quiet before its end; a
-  // paste whose end never comes ends when the input goes quiet for longer.
-  enum class Pending { Nothing, Escape, Sequence, Paste };
+  // paste whose end never comes ends when the input goes quiet for longer; a stalled sequence's
+  // tail is awaited until the input has been quiet for longer still.
+  enum class Pending { Nothing, Escape, Sequence, Paste, Stalled };
   Pending pending() const;
   // The input went quiet: settles what is pending (a lone Esc, Alt+[ and the like are keys; the
-  // start of a longer sequence is dropped, its tail still awaited; an unfinished paste is over).
+  // start of a longer sequence is dropped, its tail still awaited; an unfinished paste is over; a
+  // stalled sequence is forgotten, so that what comes next is read as it is).
   void expire();
 
  private:

@@ -101,7 +101,8 @@ class TerminalSession {
   int write_error() const { return write_error_; }
 
  private:
-  // When what the decoder holds unfinished is settled: a lone Esc after the escape delay.
+  // When what the decoder holds unfinished is settled: a lone Esc after the escape delay. None
+  // for a stalled sequence: only the next byte would continue it, and it is forgotten then.
   std::optional<Clock::time_point> pending_input_deadline() const;
   // Mouse reports (where the session has them) and bracketed paste, on or off.
   void switch_input_modes(bool on);
