@@ -2214,7 +2214,8 @@ def split_report():
     """A mouse report split by a pause longer than the 200 ms the program waits for a
     sequence's end (ESC [ < 64 ; 40 ; then 12M) is still no keys: the M does not switch the
     mode, the 1 and the 2 do nothing, and the report it completes is the wheel stepping R
-    (issue 16, item 7). An X10 report split so (ESC [ M and a space, then q!) does not quit."""
+    (issue 16, item 7). An X10 report split so (ESC [ M and a space, then q!) does not quit.
+    A head whose tail has not come 2 s later is forgotten: the + typed then is the key."""
     with Tmux("splitreport") as t:
         t.start_wrapped(["--paused", "--mode", "text"], 100, 30)
         t.wait_status(lambda s: s["R"] == "2.00" and s["mode"] == "text", what="R 2.00, text")
@@ -2231,6 +2232,12 @@ def split_report():
         t.type("+")
         t.wait_status(lambda s: s["R"] == "2.50", 3.0, "+ after the split X10 report")
         check(not t.has_exited(), "the split X10 report's q quit")
+        # A head whose tail never comes is forgotten after 2 s of no input: a + typed later (a
+        # byte that would continue it) is the key.
+        t.tmux("send-keys", "-t", t.session, "-H", *("%02x" % ord(c) for c in "\x1b[1;"))
+        time.sleep(3.5)  # past the 2 s, with room for a late read of the head
+        t.type("+")
+        t.wait_status(lambda s: s["R"] == "2.75", 3.0, "+ typed 2 s after a stalled head")
         t.type("q")
         t.check_restored(0, "q after the split reports")
 
