@@ -208,9 +208,9 @@ def quit_problems(run):
 
 def peak_problems(run, when):
     peak = run.peak_kib()
-    print("%s: peak %.1f MiB" % (when, peak / 1024))
     if peak is None:
         return ["%s: no VmHWM (exited?)" % when]
+    print("%s: peak %.1f MiB" % (when, peak / 1024))
     if peak >= PEAK_LIMIT_KIB:
         return ["%s: peak memory %.1f MiB, want under %d MiB"
                 % (when, peak / 1024, PEAK_LIMIT_KIB >> 10)]
