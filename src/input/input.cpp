@@ -177,10 +177,10 @@ void InputDecoder::expire() {
     case State::Ss3:
     case State::X10Mouse:
       if (length_ == 2) {
-        // Alt+[ or Alt+O: nothing came after the introducer. Read as a key, it is over: what
-        // comes later is keys too, never its tail.
-        emit(KeyPress{key::kOther});
-        break;
+        emit(KeyPress{key::kOther});  // Alt+[ or Alt+O: nothing came after the introducer
+      }
+      if (state_ == State::Ss3 && length_ == 2) {
+        break;  // Alt+O and a letter typed later are two keys
       }
       // A mouse report or a key split by a slow link: its tail may come yet (issue 16, item 7).
       stalled_from_ = state_;
@@ -326,6 +326,9 @@ bool InputDecoder::continues_stalled(unsigned char byte) const {
           return true;
         }
         return (byte == 'M' || byte == 'm') && sgr_numbers(sequence.substr(3)).has_value();
+      }
+      if (sequence.size() == 2 && byte == 'M') {
+        return true;  // an X10 mouse report split right after its ESC [
       }
       [[fallthrough]];
     case State::Ss3:

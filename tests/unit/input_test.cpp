@@ -280,16 +280,25 @@ TEST(InputDecoder, WhatDoesNotContinueAStalledSequenceIsReadAsItIs) {
   EXPECT_EQ(split_by_a_stall(decoder, "\x1b", "1"), keys({key::kEscape, '1'}));
 }
 
-TEST(InputDecoder, AltBracketIsAKeyAndNothingAfterItIsItsTail) {
-  // ESC [ alone was read as Alt+[ (a key): what comes later, however soon, is keys (issue 16,
-  // item 7: the space and the q typed after it were swallowed as its tail).
+TEST(InputDecoder, AfterAltBracketKeysComeBackOnceTheStallIsForgotten) {
+  // ESC [ alone may be Alt+[ (an unknown key) or a report split right after its introducer: its
+  // tail within the bound is no keys (an X10 report's M would switch the mode), and once the
+  // stall is forgotten (the caller's second expire(), 2 s on) keys are keys again: the space and
+  // the q typed after it are not swallowed for ever.
   InputDecoder decoder;
-  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[", " q"), keys({key::kOther, ' ', 'q'}));
+  const Events expected{KeyPress{key::kOther}, mouse(MouseMotion::Press, MouseButton::Left, 0, 0)};
+  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[", "M !!"), expected);
+  EXPECT_EQ(decode(decoder, "\x1b["), Events{});
+  decoder.expire();
+  EXPECT_EQ(decoder.take(), std::optional<InputEvent>(KeyPress{key::kOther}));
+  decoder.expire();
   EXPECT_EQ(decoder.pending(), InputDecoder::Pending::Nothing);
-  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[", "0+"), keys({key::kOther, '0', '+'}));
-  // So is a report split right after its ESC [: its tail reads as keys, as it did before stalls
-  // were remembered.
-  EXPECT_EQ(split_by_a_stall(decoder, "\x1b[", "M q"), keys({key::kOther, 'M', ' ', 'q'}));
+  EXPECT_EQ(decode(decoder, " q"), keys({' ', 'q'}));
+  EXPECT_EQ(decode(decoder, "\x1b["), Events{});
+  decoder.expire();
+  decoder.take();
+  decoder.expire();
+  EXPECT_EQ(decode(decoder, "0+"), keys({'0', '+'}));
 }
 
 TEST(InputDecoder, AStallIsForgottenWhenItExpiresAgain) {
