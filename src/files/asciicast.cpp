@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 
 #include <nlohmann/json.hpp>
 
@@ -147,14 +146,23 @@ void AsciicastWriter::resize(Clock::time_point at, int width, int height) {
 }
 
 std::string AsciicastWriter::output_event_tail(std::string_view bytes) {
-  const std::string line = line_of(Json::array({0, "o", bytes}));
+  return event_tail("o", bytes);
+}
+
+std::string AsciicastWriter::event_tail(std::string_view code, std::string_view data) {
+  const std::string line = line_of(Json::array({0, code, data}));
   return line.substr(line.find(','));
 }
 
 void AsciicastWriter::event(Clock::time_point at, std::string_view code, const std::string& data) {
-  // To the microsecond, as asciinema writes them.
-  const double seconds = std::round(std::chrono::duration<double>(at - start_).count() * 1e6) / 1e6;
-  file_.write(line_of(Json::array({seconds, code, data})));
+  // The time as the crash handler writes it (to the microsecond, as asciinema writes them).
+  std::array<char, kEventTimeSize> time{};
+  const std::size_t length = format_event_time(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(at - start_).count(), time);
+  std::string line = "[";
+  line.append(time.data(), length);
+  line += event_tail(code, data);
+  file_.write(line);
   file_.flush();
 }
 

@@ -60,6 +60,15 @@ OutputFile::OutputFile(std::string path, std::string option, std::string_view pu
     throw not_regular(status.st_mode);
   }
   if (existing == Existing::ReplacedAtCommit) {
+    // The new file would take the old one's place whoever may write it: refused, as the plain
+    // open refuses it, where the user may not (a read-only file). Opened without O_TRUNC, so
+    // it is untouched.
+    if (exists) {
+      const UniqueFd writable(::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC));
+      if (!writable.valid()) {
+        throw InputError(named + ": " + std::strerror(errno));
+      }
+    }
     committed_ = false;
     open_replacement(exists ? status.st_mode : 0);
   }
@@ -146,8 +155,10 @@ void OutputFile::flush() {
     // Back to the end of the last flush, so the file ends with a whole line (a recording
     // stays valid up to its last whole event).
     // (If that fails too, the first error is already the one to report.)
+    // And the offset there too: else the crash handler's line would follow a hole of NULs.
     const int cut = ::ftruncate(fd_.get(), kept_);
     static_cast<void>(cut);
+    static_cast<void>(::lseek(fd_.get(), kept_, SEEK_SET));
   } else {
     kept_ += static_cast<off_t>(pending_.size());
   }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
@@ -37,6 +38,13 @@ std::vector<std::string> lines_of(const fs::path& path) {
     lines.push_back(line);
   }
   return lines;
+}
+
+std::string contents_of(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 // A recording into a temporary directory, started now.
@@ -75,6 +83,9 @@ TEST(Asciicast, EventsAreTimedFromTheStartAndOnTheFileAtOnce) {
   EXPECT_EQ(Json::parse(lines[1]),
             Json::parse(R"([0.0015, "o", "\u001b[?1049h\u001b[Hhello \"x\"\r\n"])"));
   EXPECT_EQ(Json::parse(lines[2]), Json::parse(R"([2.0, "r", "100x30"])"));
+  // Times written as the crash handler's last event has them (format_event_time).
+  EXPECT_TRUE(lines[1].starts_with("[0.001500,")) << lines[1];
+  EXPECT_TRUE(lines[2].starts_with("[2.000000,")) << lines[2];
   EXPECT_EQ(cast.file.close("lost"), "");
 }
 
@@ -147,6 +158,29 @@ TEST(OutputFile, AWriteThatFailsIsReportedWhenItCloses) {
       << "cut back to the last whole flush, not left with half of the second";
 }
 
+// After a flush that failed, the file is cut back to the last whole one and what is written on
+// its descriptor next (the crash handler's line) follows straight on, with no hole of NULs.
+TEST(OutputFile, AfterAFailedFlushTheDescriptorWritesAtTheEndOfTheLastWholeOne) {
+  const TempDir dir;
+  const fs::path path = dir.path() / "big.cast";
+  OutputFile file(path.string(), "--record", "the recording");
+  rlimit before{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = before;
+  small.rlim_cur = 100;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  file.write(std::string(50, 'a'));
+  file.flush();
+  file.write(std::string(100, 'b'));
+  file.flush();
+  ::setrlimit(RLIMIT_FSIZE, &before);
+  std::signal(SIGXFSZ, previous);
+  ASSERT_EQ(::write(file.fd(), "c\n", 2), 2);
+  EXPECT_EQ(file.close("lost"), "--record '" + path.string() + "': lost: File too large");
+  EXPECT_EQ(contents_of(path), std::string(50, 'a') + "c\n");
+}
+
 TEST(Asciicast, InputModeSwitchesAreLeftOutOthersKept) {
   std::string carried;
   EXPECT_EQ(without_input_modes("a\033[?1002h\033[?1006hb\033[?2004lc", carried), "abc");
@@ -193,13 +227,6 @@ TEST(Asciicast, EventTimesToTheMicrosecond) {
   EXPECT_TRUE(line.ends_with("]\n"));
 }
 
-std::string contents_of(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(OutputFile, AnExistingFileIsReplacedOnlyAtTheCommit) {
   const TempDir dir;
   const fs::path path = dir.write("old.cast", "earlier\n");
@@ -226,6 +253,54 @@ TEST(OutputFile, AnExistingFileIsReplacedOnlyAtTheCommit) {
   EXPECT_EQ(fs::status(path).permissions(),
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+}
+
+// A file the user may not write is refused, as the plain open refuses it, not replaced by a new
+// one beside it. Root writes any file, so as root the check runs in a child that is user nobody.
+TEST(OutputFile, AnExistingFileTheUserMayNotWriteIsRefusedNotReplaced) {
+  const TempDir dir;
+  const fs::path path = dir.write("old.cast", "earlier\n");
+  fs::permissions(path, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  fs::permissions(dir.path(), fs::perms::all);  // a new file could be made beside it
+  std::array<int, 2> pipe_ends{};
+  ASSERT_EQ(::pipe(pipe_ends.data()), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::close(pipe_ends[0]);
+    const uid_t nobody = 65534;
+    if (::geteuid() == 0 && (::setgid(nobody) != 0 || ::setuid(nobody) != 0)) {
+      ::_exit(3);
+    }
+    std::string said = "accepted";
+    try {
+      OutputFile file(path.string(), "--record", "the recording",
+                      OutputFile::Existing::ReplacedAtCommit);
+      file.write("new\n");
+      file.commit();
+      said += ": " + file.close("lost");
+    } catch (const InputError& error) {
+      said = error.what();
+    }
+    const bool written =
+        ::write(pipe_ends[1], said.data(), said.size()) == static_cast<ssize_t>(said.size());
+    ::_exit(written ? 0 : 4);
+  }
+  ::close(pipe_ends[1]);
+  std::string said;
+  std::array<char, 512> buffer{};
+  for (ssize_t got = 0; (got = ::read(pipe_ends[0], buffer.data(), buffer.size())) > 0;) {
+    said.append(buffer.data(), static_cast<std::size_t>(got));
+  }
+  ::close(pipe_ends[0]);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  fs::permissions(dir.path(), fs::perms::owner_all);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "child status " << status;
+  EXPECT_EQ(said, "--record '" + path.string() + "': Permission denied");
+  EXPECT_EQ(contents_of(path), "earlier\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1)
+      << "nothing left beside it";
 }
 
 TEST(OutputFile, AReplacementGoesThroughASymbolicLinkToItsFile) {

@@ -58,6 +58,8 @@ class AsciicastWriter {
 
  private:
   void event(Clock::time_point at, std::string_view code, const std::string& data);
+  // An event's line after its start ("[" and the time).
+  static std::string event_tail(std::string_view code, std::string_view data);
 
   OutputFile& file_;
   Clock::time_point start_;

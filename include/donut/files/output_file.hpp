@@ -53,9 +53,14 @@ class OutputFile {
   // Flushes and closes; returns what went wrong ("--frame-log 'PATH': " + `lost` + ": " + the
   // first error), empty when everything was written.
   std::string close(std::string_view lost);
+  // Keeps `error` (an errno) as the first, unless one came before: nothing more is written, and
+  // close() reports it.
+  void note_error(int error);
+  // ReplacedAtCommit: the new file's path until commit() renames it, empty when none (for a
+  // crash handler to remove).
+  const std::string& replacement_path() const { return replacement_; }
 
  private:
-  void note_error(int error);
   // ReplacedAtCommit: opens a new file beside `path_` with the permissions of the file there
   // (`existing_mode`, 0 for none); leaves fd_ closed where the directory takes no new file.
   void open_replacement(mode_t existing_mode);
