@@ -8,36 +8,18 @@
 #include <cerrno>
 #include <cstring>
 
+#include "donut/files/unique_fd.hpp"
 #include "donut/text/input_error.hpp"
 #include "donut/text/printable.hpp"
 
 namespace donut {
-namespace {
-
-class FileDescriptor {
- public:
-  explicit FileDescriptor(int fd) : fd_(fd) {}
-  FileDescriptor(const FileDescriptor&) = delete;
-  FileDescriptor& operator=(const FileDescriptor&) = delete;
-  ~FileDescriptor() {
-    if (fd_ >= 0) {
-      ::close(fd_);
-    }
-  }
-  int get() const { return fd_; }
-
- private:
-  int fd_;
-};
-
-}  // namespace
 
 std::string read_small_file(const std::filesystem::path& path, std::size_t max_bytes,
                             const std::string& what) {
   const std::string named = what + " " + in_quotes(path.string());
   // O_NONBLOCK so that a FIFO without a writer cannot hang us before the type check.
-  const FileDescriptor file(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC));
-  if (file.get() < 0) {
+  const UniqueFd file(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC));
+  if (!file.valid()) {
     throw InputError(named + ": " + std::strerror(errno));
   }
   struct stat status {};
