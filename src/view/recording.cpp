@@ -12,11 +12,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <new>
 #include <string>
 #include <system_error>
+#include <utility>
 
 #include "donut/files/write_all.hpp"
 #include "donut/text/input_error.hpp"
+#include "donut/view/signals.hpp"
 
 namespace donut::view {
 namespace {
@@ -52,11 +55,13 @@ RecordingTee::RecordingTee(OutputFile& recording) : recording_(recording) {
   int ends[2] = {-1, -1};
   const bool piped = ::pipe2(ends, O_CLOEXEC) == 0;
   const int error = errno;
+  // Owned at once: closed whatever fails below.
+  UniqueFd pipe_output(piped ? ends[0] : -1);
+  const UniqueFd pipe_input(piped ? ends[1] : -1);  // standard output's copy is the only one kept
   if (!terminal_.valid() || !error_output_.valid() || !piped) {
     throw system_error("cannot set up the recording", error);
   }
-  pipe_.reset(ends[0]);
-  const UniqueFd pipe_input(ends[1]);  // standard output's copy is the only one kept
+  pipe_ = std::move(pipe_output);
   ::fcntl(pipe_.get(), F_SETFL, O_NONBLOCK);
   ::fcntl(pipe_.get(), F_SETPIPE_SZ, kPipeSize);  // best effort: the drain keeps up anyway
   chunk_.resize(kReadChunk);
@@ -65,10 +70,15 @@ RecordingTee::RecordingTee(OutputFile& recording) : recording_(recording) {
     put_back();
     throw failed;
   }
-  // The drain takes no signals: they stay the main thread's, as if it were alone.
+  // The drain takes no signals: they stay the main thread's, as if it were alone. All but the
+  // crash signals, which go to the thread that faults: blocked, one would kill the process
+  // without the terminal's restore.
   sigset_t all;
   sigset_t before;
   sigfillset(&all);
+  for (const int signal : kCrashSignals) {
+    sigdelset(&all, signal);
+  }
   ::pthread_sigmask(SIG_BLOCK, &all, &before);
   try {
     drain_ = std::thread([this] { drain(); });
@@ -76,6 +86,10 @@ RecordingTee::RecordingTee(OutputFile& recording) : recording_(recording) {
     ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
     put_back();
     throw system_error("cannot set up the recording", failed.code().value());
+  } catch (...) {
+    ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
+    put_back();
+    throw;
   }
   ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
 }
@@ -150,8 +164,16 @@ void RecordingTee::send() {
   if (const int error = write_all(terminal_.get(), bytes_); error != 0 && write_error_ == 0) {
     write_error_ = error;
   }
-  if (writer_) {
-    writer_->output(Clock::now(), bytes_);
+  // The terminal has them: a failure to record them (out of memory) must not throw out of the
+  // session's teardown. It ends the recording, and the end of the run reports it.
+  try {
+    if (writer_) {
+      writer_->output(Clock::now(), bytes_);
+    }
+  } catch (const std::bad_alloc&) {
+    recording_.note_error(ENOMEM);
+  } catch (...) {
+    recording_.note_error(EIO);
   }
   bytes_.clear();
 }

@@ -4,19 +4,25 @@
 #include <signal.h>
 #include <termios.h>
 
+#include <array>
 #include <chrono>
 #include <string>
 
 namespace donut::view {
+
+// The signals a fault raises in the thread that faults, which the crash handler takes.
+inline constexpr std::array kCrashSignals = {SIGSEGV, SIGABRT, SIGFPE, SIGBUS,
+                                             SIGILL,  SIGSYS,  SIGTRAP};
 
 // Signal handling for the interactive session. Handlers only record what arrived; the loop acts.
 // Termination (INT, TERM, HUP, QUIT, USR1, USR2, ALRM and every other signal whose default ends
 // the process, the real-time ones included; see signals.cpp), suspend (TSTP) and continue (CONT)
 // are blocked except while the loop waits in ppoll with wait_mask(), so none can slip in between
 // check and wait. Crash signals (SEGV, ABRT, FPE, BUS, ILL, SYS, TRAP) write the saved restore
-// sequence (and, with --record, add it to the recording as its last event), reset the tty modes
-// and descriptor flags and re-raise with the default action: that much is async-signal-safe,
-// curses is not. Only signals at their default action are taken over.
+// sequence (and, with --record, add it to the recording as its last event, or remove the
+// recording's new file before its first frame), reset the tty modes and descriptor flags and
+// re-raise with the default action: that much is async-signal-safe, curses is not. Only signals
+// at their default action are taken over.
 class SignalHandlers {
  public:
   SignalHandlers();
@@ -47,6 +53,9 @@ class SignalHandlers {
   // And, with --record (after set_crash_restore): the recording's last event, written to
   // `fd`, is the restore sequence (as a recording keeps it), timed from `start`.
   static void set_crash_recording(int fd, std::chrono::steady_clock::time_point start);
+  // And a file the crash removes (a --record file's replacement, before it takes the old one's
+  // place), empty for none.
+  static void set_crash_unlink(const std::string& path);
   static void clear_crash_restore();
 
   // After the terminal is restored: dies of `signal` as if it had never been caught.
