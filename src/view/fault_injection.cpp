@@ -31,9 +31,17 @@ void inject_fault_if_asked() {
   }
 }
 
+void inject_start_fault_if_asked() {
+  const char* fault = std::getenv("DONUT_TUI_FAULT");
+  if (fault != nullptr && std::string(fault) == "segv-before-frame") {
+    std::raise(SIGSEGV);
+  }
+}
+
 #else
 
 void inject_fault_if_asked() {}
+void inject_start_fault_if_asked() {}
 
 #endif
 

@@ -451,6 +451,7 @@ int run_interactive(const Options& options, const RampLibrary& ramps) {
     {
       TerminalSession terminal(signals, options.mouse, recording ? &*recording : nullptr);
       try {
+        inject_start_fault_if_asked();
         InteractiveLoop loop(shown, terminal, frame_log);
         read_error = loop.run();
         terminal.end();

@@ -37,7 +37,6 @@ const std::vector<int>& termination_signals() {
   }();
   return signals;
 }
-constexpr std::array kCrashSignals = {SIGSEGV, SIGABRT, SIGFPE, SIGBUS, SIGILL, SIGSYS, SIGTRAP};
 
 volatile sig_atomic_t g_termination = 0;
 volatile sig_atomic_t g_suspend = 0;
@@ -52,6 +51,8 @@ std::array<int, 2> g_restore_flags = {-1, -1};  // standard input's, the termina
 volatile sig_atomic_t g_recording_fd = -1;
 std::int64_t g_recording_start = 0;  // CLOCK_MONOTONIC, in nanoseconds
 std::string g_recording_tail;        // the event after its time
+// A --record file's replacement not yet renamed into place, removed: empty when none.
+std::string g_unlinked;
 volatile sig_atomic_t g_restore_armed = 0;
 
 // The recording's last line: "[", the time since its start, and the restore bytes' event.
@@ -89,6 +90,9 @@ static void on_crash(int signal) {
     write_all(g_restore_fd, g_restore_bytes);
     if (g_recording_fd >= 0) {
       record_restore();
+    }
+    if (!g_unlinked.empty()) {
+      ::unlink(g_unlinked.c_str());
     }
     ::tcsetattr(STDIN_FILENO, TCSANOW, &g_restore_modes);
     const std::array<int, 2> terminal = {STDIN_FILENO, g_restore_fd};
@@ -238,7 +242,23 @@ void SignalHandlers::set_crash_restore(const std::string& sequence, const termio
 }
 
 void SignalHandlers::set_crash_descriptor_flags(int input_flags, int output_flags) {
+  // Rewritten while the restore may be armed (after a stop): disarmed meanwhile, so the handler
+  // never reads half of it.
+  const sig_atomic_t armed = g_restore_armed;
+  g_restore_armed = 0;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
   g_restore_flags = {input_flags, output_flags};
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  g_restore_armed = armed;
+}
+
+void SignalHandlers::set_crash_unlink(const std::string& path) {
+  const sig_atomic_t armed = g_restore_armed;
+  g_restore_armed = 0;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  g_unlinked = path;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  g_restore_armed = armed;
 }
 
 void SignalHandlers::set_crash_recording(int fd, std::chrono::steady_clock::time_point start) {
@@ -257,7 +277,9 @@ void SignalHandlers::set_crash_recording(int fd, std::chrono::steady_clock::time
 void SignalHandlers::clear_crash_restore() {
   g_restore_armed = 0;
   g_recording_fd = -1;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
   g_restore_flags = {-1, -1};
+  g_unlinked.clear();
 }
 
 void SignalHandlers::reraise(int signal) {

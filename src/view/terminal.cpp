@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "donut/colour/palette.hpp"
+#include "donut/files/unique_fd.hpp"
 #include "donut/files/write_all.hpp"
 #include "donut/text/input_error.hpp"
 #include "donut/text/printable.hpp"
@@ -86,9 +87,11 @@ std::vector<TerminalKey> terminfo_keys() {
   return keys;
 }
 
-// Straight to the terminal, past curses' buffer (empty between updates): a switch of the
-// terminal's modes, not part of the picture. Returns 0 or the errno that stopped it.
-int write_to_terminal(std::string_view bytes) {
+// Straight to standard output, past curses' buffer (empty between updates): a switch of the
+// terminal's modes, not part of the picture. Standard output, not the terminal: under --record
+// it is the pipe, so that the recording (which leaves these switches out) sees them in order.
+// Returns 0 or the errno that stopped it.
+int write_to_output(std::string_view bytes) {
   return write_all(STDOUT_FILENO, bytes);
 }
 
@@ -200,17 +203,12 @@ void tell_curses_size(TerminalSize size) {
 // endwin(), its bytes unseen: standard output is /dev/null meanwhile (as far as it can be made
 // so; else they are seen).
 void endwin_unseen() {
-  const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-  const int output = null >= 0 ? ::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3) : -1;
-  const bool hidden = output >= 0 && ::dup2(null, STDOUT_FILENO) >= 0;
+  const UniqueFd null(::open("/dev/null", O_WRONLY | O_CLOEXEC));
+  const UniqueFd output(null.valid() ? ::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3) : -1);
+  const bool hidden = output.valid() && ::dup2(null.get(), STDOUT_FILENO) >= 0;
   endwin();
   if (hidden) {
-    ::dup2(output, STDOUT_FILENO);
-  }
-  for (const int descriptor : {null, output}) {
-    if (descriptor >= 0) {
-      ::close(descriptor);
-    }
+    ::dup2(output.get(), STDOUT_FILENO);
   }
 }
 
@@ -331,9 +329,8 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
   }
   // curses reads the terminal's description from a file; without a descriptor left for it,
   // it would only say the terminal is unknown.
-  if (const int probe = ::open("/dev/null", O_RDONLY | O_CLOEXEC); probe >= 0) {
-    ::close(probe);
-  } else if (errno == EMFILE || errno == ENFILE) {
+  if (const UniqueFd probe(::open("/dev/null", O_RDONLY | O_CLOEXEC));
+      !probe.valid() && (errno == EMFILE || errno == ENFILE)) {
     throw SystemError("cannot start curses: " + std::string(std::strerror(errno)) +
                       " (see ulimit -n)");
   }
@@ -374,6 +371,10 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
             without_padding(terminfo_string("rmkx") + terminfo_string("rmcup")),
         modes, terminal_fd());
     SignalHandlers::set_crash_descriptor_flags(blocking_.input_flags(), blocking_.output_flags());
+    if (recording_ != nullptr) {
+      // A crash before the first frame leaves the old file: not the new one beside it too.
+      SignalHandlers::set_crash_unlink(recording_->replacement_path());
+    }
     cbreak();
     noecho();
     nonl();
@@ -413,14 +414,16 @@ void TerminalSession::leave_full_screen() {
   switch_input_modes(false);
   restore_scroll_region();
   endwin();
-  SignalHandlers::clear_crash_restore();
   delscreen(curses_);
   curses_ = nullptr;
   if (tee_) {
-    tee_->send();  // the last bytes out, standard output back
+    tee_->send();  // the last bytes out
     note_write_error(tee_->write_error());
   }
-  tee_.reset();
+  // Only once endwin()'s bytes are on the terminal (under --record they wait in the pipe until
+  // send()), and before the terminal's descriptor closes with the tee.
+  SignalHandlers::clear_crash_restore();
+  tee_.reset();  // standard output back
   blocking_.put_back(STDOUT_FILENO);
 }
 
@@ -559,9 +562,9 @@ std::optional<TerminalSession::Clock::time_point> TerminalSession::pending_input
 
 void TerminalSession::switch_input_modes(bool on) {
   if (mouse_) {
-    note_write_error(write_to_terminal(on ? kMouseOn : kMouseOff));
+    note_write_error(write_to_output(on ? kMouseOn : kMouseOff));
   }
-  note_write_error(write_to_terminal(on ? kPasteOn : kPasteOff));
+  note_write_error(write_to_output(on ? kPasteOn : kPasteOff));
 }
 
 void TerminalSession::suspend() {
@@ -598,6 +601,7 @@ void TerminalSession::frame_drawn() {
     return;
   }
   first_frame_drawn_ = true;
+  SignalHandlers::set_crash_unlink({});  // from here the new file is the recording
   recording_->commit();
   // Only now is the file the recording's own (before, it may be the old one, kept).
   if (tee_ && tee_->writer()) {

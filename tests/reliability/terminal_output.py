@@ -7,7 +7,7 @@ usage: terminal_output.py BINARY CASE[,CASE...]|all|list
 Each case runs donut-tui on a bare pty of its own, driven here: the test decides when the pty is
 read, so it can stall the way a slow terminal does. CPU time is the child's own (wait4's
 rusage), never the wall clock. file_limit_screen compares screens through pyte (Debian's
-python3-pyte), skipped without it. crash_recording needs donut-tui-faults
+python3-pyte), skipped without it. crash_recording and crash_before_frame need donut-tui-faults
 (DONUT_REL_FAULT_BINARY).
 """
 
@@ -382,6 +382,28 @@ def case_crash_recording(binary):
         print("the recording ends with the restore: %r" % recorded[-1])
 
 
+def case_crash_before_frame(binary):
+    """A crash (SEGV injected) before the first frame, --record naming an existing file: the
+    file is left as it was, and the new one begun beside it (.NAME.XXXXXX) is removed."""
+    del binary
+    faults = os.environ.get("DONUT_REL_FAULT_BINARY", "")
+    if not os.access(faults, os.X_OK):
+        raise TestSkipped("no build with the fault hook: set DONUT_REL_FAULT_BINARY")
+    with tempfile.TemporaryDirectory(prefix="donut-rel-early-") as directory:
+        cast = os.path.join(directory, "old.cast")
+        with open(cast, "w") as handle:
+            handle.write("an earlier recording\n")
+        with PtyRun([faults, "--record", cast],
+                    environment(DONUT_TUI_FAULT="segv-before-frame")) as run:
+            rc = run.finish()
+        check(rc == -signal.SIGSEGV, "want death by SIGSEGV, got %d" % rc)
+        with open(cast) as handle:
+            kept = handle.read()
+        check(kept == "an earlier recording\n", "the file changed: %r" % kept)
+        check(os.listdir(directory) == ["old.cast"], "left beside it: %s" % os.listdir(directory))
+        print("the file kept, nothing beside it")
+
+
 CASES = {
     "nonblocking_stall": nonblocking_stall(False),
     "nonblocking_stall_recording": nonblocking_stall(True),
@@ -390,6 +412,7 @@ CASES = {
     "recording_modes": case_recording_modes,
     "record_keeps_file": case_record_keeps_file,
     "crash_recording": case_crash_recording,
+    "crash_before_frame": case_crash_before_frame,
 }
 
 if __name__ == "__main__":
