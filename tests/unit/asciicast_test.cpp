@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
@@ -17,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "as_nobody.hpp"
 #include "donut/files/asciicast.hpp"
 #include "donut/files/output_file.hpp"
 #include "donut/text/input_error.hpp"
@@ -134,10 +134,9 @@ TEST(OutputFile, RefusesWhatIsNotARegularFileAndSaysWhy) {
   EXPECT_EQ(fs::file_size(old), 0U);
 }
 
-// The first error is kept and reported at the end; the run goes on meanwhile.
-TEST(OutputFile, AWriteThatFailsIsReportedWhenItCloses) {
-  const TempDir dir;
-  OutputFile file((dir.path() / "big.cast").string(), "--record", "the recording");
+// Flushes 50 bytes, then 100 more that a file size limit of 100 bytes stops half-way: the
+// second flush fails with EFBIG. The limit is lifted again.
+void fail_the_second_flush(OutputFile& file) {
   rlimit before{};
   ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
   const auto previous = std::signal(SIGXFSZ, SIG_IGN);
@@ -148,10 +147,17 @@ TEST(OutputFile, AWriteThatFailsIsReportedWhenItCloses) {
   file.flush();
   file.write(std::string(100, 'b'));
   file.flush();
-  file.write("more");
-  const std::string problem = file.close("the recording was not all written");
   ::setrlimit(RLIMIT_FSIZE, &before);
   std::signal(SIGXFSZ, previous);
+}
+
+// The first error is kept and reported at the end; the run goes on meanwhile.
+TEST(OutputFile, AWriteThatFailsIsReportedWhenItCloses) {
+  const TempDir dir;
+  OutputFile file((dir.path() / "big.cast").string(), "--record", "the recording");
+  fail_the_second_flush(file);
+  file.write("more");
+  const std::string problem = file.close("the recording was not all written");
   EXPECT_EQ(problem, "--record '" + (dir.path() / "big.cast").string() +
                          "': the recording was not all written: File too large");
   EXPECT_EQ(fs::file_size(dir.path() / "big.cast"), 50U)
@@ -164,18 +170,7 @@ TEST(OutputFile, AfterAFailedFlushTheDescriptorWritesAtTheEndOfTheLastWholeOne) 
   const TempDir dir;
   const fs::path path = dir.path() / "big.cast";
   OutputFile file(path.string(), "--record", "the recording");
-  rlimit before{};
-  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
-  const auto previous = std::signal(SIGXFSZ, SIG_IGN);
-  rlimit small = before;
-  small.rlim_cur = 100;
-  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-  file.write(std::string(50, 'a'));
-  file.flush();
-  file.write(std::string(100, 'b'));
-  file.flush();
-  ::setrlimit(RLIMIT_FSIZE, &before);
-  std::signal(SIGXFSZ, previous);
+  fail_the_second_flush(file);
   ASSERT_EQ(::write(file.fd(), "c\n", 2), 2);
   EXPECT_EQ(file.close("lost"), "--record '" + path.string() + "': lost: File too large");
   EXPECT_EQ(contents_of(path), std::string(50, 'a') + "c\n");
@@ -262,41 +257,23 @@ TEST(OutputFile, AnExistingFileTheUserMayNotWriteIsRefusedNotReplaced) {
   const fs::path path = dir.write("old.cast", "earlier\n");
   fs::permissions(path, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
   fs::permissions(dir.path(), fs::perms::all);  // a new file could be made beside it
-  std::array<int, 2> pipe_ends{};
-  ASSERT_EQ(::pipe(pipe_ends.data()), 0);
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::close(pipe_ends[0]);
-    const uid_t nobody = 65534;
-    if (::geteuid() == 0 && (::setgid(nobody) != 0 || ::setuid(nobody) != 0)) {
-      ::_exit(3);
-    }
-    std::string said = "accepted";
-    try {
-      OutputFile file(path.string(), "--record", "the recording",
-                      OutputFile::Existing::ReplacedAtCommit);
-      file.write("new\n");
-      file.commit();
-      said += ": " + file.close("lost");
-    } catch (const InputError& error) {
-      said = error.what();
-    }
-    const bool written =
-        ::write(pipe_ends[1], said.data(), said.size()) == static_cast<ssize_t>(said.size());
-    ::_exit(written ? 0 : 4);
-  }
-  ::close(pipe_ends[1]);
   std::string said;
-  std::array<char, 512> buffer{};
-  for (ssize_t got = 0; (got = ::read(pipe_ends[0], buffer.data(), buffer.size())) > 0;) {
-    said.append(buffer.data(), static_cast<std::size_t>(got));
+  try {
+    said = testing::said_as_nobody([&] {
+      try {
+        OutputFile file(path.string(), "--record", "the recording",
+                        OutputFile::Existing::ReplacedAtCommit);
+        file.write("new\n");
+        file.commit();
+        return "accepted: " + file.close("lost");
+      } catch (const InputError& error) {
+        return std::string(error.what());
+      }
+    });
+  } catch (const std::runtime_error& failed) {
+    said = failed.what();
   }
-  ::close(pipe_ends[0]);
-  int status = 0;
-  ASSERT_EQ(::waitpid(child, &status, 0), child);
   fs::permissions(dir.path(), fs::perms::owner_all);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "child status " << status;
   EXPECT_EQ(said, "--record '" + path.string() + "': Permission denied");
   EXPECT_EQ(contents_of(path), "earlier\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1)

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,6 +15,7 @@
 #include <variant>
 #include <vector>
 
+#include "as_nobody.hpp"
 #include "donut/colour/palette.hpp"
 #include "donut/options/config_file.hpp"
 #include "donut/options/option_table.hpp"
@@ -698,36 +698,18 @@ TEST(ConfigFile, TheDefaultOneInADirectoryThatMayNotBeSearchedIsAnError) {
   std::filesystem::permissions(locked, std::filesystem::perms::owner_read |
                                            std::filesystem::perms::group_read |
                                            std::filesystem::perms::others_read);
-  std::array<int, 2> pipe_ends{};
-  ASSERT_EQ(::pipe(pipe_ends.data()), 0);
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::close(pipe_ends[0]);
-    const uid_t nobody = 65534;
-    if (::geteuid() == 0 && (::setgid(nobody) != 0 || ::setuid(nobody) != 0)) {
-      ::_exit(3);
-    }
-    const auto parsed = parse_in(config.environment, {});
-    const std::string said =
-        std::holds_alternative<EarlyExit>(parsed)
-            ? std::get<EarlyExit>(parsed).err
-            : "accepted, R " + std::to_string(std::get<Options>(parsed).start.major_radius);
-    const bool written =
-        ::write(pipe_ends[1], said.data(), said.size()) == static_cast<ssize_t>(said.size());
-    ::_exit(written ? 0 : 4);
-  }
-  ::close(pipe_ends[1]);
   std::string said;
-  std::array<char, 512> buffer{};
-  for (ssize_t got = 0; (got = ::read(pipe_ends[0], buffer.data(), buffer.size())) > 0;) {
-    said.append(buffer.data(), static_cast<std::size_t>(got));
+  try {
+    said = testing::said_as_nobody([&] {
+      const auto parsed = parse_in(config.environment, {});
+      return std::holds_alternative<EarlyExit>(parsed)
+                 ? std::get<EarlyExit>(parsed).err
+                 : "accepted, R " + std::to_string(std::get<Options>(parsed).start.major_radius);
+    });
+  } catch (const std::runtime_error& failed) {
+    said = failed.what();
   }
-  ::close(pipe_ends[0]);
-  int status = 0;
-  ASSERT_EQ(::waitpid(child, &status, 0), child);
   std::filesystem::permissions(locked, std::filesystem::perms::owner_all);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "child status " << status;
   EXPECT_EQ(said, "donut-tui: config file '" + config.path() + "': Permission denied\n");
 }
 
