@@ -382,6 +382,38 @@ def case_crash_recording(binary):
         print("the recording ends with the restore: %r" % recorded[-1])
 
 
+def blocked_signals(pid, tid):
+    """The signals thread `tid` of process `pid` blocks, as /proc has them."""
+    with open("/proc/%d/task/%d/status" % (pid, tid)) as handle:
+        for line in handle:
+            if line.startswith("SigBlk:"):
+                mask = int(line.split()[1], 16)
+                return {number for number in range(1, 65) if mask & (1 << (number - 1))}
+    check(False, "no SigBlk for thread %d" % tid)
+    return set()
+
+
+def case_drain_takes_crash_signals(binary):
+    """The recording's drain thread blocks the signals the main thread takes, but not the
+    crash signals: a fault there would otherwise kill the process without the restore."""
+    crash = {signal.SIGSEGV, signal.SIGBUS, signal.SIGFPE, signal.SIGABRT, signal.SIGILL,
+             signal.SIGTRAP, signal.SIGSYS}
+    with tempfile.TemporaryDirectory(prefix="donut-rel-drain-") as directory:
+        cast = os.path.join(directory, "run.cast")
+        with PtyRun([binary, "--record", cast], environment()) as run:
+            run.read_until(lambda: output_events(cast) >= 2, 10, "the first frame")
+            pid = run.child.pid
+            threads = [int(tid) for tid in os.listdir("/proc/%d/task" % pid) if int(tid) != pid]
+            check(len(threads) == 1, "want one thread beside the main one: %s" % threads)
+            blocked = blocked_signals(pid, threads[0])
+            run.type(b"q")
+            check(run.finish() == 0, "exit status not 0: %s" % run.stderr())
+        check(signal.SIGINT in blocked and signal.SIGWINCH in blocked,
+              "the drain takes the main thread's signals: blocks %s" % sorted(blocked))
+        check(not blocked & crash, "the drain blocks crash signals %s" % sorted(blocked & crash))
+        print("the drain blocks %d signals, no crash signal" % len(blocked))
+
+
 def case_crash_before_frame(binary):
     """A crash (SEGV injected) before the first frame, --record naming an existing file: the
     file is left as it was, and the new one begun beside it (.NAME.XXXXXX) is removed."""
@@ -413,6 +445,7 @@ CASES = {
     "record_keeps_file": case_record_keeps_file,
     "crash_recording": case_crash_recording,
     "crash_before_frame": case_crash_before_frame,
+    "drain_takes_crash_signals": case_drain_takes_crash_signals,
 }
 
 if __name__ == "__main__":
