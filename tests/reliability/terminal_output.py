@@ -7,7 +7,7 @@ usage: terminal_output.py BINARY CASE[,CASE...]|all|list
 Each case runs donut-tui on a bare pty of its own, driven here: the test decides when the pty is
 read, so it can stall the way a slow terminal does. CPU time is the child's own (wait4's
 rusage), never the wall clock. file_limit_screen compares screens through pyte (Debian's
-python3-pyte), skipped without it. crash_recording needs donut-tui-faults
+python3-pyte), skipped without it. crash_recording and crash_before_frame need donut-tui-faults
 (DONUT_REL_FAULT_BINARY).
 """
 
@@ -382,6 +382,60 @@ def case_crash_recording(binary):
         print("the recording ends with the restore: %r" % recorded[-1])
 
 
+def blocked_signals(pid, tid):
+    """The signals thread `tid` of process `pid` blocks, as /proc has them."""
+    with open("/proc/%d/task/%d/status" % (pid, tid)) as handle:
+        for line in handle:
+            if line.startswith("SigBlk:"):
+                mask = int(line.split()[1], 16)
+                return {number for number in range(1, 65) if mask & (1 << (number - 1))}
+    check(False, "no SigBlk for thread %d" % tid)
+    return set()
+
+
+def case_drain_takes_crash_signals(binary):
+    """The recording's drain thread blocks the signals the main thread takes, but not the
+    crash signals: a fault there would otherwise kill the process without the restore."""
+    crash = {signal.SIGSEGV, signal.SIGBUS, signal.SIGFPE, signal.SIGABRT, signal.SIGILL,
+             signal.SIGTRAP, signal.SIGSYS}
+    with tempfile.TemporaryDirectory(prefix="donut-rel-drain-") as directory:
+        cast = os.path.join(directory, "run.cast")
+        with PtyRun([binary, "--record", cast], environment()) as run:
+            run.read_until(lambda: output_events(cast) >= 2, 10, "the first frame")
+            pid = run.child.pid
+            threads = [int(tid) for tid in os.listdir("/proc/%d/task" % pid) if int(tid) != pid]
+            check(len(threads) == 1, "want one thread beside the main one: %s" % threads)
+            blocked = blocked_signals(pid, threads[0])
+            run.type(b"q")
+            check(run.finish() == 0, "exit status not 0: %s" % run.stderr())
+        check(signal.SIGINT in blocked and signal.SIGWINCH in blocked,
+              "the drain takes the main thread's signals: blocks %s" % sorted(blocked))
+        check(not blocked & crash, "the drain blocks crash signals %s" % sorted(blocked & crash))
+        print("the drain blocks %d signals, no crash signal" % len(blocked))
+
+
+def case_crash_before_frame(binary):
+    """A crash (SEGV injected) before the first frame, --record naming an existing file: the
+    file is left as it was, and the new one begun beside it (.NAME.XXXXXX) is removed."""
+    del binary
+    faults = os.environ.get("DONUT_REL_FAULT_BINARY", "")
+    if not os.access(faults, os.X_OK):
+        raise TestSkipped("no build with the fault hook: set DONUT_REL_FAULT_BINARY")
+    with tempfile.TemporaryDirectory(prefix="donut-rel-early-") as directory:
+        cast = os.path.join(directory, "old.cast")
+        with open(cast, "w") as handle:
+            handle.write("an earlier recording\n")
+        with PtyRun([faults, "--record", cast],
+                    environment(DONUT_TUI_FAULT="segv-before-frame")) as run:
+            rc = run.finish()
+        check(rc == -signal.SIGSEGV, "want death by SIGSEGV, got %d" % rc)
+        with open(cast) as handle:
+            kept = handle.read()
+        check(kept == "an earlier recording\n", "the file changed: %r" % kept)
+        check(os.listdir(directory) == ["old.cast"], "left beside it: %s" % os.listdir(directory))
+        print("the file kept, nothing beside it")
+
+
 CASES = {
     "nonblocking_stall": nonblocking_stall(False),
     "nonblocking_stall_recording": nonblocking_stall(True),
@@ -390,6 +444,8 @@ CASES = {
     "recording_modes": case_recording_modes,
     "record_keeps_file": case_record_keeps_file,
     "crash_recording": case_crash_recording,
+    "crash_before_frame": case_crash_before_frame,
+    "drain_takes_crash_signals": case_drain_takes_crash_signals,
 }
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "as_nobody.hpp"
 #include "donut/files/asciicast.hpp"
 #include "donut/files/output_file.hpp"
 #include "donut/text/input_error.hpp"
@@ -37,6 +38,13 @@ std::vector<std::string> lines_of(const fs::path& path) {
     lines.push_back(line);
   }
   return lines;
+}
+
+std::string contents_of(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 // A recording into a temporary directory, started now.
@@ -75,6 +83,9 @@ TEST(Asciicast, EventsAreTimedFromTheStartAndOnTheFileAtOnce) {
   EXPECT_EQ(Json::parse(lines[1]),
             Json::parse(R"([0.0015, "o", "\u001b[?1049h\u001b[Hhello \"x\"\r\n"])"));
   EXPECT_EQ(Json::parse(lines[2]), Json::parse(R"([2.0, "r", "100x30"])"));
+  // Times written as the crash handler's last event has them (format_event_time).
+  EXPECT_TRUE(lines[1].starts_with("[0.001500,")) << lines[1];
+  EXPECT_TRUE(lines[2].starts_with("[2.000000,")) << lines[2];
   EXPECT_EQ(cast.file.close("lost"), "");
 }
 
@@ -123,10 +134,9 @@ TEST(OutputFile, RefusesWhatIsNotARegularFileAndSaysWhy) {
   EXPECT_EQ(fs::file_size(old), 0U);
 }
 
-// The first error is kept and reported at the end; the run goes on meanwhile.
-TEST(OutputFile, AWriteThatFailsIsReportedWhenItCloses) {
-  const TempDir dir;
-  OutputFile file((dir.path() / "big.cast").string(), "--record", "the recording");
+// Flushes 50 bytes, then 100 more that a file size limit of 100 bytes stops half-way: the
+// second flush fails with EFBIG. The limit is lifted again.
+void fail_the_second_flush(OutputFile& file) {
   rlimit before{};
   ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
   const auto previous = std::signal(SIGXFSZ, SIG_IGN);
@@ -137,14 +147,33 @@ TEST(OutputFile, AWriteThatFailsIsReportedWhenItCloses) {
   file.flush();
   file.write(std::string(100, 'b'));
   file.flush();
-  file.write("more");
-  const std::string problem = file.close("the recording was not all written");
   ::setrlimit(RLIMIT_FSIZE, &before);
   std::signal(SIGXFSZ, previous);
+}
+
+// The first error is kept and reported at the end; the run goes on meanwhile.
+TEST(OutputFile, AWriteThatFailsIsReportedWhenItCloses) {
+  const TempDir dir;
+  OutputFile file((dir.path() / "big.cast").string(), "--record", "the recording");
+  fail_the_second_flush(file);
+  file.write("more");
+  const std::string problem = file.close("the recording was not all written");
   EXPECT_EQ(problem, "--record '" + (dir.path() / "big.cast").string() +
                          "': the recording was not all written: File too large");
   EXPECT_EQ(fs::file_size(dir.path() / "big.cast"), 50U)
       << "cut back to the last whole flush, not left with half of the second";
+}
+
+// After a flush that failed, the file is cut back to the last whole one and what is written on
+// its descriptor next (the crash handler's line) follows straight on, with no hole of NULs.
+TEST(OutputFile, AfterAFailedFlushTheDescriptorWritesAtTheEndOfTheLastWholeOne) {
+  const TempDir dir;
+  const fs::path path = dir.path() / "big.cast";
+  OutputFile file(path.string(), "--record", "the recording");
+  fail_the_second_flush(file);
+  ASSERT_EQ(::write(file.fd(), "c\n", 2), 2);
+  EXPECT_EQ(file.close("lost"), "--record '" + path.string() + "': lost: File too large");
+  EXPECT_EQ(contents_of(path), std::string(50, 'a') + "c\n");
 }
 
 TEST(Asciicast, InputModeSwitchesAreLeftOutOthersKept) {
@@ -193,13 +222,6 @@ TEST(Asciicast, EventTimesToTheMicrosecond) {
   EXPECT_TRUE(line.ends_with("]\n"));
 }
 
-std::string contents_of(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(OutputFile, AnExistingFileIsReplacedOnlyAtTheCommit) {
   const TempDir dir;
   const fs::path path = dir.write("old.cast", "earlier\n");
@@ -226,6 +248,36 @@ TEST(OutputFile, AnExistingFileIsReplacedOnlyAtTheCommit) {
   EXPECT_EQ(fs::status(path).permissions(),
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+}
+
+// A file the user may not write is refused, as the plain open refuses it, not replaced by a new
+// one beside it. Root writes any file, so as root the check runs in a child that is user nobody.
+TEST(OutputFile, AnExistingFileTheUserMayNotWriteIsRefusedNotReplaced) {
+  const TempDir dir;
+  const fs::path path = dir.write("old.cast", "earlier\n");
+  fs::permissions(path, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  fs::permissions(dir.path(), fs::perms::all);  // a new file could be made beside it
+  std::string said;
+  try {
+    said = testing::said_as_nobody([&] {
+      try {
+        OutputFile file(path.string(), "--record", "the recording",
+                        OutputFile::Existing::ReplacedAtCommit);
+        file.write("new\n");
+        file.commit();
+        return "accepted: " + file.close("lost");
+      } catch (const InputError& error) {
+        return std::string(error.what());
+      }
+    });
+  } catch (const std::runtime_error& failed) {
+    said = failed.what();
+  }
+  fs::permissions(dir.path(), fs::perms::owner_all);
+  EXPECT_EQ(said, "--record '" + path.string() + "': Permission denied");
+  EXPECT_EQ(contents_of(path), "earlier\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1)
+      << "nothing left beside it";
 }
 
 TEST(OutputFile, AReplacementGoesThroughASymbolicLinkToItsFile) {
