@@ -3,6 +3,7 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <array>
 #include <clocale>
 #include <csignal>
 #include <iostream>
@@ -73,7 +74,43 @@ void stand_in_for_closed_standard_files() {
   }
 }
 
-int run(const std::vector<std::string>& args) {
+// Another program may have left standard output or error non-blocking (O_NONBLOCK belongs to the
+// open file, shared with the shell and whatever else has it): stdio would then give up at the
+// first full pipe or terminal, a frame or a message cut short. They are blocking while donut-tui
+// writes, and get their flags back at the end; the interactive run hands them back first, since
+// its terminal session keeps them itself (and its crash handler restores them).
+class BlockingOutputs {
+ public:
+  BlockingOutputs() {
+    for (std::size_t stream = 0; stream < kStreams.size(); ++stream) {
+      const int flags = ::fcntl(kStreams[stream], F_GETFL);
+      if (flags >= 0 && (flags & O_NONBLOCK) != 0 &&
+          ::fcntl(kStreams[stream], F_SETFL, flags & ~O_NONBLOCK) == 0) {
+        flags_[stream] = flags;
+      }
+    }
+  }
+  BlockingOutputs(const BlockingOutputs&) = delete;
+  BlockingOutputs& operator=(const BlockingOutputs&) = delete;
+  ~BlockingOutputs() { put_back(); }
+
+  void put_back() {
+    std::cout.flush();
+    std::cerr.flush();
+    for (std::size_t stream = 0; stream < kStreams.size(); ++stream) {
+      if (flags_[stream] >= 0) {
+        ::fcntl(kStreams[stream], F_SETFL, flags_[stream]);
+        flags_[stream] = -1;
+      }
+    }
+  }
+
+ private:
+  static constexpr std::array<int, 2> kStreams = {STDOUT_FILENO, STDERR_FILENO};
+  std::array<int, 2> flags_ = {-1, -1};  // as they were, where this made them blocking
+};
+
+int run(const std::vector<std::string>& args, BlockingOutputs& blocking) {
   auto parsed = donut::parse_command_line(args, donut::OptionEnvironment::of_this_process());
   if (const auto* early = std::get_if<donut::EarlyExit>(&parsed)) {
     std::cout << early->out;
@@ -99,6 +136,7 @@ int run(const std::vector<std::string>& args) {
   } else if (options.benchmark_frames) {
     benchmark(options, ramps);
   } else {
+    blocking.put_back();
     return donut::view::run_interactive(options, ramps);
   }
   return output_written() ? 0 : 1;
@@ -117,8 +155,9 @@ int main(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);
   std::signal(SIGXFSZ, SIG_IGN);
   stand_in_for_closed_standard_files();
+  BlockingOutputs blocking;  // until the last message is out
   try {
-    return run(std::vector<std::string>(argv, argv + argc));
+    return run(std::vector<std::string>(argv, argv + argc), blocking);
   } catch (const donut::InputError& error) {
     std::cerr << "donut-tui: " << donut::printable(error.what()) << '\n';
     return donut::kExitUsage;

@@ -436,6 +436,31 @@ def case_crash_before_frame(binary):
         print("the file kept, nothing beside it")
 
 
+def case_dump_nonblocking(binary):
+    """--dump into a pipe that another program left O_NONBLOCK, read only after a pause (a frame
+    of 1000x1000 cells is far more than a pipe holds): the whole frame arrives, it exits 0, and
+    the pipe has its flags back (stdio gave up at the first full pipe: 65536 bytes and exit 1)."""
+    read_end, write_end = os.pipe()
+    os.set_blocking(write_end, False)
+    child = subprocess.Popen([binary, "--dump", "--size", "1000x1000", "--colour", "fire",
+                              "--mode", "half"], stdin=subprocess.DEVNULL, stdout=write_end,
+                             stderr=subprocess.PIPE)
+    time.sleep(1)  # the pipe fills and the writer must wait: a stall, not a deadline
+    chunks = []
+    while child.poll() is None or select.select([read_end], [], [], 0)[0]:
+        if select.select([read_end], [], [], 0.5)[0]:
+            chunks.append(os.read(read_end, 65536))
+    flags = fcntl.fcntl(write_end, fcntl.F_GETFL)
+    os.close(write_end)
+    os.close(read_end)
+    code = child.wait(timeout=60 * SCALE)
+    got = b"".join(chunks)
+    check(code == 0, "exit status %d, not 0 (%d bytes arrived; %s)"
+          % (code, len(got), child.stderr.read().decode(errors="replace").strip()))
+    check(got.count(b"\n") == 1000, "%d of 1000 lines arrived" % got.count(b"\n"))
+    check(flags & os.O_NONBLOCK, "the pipe was not given back non-blocking")
+
+
 CASES = {
     "nonblocking_stall": nonblocking_stall(False),
     "nonblocking_stall_recording": nonblocking_stall(True),
@@ -446,6 +471,7 @@ CASES = {
     "crash_recording": case_crash_recording,
     "crash_before_frame": case_crash_before_frame,
     "drain_takes_crash_signals": case_drain_takes_crash_signals,
+    "dump_nonblocking": case_dump_nonblocking,
 }
 
 if __name__ == "__main__":
