@@ -465,9 +465,11 @@ std::string TerminalSession::scroll_region_reset() const {
   return whole_screen_scroll_region(reported ? reported->rows : 0);
 }
 
-void TerminalSession::restore_scroll_region() const {
+void TerminalSession::restore_scroll_region() {
+  // Written at once, as the input modes are: putp() went through stdio, whose buffer reached the
+  // terminal only at exit, after the alternate screen was left, and moved the shell's cursor home.
   if (const std::string bytes = scroll_region_reset(); !bytes.empty()) {
-    putp(bytes.c_str());
+    note_write_error(write_to_output(bytes));
   }
 }
 

@@ -196,6 +196,11 @@ def scroll_region_problems(out, rows):
     if regions and regions[-1] not in whole:
         return ["the scroll region is left at rows %s to %s of %s"
                 % (regions[-1][0].decode(), regions[-1][1].decode(), rows or "all")]
+    # Setting it moves the cursor home: after the alternate screen is left, that is the shell's.
+    left = out.rfind(b"\x1b[?1049l")
+    if left >= 0 and SCROLL_REGION.search(out, left):
+        return ["the scroll region is set after the alternate screen was left (the shell's "
+                "cursor goes home): %r" % out[left:][-40:]]
     return []
 
 

@@ -115,7 +115,7 @@ class TerminalSession {
   // claims more than drawn_size(), or reports no size and LINES said), all of its rows scroll
   // again. Before endwin(), which leaves the alternate screen: setting the region moves the
   // cursor home.
-  void restore_scroll_region() const;
+  void restore_scroll_region();
   // Its bytes, empty where curses was told the terminal's rows.
   std::string scroll_region_reset() const;
   // Hands what curses wrote to the terminal (and the recording); without one, curses has.
