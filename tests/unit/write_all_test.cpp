@@ -78,9 +78,11 @@ TEST(WriteAll, ShortWritesGoOnWhereTheyStopped) {
 }
 
 std::atomic<int> g_interruptions{0};
-extern "C" void count_interruption(int /*signal*/) {
+extern "C" {
+static void count_interruption(int /*signal*/) {
   g_interruptions.fetch_add(1);
 }
+}  // extern "C"
 
 TEST(WriteAll, InterruptedWritesAreTriedAgain) {
   // SIGALRM every millisecond, without SA_RESTART: a write blocked on the full pipe returns
