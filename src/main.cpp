@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "donut/app/headless.hpp"
+#include "donut/files/write_all.hpp"
 #include "donut/options/options.hpp"
 #include "donut/ramps/ramp_search.hpp"
 #include "donut/text/input_error.hpp"
@@ -83,9 +84,8 @@ class BlockingOutputs {
  public:
   BlockingOutputs() {
     for (std::size_t stream = 0; stream < kStreams.size(); ++stream) {
-      const int flags = ::fcntl(kStreams[stream], F_GETFL);
-      if (flags >= 0 && (flags & O_NONBLOCK) != 0 &&
-          ::fcntl(kStreams[stream], F_SETFL, flags & ~O_NONBLOCK) == 0) {
+      if (const int flags = donut::clear_nonblocking(kStreams[stream]);
+          flags >= 0 && (flags & O_NONBLOCK) != 0) {
         flags_[stream] = flags;
       }
     }

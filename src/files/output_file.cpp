@@ -89,7 +89,7 @@ OutputFile::OutputFile(std::string path, std::string option, std::string_view pu
     throw checked != 0 ? InputError(named + ": " + std::strerror(error))
                        : not_regular(status.st_mode);
   }
-  ::fcntl(fd_.get(), F_SETFL, ::fcntl(fd_.get(), F_GETFL) & ~O_NONBLOCK);
+  clear_nonblocking(fd_.get());
 }
 
 OutputFile::~OutputFile() {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "donut/files/write_all.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <unistd.h>
 
@@ -52,6 +53,14 @@ int write_all(int fd, std::string_view bytes) noexcept {
   }
   errno = saved_errno;
   return error;
+}
+
+int clear_nonblocking(int fd) noexcept {
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags >= 0 && (flags & O_NONBLOCK) != 0) {
+    ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+  }
+  return flags;
 }
 
 }  // namespace donut

@@ -99,15 +99,6 @@ int write_to_output(std::string_view bytes) {
   return write_all(STDOUT_FILENO, bytes);
 }
 
-// `fd`'s flags as they are, O_NONBLOCK cleared from them on the descriptor; -1 when unknown.
-int clear_nonblocking(int fd) {
-  const int flags = ::fcntl(fd, F_GETFL);
-  if (flags >= 0 && (flags & O_NONBLOCK) != 0) {
-    ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
-  }
-  return flags;
-}
-
 // Terminals announce 24-bit colour in COLORTERM while TERM stays xterm-256color or
 // tmux-256color, whose entries say 256: then curses is started with the direct-colour entry of
 // the same terminal (tmux-direct, xterm-direct, kitty-direct for xterm-kitty, ... from Debian's

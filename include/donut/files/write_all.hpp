@@ -13,4 +13,9 @@ namespace donut {
 // Async-signal-safe (write and poll only, nothing allocated): the crash handler uses it too.
 int write_all(int fd, std::string_view bytes) noexcept;
 
+// `fd`'s flags as they were, O_NONBLOCK now cleared from them on its open file (shared with every
+// process that has it); -1 when they cannot be read. For a descriptor that stdio or curses writes
+// to, which give up on EAGAIN.
+int clear_nonblocking(int fd) noexcept;
+
 }  // namespace donut
