@@ -51,9 +51,12 @@ if(READELF)
 else()
   message(STATUS "readelf not found (Debian: binutils): not checked that --strip stripped")
 endif()
-# The man page names the prefix installed to, not the one configured (roff escapes its dashes).
+# The man page names the prefix installed to, not the one configured (roff escapes its dashes,
+# and may break the line after each slash: \:).
 file(READ "${man_page}" page_source)
-string(REPLACE "-" "\\-" installed_ramps "${prefix}/${DATADIR}/donut-tui/ramps/*.ramp")
+string(REPLACE "-" "\\-" installed_data "${prefix}/${DATADIR}/donut-tui")
+string(REPLACE "/" "/\\:" installed_data "${installed_data}")
+set(installed_ramps "${installed_data}/ramps/*.ramp")
 string(FIND "${page_source}" ".I ${installed_ramps}\n" at)
 if(at EQUAL -1)
   message(FATAL_ERROR "the installed man page's FILES do not name ${installed_ramps}")

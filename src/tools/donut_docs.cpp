@@ -148,6 +148,12 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
+// A path in roff, with a place to break the line after each / (\:), so that a long prefix
+// (cmake --install --prefix /a/deep/build/tree) still fits the page: groff -ww warns otherwise.
+std::string roff_path(const std::string& path) {
+  return replaced(roff(path), "/", "/\\:");
+}
+
 // The page from its template, for the ramps installed in `data_dir`. The template's own notes
 // are left out: its comments before .TH (about the template) and the lines between two
 // `.\" @TEMPLATE@` comments (what man -l shows of the template).
@@ -179,8 +185,8 @@ std::string man_page(const std::string& template_path, const std::string& exampl
       out += man_example(example_path);
     } else {
       line = replaced(line, "@VERSION@", std::string(donut::kVersion));
-      line = replaced(line, "@BUILT_DATADIR@", roff(donut::kInstalledDataDir));
-      out += replaced(line, "@DATADIR@", roff(data_dir)) + "\n";
+      line = replaced(line, "@BUILT_DATADIR@", roff_path(donut::kInstalledDataDir));
+      out += replaced(line, "@DATADIR@", roff_path(data_dir)) + "\n";
     }
   }
   return out;
