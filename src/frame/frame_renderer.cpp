@@ -9,7 +9,20 @@ const Raster& FrameRenderer::rasterize(const Model& model) {
   if (raster_.geometry() != model.viewport()) {
     raster_.resize(model.viewport());
   }
-  rasterizer_.draw(model.cloud(), model.angles(), model.scene(), raster_);
+  const ShapeLayers drawing = model.layers();
+  // The torus's rasterizer clears the raster itself; the grid rasterizer draws over it.
+  if (drawing.layers[0].cloud == nullptr) {
+    raster_.clear();
+  }
+  for (int k = 0; k < drawing.count; ++k) {
+    const ShapeLayer& layer = drawing.layers[static_cast<std::size_t>(k)];
+    if (layer.cloud != nullptr) {
+      rasterizer_.draw(*layer.cloud, model.angles(), layer.scene, raster_);
+    } else {
+      grid_rasterizer_.draw(*layer.grid, layer.cull_back_faces, model.angles(), layer.scene,
+                            raster_);
+    }
+  }
   return raster_;
 }
 

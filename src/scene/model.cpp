@@ -12,10 +12,6 @@
 namespace donut {
 namespace {
 
-SampleCounts base_counts(const DonutState& state, const ScreenMapping& mapping) {
-  return state.samples.value_or(automatic_sample_counts(state.major_radius, mapping));
-}
-
 // `index` moved `steps` along a cycle of `count` (count > 0).
 std::size_t cycled(long long index, int steps, std::size_t count) {
   const auto size = static_cast<long long>(count);
@@ -59,14 +55,18 @@ Model::Model(const DonutState& start, CellGrid screen, int fps)
       viewport_(pixel_grid(screen, start.mode)),
       fps_(std::clamp(fps, kMinFps, kMaxFps)),
       mapping_(fit_to_raster(start.major_radius, start.projection, viewport_)),
-      cloud_(start.major_radius, scaled_counts(base_counts(start, mapping_), start.density,
-                                               mode_spec(start.mode).max_samples)) {
+      cloud_(start.major_radius, {4, 4}),
+      drawn_shape_(start.shape) {
   start_.angles = wrapped(start_.angles);
   if (start_.palette >= colour_palettes().size()) {
     start_.palette = kPaletteOff;
   }
+  if (start_.shape >= surface_table().size()) {
+    start_.shape = 0;
+  }
   state_.angles = start_.angles;
   state_.palette = start_.palette;
+  state_.shape = drawn_shape_ = start_.shape;
   refit();
 }
 
@@ -74,10 +74,17 @@ void Model::advance(double seconds) {
   if (!state_.paused) {
     state_.angles = donut::advanced(state_.angles, state_.rates, seconds);
   }
+  pass_time(seconds);
 }
 
 void Model::step() {
   state_.angles = donut::advanced(state_.angles, state_.rates, 1.0 / fps_);
+  pass_time(1.0 / fps_);
+}
+
+void Model::pass_time(double seconds) {
+  // A change of shape runs paused or not: it is no rotation, and a half-drawn one would stay.
+  transition_left_ = std::max(0.0, transition_left_ - seconds);
 }
 
 void Model::reset() {
@@ -126,7 +133,7 @@ void Model::turn_by_drag(int columns, int rows) {
   }
   // The viewer looks along +z: about this axis the nearest point, (0, 0, -1), moves along the drag.
   const Vec3d axis{up / length, -right / length, 0.0};
-  const Mat3 turned = rotation_about(axis, length / bounding_radius(state_.major_radius)) *
+  const Mat3 turned = rotation_about(axis, length / extent_.bounding_radius) *
                       rotation_zyx(state_.angles);
   state_.angles = euler_angles(turned, state_.angles);
 }
@@ -153,9 +160,15 @@ void Model::scale_density(double factor) {
 }
 
 double Model::density_limit() const {
-  return std::max(kMinDensity,
-                  std::min(kMaxDensity, max_density(base_counts(state_, mapping_),
-                                                    mode_spec(state_.mode).max_samples)));
+  return std::max(kMinDensity, std::min(kMaxDensity, max_density(base_counts(),
+                                                                 mode_spec(state_.mode).max_samples)));
+}
+
+SampleCounts Model::base_counts() const {
+  if (surface().kind == SurfaceKind::Torus) {
+    return state_.samples.value_or(automatic_sample_counts(cloud_radius(), mapping_));
+  }
+  return state_.samples.value_or(automatic_grid_counts(extent_, mapping_));
 }
 
 void Model::toggle_projection() {
@@ -209,13 +222,123 @@ Scene Model::scene() const {
 }
 
 void Model::refit() {
-  viewport_ = pixel_grid(screen_, state_.mode);
-  mapping_ = fit_to_raster(state_.major_radius, state_.projection, viewport_);
-  const SampleCounts counts =
-      scaled_counts(base_counts(state_, mapping_), density(), mode_spec(state_.mode).max_samples);
-  if (counts != cloud_.counts() || state_.major_radius != cloud_.major_radius()) {
-    cloud_ = PristineCloud(state_.major_radius, counts);
+  if (state_.shape != drawn_shape_) {
+    // The shape drawn so far shrinks away as it was.
+    leaving_.shape = drawn_shape_;
+    leaving_.mapping = mapping_;
+    if (surface_table()[drawn_shape_].kind == SurfaceKind::Torus) {
+      leaving_.cloud = cloud_;
+    } else {
+      std::swap(leaving_.grid, grid_);
+      grid_counts_ = {};
+    }
+    drawn_shape_ = state_.shape;
+    transition_left_ = kShapeTransitionSeconds;
   }
+  viewport_ = pixel_grid(screen_, state_.mode);
+  const SurfaceValues values = surface_values();
+  const bool torus = surface().kind == SurfaceKind::Torus;
+  if (torus) {
+    extent_ = {bounding_radius(cloud_radius()), 0.0, 0.0};
+  } else if (state_.shape != grid_shape_ || values != grid_values_ || extent_.u_length == 0.0) {
+    extent_ = surface().extent(values);
+  }
+  mapping_ = fit_sphere_to_raster(extent_.bounding_radius, state_.projection, viewport_);
+  if (torus) {
+    const SampleCounts counts =
+        scaled_counts(base_counts(), density(), mode_spec(state_.mode).max_samples);
+    if (counts != cloud_.counts() || cloud_radius() != cloud_.major_radius()) {
+      cloud_ = PristineCloud(cloud_radius(), counts);
+    }
+  } else {
+    refit_grid(values);
+  }
+}
+
+void Model::refit_grid(const SurfaceValues& values) {
+  const SampleCounts counts =
+      scaled_counts(base_counts(), density(), mode_spec(state_.mode).max_samples);
+  if (counts != grid_counts_ || values != grid_values_ || state_.shape != grid_shape_) {
+    surface().build(values, counts.theta, counts.phi, grid_);
+    grid_counts_ = counts;
+    grid_values_ = values;
+    grid_shape_ = state_.shape;
+  }
+}
+
+double Model::cloud_radius() const {
+  return torus_cloud_radius(surface_values_of(0));
+}
+
+SurfaceValues Model::surface_values_of(std::size_t shape) const {
+  SurfaceValues values = surface_table()[shape].clamped(state_.shape_values[shape]);
+  if (surface_table()[shape].kind == SurfaceKind::Torus) {
+    values[0] = state_.major_radius;
+  }
+  return values;
+}
+
+SurfaceValues Model::surface_values() const {
+  return surface_values_of(state_.shape);
+}
+
+void Model::cycle_shape(int steps) {
+  state_.shape = cycled(static_cast<long long>(state_.shape), steps, surface_table().size());
+  refit();
+}
+
+void Model::change_main_parameter(int steps) {
+  const SurfaceSpec& spec = surface();
+  if (spec.parameter_count == 0) {
+    return;
+  }
+  const SurfaceParameter& main = spec.parameters[0];
+  if (spec.kind == SurfaceKind::Torus) {
+    change_major_radius(steps * main.step);
+    return;
+  }
+  double& value = state_.shape_values[state_.shape][0];
+  value = std::clamp(value + steps * main.step, main.low, main.high);
+  refit();
+}
+
+SampleCounts Model::sample_counts() const {
+  return surface().kind == SurfaceKind::Torus ? cloud_.counts()
+                                              : SampleCounts{grid_.u_count, grid_.v_count};
+}
+
+ShapeLayers Model::layers() const {
+  const Scene lit = scene();
+  const auto layer = [&lit](std::size_t shape, const PristineCloud& cloud, const SurfaceGrid& grid,
+                            const ScreenMapping& mapping, double scale) {
+    ShapeLayer drawn;
+    const SurfaceSpec& spec = surface_table()[shape];
+    drawn.cloud = spec.kind == SurfaceKind::Torus ? &cloud : nullptr;
+    drawn.grid = spec.kind == SurfaceKind::Torus ? nullptr : &grid;
+    drawn.cull_back_faces = spec.culls_back_faces();
+    drawn.scene = lit;
+    drawn.scene.mapping = mapping;
+    drawn.scene.mapping.scale_x *= scale;
+    drawn.scene.mapping.scale_y *= scale;
+    return drawn;
+  };
+  ShapeLayers drawing;
+  if (!changing_shape()) {
+    drawing.layers[0] = layer(state_.shape, cloud_, grid_, mapping_, 1.0);
+    drawing.count = 1;
+    return drawing;
+  }
+  // Smoothstep: the new shape grows from nothing as the old one shrinks to nothing.
+  const double p = 1.0 - transition_left_ / kShapeTransitionSeconds;
+  const double grown = p * p * (3.0 - 2.0 * p);
+  drawing.layers[0] = layer(leaving_.shape, leaving_.cloud, leaving_.grid, leaving_.mapping,
+                            1.0 - grown);
+  drawing.layers[1] = layer(state_.shape, cloud_, grid_, mapping_, grown);
+  if (drawing.layers[1].cloud != nullptr) {
+    std::swap(drawing.layers[0], drawing.layers[1]);
+  }
+  drawing.count = 2;
+  return drawing;
 }
 
 }  // namespace donut

@@ -13,18 +13,25 @@ double bounding_radius(double major_radius) {
 }
 
 double camera_distance(double major_radius) {
-  return kCameraDistanceFactor * bounding_radius(major_radius);
+  return camera_distance_for_sphere(bounding_radius(major_radius));
+}
+
+double camera_distance_for_sphere(double radius) {
+  return kCameraDistanceFactor * radius;
 }
 
 double silhouette_radius(double major_radius, Projection projection) {
-  const double rho = bounding_radius(major_radius);
+  // The torus touches its bounding sphere along the outer equator, and some orientation puts that
+  // equator on the sphere's silhouette cone.
+  return silhouette_radius_of_sphere(bounding_radius(major_radius), projection);
+}
+
+double silhouette_radius_of_sphere(double rho, Projection projection) {
   if (projection == Projection::Orthographic) {
     return rho;
   }
-  // The torus touches its bounding sphere along the outer equator, and some orientation puts that
-  // equator on the sphere's silhouette cone, whose radius on the plane z = 0 is rho D / sqrt(D^2 -
-  // rho^2).
-  const double d = camera_distance(major_radius);
+  // The silhouette cone's radius on the plane z = 0 is rho D / sqrt(D^2 - rho^2).
+  const double d = camera_distance_for_sphere(rho);
   return rho * d / std::sqrt(d * d - rho * rho);
 }
 
@@ -49,27 +56,35 @@ Ray ScreenMapping::ray_through(double x, double y) const {
 }
 
 double ScreenMapping::max_pixels_per_unit(double major_radius) const {
+  return max_pixels_per_unit_within(bounding_radius(major_radius));
+}
+
+double ScreenMapping::max_pixels_per_unit_within(double radius) const {
   const double scale = std::max(scale_x, scale_y);
   if (projection == Projection::Orthographic) {
     return scale;
   }
-  // The nearest point of the torus is rho nearer than the plane z = 0.
-  return scale * camera_distance / (camera_distance - bounding_radius(major_radius));
+  // The nearest point of the surface is at most `radius` nearer than the plane z = 0.
+  return scale * camera_distance / (camera_distance - radius);
 }
 
 ScreenMapping fit_to_raster(double major_radius, Projection projection, RasterGeometry geometry) {
+  return fit_sphere_to_raster(bounding_radius(major_radius), projection, geometry);
+}
+
+ScreenMapping fit_sphere_to_raster(double rho, Projection projection, RasterGeometry geometry) {
   // Keep projected points strictly inside the margin after float rounding.
   constexpr double kSlack = 1e-3;
   const double half_width = geometry.width / 2.0 - geometry.margin_x - kSlack;
   const double half_height = geometry.height / 2.0 - geometry.margin_y - kSlack;
-  const double radius = silhouette_radius(major_radius, projection);
+  const double radius = silhouette_radius_of_sphere(rho, projection);
   const double scale_x =
       std::max(0.0, std::min(half_width, half_height * geometry.pixel_aspect) / radius);
 
   ScreenMapping mapping;
   mapping.projection = projection;
   mapping.camera_distance =
-      projection == Projection::Perspective ? camera_distance(major_radius) : 0.0;
+      projection == Projection::Perspective ? camera_distance_for_sphere(rho) : 0.0;
   mapping.center_x = geometry.width / 2.0;
   mapping.center_y = geometry.height / 2.0;
   mapping.scale_x = scale_x;

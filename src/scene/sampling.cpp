@@ -26,6 +26,12 @@ SampleCounts automatic_sample_counts(double major_radius, const ScreenMapping& m
           circle_samples(kTwoPi * kTubeRadius * pixels_per_unit)};
 }
 
+SampleCounts automatic_grid_counts(const SurfaceExtent& extent, const ScreenMapping& mapping) {
+  const double pixels_per_unit = mapping.max_pixels_per_unit_within(extent.bounding_radius);
+  return {circle_samples(extent.u_length * pixels_per_unit),
+          circle_samples(extent.v_length * pixels_per_unit)};
+}
+
 double max_density(SampleCounts base, std::int64_t max_samples) {
   const double total = std::max(1.0, static_cast<double>(base.total()));
   const double longest = std::max(1, std::max(base.theta, base.phi));

@@ -3,6 +3,7 @@
 
 #include "donut/frame/cell_frame.hpp"
 #include "donut/ramps/ramp.hpp"
+#include "donut/render/grid_rasterizer.hpp"
 #include "donut/render/raster.hpp"
 #include "donut/render/rasterizer.hpp"
 #include "donut/scene/model.hpp"
@@ -24,6 +25,7 @@ class FrameRenderer {
 
  private:
   Rasterizer rasterizer_;
+  GridRasterizer grid_rasterizer_;
   Raster raster_;
   CellFrame frame_;
 };

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <optional>
 
@@ -10,6 +11,8 @@
 #include "donut/scene/projection.hpp"
 #include "donut/scene/render_mode.hpp"
 #include "donut/scene/scene.hpp"
+#include "donut/surface/surface_grid.hpp"
+#include "donut/surface/surface_table.hpp"
 #include "donut/surface/torus.hpp"
 
 namespace donut {
@@ -51,6 +54,27 @@ struct DonutState {
   std::size_t ramp = 0;     // index into the ramp library
   std::size_t palette = 0;  // index into colour_palettes(); kPaletteOff (0) is off
   bool paused = false;
+  // The surface drawn (its row of surface_table()) and every row's parameters; the torus's R is
+  // major_radius above, its row's first value unused.
+  std::size_t shape = 0;
+  SurfaceValueTable shape_values = default_surface_values();
+};
+
+// A change of shape: the old one shrinks as the new one grows, over this long.
+inline constexpr double kShapeTransitionSeconds = 0.6;
+
+// One surface to draw: the torus's cloud or another surface's grid, where and how it is lit.
+struct ShapeLayer {
+  const PristineCloud* cloud = nullptr;  // the torus, for its own rasterizer
+  const SurfaceGrid* grid = nullptr;     // any other
+  bool cull_back_faces = true;
+  Scene scene;
+};
+// What a frame draws: one shape, or two during a change of shape (the torus, if either is it,
+// first: its rasterizer starts from an empty raster).
+struct ShapeLayers {
+  std::array<ShapeLayer, 2> layers;
+  int count = 0;
 };
 
 // The donut: the state above, the pristine cloud it implies and the screen it is fitted to (the
@@ -79,6 +103,13 @@ class Model {
   // viewer moves the way of the drag, by the drag's length on screen over the bounding radius.
   void turn_by_drag(int columns, int rows);
   void change_major_radius(double delta);
+  // Steps (+1 or -1) through the surface table, starting a change of shape.
+  void cycle_shape(int steps);
+  // Steps the current surface's main parameter (R for the torus) by `steps` of its step.
+  void change_main_parameter(int steps);
+  // The current surface's row and parameters (the torus's R from major_radius).
+  const SurfaceSpec& surface() const { return surface_table()[state_.shape]; }
+  SurfaceValues surface_values() const;
   void scale_density(double factor);
   void toggle_projection();
   // Steps (+1 or -1) through the light presets, the palettes, the ramps and the modes; a mode
@@ -102,7 +133,15 @@ class Model {
   const ScreenMapping& mapping() const { return mapping_; }
   // What the rasterizer needs besides the cloud: the mapping and the light.
   Scene scene() const;
+  // The torus's cloud at its current parameters (kept whatever the shape), and the current
+  // surface's grid when it is another.
   const PristineCloud& cloud() const { return cloud_; }
+  const SurfaceGrid& grid() const { return grid_; }
+  // The current surface's samples each way (the torus's theta and phi, a grid's u and v).
+  SampleCounts sample_counts() const;
+  // What to draw now; during a change of shape, both (see kShapeTransitionSeconds).
+  ShapeLayers layers() const;
+  bool changing_shape() const { return transition_left_ > 0.0; }
   // The density drawn: the one asked for, or less where the sample limit stops it. A resize to
   // a huge terminal and back does not lose what was asked for.
   double density() const { return std::min(state_.density, density_limit()); }
@@ -111,7 +150,20 @@ class Model {
  private:
   // Refits to the viewport and rebuilds the cloud when R, the density or the viewport changed.
   void refit();
+  void refit_grid(const SurfaceValues& values);
   double density_limit() const;
+  SampleCounts base_counts() const;
+  double cloud_radius() const;  // the torus's R over its tube radius
+  SurfaceValues surface_values_of(std::size_t shape) const;
+  void pass_time(double seconds);
+
+  // The shape that was current before a change of shape, as it was drawn, while it shrinks.
+  struct LeavingShape {
+    std::size_t shape = 0;
+    PristineCloud cloud{1.0, {4, 4}};
+    SurfaceGrid grid;
+    ScreenMapping mapping;
+  };
 
   DonutState start_;
   DonutState state_;
@@ -120,6 +172,15 @@ class Model {
   int fps_;
   ScreenMapping mapping_;
   PristineCloud cloud_;
+  // The grid of a surface other than the torus, and what it was built for.
+  SurfaceGrid grid_;
+  std::size_t grid_shape_ = 0;
+  SurfaceValues grid_values_{};
+  SampleCounts grid_counts_;
+  SurfaceExtent extent_;  // of the current surface, in the units the mapping fits
+  std::size_t drawn_shape_;
+  LeavingShape leaving_;
+  double transition_left_ = 0.0;  // seconds
 };
 
 }  // namespace donut

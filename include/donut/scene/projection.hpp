@@ -28,6 +28,10 @@ double bounding_radius(double major_radius);
 double camera_distance(double major_radius);
 // The largest distance from the centre that any point of the torus projects to, at any orientation.
 double silhouette_radius(double major_radius, Projection projection);
+// The same for any surface within a sphere of `radius` about the origin (the torus's is R + 1):
+// the camera kCameraDistanceFactor radii away, the silhouette that of the sphere.
+double camera_distance_for_sphere(double radius);
+double silhouette_radius_of_sphere(double radius, Projection projection);
 
 struct ProjectedPoint {
   double x;      // raster columns, growing right
@@ -56,9 +60,13 @@ struct ScreenMapping {
   Ray ray_through(double x, double y) const;
   // An upper bound on pixels moved per world unit moved, anywhere on the torus.
   double max_pixels_per_unit(double major_radius) const;
+  // The same anywhere within a sphere of `radius` about the origin.
+  double max_pixels_per_unit_within(double radius) const;
 };
 
 // Centres the donut and scales it as large as it can be while its silhouette keeps the margin.
 ScreenMapping fit_to_raster(double major_radius, Projection projection, RasterGeometry geometry);
+// The same for any surface within a sphere of `radius` about the origin.
+ScreenMapping fit_sphere_to_raster(double radius, Projection projection, RasterGeometry geometry);
 
 }  // namespace donut

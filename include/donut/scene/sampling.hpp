@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "donut/scene/projection.hpp"
+#include "donut/surface/surface_grid.hpp"
 #include "donut/surface/torus.hpp"
 
 namespace donut {
@@ -19,6 +20,9 @@ inline constexpr int kMaxSamplesPerCircle = 100'000;
 
 // The fewest samples that cover the torus as `mapping` draws it without holes.
 SampleCounts automatic_sample_counts(double major_radius, const ScreenMapping& mapping);
+// The same for any surface's grid, from its extent: each way, its longest grid line's length in
+// pixels over kMaxSampleSpacingPixels (theta the u count, phi the v count).
+SampleCounts automatic_grid_counts(const SurfaceExtent& extent, const ScreenMapping& mapping);
 
 // The largest density `base` can take within `max_samples` and kMaxSamplesPerCircle.
 double max_density(SampleCounts base, std::int64_t max_samples = kMaxSamples);
