@@ -12,6 +12,7 @@
 #include <cstring>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "baseline_renderer.hpp"
@@ -93,9 +94,9 @@ const LuminanceRamp& classic_ramp() {
 }
 
 void count_samples(benchmark::State& state, const Model& model) {
-  state.counters["samples"] = static_cast<double>(model.cloud().counts().total());
-  state.counters["theta"] = model.cloud().counts().theta;
-  state.counters["phi"] = model.cloud().counts().phi;
+  state.counters["samples"] = static_cast<double>(model.sample_counts().total());
+  state.counters["theta"] = model.sample_counts().theta;
+  state.counters["phi"] = model.sample_counts().phi;
 }
 
 // One pass of the rasterizer per iteration, chosen at compile time so the call is direct:
@@ -174,6 +175,24 @@ void baseline_frame(benchmark::State& state, const Setup& setup, BackFaces back_
 // A whole frame in each render mode at the automatic density, monochrome.
 void mode_frame(benchmark::State& state, RenderMode mode, int width, int height) {
   whole_frame(state, width, height, std::nullopt, mode);
+}
+
+// A whole frame of each surface of the table at its defaults and the automatic density,
+// monochrome (issue 19's budget: each at most twice the torus's).
+void surface_frame(benchmark::State& state, std::size_t shape, RenderMode mode, int width,
+                   int height) {
+  DonutState start;
+  start.shape = shape;
+  start.mode = mode;
+  Model model(start, {width, height, 2.0}, kFps);
+  Spin spin(model);
+  FrameRenderer renderer;
+  for (auto _ : state) {
+    spin.next();
+    benchmark::DoNotOptimize(renderer.render(model, classic_ramp()).row(0));
+    benchmark::ClobberMemory();
+  }
+  count_samples(state, model);
 }
 
 // donut.c's frames (donut_c.h): one frame drawn and the angles stepped per iteration, started
@@ -334,6 +353,17 @@ void register_benchmarks() {
       const std::string name = "mode/" + std::string(mode.name) + "/" + std::to_string(width) +
                                "x" + std::to_string(height);
       benchmark::RegisterBenchmark(name.c_str(), mode_frame, mode.mode, width, height)
+          ->Unit(benchmark::kMicrosecond)
+          ->ComputeStatistics("min", least);
+    }
+  }
+  for (std::size_t shape = 0; shape < surface_table().size(); ++shape) {
+    for (const auto& [mode, width, height] :
+         {std::tuple{RenderMode::Text, 80, 24}, std::tuple{RenderMode::Braille, 200, 60}}) {
+      const std::string name = "surface/" + std::string(surface_table()[shape].name) + "/" +
+                               std::string(mode_spec(mode).name) + "/" + std::to_string(width) +
+                               "x" + std::to_string(height);
+      benchmark::RegisterBenchmark(name.c_str(), surface_frame, shape, mode, width, height)
           ->Unit(benchmark::kMicrosecond)
           ->ComputeStatistics("min", least);
     }

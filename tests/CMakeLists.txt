@@ -170,6 +170,7 @@ add_executable(donut_unit_tests
   unit/rotation_test.cpp
   unit/snapshot_test.cpp
   unit/status_line_test.cpp
+  unit/surfaces_test.cpp
   unit/terminal_size_test.cpp
   unit/torus_test.cpp
   unit/write_all_test.cpp)

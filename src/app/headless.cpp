@@ -205,7 +205,7 @@ void run_benchmark(const Options& options, const RampLibrary& ramps, std::ostrea
   if (interrupted()) {
     return;  // after the last frame, but before the figures
   }
-  const SampleCounts counts = model.cloud().counts();
+  const SampleCounts counts = model.sample_counts();
   char line[256];
   std::snprintf(line, sizeof line,
                 "donut-tui benchmark: %dx%d, %dx%d samples, %d frame%s: %.0f fps, median %.3f ms, "

@@ -54,8 +54,7 @@ GridFrame grid_frame(const EulerAngles& angles, const Scene& scene, const Raster
 template <bool kPerspective, bool kShaded, bool kCull>
 [[gnu::always_inline]] inline void project_grid_sample(const GridFrame& f, const Vec3d& point,
                                                        const Vec3d& normal, float& depth_out,
-                                                       float& light_out,
-                                                       std::int32_t& pixel_out) {
+                                                       float& light_out, std::int32_t& pixel_out) {
   const auto turned = [&f](const Vec3d& v, int r) {
     return f.m[r][0] * static_cast<float>(v.x) + f.m[r][1] * static_cast<float>(v.y) +
            f.m[r][2] * static_cast<float>(v.z);
@@ -116,17 +115,16 @@ void GridRasterizer::draw(const SurfaceGrid& grid, bool cull_back_faces, const E
   const bool perspective = scene.mapping.projection == Projection::Perspective;
   const bool shaded = !scene.plain_light();
   // The eight builds of the pass, picked once a frame.
-  using Draw = void (GridRasterizer::*)(const SurfaceGrid&, const EulerAngles&, const Scene&,
-                                        Raster&);
-  static constexpr Draw kDraws[2][2][2] = {
-      {{&GridRasterizer::draw_blocks<false, false, false>,
-        &GridRasterizer::draw_blocks<false, false, true>},
-       {&GridRasterizer::draw_blocks<false, true, false>,
-        &GridRasterizer::draw_blocks<false, true, true>}},
-      {{&GridRasterizer::draw_blocks<true, false, false>,
-        &GridRasterizer::draw_blocks<true, false, true>},
-       {&GridRasterizer::draw_blocks<true, true, false>,
-        &GridRasterizer::draw_blocks<true, true, true>}}};
+  using Draw =
+      void (GridRasterizer::*)(const SurfaceGrid&, const EulerAngles&, const Scene&, Raster&);
+  static constexpr Draw kDraws[2][2][2] = {{{&GridRasterizer::draw_blocks<false, false, false>,
+                                             &GridRasterizer::draw_blocks<false, false, true>},
+                                            {&GridRasterizer::draw_blocks<false, true, false>,
+                                             &GridRasterizer::draw_blocks<false, true, true>}},
+                                           {{&GridRasterizer::draw_blocks<true, false, false>,
+                                             &GridRasterizer::draw_blocks<true, false, true>},
+                                            {&GridRasterizer::draw_blocks<true, true, false>,
+                                             &GridRasterizer::draw_blocks<true, true, true>}}};
   (this->*kDraws[perspective][shaded][cull_back_faces])(grid, angles, scene, raster);
 }
 

@@ -133,8 +133,8 @@ void Model::turn_by_drag(int columns, int rows) {
   }
   // The viewer looks along +z: about this axis the nearest point, (0, 0, -1), moves along the drag.
   const Vec3d axis{up / length, -right / length, 0.0};
-  const Mat3 turned = rotation_about(axis, length / extent_.bounding_radius) *
-                      rotation_zyx(state_.angles);
+  const Mat3 turned =
+      rotation_about(axis, length / extent_.bounding_radius) * rotation_zyx(state_.angles);
   state_.angles = euler_angles(turned, state_.angles);
 }
 
@@ -160,8 +160,9 @@ void Model::scale_density(double factor) {
 }
 
 double Model::density_limit() const {
-  return std::max(kMinDensity, std::min(kMaxDensity, max_density(base_counts(),
-                                                                 mode_spec(state_.mode).max_samples)));
+  return std::max(
+      kMinDensity,
+      std::min(kMaxDensity, max_density(base_counts(), mode_spec(state_.mode).max_samples)));
 }
 
 SampleCounts Model::base_counts() const {
@@ -331,8 +332,8 @@ ShapeLayers Model::layers() const {
   // Smoothstep: the new shape grows from nothing as the old one shrinks to nothing.
   const double p = 1.0 - transition_left_ / kShapeTransitionSeconds;
   const double grown = p * p * (3.0 - 2.0 * p);
-  drawing.layers[0] = layer(leaving_.shape, leaving_.cloud, leaving_.grid, leaving_.mapping,
-                            1.0 - grown);
+  drawing.layers[0] =
+      layer(leaving_.shape, leaving_.cloud, leaving_.grid, leaving_.mapping, 1.0 - grown);
   drawing.layers[1] = layer(state_.shape, cloud_, grid_, mapping_, grown);
   if (drawing.layers[1].cloud != nullptr) {
     std::swap(drawing.layers[0], drawing.layers[1]);

@@ -94,14 +94,15 @@ SurfaceExtent sphere_extent() {
 }
 
 void build_sphere(int n, SurfaceGrid& grid) {
-  build_cube_grid(n, grid, [](Vec3d d) { return d; }, [](Vec3d p) { return p; });
+  build_cube_grid(
+      n, grid, [](Vec3d d) { return d; }, [](Vec3d p) { return p; });
 }
 
 double superquadric_gauge(const SuperquadricExponents& e, Vec3d p) {
-  const double across = std::pow(std::abs(p.x), 2.0 / e.east_west) +
-                        std::pow(std::abs(p.y), 2.0 / e.east_west);
-  const double f = std::pow(across, e.east_west / e.north_south) +
-                   std::pow(std::abs(p.z), 2.0 / e.north_south);
+  const double across =
+      std::pow(std::abs(p.x), 2.0 / e.east_west) + std::pow(std::abs(p.y), 2.0 / e.east_west);
+  const double f =
+      std::pow(across, e.east_west / e.north_south) + std::pow(std::abs(p.z), 2.0 / e.north_south);
   // f grows as t^(2 / north_south) along a ray: its root of that degree is the gauge.
   return std::pow(f, e.north_south / 2.0);
 }
@@ -112,10 +113,9 @@ Vec3d superquadric_point(const SuperquadricExponents& e, Vec3d direction) {
 
 Vec3d superquadric_normal(const SuperquadricExponents& e, Vec3d p) {
   // The gradient of f, without the common factor 2 / north_south.
-  const double across = std::pow(std::abs(p.x), 2.0 / e.east_west) +
-                        std::pow(std::abs(p.y), 2.0 / e.east_west);
-  const double outer =
-      across > 0.0 ? std::pow(across, e.east_west / e.north_south - 1.0) : 0.0;
+  const double across =
+      std::pow(std::abs(p.x), 2.0 / e.east_west) + std::pow(std::abs(p.y), 2.0 / e.east_west);
+  const double outer = across > 0.0 ? std::pow(across, e.east_west / e.north_south - 1.0) : 0.0;
   const double inner = 2.0 / e.east_west - 1.0;
   const Vec3d gradient{outer * signed_power(p.x, inner), outer * signed_power(p.y, inner),
                        signed_power(p.z, 2.0 / e.north_south - 1.0)};
@@ -127,8 +127,8 @@ SurfaceExtent superquadric_extent(const SuperquadricExponents& e) {
   SurfaceExtent extent = probed_extent([&e](Vec3d d) { return superquadric_point(e, d); });
   // The probe's cells miss the axes, the edges' middles and the corners, where the farthest
   // points are (a rounded cube's corners, an octahedron's tips).
-  for (const Vec3d d : {Vec3d{1, 0, 0}, Vec3d{0, 0, 1}, Vec3d{1, 1, 0}, Vec3d{1, 0, 1},
-                        Vec3d{1, 1, 1}}) {
+  for (const Vec3d d :
+       {Vec3d{1, 0, 0}, Vec3d{0, 0, 1}, Vec3d{1, 1, 0}, Vec3d{1, 0, 1}, Vec3d{1, 1, 1}}) {
     extent.bounding_radius = std::max(extent.bounding_radius, length(superquadric_point(e, d)));
   }
   return extent;

@@ -19,7 +19,8 @@ SurfaceExtent torus_extent(const SurfaceValues& v) {
 void build_torus(const SurfaceValues& v, int u, int w, SurfaceGrid& grid) {
   grid.u_count = std::max(1, u);
   grid.v_count = std::max(1, w);
-  const auto total = static_cast<std::size_t>(grid.u_count) * static_cast<std::size_t>(grid.v_count);
+  const auto total =
+      static_cast<std::size_t>(grid.u_count) * static_cast<std::size_t>(grid.v_count);
   grid.points.resize(total);
   grid.normals.resize(total);
   std::size_t at = 0;
@@ -58,18 +59,18 @@ void build_superquadric_row(const SurfaceValues& v, int u, int w, SurfaceGrid& g
 constexpr SurfaceParameter kNoParameter{};
 
 const std::array kSurfaces = {
-    SurfaceSpec{.name = "torus",
-                .description = "the donut: a tube of radius r around a circle of radius R",
-                .kind = SurfaceKind::Torus,
-                .parameter_count = 2,
-                .parameters = {{{"R", "R", "the major radius, centre to tube", 1.0, 10.0, 2.0,
-                                 0.25},
-                                {"r", "r", "the tube's radius", 0.25, 1.0, 1.0, 0.05},
-                                kNoParameter}},
-                .closed = true,
-                .orientable = true,
-                .extent = torus_extent,
-                .build = build_torus},
+    SurfaceSpec{
+        .name = "torus",
+        .description = "the donut: a tube of radius r around a circle of radius R",
+        .kind = SurfaceKind::Torus,
+        .parameter_count = 2,
+        .parameters = {{{"R", "R", "the major radius, centre to tube", 1.0, 10.0, 2.0, 0.25},
+                        {"r", "r", "the tube's radius", 0.25, 1.0, 1.0, 0.05},
+                        kNoParameter}},
+        .closed = true,
+        .orientable = true,
+        .extent = torus_extent,
+        .build = build_torus},
     SurfaceSpec{.name = "sphere",
                 .description = "the unit sphere, sampled evenly (a cube sphere: no poles)",
                 .kind = SurfaceKind::Grid,

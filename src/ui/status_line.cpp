@@ -158,7 +158,7 @@ void keep_featured_first(StatusField featured, std::array<Field, kSlotCount>& fi
 void compose_fields(const Model& model, std::string_view ramp_name, const StatusExtras& extras,
                     std::array<Field, kSlotCount>& fields) {
   const DonutState& state = model.state();
-  const SampleCounts counts = model.cloud().counts();
+  const SampleCounts counts = model.sample_counts();
   const double measured_fps = extras.measured_fps;
   const bool lagging = measured_fps > 0.0 && measured_fps < 0.9 * model.fps();
   const std::string_view light = state.light < 0

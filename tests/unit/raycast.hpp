@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <optional>
+#include <utility>
 
 #include "donut/math/rotation.hpp"
 #include "donut/scene/projection.hpp"
+#include "donut/surface/solids.hpp"
 #include "donut/surface/torus.hpp"
 
 namespace donut::testing {
@@ -44,6 +46,73 @@ inline std::optional<RayHit> cast(const Ray& ray, const Mat3& turn, double major
     t += d;
   }
   return std::nullopt;
+}
+
+inline double view_depth(const Vec3d& hit, const ScreenMapping& mapping) {
+  return mapping.projection == Projection::Perspective ? hit.z + mapping.camera_distance : hit.z;
+}
+
+// Where the ray meets the sphere of `radius` about the origin first: its entry and exit, or none.
+inline std::optional<std::pair<double, double>> sphere_span(const Ray& ray, double radius) {
+  const double b = dot(ray.origin, ray.direction);
+  const double c = dot(ray.origin, ray.origin) - radius * radius;
+  const double disc = b * b - c;
+  if (disc < 0.0) {
+    return std::nullopt;
+  }
+  return std::pair{-b - std::sqrt(disc), -b + std::sqrt(disc)};
+}
+
+// The unit sphere, exactly (it looks the same at any orientation).
+inline std::optional<RayHit> cast_sphere(const Ray& ray, const ScreenMapping& mapping) {
+  const auto span = sphere_span(ray, 1.0);
+  if (!span) {
+    return std::nullopt;
+  }
+  const Vec3d hit = ray.origin + span->first * ray.direction;
+  return RayHit{view_depth(hit, mapping), normalized(hit)};
+}
+
+// A superquadric, in its own frame: its gauge minus 1 is convex along the ray, so its lowest
+// point (golden section) says whether the ray meets it, and bisection before it finds where.
+inline std::optional<RayHit> cast_superquadric(const Ray& ray, const Mat3& turn,
+                                               const SuperquadricExponents& exponents,
+                                               double bounding_radius,
+                                               const ScreenMapping& mapping) {
+  const Mat3 back = turn.transposed();
+  const Ray local{back * ray.origin, back * ray.direction};
+  const auto span = sphere_span(local, bounding_radius * 1.001);
+  if (!span) {
+    return std::nullopt;
+  }
+  const auto gauge = [&](double t) {
+    return superquadric_gauge(exponents, local.origin + t * local.direction) - 1.0;
+  };
+  double low = span->first, high = span->second;
+  const double golden = (std::sqrt(5.0) - 1.0) / 2.0;
+  double a = high - golden * (high - low), b = low + golden * (high - low);
+  double at_a = gauge(a), at_b = gauge(b);
+  for (int step = 0; step < 44; ++step) {
+    if (at_a < at_b) {
+      high = b, b = a, at_b = at_a;
+      a = high - golden * (high - low), at_a = gauge(a);
+    } else {
+      low = a, a = b, at_a = at_b;
+      b = low + golden * (high - low), at_b = gauge(b);
+    }
+  }
+  double inside = 0.5 * (low + high);
+  if (gauge(inside) > 0.0) {
+    return std::nullopt;
+  }
+  double outside = span->first;
+  for (int step = 0; step < 36; ++step) {
+    const double mid = 0.5 * (inside + outside);
+    (gauge(mid) > 0.0 ? outside : inside) = mid;
+  }
+  const Vec3d local_hit = local.origin + inside * local.direction;
+  const Vec3d hit = ray.origin + inside * ray.direction;
+  return RayHit{view_depth(hit, mapping), turn * superquadric_normal(exponents, local_hit)};
 }
 
 }  // namespace donut::testing

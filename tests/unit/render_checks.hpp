@@ -99,13 +99,12 @@ struct Range {
 
 // Casts a 4x4 grid of rays through every pixel. The drawn depth and light must lie within what
 // the rays see there: a far surface drawn over a near one, or a wrong light, falls outside.
-// `row_step`: only every so many rows, to keep large rasters quick.
-inline RayCastComparison compare_with_rays(const Picture& picture, double major_radius,
-                                           const EulerAngles& angles, Vec3d light,
-                                           int row_step = 1) {
+// `row_step`: only every so many rows, to keep large rasters quick. `cast(ray)` is the surface's
+// exact picture: an optional RayHit.
+template <typename Cast>
+RayCastComparison compare_raster_with_rays(const Raster& raster, const ScreenMapping& mapping,
+                                           Cast cast, Vec3d light, int row_step = 1) {
   constexpr int kRaysAcross = 4;
-  const Mat3 turn = rotation_zyx(angles);
-  const Raster& raster = picture.raster;
   RayCastComparison result;
   for (int y = 0; y < raster.height(); y += row_step) {
     for (int x = 0; x < raster.width(); ++x) {
@@ -113,9 +112,8 @@ inline RayCastComparison compare_with_rays(const Picture& picture, double major_
       int hits = 0;
       for (int i = 0; i < kRaysAcross; ++i) {
         for (int j = 0; j < kRaysAcross; ++j) {
-          const auto hit = testing::cast(
-              picture.mapping.ray_through(x + (i + 0.5) / kRaysAcross, y + (j + 0.5) / kRaysAcross),
-              turn, major_radius, picture.mapping);
+          const auto hit =
+              cast(mapping.ray_through(x + (i + 0.5) / kRaysAcross, y + (j + 0.5) / kRaysAcross));
           if (hit) {
             ++hits;
             depth.add(hit->depth);
@@ -137,6 +135,16 @@ inline RayCastComparison compare_with_rays(const Picture& picture, double major_
     }
   }
   return result;
+}
+
+inline RayCastComparison compare_with_rays(const Picture& picture, double major_radius,
+                                           const EulerAngles& angles, Vec3d light,
+                                           int row_step = 1) {
+  const Mat3 turn = rotation_zyx(angles);
+  return compare_raster_with_rays(
+      picture.raster, picture.mapping,
+      [&](const Ray& ray) { return testing::cast(ray, turn, major_radius, picture.mapping); },
+      light, row_step);
 }
 
 }  // namespace donut::testing
