@@ -13,8 +13,8 @@
 #   files                   output and text files, the asciicast writer
 #   ramps                   luminance ramps and where ramp files are found
 #   frame                   cells, composers, the ANSI frame, snapshots, the frame renderer
-#   input                   the event decoder, the key table and its actions
-#   ui                      the status line
+#   input                   the event decoder, the actions and the key table
+#   ui                      the status line, the frame-rate meter, the keys' answers, the frame log
 #   options                 the option table, the command line, the config file
 #   app                     the --dump and --benchmark runs
 #   view                    curses only: the session, signals, drawing, the interactive loop

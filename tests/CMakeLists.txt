@@ -156,6 +156,7 @@ include(GoogleTest)
 add_executable(donut_unit_tests
   unit/asciicast_test.cpp
   unit/composers_test.cpp
+  unit/controller_test.cpp
   unit/digest_test.cpp
   unit/frame_test.cpp
   unit/input_test.cpp

@@ -1,4 +1,5 @@
-# input: the event decoder, the key table and its actions.
+# input: the event decoder, the actions and the key table that binds them.
 donut_layer(input DEPENDS scene text SOURCES
   input.cpp
+  actions.cpp
   keys.cpp)

@@ -1,3 +1,5 @@
-# ui: the status line and the help's layout.
-donut_layer(ui DEPENDS input ramps SOURCES
+# ui: the status line, and what the interactive loop keeps with it (the frame rate, the keys'
+# answers for a while, the frame log), all with the times given.
+donut_layer(ui DEPENDS input ramps files SOURCES
+  controller.cpp
   status_line.cpp)

@@ -13,6 +13,7 @@
 #include <new>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <variant>
 
 #include "donut/colour/palette.hpp"
@@ -25,6 +26,7 @@
 #include "donut/text/input_error.hpp"
 #include "donut/text/printable.hpp"
 #include "donut/text/unicode_locale.hpp"
+#include "donut/ui/controller.hpp"
 #include "donut/ui/status_line.hpp"
 #include "donut/view/fault_injection.hpp"
 #include "donut/view/recording.hpp"
@@ -36,14 +38,13 @@ namespace donut::view {
 namespace {
 
 using Clock = TerminalSession::Clock;
+static_assert(std::is_same_v<Clock, LoopClock>);
 
 // After a stall (a suspend, a slow terminal) the donut moves on by at most this much.
 constexpr double kLongestStepSeconds = 0.25;
 // Below this a rate is the remainder of stepping it back to 0 (0.6 - 3 * 0.2 is -6e-17 rad/s),
 // which would take over a century to move the picture by a cell: the donut stands still.
 constexpr double kSlowestRate = 1e-12;
-// How long the setting a key has just changed stays at the front of the status line.
-constexpr auto kFeaturedFor = std::chrono::seconds(3);
 
 // What this terminal's locale can show. Without UTF-8 the ramps with non-ASCII glyphs leave the
 // Tab cycle (the one asked for must be shown, or it is an error) and a mode that draws Unicode
@@ -92,73 +93,9 @@ CellGrid viewport_for(TerminalSize size, double cell_aspect) {
           cell_aspect};
 }
 
-// Frames drawn per second of spinning, over the last second or so. A gap (paused, suspended,
-// the too-small screen) starts the count afresh rather than reading as a slow frame rate.
-class FrameRateMeter {
- public:
-  explicit FrameRateMeter(Clock::duration period)
-      : longest_gap_(std::max<Clock::duration>(std::chrono::milliseconds(500), 3 * period)) {}
-
-  void count(Clock::time_point now, bool paused) {
-    const bool gap = now - last_ > longest_gap_;
-    last_ = now;
-    if (paused || gap) {
-      frames_ = 0;
-      measured_ = 0.0;
-    }
-    if (paused) {
-      return;
-    }
-    if (frames_ == 0) {
-      since_ = now;
-    }
-    ++frames_;
-    const double elapsed = std::chrono::duration<double>(now - since_).count();
-    if (elapsed >= 1.0) {
-      measured_ = (frames_ - 1) / elapsed;
-      frames_ = 0;
-    }
-  }
-  double measured() const { return measured_; }
-
- private:
-  Clock::duration longest_gap_;
-  Clock::time_point since_;
-  Clock::time_point last_;
-  int frames_ = 0;
-  double measured_ = 0.0;
-};
-
 bool too_small(TerminalSize size) {
   return size.columns < kSmallestPicture.columns || size.rows < kSmallestPicture.rows;
 }
-
-// --frame-log: one line per frame drawn, seconds since the loop started.
-class FrameLog {
- public:
-  explicit FrameLog(const std::string& path) {
-    if (!path.empty()) {
-      file_.emplace(path, "--frame-log", "the frame times");
-    }
-  }
-  void record(Clock::time_point now) {
-    if (file_) {
-      std::array<char, 32> line{};
-      std::snprintf(line.data(), line.size(), "%.6f\n",
-                    std::chrono::duration<double>(now - start_).count());
-      file_->write(line.data());
-    }
-  }
-  // Writes out the rest and closes the file; returns what went wrong, empty when every time
-  // was written.
-  std::string close() {
-    return file_ ? file_->close("the frame times were not all written") : std::string();
-  }
-
- private:
-  std::optional<OutputFile> file_;
-  Clock::time_point start_ = Clock::now();
-};
 
 class InteractiveLoop {
  public:
@@ -167,7 +104,6 @@ class InteractiveLoop {
         frame_log_(frame_log),
         ramps_(shown.ramps),
         mode_unavailable_(shown.mode_unavailable),
-        ramps_left_out_(shown.ramps_left_out),
         locale_note_(shown.locale_note),
         terminal_(terminal),
         model_(options_.start, viewport_for(terminal.size(), options_.cell_aspect), options_.fps),
@@ -177,7 +113,9 @@ class InteractiveLoop {
         bindings_(options_.mouse, options_.screensaver) {
     // A screensaver shows the donut alone; nothing but quitting answers a key.
     view_.status_line = options_.status_line && !options_.screensaver;
-    view_.unicode = unicode_locale();
+    context_.ramp_count = ramps_.size();
+    context_.unicode = unicode_locale();
+    context_.ramps_left_out = shown.ramps_left_out;
   }
 
   // Returns 0, or the errno of a read from the terminal that failed.
@@ -186,7 +124,7 @@ class InteractiveLoop {
     auto last = start;
     auto next_frame = last;
     bool paced = true;  // this frame is the one next_frame was for, not an answer to a key
-    while (!view_.quit && SignalHandlers::termination() == 0) {
+    while (!quit_ && SignalHandlers::termination() == 0) {
       const auto now = Clock::now();
       if (options_.screensaver) {
         model_.set_rates(wandering_rates(options_.start.rates,
@@ -208,7 +146,8 @@ class InteractiveLoop {
         }
         deadline = next_frame;
       } else {
-        deadline = next_expiry();  // one more frame, without the featured field or the notice
+        deadline =
+            answers_.next_expiry();  // one more frame, without the featured field or the notice
       }
       paced = wait_for_frame_or_input(deadline);
     }
@@ -229,23 +168,16 @@ class InteractiveLoop {
   void draw(bool paced, bool moving) {
     // Before anything that may return early: an expired featured field must not keep the
     // still loop waking (see run()).
-    const auto now = Clock::now();
-    if (featured_.field != StatusField::None && now >= featured_.until) {
-      featured_.field = StatusField::None;
-    }
-    if (!notice_.text.empty() && now >= notice_.until) {
-      notice_.text.clear();
-      notice_.short_text = {};
-    }
+    answers_.expire(Clock::now());
     const TerminalSize size = terminal_.size();
-    if (view_.redraw) {
+    if (repaint_) {
       terminal_.repaint_next_update();
-      view_.redraw = false;
+      repaint_ = false;
     }
     Screen& screen = terminal_.screen();
     shown_ = {};
     if (too_small(size)) {
-      screen.draw_too_small(size, notice_.text, notice_.short_text);
+      screen.draw_too_small(size, answers_.notice(), answers_.notice_short());
       terminal_.frame_drawn();
       return;
     }
@@ -259,7 +191,7 @@ class InteractiveLoop {
       StatusExtras extras;
       extras.measured_fps = frame_rate_.measured();
       extras.still = !model_.paused() && !picture_moves();
-      extras.featured = featured_.field;
+      extras.featured = answers_.featured();
       extras.colour_unavailable = palette != kPaletteOff && !colours.shown();
       extras.colour_levels =
           colours.shown() && colours.fewer_levels() ? static_cast<int>(colours.levels()) : 0;
@@ -271,8 +203,8 @@ class InteractiveLoop {
       extras.ramp_name_width = ramp_name_width_;
       extras.mode_unavailable = mode_unavailable_;
       extras.locale_note = locale_note_;
-      extras.notice = notice_.text;
-      extras.notice_short = notice_.short_text;
+      extras.notice = answers_.notice();
+      extras.notice_short = answers_.notice_short();
       // One column short: the bottom-right cell stays unwritten (see screen.cpp).
       compose_status_line(model_, ramp.name(), frame.width() - 1, extras, status_);
     }
@@ -297,7 +229,7 @@ class InteractiveLoop {
   bool wait_for_frame_or_input(std::optional<Clock::time_point> deadline) {
     for (;;) {
       const bool changed = terminal_.wait(deadline) && handle_pending_input();
-      if (changed || view_.quit || SignalHandlers::termination() != 0) {
+      if (changed || quit_ || SignalHandlers::termination() != 0) {
         return false;
       }
       if (deadline && Clock::now() >= *deadline) {
@@ -306,21 +238,8 @@ class InteractiveLoop {
     }
   }
 
-  // When the featured field or the notice, whichever goes first, is due to go; none when neither
-  // is shown.
-  std::optional<Clock::time_point> next_expiry() const {
-    std::optional<Clock::time_point> due;
-    if (featured_.field != StatusField::None) {
-      due = featured_.until;
-    }
-    if (!notice_.text.empty() && (!due || notice_.until < *due)) {
-      due = notice_.until;
-    }
-    return due;
-  }
-
   void say(std::string text, std::string_view short_text = {}) {
-    notice_ = {std::move(text), short_text, Clock::now() + kFeaturedFor};
+    answers_.say(std::move(text), short_text, Clock::now());
   }
 
   // S: the picture of the state the keys before it left (drawn first, so that `Tab S` in one
@@ -342,6 +261,16 @@ class InteractiveLoop {
     say(save_snapshot(*frame, shown_.palette, shown_.depth, ".", std::time(nullptr)).notice);
   }
 
+  // Does what an action's reaction asks for; the answer itself is drawn next.
+  void react(const Reaction& reaction) {
+    answers_.take(reaction, Clock::now());
+    quit_ = quit_ || reaction.quit;
+    repaint_ = repaint_ || reaction.repaint;
+    if (reaction.snapshot) {
+      save_snapshot_of_screen();
+    }
+  }
+
   // Returns whether anything arrived that needs a redraw.
   bool handle_pending_input() {
     bool changed = false;
@@ -357,36 +286,19 @@ class InteractiveLoop {
       if (std::holds_alternative<Resize>(*event)) {
         terminal_.record_resize();
         model_.set_screen(viewport_for(terminal_.size(), options_.cell_aspect));
-        view_.redraw = true;
+        repaint_ = true;
         changed = true;
       } else if (const auto command = bindings_.command_for(*event)) {
-        const StatusField field = field_changed_by(command->action);
-        const DonutState before = model_.state();
-        const bool help_before = view_.help;
-        apply(command->action, model_, view_, ramps_.size(), command->drag);
-        if (field == StatusField::Mode && model_.state().mode == before.mode && !view_.unicode) {
-          say("the other modes need a UTF-8 locale", "modes need UTF-8");
-        }
-        if (field == StatusField::Ramp && model_.state().ramp == before.ramp && ramps_left_out_) {
-          say("the other ramps need a UTF-8 locale", "ramps need UTF-8");
-        }
-        if (command->action == Action::ToggleHelp && !help_before && !view_.help) {
-          say("too small for the help", "too small");
-        }
-        if (field != StatusField::None) {
-          featured_ = {field, Clock::now() + kFeaturedFor};
-        }
+        ActionContext context = context_;
+        context.drag = command->drag;
+        react(apply(command->action, model_, view_, context));
         changed = true;
-        if (view_.snapshot) {
-          view_.snapshot = false;
-          save_snapshot_of_screen();
-        }
       }
     }
     if (terminal_.read_error() != 0) {
       // Nothing more can come (stdin not open for reading, say): end as on a hangup.
       read_error_ = terminal_.read_error();
-      view_.quit = true;
+      quit_ = true;
       changed = true;
     }
     return changed;
@@ -397,7 +309,6 @@ class InteractiveLoop {
   const RampLibrary& ramps_;
   const int ramp_name_width_ = longest_ramp_name(ramps_);
   const std::string_view mode_unavailable_;
-  const bool ramps_left_out_;
   const std::string locale_note_;
   TerminalSession& terminal_;
   Model model_;
@@ -407,15 +318,10 @@ class InteractiveLoop {
   FrameRateMeter frame_rate_;
   StatusLine status_;  // reused every frame
   InputBindings bindings_;
-  struct {
-    StatusField field = StatusField::None;
-    Clock::time_point until;
-  } featured_;  // the setting a key just changed, shown first in the status line for a while
-  struct {
-    std::string text;
-    std::string_view short_text;  // for a line with no room for the text; empty: none
-    Clock::time_point until;
-  } notice_;  // a key's answer in words (a snapshot saved), shown in the status line for a while
+  ActionContext context_;  // what every action is told (the drag aside)
+  KeyAnswers answers_;     // the featured field and the notice, each for a while
+  bool quit_ = false;
+  bool repaint_ = false;  // repaint the whole screen once
   struct {
     const CellFrame* frame = nullptr;   // the renderer's, as drawn; none while too small
     std::size_t palette = kPaletteOff;  // its colours, when the terminal showed them
@@ -436,7 +342,7 @@ void report(const std::string& problem) {
 int run_interactive(const Options& options, const RampLibrary& ramps) {
   check_terminal_usable();
   const Displayable shown = displayable(options, ramps);
-  FrameLog frame_log(options.frame_log);
+  FrameLog frame_log(options.frame_log, Clock::now());
   std::optional<OutputFile> recording;
   if (!options.record.empty()) {
     check_room_for_recording();

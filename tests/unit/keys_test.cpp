@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -18,17 +19,31 @@ namespace {
 const CellGrid kScreen{80, 24, 2.0};
 constexpr std::size_t kRamps = 3;
 
+const ActionContext kContext = [] {
+  ActionContext context;
+  context.ramp_count = kRamps;
+  return context;
+}();
+
+// What a terminal without a UTF-8 locale tells the actions.
+ActionContext plain_context() {
+  ActionContext context = kContext;
+  context.unicode = false;
+  return context;
+}
+
 struct Pressed {
   Model model;
   ViewState view;
+  Reaction reaction;
 };
 
-Pressed press(Action action, ViewState view = {}) {
+Pressed press(Action action, ViewState view = {}, const ActionContext& context = kContext) {
   DonutState start;
   start.angles = {1.0, 1.0, 1.0};
   start.ramp = 1;
-  Pressed pressed{Model(start, kScreen), view};
-  apply(action, pressed.model, pressed.view, kRamps);
+  Pressed pressed{Model(start, kScreen), view, {}};
+  pressed.reaction = apply(action, pressed.model, pressed.view, context);
   return pressed;
 }
 
@@ -102,12 +117,12 @@ bool has_effect(Action action) {
   const DonutState& a = before.model.state();
   const DonutState& b = after.model.state();
   switch (action) {
-    case Action::Quit: return after.view.quit;
+    case Action::Quit: return after.reaction.quit;
     case Action::CloseHelpOrQuit: {
       ViewState help_open;
       help_open.help = true;
       const Pressed closing = press(action, help_open);
-      return after.view.quit && !closing.view.help && !closing.view.quit;
+      return after.reaction.quit && !closing.view.help && !closing.reaction.quit;
     }
     case Action::TogglePause: return b.paused != a.paused;
     case Action::Step: return b.angles.alpha > a.angles.alpha;
@@ -136,7 +151,7 @@ bool has_effect(Action action) {
     case Action::OrbitLightLeft:
     case Action::OrbitLightRight: {
       Pressed above = press(Action::NextLight);
-      apply(action, above.model, above.view, kRamps);
+      apply(action, above.model, above.view, kContext);
       const Vec3d& turned = above.model.state().toward_light;
       const bool left = action == Action::OrbitLightLeft;
       return b.toward_light == a.toward_light && (left ? turned.x < -0.1 : turned.x > 0.1) &&
@@ -144,36 +159,34 @@ bool has_effect(Action action) {
     }
     case Action::NextPalette: return b.palette == 1;
     case Action::PreviousPalette: return b.palette == colour_palettes().size() - 1;
-    case Action::NextMode: {
-      ViewState plain;
-      plain.unicode = false;
-      return b.mode == RenderMode::Half && press(action, plain).model.state().mode == a.mode;
-    }
-    case Action::PreviousMode: {
-      ViewState plain;
-      plain.unicode = false;
-      return b.mode == RenderMode::Braille && press(action, plain).model.state().mode == a.mode;
-    }
+    case Action::NextMode:
+      return b.mode == RenderMode::Half &&
+             press(action, {}, plain_context()).model.state().mode == a.mode;
+    case Action::PreviousMode:
+      return b.mode == RenderMode::Braille &&
+             press(action, {}, plain_context()).model.state().mode == a.mode;
     case Action::NudgeUp: return b.angles.alpha > a.angles.alpha;
     case Action::NudgeDown: return b.angles.alpha < a.angles.alpha;
     case Action::NudgeLeft: return b.angles.beta > a.angles.beta;
     case Action::NudgeRight: return b.angles.beta < a.angles.beta;
     case Action::TurnByDrag: {
       Pressed dragged = press(Action::Redraw);
-      apply(action, dragged.model, dragged.view, kRamps, DragStep{3, -2});
+      ActionContext drag = kContext;
+      drag.drag = DragStep{3, -2};
+      apply(action, dragged.model, dragged.view, drag);
       return b.angles == a.angles && dragged.model.angles() != a.angles;
     }
     case Action::Reset: {
       Pressed moved = press(Action::RadiusBigger);
-      apply(Action::AlphaRateUp, moved.model, moved.view, kRamps);
-      apply(Action::Reset, moved.model, moved.view, kRamps);
+      apply(Action::AlphaRateUp, moved.model, moved.view, kContext);
+      apply(Action::Reset, moved.model, moved.view, kContext);
       return moved.model.state().major_radius == a.major_radius &&
              moved.model.state().rates == a.rates;
     }
     case Action::ToggleStatusLine: return after.view.status_line != before.view.status_line;
     case Action::ToggleHelp: return after.view.help != before.view.help;
-    case Action::Redraw: return after.view.redraw;
-    case Action::SaveSnapshot: return after.view.snapshot && !before.view.snapshot;
+    case Action::Redraw: return after.reaction.repaint;
+    case Action::SaveSnapshot: return after.reaction.snapshot && !before.reaction.snapshot;
   }
   return false;
 }
@@ -186,6 +199,65 @@ TEST(KeyTable, EveryBindingReachesItsAction) {
           << "keys '" << command.keys << "', " << trigger_name(binding.trigger);
     }
   }
+}
+
+// What each action asks of the loop besides its change: the setting whose field answers it in
+// the status line, and for a few quitting, a repaint or a snapshot. Nothing else, and no notice
+// where the locale shows everything.
+TEST(ActionTable, EachActionReactsAsTheLoopNeeds) {
+  using enum Action;
+  const std::map<Action, StatusField> featured = {{RadiusSmaller, StatusField::Radius},
+                                                  {RadiusBigger, StatusField::Radius},
+                                                  {DensityDown, StatusField::Density},
+                                                  {DensityUp, StatusField::Density},
+                                                  {NextRamp, StatusField::Ramp},
+                                                  {PreviousRamp, StatusField::Ramp},
+                                                  {ToggleProjection, StatusField::Projection},
+                                                  {NextLight, StatusField::Light},
+                                                  {PreviousLight, StatusField::Light},
+                                                  {OrbitLightLeft, StatusField::Light},
+                                                  {OrbitLightRight, StatusField::Light},
+                                                  {NextPalette, StatusField::Colour},
+                                                  {PreviousPalette, StatusField::Colour},
+                                                  {NextMode, StatusField::Mode},
+                                                  {PreviousMode, StatusField::Mode}};
+  for (std::size_t i = 0; i < kActionCount; ++i) {
+    const auto action = static_cast<Action>(i);
+    const Reaction reaction = press(action).reaction;
+    const auto answer = featured.find(action);
+    EXPECT_EQ(reaction.featured, answer == featured.end() ? StatusField::None : answer->second)
+        << "action " << i;
+    EXPECT_EQ(reaction.quit, action == Quit || action == CloseHelpOrQuit) << "action " << i;
+    EXPECT_EQ(reaction.repaint, action == Redraw) << "action " << i;
+    EXPECT_EQ(reaction.snapshot, action == SaveSnapshot) << "action " << i;
+    EXPECT_TRUE(reaction.notice.text.empty()) << "action " << i;
+  }
+}
+
+// Without a UTF-8 locale, m finds no other mode to show, and Tab (when the ramps with non-ASCII
+// glyphs are left out) perhaps no other ramp: the answer says why.
+TEST(ActionTable, AModeOrRampKeyThatFindsNoOtherSaysWhy) {
+  const Reaction mode = press(Action::NextMode, {}, plain_context()).reaction;
+  EXPECT_EQ(mode.featured, StatusField::Mode);
+  EXPECT_EQ(mode.notice.text, "the other modes need a UTF-8 locale");
+  EXPECT_EQ(mode.notice.short_text, "modes need UTF-8");
+  EXPECT_EQ(press(Action::PreviousMode, {}, plain_context()).reaction.notice.text,
+            mode.notice.text);
+
+  ActionContext one_ramp = plain_context();
+  one_ramp.ramp_count = 1;
+  one_ramp.ramps_left_out = true;
+  Model model(DonutState{}, kScreen);
+  ViewState view;
+  const Reaction ramp = apply(Action::NextRamp, model, view, one_ramp);
+  EXPECT_EQ(ramp.featured, StatusField::Ramp);
+  EXPECT_EQ(ramp.notice.text, "the other ramps need a UTF-8 locale");
+  EXPECT_EQ(ramp.notice.short_text, "ramps need UTF-8");
+  one_ramp.ramps_left_out = false;  // the one ramp there is: nothing to explain
+  EXPECT_TRUE(apply(Action::NextRamp, model, view, one_ramp).notice.text.empty());
+  ActionContext three = plain_context();
+  three.ramps_left_out = true;  // another ramp to show: the change is the answer
+  EXPECT_TRUE(apply(Action::PreviousRamp, model, view, three).notice.text.empty());
 }
 
 // The descriptions that list what a key cycles through name every choice there is.
@@ -392,8 +464,10 @@ TEST(HelpBox, TooSmallForTheHelpItDoesNotOpen) {
     EXPECT_EQ(help_page_count(columns, rows), 1);
     Model model(DonutState{}, {columns, rows, 2.0});
     ViewState view;
-    apply(Action::ToggleHelp, model, view, kRamps);
+    const Reaction reaction = apply(Action::ToggleHelp, model, view, kContext);
     EXPECT_FALSE(view.help) << columns << "x" << rows;
+    EXPECT_EQ(reaction.notice.text, "too small for the help");
+    EXPECT_EQ(reaction.notice.short_text, "too small");
   }
   // Where it reads: at most 13 pages, no word broken.
   for (const auto& [columns, rows] : {std::pair{30, 8}, std::pair{16, 24}, std::pair{80, 5}}) {
@@ -412,26 +486,25 @@ TEST(HelpBox, TheHelpKeyTurnsThePagesAndClosesAfterTheLast) {
       ViewState view;
       const int pages = help_page_count(columns, rows);
       for (int page = 0; page < pages; ++page) {
-        apply(Action::ToggleHelp, model, view, kRamps);
+        apply(Action::ToggleHelp, model, view, kContext);
         EXPECT_TRUE(view.help) << mode.name;
         EXPECT_EQ(view.help_page, page) << mode.name << " " << columns << "x" << rows;
       }
-      apply(Action::ToggleHelp, model, view, kRamps);
+      apply(Action::ToggleHelp, model, view, kContext);
       EXPECT_FALSE(view.help) << "after the last of " << pages << " pages";
-      apply(Action::ToggleHelp, model, view, kRamps);
+      apply(Action::ToggleHelp, model, view, kContext);
       EXPECT_TRUE(view.help);
       EXPECT_EQ(view.help_page, 0) << "opens on the first page again";
       if (pages > 1) {
-        apply(Action::ToggleHelp, model, view, kRamps);
-        apply(Action::CloseHelpOrQuit, model, view, kRamps);
+        apply(Action::ToggleHelp, model, view, kContext);
+        EXPECT_FALSE(apply(Action::CloseHelpOrQuit, model, view, kContext).quit);
         EXPECT_FALSE(view.help) << "Esc closes on any page";
-        EXPECT_FALSE(view.quit);
       }
       // Every other key still works on the donut while the help is open.
       view = ViewState{};
-      apply(Action::ToggleHelp, model, view, kRamps);
+      apply(Action::ToggleHelp, model, view, kContext);
       const double radius = model.state().major_radius;
-      apply(Action::RadiusBigger, model, view, kRamps);
+      apply(Action::RadiusBigger, model, view, kContext);
       EXPECT_GT(model.state().major_radius, radius);
       EXPECT_TRUE(view.help);
     }

@@ -25,6 +25,13 @@ StatusExtras plain() {
   return extras;
 }
 
+// The status field an action's reaction features.
+StatusField featured_by(Action action) {
+  Model model(DonutState{}, {80, 24, 2.0});
+  ViewState view;
+  return apply(action, model, view, {}).featured;
+}
+
 StatusExtras featuring(StatusField field, bool colour_unavailable = false) {
   StatusExtras extras = plain();
   extras.featured = field;
@@ -164,7 +171,9 @@ TEST(StatusLine, FieldsKeepTheirPlacesAsSettingsChange) {
           Model model(start, {140, 40, 2.0});
           ViewState view;
           const std::string before = status_line(model, names[model.state().ramp], width, plain());
-          apply(binding.action, model, view, names.size());
+          ActionContext context;
+          context.ramp_count = names.size();
+          apply(binding.action, model, view, context);
           const std::string after = status_line(model, names[model.state().ramp], width, plain());
           const auto was = field_columns(before);
           const auto now = field_columns(after);
@@ -326,11 +335,10 @@ TEST(StatusLine, TheFieldJustChangedIsKeptFirst) {
                                             std::tuple{Action::DensityUp, "density 2.00", 39},
                                             std::tuple{Action::NextRamp, "ramp classic", 39},
                                             std::tuple{Action::RadiusBigger, "R 2.00", 30}}) {
-    const std::string line =
-        status_line(model, "classic", width, featuring(field_changed_by(action)));
+    const std::string line = status_line(model, "classic", width, featuring(featured_by(action)));
     EXPECT_NE(line.find(text), std::string::npos) << line;
   }
-  EXPECT_EQ(field_changed_by(Action::TogglePause), StatusField::None);
+  EXPECT_EQ(featured_by(Action::TogglePause), StatusField::None);
   // On a very narrow line the answer comes before the rates; one too long is left out.
   DonutState paused = state;
   paused.paused = true;

@@ -9,60 +9,11 @@
 #include <variant>
 #include <vector>
 
+#include "donut/input/actions.hpp"
 #include "donut/input/input.hpp"
 #include "donut/scene/model.hpp"
 
 namespace donut {
-
-enum class Action {
-  Quit,
-  CloseHelpOrQuit,
-  TogglePause,
-  Step,
-  AlphaRateDown,
-  AlphaRateUp,
-  BetaRateDown,
-  BetaRateUp,
-  GammaRateDown,
-  GammaRateUp,
-  StopRotation,
-  RadiusSmaller,
-  RadiusBigger,
-  DensityDown,
-  DensityUp,
-  NextRamp,
-  PreviousRamp,
-  ToggleProjection,
-  NextLight,
-  PreviousLight,
-  OrbitLightLeft,
-  OrbitLightRight,
-  NextPalette,
-  PreviousPalette,
-  NextMode,
-  PreviousMode,
-  NudgeUp,
-  NudgeDown,
-  NudgeLeft,
-  NudgeRight,
-  TurnByDrag,
-  Reset,
-  ToggleStatusLine,
-  ToggleHelp,
-  Redraw,
-  SaveSnapshot,
-};
-inline constexpr std::size_t kActionCount = static_cast<std::size_t>(Action::SaveSnapshot) + 1;
-
-// A setting an action changes: the status line keeps its field first for a while, so that the
-// key gets a visible answer even when the line is short.
-enum class StatusField { None, Radius, Mode, Density, Projection, Light, Ramp, Colour };
-
-inline constexpr double kRateStep = 0.2;                // rad/s per press
-inline constexpr double kRadiusStep = 0.25;             // per press
-inline constexpr double kDensityStep = 1.25;            // factor per press
-inline constexpr double kNudgeStep = 0.1;               // rad per press
-inline constexpr double kLightOrbitStep = kTwoPi / 24;  // 15 degrees per press
 
 // What the mouse does that a binding can answer.
 enum class Gesture { LeftDrag, WheelUp, WheelDown };
@@ -86,12 +37,6 @@ struct KeyCommand {
 // The one key table: dispatch, the help overlay and the README's key list all come from it.
 const std::vector<KeyCommand>& key_table();
 std::optional<Action> action_for(const Trigger& trigger);
-
-// How far the mouse moved with the left button held: cells right and down.
-struct DragStep {
-  int columns = 0;
-  int rows = 0;
-};
 
 // An action and, for TurnByDrag, the drag behind it.
 struct Command {
@@ -117,28 +62,6 @@ class InputBindings {
   int drag_column_ = 0;  // where the drag was last seen
   int drag_row_ = 0;
 };
-
-// What the view shows besides the donut.
-struct ViewState {
-  bool unicode = true;  // the terminal shows Unicode (a UTF-8 locale): the sub-cell modes work
-  bool status_line = true;
-  bool help = false;
-  int help_page = 0;  // of help_page_count() for the model's screen (the terminal's cells)
-  bool quit = false;
-  bool redraw = false;    // repaint the whole screen once
-  bool snapshot = false;  // save the picture on the screen to a file once
-};
-
-// Does what `action` does (one row of the action table in keys.cpp each). ToggleHelp opens the
-// help (where the terminal's cells have room for it, see help_box), then shows its next page, and
-// closes it after the last page; the pages are those of the terminal's cells. TurnByDrag turns the
-// donut by `drag` (see Model::turn_by_drag).
-void apply(Action action, Model& model, ViewState& view, std::size_t ramp_count,
-           DragStep drag = {});
-// The setting `action` changes, whose field answers it in the status line; None for the others.
-StatusField field_changed_by(Action action);
-// Whether the action table has a row for every action, in the enum's order (for the tests).
-bool action_table_in_order();
 
 // The key table as aligned lines, as --help lists it.
 std::vector<std::string> help_lines();
