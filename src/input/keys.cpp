@@ -4,7 +4,29 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "donut/colour/palette.hpp"
+#include "donut/scene/lighting.hpp"
+#include "donut/scene/render_mode.hpp"
+
 namespace donut {
+
+namespace {
+
+// "what: first, second, ... / back", for a key that steps through `rows` forward (and its capital
+// back): the choices named from their table, so that none is left out.
+template <typename Rows>
+std::string stepping_through(std::string_view what, const Rows& rows) {
+  std::string text(what);
+  const char* separator = ": ";
+  for (const auto& row : rows) {
+    text += separator;
+    text += row.name;
+    separator = ", ";
+  }
+  return text + " / back";
+}
+
+}  // namespace
 
 const std::vector<KeyCommand>& key_table() {
   static const std::vector<KeyCommand> table = {
@@ -33,16 +55,16 @@ const std::vector<KeyCommand>& key_table() {
        {{key::kTab, Action::NextRamp}, {key::kBackTab, Action::PreviousRamp}}},
       {"o", "perspective / orthographic projection", {{'o', Action::ToggleProjection}}},
       {"l / L",
-       "light: front, above, upper-left, right, behind / back",
+       stepping_through("light", light_presets()),
        {{'l', Action::NextLight}, {'L', Action::PreviousLight}}},
       {"< / >",
        "turn the light about the view axis, 15 degrees",
        {{'<', Action::OrbitLightLeft}, {'>', Action::OrbitLightRight}}},
       {"c / C",
-       "colour: off, gray, amber, ice, fire, green / back",
+       stepping_through("colour", colour_palettes()),
        {{'c', Action::NextPalette}, {'C', Action::PreviousPalette}}},
       {"m / M",
-       "mode: text, half, quadrant, sextant, braille / back",
+       stepping_through("mode", render_modes()),
        {{'m', Action::NextMode}, {'M', Action::PreviousMode}}},
       {"arrows",
        "nudge alpha (up, down) or beta (left, right)",
@@ -137,7 +159,8 @@ constexpr int kMostHelpPages = 13;
 int longest_word() {
   std::size_t longest = 0;
   for (const KeyCommand& command : key_table()) {
-    for (const std::string_view text : {command.keys, command.description}) {
+    for (const std::string_view text :
+         std::array<std::string_view, 2>{command.keys, command.description}) {
       for (std::size_t start = 0; start < text.size();) {
         const std::size_t end = std::min(text.find(' ', start), text.size());
         longest = std::max(longest, end - start);

@@ -30,7 +30,7 @@ struct KeyBinding {
 // gestures) behind it.
 struct KeyCommand {
   std::string_view keys;
-  std::string_view description;
+  std::string description;  // a key that steps through a table's choices names them from it
   std::vector<KeyBinding> bindings;
 };
 
