@@ -146,8 +146,8 @@ class InteractiveLoop {
         }
         deadline = next_frame;
       } else {
-        deadline =
-            answers_.next_expiry();  // one more frame, without the featured field or the notice
+        // One more frame, without the featured field or the notice.
+        deadline = answers_.next_expiry();
       }
       paced = wait_for_frame_or_input(deadline);
     }
