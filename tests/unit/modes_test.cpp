@@ -49,6 +49,36 @@ TEST(ModeTable, RowsAreInTheEnumsOrderWithTheirPixelsPerCell) {
   EXPECT_EQ(find_mode("blocks"), std::nullopt);
 }
 
+// The fallback chain, as the mode table writes it: braille, sextant, quadrant, half, text.
+TEST(ModeTable, AModeTheTerminalCannotShowFallsBackAlongItsChain) {
+  for (const ModeSpec& spec : render_modes()) {
+    EXPECT_EQ(showable_mode(spec.mode, kAllGlyphs), spec.mode) << spec.name;  // all shown
+    EXPECT_EQ(showable_mode(spec.mode, 0), RenderMode::Text) << spec.name;    // ASCII alone
+  }
+  const unsigned no_sextants = kAllGlyphs & ~kGlyphsSextants;
+  EXPECT_EQ(showable_mode(RenderMode::Sextant, no_sextants), RenderMode::Quadrant);
+  EXPECT_EQ(showable_mode(RenderMode::Braille, no_sextants), RenderMode::Braille);
+  const unsigned blocks_only = kGlyphsUnicode;
+  EXPECT_EQ(showable_mode(RenderMode::Braille, blocks_only), RenderMode::Quadrant);
+  EXPECT_EQ(showable_mode(RenderMode::Sextant, blocks_only), RenderMode::Quadrant);
+  EXPECT_EQ(showable_mode(RenderMode::Half, blocks_only), RenderMode::Half);
+  EXPECT_EQ(showable_mode(RenderMode::Braille, kGlyphsUnicode | kGlyphsSextants),
+            RenderMode::Sextant);
+  // Each step of a chain has no more pixels a cell than the mode it falls back from.
+  for (const ModeSpec& spec : render_modes()) {
+    const ModeSpec& next = mode_spec(spec.fallback);
+    EXPECT_LE(next.pixels_wide * next.pixels_tall, spec.pixels_wide * spec.pixels_tall)
+        << spec.name;
+  }
+}
+
+// Stepping with the m key skips what the terminal cannot show, as the chain does.
+TEST(ModeTable, StepsSkipTheModesThatNeedUnicodeWithoutIt) {
+  EXPECT_EQ(next_mode(RenderMode::Text, 1, true), RenderMode::Half);
+  EXPECT_EQ(next_mode(RenderMode::Text, 1, false), RenderMode::Text);
+  EXPECT_EQ(next_mode(RenderMode::Text, -1, true), RenderMode::Braille);
+}
+
 TEST(ModeTable, CyclingSkipsTheUnicodeModesWithoutUnicode) {
   EXPECT_EQ(next_mode(RenderMode::Text, 1, true), RenderMode::Half);
   EXPECT_EQ(next_mode(RenderMode::Braille, 1, true), RenderMode::Text);
