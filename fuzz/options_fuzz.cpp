@@ -52,15 +52,15 @@ void check_options(const donut::Options& options) {
   const double light = std::sqrt(toward.x * toward.x + toward.y * toward.y + toward.z * toward.z);
   DONUT_FUZZ_CHECK(std::isfinite(light) && std::abs(light - 1.0) < 1e-9);
   DONUT_FUZZ_CHECK(options.frames >= 1 && options.frames <= donut::kMaxFrames);
-  DONUT_FUZZ_CHECK(options.frames == 1 || options.dump);
+  DONUT_FUZZ_CHECK(options.frames == 1 || options.run == donut::kRunDump);
   DONUT_FUZZ_CHECK(options.width >= 1 && options.width <= donut::kMaxFrameSide);
   DONUT_FUZZ_CHECK(options.height >= 1 && options.height <= donut::kMaxFrameSide);
   if (options.benchmark_frames) {
     DONUT_FUZZ_CHECK(*options.benchmark_frames >= 1 &&
                      *options.benchmark_frames <= donut::kMaxBenchmarkFrames);
-    DONUT_FUZZ_CHECK(!options.dump);
+    DONUT_FUZZ_CHECK(options.run == donut::kRunBenchmark);
   }
-  DONUT_FUZZ_CHECK(options.frame_log.empty() || (!options.dump && !options.benchmark_frames));
+  DONUT_FUZZ_CHECK(options.frame_log.empty() || options.run == donut::kRunInteractive);
 }
 
 void check_early_exit(const donut::EarlyExit& early) {

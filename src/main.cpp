@@ -127,17 +127,16 @@ int run(const std::vector<std::string>& args, BlockingOutputs& blocking) {
   const donut::RampLibrary& ramps = found.library;
   donut::refuse_overwriting_ramps(ramps, "--record", options.record);
   donut::refuse_overwriting_ramps(ramps, "--frame-log", options.frame_log);
-  if (options.printed_config) {
-    std::cout << *options.printed_config;  // once the ramp it names is found
-  } else if (options.list_ramps) {
-    std::cout << donut::ramp_listing(found, donut::unicode_locale());
-  } else if (options.dump) {
-    donut::run_dump(options, ramps, std::cout);
-  } else if (options.benchmark_frames) {
-    benchmark(options, ramps);
-  } else {
-    blocking.put_back();
-    return donut::view::run_interactive(options, ramps);
+  switch (options.run) {
+    case donut::kRunPrintConfig:
+      std::cout << options.printed_config.value_or("");  // once the ramp it names is found
+      break;
+    case donut::kRunListRamps:
+      std::cout << donut::ramp_listing(found, donut::unicode_locale());
+      break;
+    case donut::kRunDump: donut::run_dump(options, ramps, std::cout); break;
+    case donut::kRunBenchmark: benchmark(options, ramps); break;
+    default: blocking.put_back(); return donut::view::run_interactive(options, ramps);
   }
   return output_written() ? 0 : 1;
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include "donut/colour/palette.hpp"
@@ -16,17 +17,6 @@
 
 namespace donut {
 namespace {
-
-std::string list_text(std::initializer_list<double> values) {
-  std::string text;
-  for (const double value : values) {
-    if (!text.empty()) {
-      text += ',';
-    }
-    text += number_text(value);
-  }
-  return text;
-}
 
 std::string range_text(const Bounds& bounds) {
   return number_text(bounds.low) + " to " + number_text(bounds.high);
@@ -81,77 +71,141 @@ template <class T>
 T& field(Options& options, T DonutState::*member) {
   return options.start.*member;
 }
-
-// Readers made from the field they fill, for the rows whose value goes straight into one: a
-// number within the row's bounds, a whole one, a flag (or its opposite, for a --no- option), a
-// file name.
-template <auto Member>
-void number_into(const OptionRow& row, const std::string& text, const std::string& label,
-                 Options& options) {
-  field(options, Member) = row.number(text, label);
-}
-template <auto Member>
-void integer_into(const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) {
-  field(options, Member) = row.integer(text, label);
-}
-template <auto Member>
-void flag_into(const OptionRow&, const std::string& text, const std::string& label,
-               Options& options) {
-  field(options, Member) = read_flag(text, label);
-}
-template <auto Member>
-void flag_off_into(const OptionRow&, const std::string& text, const std::string& label,
-                   Options& options) {
-  field(options, Member) = !read_flag(text, label);
-}
-template <auto Member>
-void file_name_into(const OptionRow&, const std::string& text, const std::string& label,
-                    Options& options) {
-  field(options, Member) = read_file_name(text, label);
+// The field's default, as Options{} has it.
+template <class Member>
+auto default_of(Member member) {
+  Options defaults;
+  return field(defaults, member);
 }
 
-constexpr std::array<std::pair<std::string_view, Projection>, 2> kProjections = {
-    {{"perspective", Projection::Perspective}, {"orthographic", Projection::Orthographic}}};
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
 
-std::vector<std::string> projection_names() {
-  std::vector<std::string> names;
-  names.reserve(kProjections.size());
-  for (const auto& [name, projection] : kProjections) {
-    names.emplace_back(name);
+// A name from `row.choices`, at its index `found`; else the message for an unknown one.
+std::size_t read_choice(const OptionRow& row, const std::string& text, const std::string& label,
+                        std::size_t found) {
+  if (found >= row.choices.size()) {
+    const std::string use =
+        row.choices.size() == 2 ? either(row.choices) : "one of " + comma_list(row.choices);
+    throw InputError(label + " " + in_quotes(text) + " is unknown; use " + use);
   }
-  return names;
+  return found;
 }
 
-std::string projection_name(Projection wanted) {
-  for (const auto& [name, projection] : kProjections) {
-    if (projection == wanted) {
-      return std::string(name);
+std::size_t index_of(const std::vector<std::string>& names, std::string_view text) {
+  return static_cast<std::size_t>(std::find(names.begin(), names.end(), text) - names.begin());
+}
+
+// The row factories: each makes a row's value (its kind, bounds, default and reader) from the
+// field it fills, and `row` brings the rest (names, help, runs).
+
+// One number within `bounds` (a whole one for a whole field); the default is the field's.
+template <class Member>
+OptionRow number_into(Member member, Bounds bounds, OptionRow row) {
+  using Field = std::decay_t<decltype(default_of(member))>;
+  row.kind = ValueKind::Number;
+  row.bounds = bounds;
+  if constexpr (!IsOptional<Field>::value) {
+    if (row.unset.empty()) {
+      row.default_value = number_text(static_cast<double>(default_of(member)));
     }
   }
-  return "?";
+  row.read = [member](const OptionRow& self, const std::string& text, const std::string& label,
+                      Options& options) {
+    if constexpr (std::is_floating_point_v<Field>) {
+      field(options, member) = self.number(text, label);
+    } else {
+      field(options, member) = self.integer(text, label);
+    }
+  };
+  return row;
 }
 
-std::vector<std::string> mode_names() {
-  std::vector<std::string> names;
-  for (const ModeSpec& spec : render_modes()) {
-    names.emplace_back(spec.name);
-  }
-  return names;
+// Three numbers, each within `bounds` where there are any, made into the field by `make`.
+template <class T, class Make>
+OptionRow triple_into(T DonutState::*member, std::optional<Bounds> bounds, Make make,
+                      OptionRow row) {
+  const T start = default_of(member);
+  row.kind = ValueKind::Numbers;
+  row.bounds = bounds;
+  row.default_value =
+      number_text(start.alpha) + "," + number_text(start.beta) + "," + number_text(start.gamma);
+  row.read = [member, make](const OptionRow& self, const std::string& text,
+                            const std::string& label, Options& options) {
+    const auto values = self.numbers(text, 3, label);
+    field(options, member) = make(T{values[0], values[1], values[2]});
+  };
+  return row;
 }
 
-std::vector<std::string> palette_names() {
-  std::vector<std::string> names;
-  for (const ColourPalette& palette : colour_palettes()) {
-    names.emplace_back(palette.name);
-  }
-  return names;
+// A flag, or (`on` false) its opposite, for a --no- option.
+template <class Member>
+OptionRow flag_into(Member member, OptionRow row, bool on = true) {
+  row.kind = ValueKind::Flag;
+  row.read = [member, on](const OptionRow&, const std::string& text, const std::string& label,
+                          Options& options) {
+    field(options, member) = read_flag(text, label) == on;
+  };
+  return row;
+}
+template <class Member>
+OptionRow flag_off_into(Member member, OptionRow row) {
+  return flag_into(member, std::move(row), false);
 }
 
-std::vector<std::string> light_names() {
+// A file's name.
+OptionRow file_name_into(std::string Options::*member, OptionRow row) {
+  row.kind = ValueKind::Text;
+  row.value_name = "FILE";
+  row.completion = Completion::Files;
+  row.read = [member](const OptionRow&, const std::string& text, const std::string& label,
+                      Options& options) {
+    if (member != nullptr) {
+      field(options, member) = read_file_name(text, label);
+    } else {
+      read_file_name(text, label);
+    }
+  };
+  return row;
+}
+
+// One of `names` (the table that owns them gives them, in its order), into the field as its
+// index; `find` looks a name up where the table knows more spellings, and `origin`, where set,
+// keeps where the value came from.
+template <class Member>
+OptionRow choice_into(Member member, std::vector<std::string> names, OptionRow row,
+                      std::size_t (*find)(std::string_view) = nullptr,
+                      std::string Options::*origin = nullptr) {
+  using Field = std::decay_t<decltype(default_of(member))>;
+  row.kind = ValueKind::Text;
+  row.completion = Completion::Choices;
+  row.default_value = names.at(static_cast<std::size_t>(default_of(member)));
+  row.choices = std::move(names);
+  row.read = [member, find, origin](const OptionRow& self, const std::string& text,
+                                    const std::string& label, Options& options) {
+    const std::size_t found = find != nullptr ? find(text) : index_of(self.choices, text);
+    field(options, member) = static_cast<Field>(read_choice(self, text, label, found));
+    if (origin != nullptr) {
+      options.*origin = label;
+    }
+  };
+  return row;
+}
+
+// A mode option: it asks for `run` and goes with it alone.
+OptionRow selecting(Run run, OptionRow row) {
+  row.runs = run;
+  row.selects = run;
+  return row;
+}
+
+template <class Table, class Name>
+std::vector<std::string> names_of(const Table& table, Name name) {
   std::vector<std::string> names;
-  for (const LightPreset& preset : light_presets()) {
-    names.emplace_back(preset.name);
+  for (const auto& entry : table) {
+    names.emplace_back(entry.*name);
   }
   return names;
 }
@@ -171,15 +225,13 @@ void read_light(const OptionRow& row, const std::string& text, const std::string
                 Options& options) {
   DonutState& start = options.start;
   if (text.find(',') == std::string::npos) {
-    const auto& presets = light_presets();
-    const auto preset = std::find_if(presets.begin(), presets.end(),
-                                     [&text](const LightPreset& p) { return p.name == text; });
-    if (preset == presets.end()) {
+    const std::size_t preset = index_of(row.choices, text);
+    if (preset >= row.choices.size()) {
       throw InputError(label + " " + in_quotes(text) + " is unknown; use X,Y,Z or one of " +
                        comma_list(row.choices));
     }
-    start.toward_light = preset->toward;
-    start.light = static_cast<int>(preset - presets.begin());
+    start.toward_light = light_presets().at(preset).toward;
+    start.light = static_cast<int>(preset);
     return;
   }
   const auto light = row.numbers(text, 3, label);
@@ -210,345 +262,278 @@ void read_samples(const OptionRow& row, const std::string& text, const std::stri
 void read_size(const OptionRow& row, const std::string& text, const std::string& label,
                Options& options) {
   const auto [width, height] = parse_dimensions(text, label, "80x24");
-  // The smallest is the smallest terminal that shows a picture.
-  if (width < kMinFrameWidth || height < kMinFrameHeight || width > kMaxFrameSide ||
-      height > kMaxFrameSide) {
-    throw InputError(label + " " + text + " is out of range; use " + row.range);
+  const auto outside = [](int value, const Bounds& bounds) {
+    return value < bounds.low || value > bounds.high;
+  };
+  if (outside(width, *row.bounds) || outside(height, *row.second_bounds)) {
+    throw InputError(label + " " + text + " is out of range; use " + row.range());
   }
   options.width = width;
   options.height = height;
 }
 
-// A name from `names`, at its index; else the message the option gives for an unknown one.
-std::size_t read_choice(const OptionRow& row, const std::string& text, const std::string& label,
-                        std::size_t found) {
-  if (found >= row.choices.size()) {
-    const std::string use =
-        row.choices.size() == 2 ? either(row.choices) : "one of " + comma_list(row.choices);
-    throw InputError(label + " " + in_quotes(text) + " is unknown; use " + use);
-  }
-  return found;
-}
-
-std::size_t index_of(const std::vector<std::string>& names, const std::string& text) {
-  return static_cast<std::size_t>(std::find(names.begin(), names.end(), text) - names.begin());
+void read_ramp(const OptionRow&, const std::string& text, const std::string& label,
+               Options& options) {
+  options.ramp = text;
+  options.ramp_origin = label;
 }
 
 constexpr unsigned kSettingRuns = kDrawingRuns | kRunPrintConfig;
 
-std::vector<OptionRow> build_table() {
-  const Options defaults;
-  const DonutState& start = defaults.start;
-  const AngularRates& rates = start.rates;
-  const EulerAngles& angles = start.angles;
-  const Vec3d& light = start.toward_light;
-  std::vector<OptionRow> rows;
-  const auto add = [&rows](OptionRow row) { rows.push_back(std::move(row)); };
-  const auto with_bounds = [](OptionRow row, Bounds bounds, const std::string& prefix = "",
-                              const std::string& note = "") {
-    row.bounds = bounds;
-    row.range = prefix + range_text(bounds) + note;
-    return row;
-  };
-
-  add({.names = "-h,--help",
-       .summary = "print this help and exit",
-       .details = "print the options and the keys, and exit",
-       .runs = kRunHelp,
-       .selects = kRunHelp});
-  add({.names = "--version",
-       .summary = "print the version and exit",
-       .runs = kRunVersion,
-       .selects = kRunVersion});
-  add({.names = "--config",
-       .value_name = "FILE",
-       .kind = ValueKind::Text,
-       .summary = "read the settings from FILE",
-       .details = "read the settings from FILE instead of the usual config file; FILE must "
-                  "exist",
-       .unset = "~/.config/donut-tui/config.toml",
-       .runs = kDrawingRuns | kRunListRamps | kRunPrintConfig,
-       .completion = Completion::Files,
-       .read = [](const OptionRow&, const std::string& text, const std::string& label, Options&) {
-         read_file_name(text, label);
-       }});
-  add({.names = "--print-config",
+// The rows that choose the run and say where the settings are.
+void add_run_rows(std::vector<OptionRow>& rows) {
+  rows.push_back(selecting(kRunHelp, {.names = "-h,--help",
+                                      .summary = "print this help and exit",
+                                      .details = "print the options and the keys, and exit"}));
+  rows.push_back(
+      selecting(kRunVersion, {.names = "--version", .summary = "print the version and exit"}));
+  rows.push_back(file_name_into(
+      nullptr, {.names = "--config",
+                .summary = "read the settings from FILE",
+                .details = "read the settings from FILE instead of the usual config file; FILE "
+                           "must exist",
+                .unset = "~/.config/donut-tui/config.toml",
+                .runs = kDrawingRuns | kRunListRamps | kRunPrintConfig}));
+  rows.push_back(selecting(
+      kRunPrintConfig,
+      {.names = "--print-config",
        .summary = "print the settings as a config file and exit",
        .details = "print the settings (the config file's, then the command line's) as a config "
-                  "file, and exit",
-       .runs = kRunPrintConfig,
-       .selects = kRunPrintConfig});
-  add(with_bounds({.names = "--rates",
-                   .value_name = "A,B,G",
-                   .kind = ValueKind::Numbers,
-                   .summary = "rad/s about x,y,z",
-                   .details = "rotation rates about x, y and z in rad/s",
-                   .default_value = list_text({rates.alpha, rates.beta, rates.gamma}),
-                   .runs = kSettingRuns,
-                   .config_key = true,
-                   .read =
-                       [](const OptionRow& row, const std::string& text, const std::string& label,
-                          Options& options) {
-                         const auto values = row.numbers(text, 3, label);
-                         options.start.rates = {values[0], values[1], values[2]};
-                       }},
-                  {-kMaxRate, kMaxRate}, "each "));
-  add({.names = "--angles",
+                  "file, and exit"}));
+}
+
+// The rows of the donut's shape and motion, and of the ramp.
+void add_shape_rows(std::vector<OptionRow>& rows) {
+  const auto as_is = [](AngularRates rates) { return rates; };
+  rows.push_back(triple_into(&DonutState::rates, Bounds{-kMaxRate, kMaxRate}, as_is,
+                             {.names = "--rates",
+                              .value_name = "A,B,G",
+                              .summary = "rad/s about x,y,z",
+                              .details = "rotation rates about x, y and z in rad/s",
+                              .runs = kSettingRuns,
+                              .config_key = true}));
+  rows.push_back(triple_into(
+      &DonutState::angles, std::nullopt, [](EulerAngles angles) { return wrapped(angles); },
+      {.names = "--angles",
        .value_name = "A,B,G",
-       .kind = ValueKind::Numbers,
        .summary = "start angles about x,y,z in radians",
        .details = "start angles about x, y and z in radians (0,0,0 is face-on)",
-       .default_value = list_text({angles.alpha, angles.beta, angles.gamma}),
        .runs = kSettingRuns,
-       .config_key = true,
-       .read = [](const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) {
-         const auto values = row.numbers(text, 3, label);
-         options.start.angles = wrapped({values[0], values[1], values[2]});
-       }});
-  add(with_bounds({.names = "--radius",
-                   .value_name = "R",
-                   .kind = ValueKind::Number,
-                   .summary = "major radius (the tube's is 1)",
-                   .details = "the major radius; the tube radius is 1",
-                   .default_value = number_text(start.major_radius),
-                   .runs = kSettingRuns,
-                   .config_key = true,
-                   .read = number_into<&DonutState::major_radius>},
-                  {kMinMajorRadius, kMaxMajorRadius}));
-  add(with_bounds({.names = "--density",
-                   .value_name = "D",
-                   .kind = ValueKind::Number,
-                   .summary = "sampling density times automatic",
-                   .details = "linear sampling density, times the automatic one",
-                   .default_value = number_text(start.density),
-                   .runs = kSettingRuns,
-                   .config_key = true,
-                   .read = number_into<&DonutState::density>},
-                  {kMinDensity, kMaxDensity}));
-  add(with_bounds({.names = "--samples",
-                   .value_name = "TxP",
-                   .kind = ValueKind::Text,
-                   .summary = "exact samples around the ring x the tube",
-                   .details = "exact sample counts: T around the ring (theta), P around the tube "
-                              "(phi); not with --density",
-                   .unset = "automatic",
-                   .runs = kSettingRuns,
-                   .config_key = true,
-                   .read = read_samples},
-                  {4, kMaxSamplesPerCircle}, "each ",
-                  ", at most " + std::to_string(kMaxSamples) + " in all"));
-  add({.names = "--ramp",
-       .value_name = "NAME|PATH",
-       .kind = ValueKind::Text,
-       .summary = "a ramp from --list-ramps, or a ramp file",
-       .default_value = defaults.ramp,
-       .runs = kSettingRuns | kRunListRamps,
-       .config_key = true,
-       .completion = Completion::Ramps,
-       .read = [](const OptionRow&, const std::string& text, const std::string& label,
-                  Options& options) {
-         options.ramp = text;
-         options.ramp_origin = label;
-       }});
-  add({.names = "--list-ramps",
-       .summary = "list the ramps and exit",
-       .details = "list the ramps with their glyphs and files, and exit",
-       .runs = kRunListRamps,
-       .selects = kRunListRamps,
-       .read = flag_into<&Options::list_ramps>});
-  add(with_bounds({.names = "--fps",
-                   .value_name = "N",
-                   .kind = ValueKind::Number,
-                   .summary = "frames per second",
-                   .details = "frames per second",
-                   .default_value = std::to_string(defaults.fps),
-                   .runs = kSettingRuns,
-                   .config_key = true,
-                   .read = integer_into<&Options::fps>},
-                  {kMinFps, kMaxFps}));
-  add(with_bounds({.names = "--cell-aspect",
+       .config_key = true}));
+  rows.push_back(number_into(&DonutState::major_radius, {kMinMajorRadius, kMaxMajorRadius},
+                             {.names = "--radius",
+                              .value_name = "R",
+                              .summary = "major radius (the tube's is 1)",
+                              .details = "the major radius; the tube radius is 1",
+                              .runs = kSettingRuns,
+                              .config_key = true}));
+  rows.push_back(number_into(&DonutState::density, {kMinDensity, kMaxDensity},
+                             {.names = "--density",
+                              .value_name = "D",
+                              .summary = "sampling density times automatic",
+                              .details = "linear sampling density, times the automatic one",
+                              .runs = kSettingRuns,
+                              .config_key = true}));
+  rows.push_back({.names = "--samples",
+                  .value_name = "TxP",
+                  .kind = ValueKind::Text,
+                  .summary = "exact samples around the ring x the tube",
+                  .details = "exact sample counts: T around the ring (theta), P around the tube "
+                             "(phi); not with --density",
+                  .bounds = Bounds{4, kMaxSamplesPerCircle},
+                  .range_note = ", at most " + std::to_string(kMaxSamples) + " in all",
+                  .unset = "automatic",
+                  .runs = kSettingRuns,
+                  .config_key = true,
+                  .read = read_samples});
+  rows.push_back({.names = "--ramp",
+                  .value_name = "NAME|PATH",
+                  .kind = ValueKind::Text,
+                  .summary = "a ramp from --list-ramps, or a ramp file",
+                  .default_value = Options{}.ramp,
+                  .runs = kSettingRuns | kRunListRamps,
+                  .config_key = true,
+                  .completion = Completion::Ramps,
+                  .read = read_ramp});
+  rows.push_back(selecting(kRunListRamps,
+                           {.names = "--list-ramps",
+                            .summary = "list the ramps and exit",
+                            .details = "list the ramps with their glyphs and files, and exit"}));
+  rows.push_back(number_into(&Options::fps, {kMinFps, kMaxFps},
+                             {.names = "--fps",
+                              .value_name = "N",
+                              .summary = "frames per second",
+                              .details = "frames per second",
+                              .runs = kSettingRuns,
+                              .config_key = true}));
+  rows.push_back(
+      number_into(&Options::cell_aspect, {kMinCellAspect, kMaxCellAspect},
+                  {.names = "--cell-aspect",
                    .value_name = "RATIO",
-                   .kind = ValueKind::Number,
                    .summary = "cell height / width",
                    .details = "height / width of a terminal cell, so that circles look round",
-                   .default_value = number_text(defaults.cell_aspect),
                    .runs = kSettingRuns,
-                   .config_key = true,
-                   .read = number_into<&Options::cell_aspect>},
-                  {kMinCellAspect, kMaxCellAspect}));
-  add({.names = "--light",
+                   .config_key = true}));
+}
+
+// The rows of the light and of how the picture is drawn.
+void add_look_rows(std::vector<OptionRow>& rows) {
+  const Vec3d light = Options{}.start.toward_light;
+  rows.push_back(
+      {.names = "--light",
        .value_name = "X,Y,Z|NAME",
        .kind = ValueKind::Numbers,
        .summary = "towards the light",
        .details = "the direction towards the light, or a preset of the l key by its name",
-       .range = "X,Y,Z (x right, y up, z away; not 0,0,0), or " + either(light_names()),
-       .default_value = list_text({light.x, light.y, light.z}),
+       .form = "X,Y,Z (x right, y up, z away; not 0,0,0)",
+       .default_value =
+           number_text(light.x) + "," + number_text(light.y) + "," + number_text(light.z),
        .runs = kSettingRuns,
        .config_key = true,
        .completion = Completion::Choices,
-       .choices = light_names(),
+       .choices = names_of(light_presets(), &LightPreset::name),
        .read = read_light});
-  add(with_bounds({.names = "--ambient",
-                   .value_name = "A",
-                   .kind = ValueKind::Number,
-                   .summary = "fill light from the viewer's side",
-                   .details = "a fill light from the viewer's side, so that the side the light "
-                              "misses still shows its shape",
-                   .unset = preset_ambients(),
-                   .runs = kSettingRuns,
-                   .config_key = true,
-                   .read = number_into<&DonutState::ambient>},
-                  {0.0, 1.0}));
-  add(with_bounds({.names = "--specular",
-                   .value_name = "S",
-                   .kind = ValueKind::Number,
-                   .summary = "strength of the highlight",
-                   .details = "the strength of a specular highlight (Blinn-Phong)",
-                   .default_value = number_text(start.specular),
-                   .runs = kSettingRuns,
-                   .config_key = true,
-                   .read = number_into<&DonutState::specular>},
-                  {0.0, 1.0}));
-  add({.names = "--projection",
-       .value_name = "KIND",
-       .kind = ValueKind::Text,
-       .summary = "how the donut is projected",
-       .details = "how the donut is projected onto the screen",
-       .range = either(projection_names()),
-       .default_value = projection_name(start.projection),
-       .runs = kSettingRuns,
-       .config_key = true,
-       .completion = Completion::Choices,
-       .choices = projection_names(),
-       .read = [](const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) {
-         const std::size_t at = read_choice(row, text, label, index_of(row.choices, text));
-         options.start.projection = kProjections.at(at).second;
-       }});
-  add({.names = "--mode",
+  rows.push_back(number_into(&DonutState::ambient, {0.0, 1.0},
+                             {.names = "--ambient",
+                              .value_name = "A",
+                              .summary = "fill light from the viewer's side",
+                              .details = "a fill light from the viewer's side, so that the side "
+                                         "the light misses still shows its shape",
+                              .unset = preset_ambients(),
+                              .runs = kSettingRuns,
+                              .config_key = true}));
+  rows.push_back(number_into(&DonutState::specular, {0.0, 1.0},
+                             {.names = "--specular",
+                              .value_name = "S",
+                              .summary = "strength of the highlight",
+                              .details = "the strength of a specular highlight (Blinn-Phong)",
+                              .runs = kSettingRuns,
+                              .config_key = true}));
+  rows.push_back(choice_into(&DonutState::projection,
+                             names_of(kProjectionNames, &ProjectionName::name),
+                             {.names = "--projection",
+                              .value_name = "KIND",
+                              .summary = "how the donut is projected",
+                              .details = "how the donut is projected onto the screen",
+                              .runs = kSettingRuns,
+                              .config_key = true}));
+  rows.push_back(choice_into(
+      &DonutState::mode, names_of(render_modes(), &ModeSpec::name),
+      {.names = "--mode",
        .value_name = "MODE",
-       .kind = ValueKind::Text,
        .summary = "how finely each cell is drawn",
        .details = "how finely each cell is drawn: the ramp's glyphs, or blocks or braille of "
                   "up to 2x4 pixels a cell (see MODES)",
-       .range = either(mode_names()),
-       .default_value = std::string(mode_spec(start.mode).name),
        .runs = kSettingRuns,
-       .config_key = true,
-       .completion = Completion::Choices,
-       .choices = mode_names(),
-       .read = [](const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) {
-         read_choice(row, text, label, index_of(row.choices, text));
-         options.start.mode = *find_mode(text);
-         options.mode_origin = label;
-       }});
-  add({.names = "--colour",
+       .config_key = true},
+      nullptr, &Options::mode_origin));
+  rows.push_back(choice_into(
+      &DonutState::palette, names_of(colour_palettes(), &ColourPalette::name),
+      {.names = "--colour",
        .alias = "--color",
        .value_name = "NAME",
-       .kind = ValueKind::Text,
        .summary = "colour by brightness",
        .details = "colour the picture by brightness (24-bit where the terminal has it, 256 or 8 "
                   "colours otherwise; with --dump, SGR colour sequences)",
-       .range = either(palette_names()),
-       .default_value = std::string(colour_palettes().at(start.palette).name),
        .runs = kSettingRuns,
-       .config_key = true,
-       .completion = Completion::Choices,
-       .choices = palette_names(),
-       .read = [](const OptionRow& row, const std::string& text, const std::string& label,
-                  Options& options) {
-         options.start.palette = read_choice(row, text, label, find_palette(text));
-       }});
-  add({.names = "--no-hud",
-       .summary = "start without the status line",
-       .runs = kSettingRuns,
-       .config_key = true,
-       .read = flag_off_into<&Options::status_line>});
-  add({.names = "--paused",
-       .summary = "start paused",
-       .details = "start paused (--dump and --benchmark move on 1/fps a frame all the same)",
-       .runs = kSettingRuns,
-       .config_key = true,
-       .read = flag_into<&DonutState::paused>});
-  add({.names = "--no-mouse",
+       .config_key = true},
+      find_palette));
+}
+
+// The rows of the interactive run's manners.
+void add_manner_rows(std::vector<OptionRow>& rows) {
+  rows.push_back(flag_off_into(&Options::status_line, {.names = "--no-hud",
+                                                       .summary = "start without the status line",
+                                                       .runs = kSettingRuns,
+                                                       .config_key = true}));
+  rows.push_back(flag_into(&DonutState::paused,
+                           {.names = "--paused",
+                            .summary = "start paused",
+                            .details = "start paused (--dump and --benchmark move on 1/fps a "
+                                       "frame all the same)",
+                            .runs = kSettingRuns,
+                            .config_key = true}));
+  rows.push_back(flag_off_into(
+      &Options::mouse,
+      {.names = "--no-mouse",
        .summary = "leave the mouse to the terminal",
        .details = "leave the mouse to the terminal (to select text, say): no mouse actions",
        .runs = kRunInteractive | kRunPrintConfig,
-       .config_key = true,
-       .read = flag_off_into<&Options::mouse>});
-  add({.names = "-s,--screensaver",
-       .summary = "a screensaver: any key or click quits",
-       .details = "a screensaver: no status line, no help, the rates wander, and any key or click "
-                  "quits (a resize does not)",
-       .runs = kRunInteractive,
-       .read = flag_into<&Options::screensaver>});
-  add({.names = "--dump",
-       .summary = "print a frame as text instead of running",
-       .details = "print one frame and exit: UTF-8 text, exactly H lines of W cells in the --mode "
-                  "asked for, and with --colour (on the command line: not the config file's) the "
-                  "SGR sequences that colour it as cat shows it "
-                  "(24-bit when COLORTERM is truecolor or 24bit, else 256 colours); works with "
-                  "stdout piped",
-       .runs = kRunDump,
-       .selects = kRunDump,
-       .read = flag_into<&Options::dump>});
-  add(with_bounds({.names = "--frames",
-                   .value_name = "N",
-                   .kind = ValueKind::Number,
-                   .summary = "with --dump: print the Nth frame",
-                   .details = "with --dump: print the Nth frame, N-1 frames (of 1/fps s) after "
-                              "the start",
-                   .default_value = std::to_string(defaults.frames),
-                   .runs = kRunDump,
-                   .read = integer_into<&Options::frames>},
-                  {1, kMaxFrames}));
-  add({.names = "--size",
+       .config_key = true}));
+  rows.push_back(flag_into(&Options::screensaver,
+                           {.names = "-s,--screensaver",
+                            .summary = "a screensaver: any key or click quits",
+                            .details = "a screensaver: no status line, no help, the rates "
+                                       "wander, and any key or click quits (a resize does not)",
+                            .runs = kRunInteractive}));
+}
+
+// The rows of the runs without a terminal, and of the files a run writes.
+void add_output_rows(std::vector<OptionRow>& rows) {
+  rows.push_back(selecting(
+      kRunDump, {.names = "--dump",
+                 .summary = "print a frame as text instead of running",
+                 .details = "print one frame and exit: UTF-8 text, exactly H lines of W cells in "
+                            "the --mode asked for, and with --colour (on the command line: not "
+                            "the config file's) the SGR sequences that colour it as cat shows it "
+                            "(24-bit when COLORTERM is truecolor or 24bit, else 256 colours); "
+                            "works with stdout piped"}));
+  rows.push_back(number_into(&Options::frames, {1, kMaxFrames},
+                             {.names = "--frames",
+                              .value_name = "N",
+                              .summary = "with --dump: print the Nth frame",
+                              .details = "with --dump: print the Nth frame, N-1 frames (of "
+                                         "1/fps s) after the start",
+                              .runs = kRunDump}));
+  rows.push_back(
+      {.names = "--size",
        .value_name = "WxH",
        .kind = ValueKind::Text,
        .summary = "with --dump or --benchmark: the frame size",
        .details = "with --dump or --benchmark: the frame size, from the smallest terminal that "
                   "shows a picture",
-       .range = std::to_string(kMinFrameWidth) + "x" + std::to_string(kMinFrameHeight) + " to " +
-                std::to_string(kMaxFrameSide) + "x" + std::to_string(kMaxFrameSide),
-       .default_value = std::to_string(defaults.width) + "x" + std::to_string(defaults.height),
+       .bounds = Bounds{kMinFrameWidth, kMaxFrameSide},
+       .second_bounds = Bounds{kMinFrameHeight, kMaxFrameSide},
+       .default_value = std::to_string(Options{}.width) + "x" + std::to_string(Options{}.height),
        .runs = kRunDump | kRunBenchmark,
        .runs_note = " (a terminal has its own size)",
        .read = read_size});
-  add(with_bounds({.names = "--benchmark",
-                   .value_name = "N",
-                   .kind = ValueKind::Number,
-                   .summary = "time N frames headless",
-                   .details = "render N whole frames headless and print frames per second and "
-                              "the median and 99th-percentile frame time; a run of more than two "
-                              "seconds shows its progress on stderr when that is a terminal",
-                   .runs = kRunBenchmark,
-                   .selects = kRunBenchmark,
-                   .read = integer_into<&Options::benchmark_frames>},
-                  {1, kMaxBenchmarkFrames}));
-  add({.names = "--frame-log",
-       .value_name = "FILE",
-       .kind = ValueKind::Text,
+  rows.push_back(number_into(
+      &Options::benchmark_frames, {1, kMaxBenchmarkFrames},
+      selecting(kRunBenchmark,
+                {.names = "--benchmark",
+                 .value_name = "N",
+                 .summary = "time N frames headless",
+                 .details = "render N whole frames headless and print frames per second and the "
+                            "median and 99th-percentile frame time; a run of more than two "
+                            "seconds shows its progress on stderr when that is a terminal"})));
+  rows.push_back(file_name_into(
+      &Options::frame_log,
+      {.names = "--frame-log",
        .summary = "write when each frame was drawn, in seconds",
        .details = "write the time of every frame drawn, in seconds, one per line (to measure "
                   "pacing); a regular file, created or emptied (never the config file, the --ramp "
                   "file or the --record file)",
-       .runs = kRunInteractive,
-       .completion = Completion::Files,
-       .read = file_name_into<&Options::frame_log>});
-  add({.names = "--record",
-       .value_name = "FILE",
-       .kind = ValueKind::Text,
+       .runs = kRunInteractive}));
+  rows.push_back(file_name_into(
+      &Options::record,
+      {.names = "--record",
        .summary = "record the run as an asciicast",
        .details = "record the run to FILE as an asciicast v2 recording (asciinema play FILE "
                   "replays it): every byte sent to the terminal but the switches of mouse "
                   "reports and bracketed paste, and the resizes; a regular file, created, or "
                   "replaced once the first frame is drawn (never the config file or the --ramp "
                   "file)",
-       .runs = kRunInteractive,
-       .completion = Completion::Files,
-       .read = file_name_into<&Options::record>});
+       .runs = kRunInteractive}));
+}
+
+std::vector<OptionRow> build_table() {
+  std::vector<OptionRow> rows;
+  add_run_rows(rows);
+  add_shape_rows(rows);
+  add_look_rows(rows);
+  add_manner_rows(rows);
+  add_output_rows(rows);
   return rows;
 }
 
@@ -623,10 +608,25 @@ std::string OptionRow::key() const {
   return long_name().substr(2);
 }
 
+std::string OptionRow::range() const {
+  std::string text = form;
+  if (bounds && second_bounds) {
+    text += number_text(bounds->low) + "x" + number_text(second_bounds->low) + " to " +
+            number_text(bounds->high) + "x" + number_text(second_bounds->high);
+  } else if (bounds) {
+    text += (kind == ValueKind::Number ? "" : "each ") + range_text(*bounds);
+  }
+  text += range_note;
+  if (!choices.empty()) {
+    text += (text.empty() ? "" : ", or ") + either(choices);
+  }
+  return text;
+}
+
 std::string OptionRow::help() const {
   std::string text = summary;
-  if (!range.empty()) {
-    text += (choices.empty() ? ", " : ": ") + range;
+  if (const std::string values = range(); !values.empty()) {
+    text += (choices.empty() ? ", " : ": ") + values;
   }
   if (!default_value.empty() || !unset.empty()) {
     text += " [" + (default_value.empty() ? unset : default_value) + "]";

@@ -312,6 +312,7 @@ Options options_from(Settings settings, Run run, const OptionEnvironment& enviro
   const bool colour_off_for_no_color = environment.no_color && colour_from_file;
   const bool file_colour_off = colour_off_for_no_color || (colour_from_file && run == kRunDump);
   Options options;
+  options.run = run;
   for (const OptionRow& row : option_table()) {
     const auto setting = settings.find(&row);
     if (setting != settings.end() && row.read != nullptr) {

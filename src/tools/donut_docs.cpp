@@ -67,8 +67,8 @@ std::string man_options() {
       }
     }
     std::string body = roff(row.details.empty() ? row.summary : row.details) + ".";
-    if (!row.range.empty()) {
-      body += " Values: " + roff(row.range) + ".";
+    if (!row.range().empty()) {
+      body += " Values: " + roff(row.range()) + ".";
     }
     if (!row.default_value.empty()) {
       body += " Default: " + bold(row.default_value) + ".";

@@ -202,8 +202,10 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
   }
   format(fields[kSlotRamp], kKeepRamp, 5 + extras.ramp_name_width, "ramp %.*s",
          static_cast<int>(ramp_name.size()), ramp_name.data());
-  format(fields[kSlotProjection], kKeepProjection, 5, "%s",
-         state.projection == Projection::Perspective ? "persp" : "ortho");
+  const std::string_view projection =
+      kProjectionNames.at(static_cast<std::size_t>(state.projection)).short_name;
+  format(fields[kSlotProjection], kKeepProjection, 5, "%.*s", static_cast<int>(projection.size()),
+         projection.data());
   format(fields[kSlotLight], kKeepLight, 6 + longest_light_name(), "light %.*s",
          static_cast<int>(light.size()), light.data());
   if (model.density() == 1.0 && extras.featured != StatusField::Density) {

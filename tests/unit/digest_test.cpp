@@ -40,7 +40,7 @@ std::uint64_t digest_of(const Case& c) {
   const LuminanceRamp classic("classic",
                               {".", ",", "-", "~", ":", ";", "=", "!", "*", "#", "$", "@"}, "t");
   Options options;
-  options.dump = true;
+  options.run = kRunDump;
   options.width = c.width;
   options.height = c.height;
   options.frames = c.frames;

@@ -52,8 +52,8 @@ TEST(ManPage, ListsEveryOptionWithItsValuesAndDefault) {
     const auto entry = page.find("\n" + what + ".");
     ASSERT_NE(entry, std::string::npos) << row.long_name() << ": " << what;
     const std::string body = page.substr(entry + 1, page.find('\n', entry + 1) - entry - 1);
-    if (!row.range.empty()) {
-      EXPECT_NE(body.find(" Values: " + row.range + "."), std::string::npos) << body;
+    if (!row.range().empty()) {
+      EXPECT_NE(body.find(" Values: " + row.range() + "."), std::string::npos) << body;
     }
     if (!row.default_value.empty()) {
       EXPECT_NE(body.find(" Default: " + row.default_value + "."), std::string::npos) << body;

@@ -26,7 +26,7 @@ const LuminanceRamp kClassic("classic",
 
 Options dump_options(int width, int height) {
   Options options;
-  options.dump = true;
+  options.run = kRunDump;
   options.width = width;
   options.height = height;
   return options;
@@ -146,7 +146,7 @@ TEST(Dump, FrameKIsAtStartPlusKOverFpsSeconds) {
 
 Options benchmark_options(int frames) {
   Options options = dump_options(80, 24);
-  options.dump = false;
+  options.run = kRunBenchmark;
   options.benchmark_frames = frames;
   return options;
 }

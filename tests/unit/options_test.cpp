@@ -59,7 +59,7 @@ TEST(Options, Defaults) {
   EXPECT_EQ(options.start.toward_light, kLightFromViewer);
   EXPECT_EQ(options.start.light, 0);
   EXPECT_TRUE(options.status_line);
-  EXPECT_FALSE(options.dump);
+  EXPECT_EQ(options.run, kRunInteractive);
   EXPECT_EQ(options.frames, 1);
   EXPECT_EQ(options.width, 80);
   EXPECT_EQ(options.height, 24);
@@ -115,7 +115,7 @@ TEST(Options, EveryOptionIsRead) {
   EXPECT_EQ(options.start.projection, Projection::Orthographic);
   EXPECT_FALSE(options.status_line);
   EXPECT_TRUE(options.start.paused);
-  EXPECT_TRUE(options.dump);
+  EXPECT_EQ(options.run, kRunDump);
   EXPECT_EQ(options.frames, 7);
   EXPECT_EQ(options.width, 100);
   EXPECT_EQ(options.height, 40);
@@ -148,12 +148,12 @@ TEST(Options, AFlagTakesTrueOrFalseAndAModeTurnedOffIsNoMode) {
         << value << ": " << message;
   }
   // --dump=false asks for no dump: what follows is judged as without it.
-  EXPECT_FALSE(parse_ok({"--dump", "--dump=false"}).dump);
+  EXPECT_EQ(parse_ok({"--dump", "--dump=false"}).run, kRunInteractive);
   EXPECT_EQ(refusal_of({"--dump=false", "--size", "20x6"}), refusal_of({"--size", "20x6"}));
   EXPECT_NE(refusal_of({"--size", "20x6"}), "");
   EXPECT_TRUE(parse_ok({"--dump=false", "--benchmark", "5"}).benchmark_frames);
   EXPECT_EQ(parse_ok({"--help=false", "--version=false"}).fps, 30);  // the live run's options
-  EXPECT_TRUE(parse_ok({"--print-config=false", "--dump"}).dump);
+  EXPECT_EQ(parse_ok({"--print-config=false", "--dump"}).run, kRunDump);
 }
 
 TEST(Options, ALightPresetByName) {
@@ -175,7 +175,7 @@ TEST(Options, SamplesDensityAndBenchmark) {
   const Options bench = parse_ok({"--benchmark", "500", "--size", "200x60"});
   EXPECT_EQ(bench.benchmark_frames, 500);
   EXPECT_EQ(bench.width, 200);
-  EXPECT_TRUE(parse_ok({"--list-ramps"}).list_ramps);
+  EXPECT_EQ(parse_ok({"--list-ramps"}).run, kRunListRamps);
   EXPECT_EQ(parse_ok({"--colour", "amber"}).start.palette, find_palette("amber"));
   EXPECT_EQ(parse_ok({"--color", "ice"}).start.palette, find_palette("ice"));
   EXPECT_EQ(parse_ok({}).start.palette, 0U);
@@ -566,9 +566,9 @@ std::string fingerprint(const Options& options) {
       << static_cast<int>(start.mode) << ' ' << start.ramp << ' ' << start.palette << ' '
       << start.paused << " ramp=" << options.ramp << ' ' << options.fps << ' '
       << options.cell_aspect << ' ' << options.status_line << ' ' << options.mouse << ' '
-      << options.screensaver << ' ' << options.list_ramps << ' ' << options.dump << ' '
-      << options.frames << ' ' << options.benchmark_frames.value_or(0) << ' ' << options.width
-      << 'x' << options.height << " log=" << options.frame_log << " record=" << options.record;
+      << options.screensaver << ' ' << options.run << ' ' << options.frames << ' '
+      << options.benchmark_frames.value_or(0) << ' ' << options.width << 'x' << options.height
+      << " log=" << options.frame_log << " record=" << options.record;
   return out.str();
 }
 

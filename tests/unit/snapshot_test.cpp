@@ -59,7 +59,7 @@ struct Drawn {
 
 Options paused_at(int width, int height) {
   Options options;
-  options.dump = true;
+  options.run = kRunDump;
   options.width = width;
   options.height = height;
   options.start.paused = true;

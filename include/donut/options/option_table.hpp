@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,22 +11,6 @@
 #include "donut/options/options.hpp"
 
 namespace donut {
-
-// What a command line does: the interactive run, or the run its mode option asks for.
-enum Run : unsigned {
-  kRunInteractive = 1U << 0U,
-  kRunDump = 1U << 1U,
-  kRunBenchmark = 1U << 2U,
-  kRunListRamps = 1U << 3U,
-  kRunHelp = 1U << 4U,
-  kRunVersion = 1U << 5U,
-  kRunPrintConfig = 1U << 6U,
-};
-// In this order when messages list them.
-inline constexpr std::array<Run, 7> kRuns = {kRunInteractive, kRunDump, kRunBenchmark,
-                                             kRunListRamps,   kRunHelp, kRunVersion,
-                                             kRunPrintConfig};
-inline constexpr unsigned kDrawingRuns = kRunInteractive | kRunDump | kRunBenchmark;
 
 // How a value is written on the command line and in the config file.
 enum class ValueKind {
@@ -50,27 +35,33 @@ struct OptionRow {
   std::string_view alias{};       // another spelling of the long name ("--color"), or empty
   std::string_view value_name{};  // the value's name in --help ("A,B,G"); empty for a flag
   ValueKind kind = ValueKind::Flag;
-  std::string summary{};           // for --help
-  std::string details{};           // for the man page and the README; empty: the summary
-  std::optional<Bounds> bounds{};  // each number's, where there are any
-  std::string range{};             // the values it takes ("1 to 10"); empty when any will do
-  std::string default_value{};     // as the option is written ("2"); empty when there is none
-  std::string unset{};             // what happens without it when there is no default
-  unsigned runs = 0;               // the runs it goes with
-  std::string_view runs_note{};    // why not the others, when that helps
-  unsigned selects = 0;            // the run it asks for, for a mode option
-  bool config_key = false;         // a config file may set it
+  std::string summary{};  // for --help
+  std::string details{};  // for the man page and the README; empty: the summary
+  std::string form{};     // what the value looks like, where its bounds and choices do not say
+  std::optional<Bounds> bounds{};         // each number's, where there are any
+  std::optional<Bounds> second_bounds{};  // a pair's second number's (H of WxH), where it differs
+  std::string range_note{};               // what limits the value besides its bounds
+  std::string default_value{};   // as the option is written ("2"); empty when there is none
+  std::string unset{};           // what happens without it when there is no default
+  unsigned runs = 0;             // the runs it goes with
+  std::string_view runs_note{};  // why not the others, when that helps
+  unsigned selects = 0;          // the run it asks for, for a mode option
+  bool config_key = false;       // a config file may set it
   Completion completion = Completion::None;
   std::vector<std::string> choices{};  // the names it takes (the completion offers them)
   // Reads `text` (for a flag, "true" or "false") into `options`; InputError messages name the
   // option as `label`.
-  void (*read)(const OptionRow& row, const std::string& text, const std::string& label,
-               Options& options) = nullptr;
+  std::function<void(const OptionRow& row, const std::string& text, const std::string& label,
+                     Options& options)>
+      read{};
 
   std::vector<std::string> spellings() const;  // {"-s", "--screensaver"}, {"--colour", "--color"}
   std::string long_name() const;               // "--screensaver"
   std::string key() const;   // in the config file: the long name without its dashes
   std::string help() const;  // summary, range and default, as --help shows them
+  // The values it takes ("1 to 10", "each -50 to 50", "12x5 to 1000x1000", "a or b"), from its
+  // form, bounds and choices; empty when any will do.
+  std::string range() const;
 
   // The value checked against `bounds`; InputError otherwise.
   double number(const std::string& text, const std::string& label) const;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -21,8 +22,25 @@ inline constexpr int kMaxFrames = 10'000'000;  // --frames
 inline constexpr int kMaxBenchmarkFrames = 1'000'000;
 inline constexpr RasterGeometry kDefaultDumpSize{80, 24, 2.0};
 
+// What a command line does: the interactive run, or the run its mode option asks for.
+enum Run : unsigned {
+  kRunInteractive = 1U << 0U,
+  kRunDump = 1U << 1U,
+  kRunBenchmark = 1U << 2U,
+  kRunListRamps = 1U << 3U,
+  kRunHelp = 1U << 4U,
+  kRunVersion = 1U << 5U,
+  kRunPrintConfig = 1U << 6U,
+};
+// In this order when messages list them.
+inline constexpr std::array<Run, 7> kRuns = {kRunInteractive, kRunDump, kRunBenchmark,
+                                             kRunListRamps,   kRunHelp, kRunVersion,
+                                             kRunPrintConfig};
+inline constexpr unsigned kDrawingRuns = kRunInteractive | kRunDump | kRunBenchmark;
+
 // What the command line (and the config file) ask for, validated.
 struct Options {
+  Run run = kRunInteractive;  // the run the command line chose (help and version exit early)
   DonutState start;
   std::string ramp = "classic";        // a name from the library or a file path
   std::string ramp_origin = "--ramp";  // where `ramp` came from, for messages about it
@@ -32,8 +50,6 @@ struct Options {
   bool status_line = true;
   bool mouse = true;         // --no-mouse turns it off
   bool screensaver = false;  // -s, --screensaver
-  bool list_ramps = false;
-  bool dump = false;
   int frames = 1;
   std::optional<int> benchmark_frames;
   int width = kDefaultDumpSize.width;  // --size, for --dump and --benchmark

@@ -1,11 +1,25 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
+#include <string_view>
+
 #include "donut/math/vec3.hpp"
 
 namespace donut {
 
 enum class Projection { Perspective, Orthographic };
+
+// The projections' names, in the enum's order: --projection takes the name, the status line
+// shows the short one.
+struct ProjectionName {
+  Projection projection;
+  std::string_view name;
+  std::string_view short_name;
+};
+inline constexpr std::array<ProjectionName, 2> kProjectionNames = {
+    {{Projection::Perspective, "perspective", "persp"},
+     {Projection::Orthographic, "orthographic", "ortho"}}};
 
 // The grid the rasterizer draws into: pixels that are `pixel_aspect` times taller than wide,
 // with `margin_x` and `margin_y` pixels kept empty on every side so the donut is never clipped.
