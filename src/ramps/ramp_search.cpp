@@ -111,7 +111,7 @@ bool looks_like_ramp_path(const std::string& text) {
 }
 
 const LuminanceRamp& built_in_ramp() {
-  static const LuminanceRamp ramp("classic",
+  static const LuminanceRamp ramp(std::string(kBuiltInRampName),
                                   {".", ",", "-", "~", ":", ";", "=", "!", "*", "#", "$", "@"},
                                   std::string(kBuiltInSource));
   return ramp;

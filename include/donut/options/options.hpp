@@ -10,6 +10,7 @@
 
 #include "donut/colour/palette.hpp"
 #include "donut/math/vec3.hpp"
+#include "donut/ramps/ramp_search.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/scene/projection.hpp"
 
@@ -42,7 +43,7 @@ inline constexpr unsigned kDrawingRuns = kRunInteractive | kRunDump | kRunBenchm
 struct Options {
   Run run = kRunInteractive;  // the run the command line chose (help and version exit early)
   DonutState start;
-  std::string ramp = "classic";        // a name from the library or a file path
+  std::string ramp{kBuiltInRampName};  // a name from the library or a file path
   std::string ramp_origin = "--ramp";  // where `ramp` came from, for messages about it
   std::string mode_origin = "--mode";  // and the mode
   int fps = kDefaultFps;

@@ -14,6 +14,7 @@ namespace donut {
 // Which ramps there are and which one --ramp asks for: answered here and nowhere else.
 
 inline constexpr std::string_view kBuiltInSource = "built in";
+inline constexpr std::string_view kBuiltInRampName = "classic";  // the default --ramp too
 
 // donut.c's ramp, built into the binary: a copy of the binary on its own still runs.
 const LuminanceRamp& built_in_ramp();
