@@ -149,6 +149,50 @@ std::string LuminanceRamp::joined() const {
   return text;
 }
 
+namespace {
+
+// A ramp file's line checked: UTF-8, without control characters but tab. `at` starts messages.
+void check_ramp_line(std::string_view line, const std::string& at) {
+  std::vector<std::string> characters;
+  if (const auto bad = split_code_points(line, characters)) {
+    throw InputError(at + "invalid UTF-8 (byte " +
+                     hex_byte(static_cast<unsigned char>(line[*bad])) +
+                     "); save the file as UTF-8");
+  }
+  for (const std::string& character : characters) {
+    if (is_control(code_point(character)) && character != "\t") {
+      throw InputError(at + "control character " +
+                       hex_byte(static_cast<unsigned char>(character.back())) +
+                       " is not allowed; remove it");
+    }
+  }
+}
+
+// The glyphs of a `glyphs = ...` line's `value`, checked.
+std::vector<std::string> ramp_glyphs(std::string_view value, const std::string& at) {
+  std::vector<std::string> list;
+  split_code_points(value, list);
+  if (std::any_of(list.begin(), list.end(),
+                  [](const std::string& glyph) { return glyph == " " || glyph == "\t"; })) {
+    throw InputError(at +
+                     "glyphs must not include spaces or tabs (blank is the background; "
+                     "a comment must start its own line)");
+  }
+  for (const std::string& glyph : list) {
+    // ASCII is fine: its controls, space and tab are refused above.
+    if (const auto problem = glyph.size() > 1 ? glyph_problem(glyph) : std::nullopt) {
+      throw InputError(at + *problem);
+    }
+  }
+  if (list.size() < 2 || list.size() > kMaxRampGlyphs) {
+    throw InputError(at + "a ramp needs 2 to " + std::to_string(kMaxRampGlyphs) + " glyphs, got " +
+                     std::to_string(list.size()));
+  }
+  return list;
+}
+
+}  // namespace
+
 LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
                          const std::string& source) {
   const std::string where = "ramp file " + in_quotes(source);
@@ -161,19 +205,7 @@ LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
     ++line_number;
     const std::string at = where + ", line " + std::to_string(line_number) + ": ";
 
-    std::vector<std::string> characters;
-    if (const auto bad = split_code_points(line, characters)) {
-      throw InputError(at + "invalid UTF-8 (byte " +
-                       hex_byte(static_cast<unsigned char>(line[*bad])) +
-                       "); save the file as UTF-8");
-    }
-    for (const std::string& character : characters) {
-      if (is_control(code_point(character)) && character != "\t") {
-        throw InputError(at + "control character " +
-                         hex_byte(static_cast<unsigned char>(character.back())) +
-                         " is not allowed; remove it");
-      }
-    }
+    check_ramp_line(line, at);
     const std::string_view content = trimmed(line);
     if (content.empty() || content.front() == '#') {
       continue;
@@ -200,25 +232,7 @@ LuminanceRamp parse_ramp(std::string_view text, const std::string& default_name,
       name = value;
     } else if (key == "glyphs") {
       once(glyphs_line);
-      std::vector<std::string> list;
-      split_code_points(value, list);
-      if (std::any_of(list.begin(), list.end(),
-                      [](const std::string& glyph) { return glyph == " " || glyph == "\t"; })) {
-        throw InputError(at +
-                         "glyphs must not include spaces or tabs (blank is the background; "
-                         "a comment must start its own line)");
-      }
-      for (const std::string& glyph : list) {
-        // ASCII is fine: its controls, space and tab are refused above.
-        if (const auto problem = glyph.size() > 1 ? glyph_problem(glyph) : std::nullopt) {
-          throw InputError(at + *problem);
-        }
-      }
-      if (list.size() < 2 || list.size() > kMaxRampGlyphs) {
-        throw InputError(at + "a ramp needs 2 to " + std::to_string(kMaxRampGlyphs) +
-                         " glyphs, got " + std::to_string(list.size()));
-      }
-      glyphs = std::move(list);
+      glyphs = ramp_glyphs(value, at);
     } else {
       throw InputError(at + "unknown key " + in_quotes(key) + " (expected name or glyphs)");
     }

@@ -155,17 +155,12 @@ void keep_featured_first(StatusField featured, std::array<Field, kSlotCount>& fi
   }
 }
 
-void compose_fields(const Model& model, std::string_view ramp_name, const StatusExtras& extras,
-                    std::array<Field, kSlotCount>& fields) {
+// The frame rate's field: "PAUSED", "still", "30 fps" or "29/30 fps".
+void compose_state_field(const Model& model, const StatusExtras& extras,
+                         std::array<Field, kSlotCount>& fields) {
   const DonutState& state = model.state();
-  const SampleCounts counts = model.cloud().counts();
   const double measured_fps = extras.measured_fps;
   const bool lagging = measured_fps > 0.0 && measured_fps < 0.9 * model.fps();
-  const std::string_view light = state.light < 0
-                                     ? std::string_view("custom")
-                                     : light_presets()[static_cast<std::size_t>(state.light)].name;
-  const std::string_view colour = colour_palettes()[state.palette].name;
-
   // "PAUSED" or "30 fps", or "29/30 fps" (measured / target) when it cannot keep up: that one
   // pushes the fields after it along while it lasts, as something is wrong. With every rate at
   // 0 nothing is drawn until a key: "still", not a frame rate.
@@ -180,6 +175,40 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
   } else {
     format(fields[kSlotState], kKeepFrameRate, state_width, "%d fps", model.fps());
   }
+}
+
+// The colour's field, and why it is not what was asked for where it is not.
+void compose_colour_field(const DonutState& state, const StatusExtras& extras,
+                          std::array<Field, kSlotCount>& fields) {
+  const std::string_view colour = colour_palettes()[state.palette].name;
+  const int colour_width = 7 + longest_palette_name();
+  if (state.palette == kPaletteOff && extras.featured != StatusField::Colour) {
+    blank(fields[kSlotColour], kKeepColour, colour_width);
+  } else if (extras.colour_unavailable) {
+    format(fields[kSlotColour], kKeepColourMissing, colour_width, "colour %.*s (no colours here)",
+           static_cast<int>(colour.size()), colour.data());
+  } else if (extras.direct_colour_fallback > 0) {
+    format(fields[kSlotColour], kKeepColourMissing, colour_width,
+           "colour %.*s (%d: no direct-colour terminfo)", static_cast<int>(colour.size()),
+           colour.data(), extras.direct_colour_fallback);
+  } else if (extras.colour_levels > 0) {
+    format(fields[kSlotColour], kKeepColourMissing, colour_width, "colour %.*s (%d levels)",
+           static_cast<int>(colour.size()), colour.data(), extras.colour_levels);
+  } else {
+    format(fields[kSlotColour], kKeepColour, colour_width, "colour %.*s",
+           static_cast<int>(colour.size()), colour.data());
+  }
+}
+
+void compose_fields(const Model& model, std::string_view ramp_name, const StatusExtras& extras,
+                    std::array<Field, kSlotCount>& fields) {
+  const DonutState& state = model.state();
+  const SampleCounts counts = model.cloud().counts();
+  const std::string_view light = state.light < 0
+                                     ? std::string_view("custom")
+                                     : light_presets()[static_cast<std::size_t>(state.light)].name;
+
+  compose_state_field(model, extras, fields);
   format(fields[kSlotRates], kKeepRates, kRatesWidth, "x %s y %s z %s",
          rate_text(state.rates.alpha).text.data(), rate_text(state.rates.beta).text.data(),
          rate_text(state.rates.gamma).text.data());
@@ -216,23 +245,7 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
            model.density() < 0.1 ? "density %.3f%s" : "density %.2f%s", model.density(),
            model.density_at_limit() ? " max" : "");
   }
-  const int colour_width = 7 + longest_palette_name();
-  if (state.palette == kPaletteOff && extras.featured != StatusField::Colour) {
-    blank(fields[kSlotColour], kKeepColour, colour_width);
-  } else if (extras.colour_unavailable) {
-    format(fields[kSlotColour], kKeepColourMissing, colour_width, "colour %.*s (no colours here)",
-           static_cast<int>(colour.size()), colour.data());
-  } else if (extras.direct_colour_fallback > 0) {
-    format(fields[kSlotColour], kKeepColourMissing, colour_width,
-           "colour %.*s (%d: no direct-colour terminfo)", static_cast<int>(colour.size()),
-           colour.data(), extras.direct_colour_fallback);
-  } else if (extras.colour_levels > 0) {
-    format(fields[kSlotColour], kKeepColourMissing, colour_width, "colour %.*s (%d levels)",
-           static_cast<int>(colour.size()), colour.data(), extras.colour_levels);
-  } else {
-    format(fields[kSlotColour], kKeepColour, colour_width, "colour %.*s",
-           static_cast<int>(colour.size()), colour.data());
-  }
+  compose_colour_field(state, extras, fields);
   format(fields[kSlotSamples], kKeepSamples, kSamplesWidth, "samples %dx%d", counts.theta,
          counts.phi);
   format(fields[kSlotNotice], kKeepNotice, 0, "%.*s", static_cast<int>(extras.notice.size()),
