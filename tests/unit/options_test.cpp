@@ -70,6 +70,31 @@ TEST(Options, Defaults) {
   EXPECT_FALSE(options.printed_config);
 }
 
+// The range text is the row's bounds and choices, never restated: each bound refuses the value
+// just past it, and --help shows the text.
+TEST(Options, TheRangeTextIsTheBounds) {
+  for (const OptionRow& row : option_table()) {
+    const std::string range = row.range();
+    if (row.bounds && row.kind == ValueKind::Number) {
+      EXPECT_EQ(range, number_text(row.bounds->low) + " to " + number_text(row.bounds->high))
+          << row.names;
+      EXPECT_THROW(row.number(number_text(row.bounds->high + 1), "x"), InputError) << row.names;
+      EXPECT_THROW(row.number(number_text(row.bounds->low - 1), "x"), InputError) << row.names;
+    }
+    for (const std::string& choice : row.choices) {
+      EXPECT_NE(range.find(choice), std::string::npos) << row.names << ": " << choice;
+    }
+    if (!range.empty()) {
+      EXPECT_NE(row.help().find(range), std::string::npos) << row.names;
+    }
+  }
+  EXPECT_EQ(find_option("--size")->range(), "12x5 to 1000x1000");
+  EXPECT_EQ(find_option("--rates")->range().rfind("each ", 0), 0U);
+  EXPECT_EQ(find_option("--projection")->range(), "perspective or orthographic");
+  EXPECT_EQ(find_option("--projection")->default_value, "perspective");
+  EXPECT_EQ(find_option("--radius")->default_value, number_text(Options{}.start.major_radius));
+}
+
 TEST(Options, EveryOptionIsRead) {
   const Options options = parse_ok({"--rates",
                                     "0.5,-1,2",
