@@ -79,9 +79,13 @@ auto default_of(Member member) {
 }
 
 template <class T>
-struct IsOptional : std::false_type {};
+struct IsOptional : std::false_type {
+  using Value = T;
+};
 template <class T>
-struct IsOptional<std::optional<T>> : std::true_type {};
+struct IsOptional<std::optional<T>> : std::true_type {
+  using Value = T;
+};
 
 // A name from `row.choices`, at its index `found`; else the message for an unknown one.
 inline std::size_t read_choice(const OptionRow& row, const std::string& text,
@@ -114,7 +118,7 @@ OptionRow number_into(Member member, Bounds bounds, OptionRow row) {
   }
   row.read = [member](const OptionRow& self, const std::string& text, const std::string& label,
                       Options& options) {
-    if constexpr (std::is_floating_point_v<Field>) {
+    if constexpr (std::is_floating_point_v<typename IsOptional<Field>::Value>) {
       field(options, member) = self.number(text, label);
     } else {
       field(options, member) = self.integer(text, label);
