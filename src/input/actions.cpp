@@ -111,12 +111,12 @@ const std::array<ActionRow, kActionCount> kActions = {{
      }},
     {RadiusSmaller,
      [](const Target& t) {
-       t.model.change_major_radius(-kRadiusStep);
+       t.model.change_main_parameter(-1);  // R for the torus, by kRadiusStep
        return Reaction::featuring(F::Radius);
      }},
     {RadiusBigger,
      [](const Target& t) {
-       t.model.change_major_radius(kRadiusStep);
+       t.model.change_main_parameter(1);
        return Reaction::featuring(F::Radius);
      }},
     {DensityDown,
@@ -169,6 +169,16 @@ const std::array<ActionRow, kActionCount> kActions = {{
      }},
     {NextMode, [](const Target& t) { return cycle_mode(t, 1); }},
     {PreviousMode, [](const Target& t) { return cycle_mode(t, -1); }},
+    {NextShape,
+     [](const Target& t) {
+       t.model.cycle_shape(1);
+       return Reaction::featuring(F::Shape);
+     }},
+    {PreviousShape,
+     [](const Target& t) {
+       t.model.cycle_shape(-1);
+       return Reaction::featuring(F::Shape);
+     }},
     // Seen face-on, the near side of the donut moves the way the arrow points.
     {NudgeUp,
      [](const Target& t) {

@@ -6,6 +6,7 @@
 
 #include "donut/colour/palette.hpp"
 #include "donut/scene/lighting.hpp"
+#include "donut/scene/model.hpp"
 #include "donut/scene/render_mode.hpp"
 
 namespace donut {
@@ -45,7 +46,7 @@ const std::vector<KeyCommand>& key_table() {
         {'Z', Action::GammaRateUp}}},
       {"0", "stop all rotation", {{'0', Action::StopRotation}}},
       {"- / + or =",
-       "major radius R smaller / bigger",
+       "the shape's main parameter (the torus's major radius R) smaller / bigger",
        {{'-', Action::RadiusSmaller}, {'+', Action::RadiusBigger}, {'=', Action::RadiusBigger}}},
       {"[ / ]",
        "sampling density down / up",
@@ -66,6 +67,9 @@ const std::vector<KeyCommand>& key_table() {
       {"m / M",
        stepping_through("mode", render_modes()),
        {{'m', Action::NextMode}, {'M', Action::PreviousMode}}},
+      {"n / N",
+       stepping_through("shape", surface_table()),
+       {{'n', Action::NextShape}, {'N', Action::PreviousShape}}},
       {"arrows",
        "nudge alpha (up, down) or beta (left, right)",
        {{key::kUp, Action::NudgeUp},

@@ -114,6 +114,67 @@ void add_run_rows(std::vector<OptionRow>& rows) {
 }
 
 // The rows of the donut's shape and motion, and of the ramp.
+// --shape NAME[:KEY=VALUE,...]: a row of the surface table and any of its parameters.
+void read_shape(const OptionRow& row, const std::string& text, const std::string& label,
+                Options& options) {
+  const std::size_t colon = text.find(':');
+  const std::string name = text.substr(0, colon);
+  const auto shape = find_surface(name);
+  if (!shape) {
+    throw InputError(label + " " + in_quotes(name) + " is unknown; use one of " + surface_names());
+  }
+  const SurfaceSpec& spec = surface_table()[*shape];
+  DonutState& start = options.start;
+  start.shape = *shape;
+  std::string rest = colon == std::string::npos ? "" : text.substr(colon + 1);
+  while (!rest.empty()) {
+    const std::size_t comma = rest.find(',');
+    const std::string pair = rest.substr(0, comma);
+    rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+    const std::size_t equals = pair.find('=');
+    const std::string key = pair.substr(0, equals);
+    std::size_t k = 0;
+    while (k < spec.parameter_count && spec.parameters[k].key != key) {
+      ++k;
+    }
+    if (equals == std::string::npos || k == spec.parameter_count) {
+      std::string keys;
+      for (std::size_t i = 0; i < spec.parameter_count; ++i) {
+        keys += (keys.empty() ? "" : ", ") + std::string(spec.parameters[i].key);
+      }
+      throw InputError(
+          label + " " + in_quotes(pair) + ": " + std::string(spec.name) +
+          (keys.empty() ? " takes no parameters" : " takes KEY=VALUE with KEY one of " + keys));
+    }
+    const SurfaceParameter& parameter = spec.parameters[k];
+    const OptionRow bounded{.bounds = Bounds{parameter.low, parameter.high}};
+    const double value = bounded.number(pair.substr(equals + 1), label + " " + key);
+    if (spec.kind == SurfaceKind::Torus && k == 0) {
+      start.major_radius = value;  // the torus's R is --radius's
+    } else {
+      start.shape_values[*shape][k] = value;
+    }
+  }
+  (void)row;
+}
+
+// The man page's sentence for --shape: every surface and its parameters, from the table.
+std::string shape_details() {
+  std::string text = "the surface drawn, and any of its parameters: ";
+  for (const SurfaceSpec& spec : surface_table()) {
+    text += std::string(spec.name) + " (" + std::string(spec.description);
+    for (std::size_t k = 0; k < spec.parameter_count; ++k) {
+      const SurfaceParameter& p = spec.parameters[k];
+      text += "; " + std::string(p.key) + ", " + std::string(p.description) + ", " +
+              number_text(p.low) + " to " + number_text(p.high) + ", default " +
+              number_text(p.default_value);
+    }
+    text += "), ";
+  }
+  text.resize(text.size() - 2);
+  return text + "; n and N step through them, - and + change the first parameter";
+}
+
 void add_shape_rows(std::vector<OptionRow>& rows) {
   const auto as_is = [](AngularRates rates) { return rates; };
   rows.push_back(triple_into(&DonutState::rates, Bounds{-kMaxRate, kMaxRate}, as_is,
@@ -138,6 +199,23 @@ void add_shape_rows(std::vector<OptionRow>& rows) {
                               .details = "the major radius; the tube radius is 1",
                               .runs = kSettingRuns,
                               .config_key = true}));
+  rows.push_back({.names = "--shape",
+                  .value_name = "NAME[:K=V,...]",
+                  .kind = ValueKind::Text,
+                  .summary = "the surface drawn, with any of its parameters",
+                  .details = shape_details(),
+                  .default_value = std::string(surface_table()[0].name),
+                  .runs = kSettingRuns,
+                  .config_key = true,
+                  .choices =
+                      [] {
+                        std::vector<std::string> names;
+                        for (const SurfaceSpec& spec : surface_table()) {
+                          names.emplace_back(spec.name);
+                        }
+                        return names;
+                      }(),
+                  .read = read_shape});
   rows.push_back(number_into(&DonutState::density, {kMinDensity, kMaxDensity},
                              {.names = "--density",
                               .value_name = "D",

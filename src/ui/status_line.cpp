@@ -140,8 +140,9 @@ constexpr int kGap = 2;  // columns between slots
 
 // The field a key just changed is kept first; it keeps its place on the line.
 void keep_featured_first(StatusField featured, std::array<Field, kSlotCount>& fields) {
-  const std::array<std::pair<StatusField, Slot>, 7> slot_of = {
+  const std::array<std::pair<StatusField, Slot>, 8> slot_of = {
       {{StatusField::Radius, kSlotRadius},
+       {StatusField::Shape, kSlotRadius},
        {StatusField::Mode, kSlotMode},
        {StatusField::Density, kSlotDensity},
        {StatusField::Projection, kSlotProjection},
@@ -153,6 +154,21 @@ void keep_featured_first(StatusField featured, std::array<Field, kSlotCount>& fi
       fields[static_cast<std::size_t>(slot)].keep = kKeepFeatured;
     }
   }
+}
+
+// A shape other than the torus, where the torus shows R: its name and its main parameter
+// ("superquadric e1 0.30", "sphere"), from the surface table.
+void compose_shape_field(const Model& model, std::array<Field, kSlotCount>& fields) {
+  const SurfaceSpec& spec = model.surface();
+  if (spec.parameter_count == 0) {
+    format(fields[kSlotRadius], kKeepRadius, kRadiusWidth, "%.*s",
+           static_cast<int>(spec.name.size()), spec.name.data());
+    return;
+  }
+  const SurfaceParameter& main = spec.parameters[0];
+  format(fields[kSlotRadius], kKeepRadius, kRadiusWidth, "%.*s %.*s %4.2f",
+         static_cast<int>(spec.name.size()), spec.name.data(), static_cast<int>(main.label.size()),
+         main.label.data(), model.surface_values()[0]);
 }
 
 // The frame rate's field: "PAUSED", "still", "30 fps" or "29/30 fps".
@@ -212,7 +228,9 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
   format(fields[kSlotRates], kKeepRates, kRatesWidth, "x %s y %s z %s",
          rate_text(state.rates.alpha).text.data(), rate_text(state.rates.beta).text.data(),
          rate_text(state.rates.gamma).text.data());
-  if (state.major_radius <= kMinMajorRadius || state.major_radius >= kMaxMajorRadius) {
+  if (model.surface().kind != SurfaceKind::Torus) {
+    compose_shape_field(model, fields);
+  } else if (state.major_radius <= kMinMajorRadius || state.major_radius >= kMaxMajorRadius) {
     format(fields[kSlotRadius], kKeepRadius, kRadiusWidth, "R %4s",
            state.major_radius <= kMinMajorRadius ? "min" : "max");
   } else {

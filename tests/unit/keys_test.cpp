@@ -135,6 +135,8 @@ bool has_effect(Action action) {
     case Action::StopRotation: return b.rates == AngularRates{};
     case Action::RadiusSmaller: return b.major_radius < a.major_radius;
     case Action::RadiusBigger: return b.major_radius > a.major_radius;
+    case Action::NextShape: return b.shape == 1 && after.model.changing_shape();
+    case Action::PreviousShape: return b.shape == surface_table().size() - 1;
     case Action::DensityDown:
       return after.model.cloud().counts().total() < before.model.cloud().counts().total();
     case Action::DensityUp:
@@ -220,6 +222,8 @@ TEST(ActionTable, EachActionReactsAsTheLoopNeeds) {
                                                   {NextPalette, StatusField::Colour},
                                                   {PreviousPalette, StatusField::Colour},
                                                   {NextMode, StatusField::Mode},
+                                                  {NextShape, StatusField::Shape},
+                                                  {PreviousShape, StatusField::Shape},
                                                   {PreviousMode, StatusField::Mode}};
   for (std::size_t i = 0; i < kActionCount; ++i) {
     const auto action = static_cast<Action>(i);

@@ -337,6 +337,7 @@ TEST(Options, OneRuleForModesAndTheOptionsThatGoWithThem) {
       {{"--rates", "1,2,3"}, drawing},
       {{"--angles", "1,2,3"}, drawing},
       {{"--radius", "3"}, drawing},
+      {{"--shape", "sphere"}, drawing},
       {{"--density", "2"}, drawing},
       {{"--samples", "90x90"}, drawing},
       {{"--ramp", "classic"}, drawing_and_list},
@@ -1178,6 +1179,33 @@ TEST(OptionTable, TheExampleConfigFileIsValid) {
       environment, {"--config", std::string(DONUT_SOURCE_DIR) + "/doc/config.example.toml"});
   ASSERT_TRUE(std::holds_alternative<Options>(parsed)) << std::get<EarlyExit>(parsed).err;
   EXPECT_NE(fingerprint(std::get<Options>(parsed)), fingerprint(parse_ok({})));
+}
+
+}  // namespace
+}  // namespace donut
+
+namespace donut {
+namespace {
+
+std::string refusal(const std::vector<std::string>& args) {
+  const auto result = parse(args);
+  return std::holds_alternative<EarlyExit>(result) ? std::get<EarlyExit>(result).err : "";
+}
+
+TEST(Options, ShapeTakesATableRowAndItsParameters) {
+  const Options sphere = parse_ok({"--shape", "sphere"});
+  EXPECT_EQ(surface_table()[sphere.start.shape].name, "sphere");
+  const Options quadric = parse_ok({"--shape", "superquadric:e1=0.5,e2=1.5"});
+  const std::size_t row = *find_surface("superquadric");
+  EXPECT_EQ(quadric.start.shape, row);
+  EXPECT_EQ(quadric.start.shape_values[row][0], 0.5);
+  EXPECT_EQ(quadric.start.shape_values[row][1], 1.5);
+  const Options torus = parse_ok({"--shape", "torus:R=3,r=0.5"});
+  EXPECT_EQ(torus.start.major_radius, 3.0);
+  EXPECT_EQ(torus.start.shape_values[0][1], 0.5);
+  EXPECT_NE(refusal({"--shape", "cube"}).find("use one of torus, sphere"), std::string::npos);
+  EXPECT_NE(refusal({"--shape", "sphere:r=2"}).find("takes no parameters"), std::string::npos);
+  EXPECT_NE(refusal({"--shape", "superquadric:e1=9"}).find("out of range"), std::string::npos);
 }
 
 }  // namespace

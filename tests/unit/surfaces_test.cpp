@@ -43,15 +43,26 @@ Model surface_model(std::size_t shape, CellGrid cells, RenderMode mode, Projecti
 }
 
 // The exact picture of the model's surface: the sphere or a superquadric (the grid surfaces here).
-std::optional<RayHit> cast_model_surface(const Model& model, const Ray& ray) {
-  const SurfaceValues values = model.surface_values();
-  if (model.surface().name == "sphere") {
-    return cast_sphere(ray, model.mapping());
+struct ModelSurfaceCast {
+  explicit ModelSurfaceCast(const Model& model)
+      : model(model),
+        values(model.surface_values()),
+        sphere(model.surface().name == "sphere"),
+        radius(sphere ? 1.0 : superquadric_extent({values[0], values[1]}).bounding_radius) {}
+
+  std::optional<RayHit> operator()(const Ray& ray) const {
+    if (sphere) {
+      return cast_sphere(ray, model.mapping());
+    }
+    return cast_superquadric(ray, rotation_zyx(model.angles()), {values[0], values[1]}, radius,
+                             model.mapping());
   }
-  return cast_superquadric(ray, rotation_zyx(model.angles()), {values[0], values[1]},
-                           superquadric_extent({values[0], values[1]}).bounding_radius,
-                           model.mapping());
-}
+
+  const Model& model;
+  SurfaceValues values;
+  bool sphere;
+  double radius;
+};
 
 void turn_to(Model& model, const EulerAngles& angles) {
   const EulerAngles& now = model.angles();
@@ -177,10 +188,9 @@ TEST(Surfaces, NoHolesAndTheNearestWinsAgainstExactRayCastingInEveryMode) {
         for (const EulerAngles& angles : test_orientations(2)) {
           turn_to(model, angles);
           const Raster& raster = renderer.rasterize(model);
-          const auto result = compare_raster_with_rays(
-              raster, model.mapping(),
-              [&model](const Ray& ray) { return cast_model_surface(model, ray); }, kLightFromViewer,
-              mode.mode == RenderMode::Text ? 1 : 2);
+          const auto result =
+              compare_raster_with_rays(raster, model.mapping(), ModelSurfaceCast(model),
+                                       kLightFromViewer, mode.mode == RenderMode::Text ? 1 : 2);
           const std::string where = describe_model(model);
           EXPECT_GT(result.must_cover, 50) << where;
           EXPECT_EQ(result.holes, 0) << where << " of " << result.must_cover;
@@ -204,9 +214,8 @@ TEST(Surfaces, WithoutCullingTheNearSideStillWins) {
         Raster raster(model.viewport());
         raster.clear();
         GridRasterizer().draw(model.grid(), false, model.angles(), model.scene(), raster);
-        const auto result = compare_raster_with_rays(
-            raster, model.mapping(),
-            [&model](const Ray& ray) { return cast_model_surface(model, ray); }, kLightFromViewer);
+        const auto result = compare_raster_with_rays(raster, model.mapping(),
+                                                     ModelSurfaceCast(model), kLightFromViewer);
         const std::string where = describe_model(model);
         EXPECT_EQ(result.holes, 0) << where;
         EXPECT_LE(result.wrong_depth, 2 + result.compared / 100)

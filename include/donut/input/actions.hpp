@@ -37,6 +37,8 @@ enum class Action {
   PreviousPalette,
   NextMode,
   PreviousMode,
+  NextShape,
+  PreviousShape,
   NudgeUp,
   NudgeDown,
   NudgeLeft,
@@ -52,7 +54,7 @@ inline constexpr std::size_t kActionCount = static_cast<std::size_t>(Action::Sav
 
 // A setting an action changes: the status line keeps its field first for a while, so that the
 // key gets a visible answer even when the line is short.
-enum class StatusField { None, Radius, Mode, Density, Projection, Light, Ramp, Colour };
+enum class StatusField { None, Radius, Shape, Mode, Density, Projection, Light, Ramp, Colour };
 
 inline constexpr double kRateStep = 0.2;                // rad/s per press
 inline constexpr double kRadiusStep = 0.25;             // per press
