@@ -1,3 +1,4 @@
 # surface: the torus and its pristine cloud (the next surfaces go here).
 donut_layer(surface DEPENDS math SOURCES
-  torus.cpp)
+  torus.cpp
+  tubes.cpp)
