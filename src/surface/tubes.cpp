@@ -42,6 +42,31 @@ void set_sample(SurfaceGrid& grid, int i, int j, Vec3d point, Vec3d normal) {
   grid.normals[index] = normal;
 }
 
+// --- even steps by arc length along a line u in [0, 2 pi) of a given speed |dP/du| ---
+
+template <typename Speed>
+double line_length(const Speed& speed) {
+  double sum = 0.0;
+  for (int k = 0; k < kIntegralSteps; ++k) sum += speed(kTwoPi * (k + 0.5) / kIntegralSteps);
+  return sum * kTwoPi / kIntegralSteps;
+}
+
+// u one arc length `step` further on: Runge-Kutta on du/ds = 1 / speed(u).
+template <typename Speed>
+double arc_step(const Speed& speed, double u, double step) {
+  const double h = step / kArcSubsteps;
+  for (int k = 0; k < kArcSubsteps; ++k) {
+    const double k1 = 1 / speed(u);
+    const double k2 = 1 / speed(u + h / 2 * k1);
+    const double k3 = 1 / speed(u + h / 2 * k2);
+    const double k4 = 1 / speed(u + h * k3);
+    u += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return u;
+}
+
+// --- the tubes ---
+
 // A frame carried along a curve: the unit tangent and a unit normal across it. With the
 // binormal normal x tangent, a ring offset cos(phi) normal + sin(phi) binormal turns so that
 // (d/du) x (d/dphi) points out of the tube.
@@ -139,40 +164,18 @@ Vec3d knot_velocity(const KnotParams& params, double t) {
           kKnotWindRadius * params.q * std::cos(qt)};
 }
 
-double knot_speed(const KnotParams& params, double t) {
-  return length(knot_velocity(params, t));
-}
-
-double knot_curve_length(const KnotParams& params) {
-  double sum = 0.0;
-  for (int k = 0; k < kIntegralSteps; ++k) sum += knot_speed(params, kTwoPi * k / kIntegralSteps);
-  return sum * kTwoPi / kIntegralSteps;
-}
-
-// The curve parameter one arc length `step` on from t: Runge-Kutta on dt/ds = 1 / speed.
-double advanced_by_length(const KnotParams& params, double t, double step) {
-  const double h = step / kArcSubsteps;
-  for (int k = 0; k < kArcSubsteps; ++k) {
-    const double k1 = 1 / knot_speed(params, t);
-    const double k2 = 1 / knot_speed(params, t + h / 2 * k1);
-    const double k3 = 1 / knot_speed(params, t + h / 2 * k2);
-    const double k4 = 1 / knot_speed(params, t + h * k3);
-    t += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
-  return t;
-}
-
 // Calls visit(i, ring) for the knot's u_count rings, evenly spaced by arc length, in order.
 // The first pass carries the frame once around to find how far it fails to close; the second
 // turns ring i back by that angle times i / u_count, so the last ring meets the first.
 template <typename Visit>
 void walk_knot(const KnotParams& params, int u_count, Visit&& visit) {
-  const double step = knot_curve_length(params) / u_count;
+  const auto speed = [&params](double t) { return length(knot_velocity(params, t)); };
+  const double step = line_length(speed) / u_count;
   const Frame start = first_frame(normalized(knot_velocity(params, 0.0)));
   Frame frame = start;
   double t = 0.0;
   for (int i = 1; i <= u_count; ++i) {
-    t = i == u_count ? 0.0 : advanced_by_length(params, t, step);
+    t = i == u_count ? 0.0 : arc_step(speed, t, step);
     frame = transported(frame, normalized(knot_velocity(params, t)));
   }
   const double gap = std::atan2(dot(cross(start.normal, frame.normal), start.tangent),
@@ -181,7 +184,7 @@ void walk_knot(const KnotParams& params, int u_count, Visit&& visit) {
   t = 0.0;
   for (int i = 0; i < u_count; ++i) {
     if (i > 0) {
-      t = advanced_by_length(params, t, step);
+      t = arc_step(speed, t, step);
       frame = transported(frame, normalized(knot_velocity(params, t)));
     }
     visit(i,
@@ -236,18 +239,35 @@ void walk_spring(const SpringParams& params, int u_count, Visit&& visit) {
 }
 
 // --- the Moebius strip and the Klein bottle: radial e_r = (cos u, sin u, 0), e_u = e_z x e_r ---
+// Their rows are evenly spaced in u, so a line of constant v steps further where it swings out:
+// a Moebius strip's edge up to 1.5 times its length over u_count (1.65 on the widest strip), a
+// line of the Klein bottle up to 1.3 times. Stepping each line by its own length would slant
+// the rows across the surface and lengthen them more than it saves. The Klein bottle's columns
+// are spaced evenly along the figure eight.
 
 Vec3d cylindrical(double u, double radial, double around, double up) {
   const double c = std::cos(u), s = std::sin(u);
   return {radial * c - around * s, radial * s + around * c, up};
 }
 
-Vec3d mobius_normal(double u, double s) {
-  const double c = std::cos(u / 2), h = std::sin(u / 2);
-  const double ring = kMobiusRadius + s * c;
+// The Moebius strip's line at s across it.
+struct MobiusLine {
+  double s;
+
+  Vec3d point(double u) const {
+    return cylindrical(u, kMobiusRadius + s * std::cos(u / 2), 0.0, s * std::sin(u / 2));
+  }
   // (d/du) x (d/ds) with d/du = (-s h / 2, ring, s c / 2) and d/ds = (c, 0, h) in (e_r, e_u, e_z).
-  return normalized(cylindrical(u, ring * h, s / 2, -ring * c));
-}
+  Vec3d normal(double u) const {
+    const double c = std::cos(u / 2), h = std::sin(u / 2);
+    const double ring = kMobiusRadius + s * c;
+    return normalized(cylindrical(u, ring * h, s / 2, -ring * c));
+  }
+  double operator()(double u) const {  // the speed |d/du|
+    const double ring = kMobiusRadius + s * std::cos(u / 2);
+    return std::sqrt(ring * ring + s * s / 4);
+  }
+};
 
 // The figure eight turned by u / 2: its point (a, b) and its derivative in v.
 struct KleinProfile {
@@ -260,23 +280,48 @@ KleinProfile klein_profile(double u, double v) {
   return {c * s1 - h * s2, h * s1 + c * s2, c * c1 - h * c2, h * c1 + c * c2};
 }
 
-Vec3d klein_normal(const KleinParams& params, double u, double v) {
-  const KleinProfile f = klein_profile(u, v);
-  const double ring = params.radius + f.a;
-  // (d/du) x (d/dv) with d/du = (-b / 2, ring, a / 2) and d/dv = (da, 0, db) in (e_r, e_u, e_z).
-  return normalized(cylindrical(u, ring * f.db, (f.a * f.da + f.b * f.db) / 2, -ring * f.da));
+// The speed along the figure eight, the same at every u.
+double eight_speed(double v) {
+  return std::hypot(std::cos(v), 2 * std::cos(2 * v));
 }
 
-// The length of the line of constant v (its speed (b^2 + a^2) / 4 + ring^2 under the root).
-double klein_line_length(const KleinParams& params, double v) {
-  double sum = 0.0;
-  for (int k = 0; k < kIntegralSteps; ++k) {
-    const KleinProfile f = klein_profile(kTwoPi * (k + 0.5) / kIntegralSteps, v);
-    const double ring = params.radius + f.a;
-    sum += std::sqrt(ring * ring + (f.a * f.a + f.b * f.b) / 4);
+// The Klein bottle's line at v.
+struct KleinLine {
+  double radius;
+  double v;
+
+  Vec3d point(double u) const {
+    const KleinProfile f = klein_profile(u, v);
+    return cylindrical(u, radius + f.a, 0.0, f.b);
   }
-  return sum * kTwoPi / kIntegralSteps;
+  // (d/du) x (d/dv) with d/du = (-b / 2, ring, a / 2) and d/dv = (da, 0, db) in (e_r, e_u, e_z).
+  Vec3d normal(double u) const {
+    const KleinProfile f = klein_profile(u, v);
+    const double ring = radius + f.a;
+    return normalized(cylindrical(u, ring * f.db, (f.a * f.da + f.b * f.db) / 2, -ring * f.da));
+  }
+  double operator()(double u) const {
+    const KleinProfile f = klein_profile(u, v);
+    const double ring = radius + f.a;
+    return std::sqrt(ring * ring + (f.a * f.a + f.b * f.b) / 4);
+  }
+};
+
+double mobius_s(const MobiusParams& params, int j, int v_count) {
+  return params.width * (static_cast<double>(j) / (v_count - 1) - 0.5);
 }
+
+// The v of the Klein bottle's columns, evenly spaced along the figure eight.
+class EightSteps {
+ public:
+  explicit EightSteps(int count) : step_(line_length(eight_speed) / count) {}
+  double v() const { return v_; }
+  void advance() { v_ = arc_step(eight_speed, v_, step_); }
+
+ private:
+  double step_;
+  double v_ = 0.0;
+};
 
 }  // namespace
 
@@ -314,16 +359,16 @@ SurfaceExtent spring_extent(const SpringParams& params) {
 }
 
 Vec3d mobius_point(const MobiusParams& /*params: the width bounds s*/, double u, double s) {
-  return cylindrical(u, kMobiusRadius + s * std::cos(u / 2), 0.0, s * std::sin(u / 2));
+  return MobiusLine{s}.point(u);
 }
 
 SurfaceGrid mobius_grid(const MobiusParams& params, int u_count, int v_count) {
   SurfaceGrid grid = empty_grid(u_count, v_count, 3, 2);
-  for (int i = 0; i < u_count; ++i) {
-    const double u = kTwoPi * i / u_count;
-    for (int j = 0; j < v_count; ++j) {
-      const double s = params.width * (static_cast<double>(j) / (v_count - 1) - 0.5);
-      set_sample(grid, i, j, mobius_point(params, u, s), mobius_normal(u, s));
+  for (int j = 0; j < v_count; ++j) {
+    const MobiusLine line{mobius_s(params, j, v_count)};
+    for (int i = 0; i < u_count; ++i) {
+      const double u = kTwoPi * i / u_count;
+      set_sample(grid, i, j, line.point(u), line.normal(u));
     }
   }
   return grid;
@@ -331,48 +376,38 @@ SurfaceGrid mobius_grid(const MobiusParams& params, int u_count, int v_count) {
 
 SurfaceExtent mobius_extent(const MobiusParams& params) {
   // The edges are the longest lines (the speed squared, (M + s cos(u/2))^2 + s^2 / 4, is convex
-  // in s); both have the same length.
-  const double s = params.width / 2;
-  double sum = 0.0;
-  for (int k = 0; k < kIntegralSteps; ++k) {
-    const double ring = kMobiusRadius + s * std::cos(kPi * (k + 0.5) / kIntegralSteps);
-    sum += std::sqrt(ring * ring + s * s / 4);
-  }
-  return {kMobiusRadius + s, sum * kTwoPi / kIntegralSteps, params.width};
+  // in s), both as long; every line of constant u is a straight segment across.
+  const double edge = params.width / 2;
+  return {kMobiusRadius + edge, line_length(MobiusLine{edge}), params.width};
 }
 
 Vec3d klein_point(const KleinParams& params, double u, double v) {
-  const KleinProfile f = klein_profile(u, v);
-  return cylindrical(u, params.radius + f.a, 0.0, f.b);
+  return KleinLine{params.radius, v}.point(u);
 }
 
 SurfaceGrid klein_grid(const KleinParams& params, int u_count, int v_count) {
   SurfaceGrid grid = empty_grid(u_count, v_count, 3, 3);
-  for (int i = 0; i < u_count; ++i) {
-    const double u = kTwoPi * i / u_count;
-    for (int j = 0; j < v_count; ++j) {
-      const double v = kTwoPi * j / v_count;
-      set_sample(grid, i, j, klein_point(params, u, v), klein_normal(params, u, v));
+  EightSteps eight(v_count);
+  for (int j = 0; j < v_count; ++j, eight.advance()) {
+    const KleinLine line{params.radius, eight.v()};
+    for (int i = 0; i < u_count; ++i) {
+      const double u = kTwoPi * i / u_count;
+      set_sample(grid, i, j, line.point(u), line.normal(u));
     }
   }
   return grid;
 }
 
 SurfaceExtent klein_extent(const KleinParams& params) {
+  double longest = 0.0;
+  EightSteps eight(static_cast<int>(kMeasureLines));
+  for (std::size_t k = 0; k < kMeasureLines; ++k, eight.advance()) {
+    longest = std::max(longest, line_length(KleinLine{params.radius, eight.v()}));
+  }
   // The figure eight's reach is 5/4 (|(sin v, sin 2v)|^2 = 5 s^2 - 4 s^4 with s = sin v, at most
   // 25/16), so no point is further than radius + 5/4 from the origin. Every line of constant u
-  // is the whole figure eight, whose length does not depend on u.
-  double longest = 0.0;
-  for (std::size_t k = 0; k < kMeasureLines; ++k) {
-    const double v = kTwoPi * (static_cast<double>(k) + 0.5) / kMeasureLines;
-    longest = std::max(longest, klein_line_length(params, v));
-  }
-  double eight = 0.0;
-  for (int k = 0; k < kIntegralSteps; ++k) {
-    const double v = kTwoPi * k / kIntegralSteps;
-    eight += std::hypot(std::cos(v), 2 * std::cos(2 * v));
-  }
-  return {params.radius + 1.25, longest, eight * kTwoPi / kIntegralSteps};
+  // is the whole figure eight.
+  return {params.radius + 1.25, longest, line_length(eight_speed)};
 }
 
 }  // namespace donut

@@ -78,9 +78,31 @@ MeasuredLines measured_lines(const SurfaceGrid& grid, Wrap u_wrap, Wrap v_wrap) 
   return lines;
 }
 
+// The longest step along any line of constant j and of constant i.
+MeasuredLines longest_steps(const SurfaceGrid& grid, Wrap u_wrap, Wrap v_wrap) {
+  MeasuredLines steps;
+  for (int i = 0; i < grid.u_count; ++i) {
+    for (int j = 0; j < grid.v_count; ++j) {
+      if (i + 1 < grid.u_count || u_wrap == Wrap::Plain) {
+        steps.u_length =
+            std::max(steps.u_length, length(point(grid, i + 1, j) - point(grid, i, j)));
+      }
+      if (j + 1 < grid.v_count || v_wrap == Wrap::Plain) {
+        steps.v_length =
+            std::max(steps.v_length, length(point(grid, i, j + 1) - point(grid, i, j)));
+      }
+    }
+  }
+  return steps;
+}
+
 void expect_extent_fits(const SurfaceGrid& grid, const SurfaceExtent& extent, Wrap u_wrap,
-                        Wrap v_wrap) {
+                        Wrap v_wrap, double step_margin) {
   const MeasuredLines lines = measured_lines(grid, u_wrap, v_wrap);
+  // Counts from these lengths leave no holes: no step is much longer than a length / count.
+  const MeasuredLines steps = longest_steps(grid, u_wrap, v_wrap);
+  EXPECT_LT(steps.u_length * grid.u_count / extent.u_length, step_margin);
+  EXPECT_LT(steps.v_length * grid.v_count / extent.v_length, step_margin);
   EXPECT_NEAR(extent.u_length / lines.u_length, 1.0, 0.03);
   EXPECT_NEAR(extent.v_length / lines.v_length, 1.0, 0.03);
   double furthest = 0.0;
@@ -197,9 +219,11 @@ TEST(Knot, CurveClosesAndTheGridWrapsWithoutASeamRow) {
 }
 
 TEST(Knot, ExtentBoundsThePointsAndMatchesTheLines) {
-  for (const KnotParams params : {KnotParams{}, KnotParams{3, 2, 0.3}, KnotParams{2, 5, 0.7}}) {
+  for (const KnotParams params : {KnotParams{}, KnotParams{3, 2, 0.6}, KnotParams{2, 5, 0.3}}) {
     const SurfaceExtent extent = knot_extent(params);
-    expect_extent_fits(knot_grid(params, 800, 64), extent, Wrap::Plain, Wrap::Plain);
+    // Rings stay circles across the curve, so on a tight bend the outer side steps further
+    // than the longest line's average.
+    expect_extent_fits(knot_grid(params, 800, 64), extent, Wrap::Plain, Wrap::Plain, 1.35);
   }
   EXPECT_NEAR(knot_extent(KnotParams{}).bounding_radius, 3.0, 0.1);
 }
@@ -240,7 +264,7 @@ TEST(Spring, ExtentBoundsThePointsAndMatchesTheLines) {
   for (const SpringParams params :
        {SpringParams{}, SpringParams{0.5, 1.0, 0.8, 0.5}, SpringParams{8.0, 4.0, 3.0, 0.1}}) {
     expect_extent_fits(spring_grid(params, 1600, 64), spring_extent(params), Wrap::Open,
-                       Wrap::Plain);
+                       Wrap::Plain, 1.35);
   }
   EXPECT_NEAR(spring_extent(SpringParams{}).bounding_radius, 3.0, 0.1);
 }
@@ -265,15 +289,18 @@ TEST(Mobius, NormalFlipsAfterOneLoop) {
 
 TEST(Mobius, ExtentBoundsThePointsAndMatchesTheLines) {
   for (double width : {kMobiusWidthMin, 2.0, kMobiusWidthMax}) {
+    // Rows evenly in u: the edge runs faster where it swings out, more so on a wide strip.
     expect_extent_fits(mobius_grid({width}, 800, 32), mobius_extent({width}), Wrap::Flipped,
-                       Wrap::Open);
+                       Wrap::Open, 1.7);
   }
   EXPECT_NEAR(mobius_extent({}).bounding_radius, 3.0, 0.1);
 }
 
 TEST(Klein, NormalsAreUnitAndAcrossTheTangents) {
   for (double radius : {kKleinRadiusMin, 1.75, kKleinRadiusMax}) {
-    expect_normals_fit(klein_grid({radius}, 800, 200), Wrap::Flipped, Wrap::Plain, 0.01);
+    // The figure eight bends tightly at the ends of its loops: a central difference across a
+    // bend is off by 0.02 here, a quarter of that at twice the counts.
+    expect_normals_fit(klein_grid({radius}, 800, 200), Wrap::Flipped, Wrap::Plain, 0.025);
   }
 }
 
@@ -285,21 +312,28 @@ TEST(Klein, PointsAreFiniteAndTheGridClosesUpBothWays) {
                 std::isfinite(grid.points[k].z));
     ASSERT_TRUE(std::isfinite(grid.normals[k].x));
   }
-  for (int j = 0; j < grid.v_count; ++j) {
-    const double v = kTwoPi * j / grid.v_count;
-    // Once round in u: the first row again, read backwards.
-    EXPECT_LT(length(klein_point(params, kTwoPi, v) - point(grid, 0, grid.v_count - j)), 1e-12);
+  // Once round in u the surface is back at the start with v reversed, (2 pi, v) = (0, -v), and
+  // the grid's last row steps onto its first read backwards as far as from row to row.
+  for (double v : {0.0, 0.4, 1.9, 3.3, 5.0}) {
+    EXPECT_LT(length(klein_point(params, kTwoPi, v) - klein_point(params, 0.0, -v)), 1e-12);
   }
+  const int last = grid.u_count - 1;
+  for (int j = 0; j < grid.v_count; ++j) {
+    const double step = length(point(grid, last, j) - point(grid, last - 1, j));
+    EXPECT_NEAR(length(point(grid, 0, grid.v_count - j) - point(grid, last, j)), step, 0.05 * step);
+  }
+  // Round in v: the last column steps onto the first as far as from column to column.
   for (int i = 0; i < grid.u_count; ++i) {
-    const double u = kTwoPi * i / grid.u_count;
-    EXPECT_LT(length(klein_point(params, u, kTwoPi) - point(grid, i, 0)), 1e-12);
+    const double step = length(point(grid, i, 1) - point(grid, i, 0));
+    EXPECT_NEAR(length(point(grid, i, 0) - point(grid, i, grid.v_count - 1)), step, 0.02 * step);
   }
 }
 
 TEST(Klein, ExtentBoundsThePointsAndMatchesTheLines) {
   for (double radius : {kKleinRadiusMin, 1.75, kKleinRadiusMax}) {
+    // Rows evenly in u: a line of constant v runs faster where it swings out.
     expect_extent_fits(klein_grid({radius}, 800, 200), klein_extent({radius}), Wrap::Flipped,
-                       Wrap::Plain);
+                       Wrap::Plain, 1.35);
   }
   EXPECT_NEAR(klein_extent({}).bounding_radius, 3.0, 0.1);
 }
