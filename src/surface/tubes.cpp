@@ -13,13 +13,14 @@ namespace donut {
 namespace {
 
 constexpr double kPi = kTwoPi / 2;
-// Steps of the numerical integrals behind the extents; their integrands are smooth and periodic,
-// so even sums converge fast.
+// Steps of the numerical integrals behind the extents and the arc length steps; their integrands
+// are smooth and most are periodic, so midpoint sums converge fast.
 constexpr int kIntegralSteps = 1024;
 // The tubes' extents are measured on rings this many and on this many lines along them.
 constexpr int kMeasureRings = 1024;
 constexpr std::size_t kMeasureLines = 32;
-// Runge-Kutta steps per ring when the knot's rings are spaced by arc length.
+// Runge-Kutta steps per sample where samples are spaced by arc length (the knot's rings, the
+// Klein bottle's columns).
 constexpr int kArcSubsteps = 4;
 
 SurfaceGrid empty_grid(int u_count, int v_count, int u_min, int v_min) {
@@ -307,6 +308,15 @@ struct KleinLine {
   }
 };
 
+// Column j of `grid`: the line at rows evenly spaced in u over [0, 2 pi).
+template <typename Line>
+void fill_column(SurfaceGrid& grid, int j, const Line& line) {
+  for (int i = 0; i < grid.u_count; ++i) {
+    const double u = kTwoPi * i / grid.u_count;
+    set_sample(grid, i, j, line.point(u), line.normal(u));
+  }
+}
+
 double mobius_s(const MobiusParams& params, int j, int v_count) {
   return params.width * (static_cast<double>(j) / (v_count - 1) - 0.5);
 }
@@ -364,13 +374,7 @@ Vec3d mobius_point(const MobiusParams& /*params: the width bounds s*/, double u,
 
 SurfaceGrid mobius_grid(const MobiusParams& params, int u_count, int v_count) {
   SurfaceGrid grid = empty_grid(u_count, v_count, 3, 2);
-  for (int j = 0; j < v_count; ++j) {
-    const MobiusLine line{mobius_s(params, j, v_count)};
-    for (int i = 0; i < u_count; ++i) {
-      const double u = kTwoPi * i / u_count;
-      set_sample(grid, i, j, line.point(u), line.normal(u));
-    }
-  }
+  for (int j = 0; j < v_count; ++j) fill_column(grid, j, MobiusLine{mobius_s(params, j, v_count)});
   return grid;
 }
 
@@ -389,11 +393,7 @@ SurfaceGrid klein_grid(const KleinParams& params, int u_count, int v_count) {
   SurfaceGrid grid = empty_grid(u_count, v_count, 3, 3);
   EightSteps eight(v_count);
   for (int j = 0; j < v_count; ++j, eight.advance()) {
-    const KleinLine line{params.radius, eight.v()};
-    for (int i = 0; i < u_count; ++i) {
-      const double u = kTwoPi * i / u_count;
-      set_sample(grid, i, j, line.point(u), line.normal(u));
-    }
+    fill_column(grid, j, KleinLine{params.radius, eight.v()});
   }
   return grid;
 }

@@ -83,9 +83,10 @@ SurfaceExtent mobius_extent(const MobiusParams& params);
 
 // The figure-8 Klein bottle: the figure eight (sin v, sin 2v), turned by u/2 as it is carried
 // around a circle of the given radius: ((r + a) cos u, (r + a) sin u, b) with
-// a = cos(u/2) sin v - sin(u/2) sin 2v and b = sin(u/2) sin v + cos(u/2) sin 2v. Both wrap; u
-// with a flip (row u_count would be row 0 with v reversed). One-sided, without boundary, and it
-// crosses itself along the figure eight's waist.
+// a = cos(u/2) sin v - sin(u/2) sin 2v and b = sin(u/2) sin v + cos(u/2) sin 2v. The grid's
+// columns are evenly spaced along the figure eight, its rows evenly in u. Both wrap; u with a
+// flip (row u_count would be row 0 with v reversed: (2 pi, v) is (0, -v)). One-sided, without
+// boundary, and it crosses itself along the figure eight's waist.
 struct KleinParams {
   double radius = 1.75;
 };
