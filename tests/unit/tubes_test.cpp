@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <numeric>
 #include <stdexcept>
 #include <vector>
 
@@ -146,6 +147,19 @@ TEST(Knot, NormalsAreUnitAcrossTheTangentsAndOutward) {
     const SurfaceGrid grid = knot_grid(params, 600, 48);
     ASSERT_EQ(grid.points.size(), 600u * 48u);
     expect_normals_fit(grid, Wrap::Plain, Wrap::Plain, 0.01);
+  }
+}
+
+TEST(Knot, NoTubeFoldsAtAnyTurnsWithinTheBounds) {
+  // The tightest bend of the curves (radius 0.8, at p = 1 and q = 7) is wider than the widest
+  // tube, so the rings never overlap their neighbours and the tube keeps its outward side.
+  for (int p = kKnotTurnsMin; p <= kKnotTurnsMax; ++p) {
+    for (int q = kKnotTurnsMin; q <= kKnotTurnsMax; ++q) {
+      if (std::gcd(p, q) != 1) continue;
+      SCOPED_TRACE(testing::Message() << "p " << p << ", q " << q);
+      expect_normals_fit(knot_grid({p, q, kKnotTubeRadiusMax}, 1200, 24), Wrap::Plain, Wrap::Plain,
+                         0.05);
+    }
   }
 }
 

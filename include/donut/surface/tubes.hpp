@@ -28,7 +28,9 @@ struct KnotParams {
 inline constexpr int kKnotTurnsMin = 1;
 inline constexpr int kKnotTurnsMax = 7;  // for p and for q
 inline constexpr double kKnotTubeRadiusMin = 0.1;
-inline constexpr double kKnotTubeRadiusMax = 0.6;  // below the trefoil's strand gap (0.75)
+// The widest tube stays below the trefoil's strand gap (0.75) and below the radius of every
+// curve's tightest bend within the bounds (0.8, at p = 1 and q = 7), so no tube folds.
+inline constexpr double kKnotTubeRadiusMax = 0.6;
 inline constexpr double kKnotCoreRadius = 1.8;
 inline constexpr double kKnotWindRadius = 0.75;
 inline constexpr bool kKnotClosed = true;
