@@ -2,4 +2,5 @@
 donut_layer(surface DEPENDS math SOURCES
   solids.cpp
   surface_table.cpp
-  torus.cpp)
+  torus.cpp
+  tubes.cpp)
