@@ -7,6 +7,7 @@
 
 #include "donut/math/angles.hpp"
 #include "donut/surface/solids.hpp"
+#include "donut/surface/tubes.hpp"
 
 namespace donut {
 namespace {
@@ -56,6 +57,38 @@ void build_superquadric_row(const SurfaceValues& v, int u, int w, SurfaceGrid& g
   build_superquadric({v[0], v[1]}, cube_grid_side(u, w), grid);
 }
 
+// The tubes' and strips' rows (tubes.hpp): their values as those functions take them.
+KnotParams knot_of(const SurfaceValues& v) {
+  return {static_cast<int>(std::lround(v[0])), static_cast<int>(std::lround(v[1])), v[2]};
+}
+SpringParams spring_of(const SurfaceValues& v) {
+  return {v[0], v[1], SpringParams{}.coil_radius, v[2]};
+}
+SurfaceExtent knot_row_extent(const SurfaceValues& v) {
+  return knot_extent(knot_of(v));
+}
+void build_knot_row(const SurfaceValues& v, int u, int w, SurfaceGrid& grid) {
+  grid = knot_grid(knot_of(v), u, w);
+}
+SurfaceExtent spring_row_extent(const SurfaceValues& v) {
+  return spring_extent(spring_of(v));
+}
+void build_spring_row(const SurfaceValues& v, int u, int w, SurfaceGrid& grid) {
+  grid = spring_grid(spring_of(v), u, w);
+}
+SurfaceExtent mobius_row_extent(const SurfaceValues& v) {
+  return mobius_extent({v[0]});
+}
+void build_mobius_row(const SurfaceValues& v, int u, int w, SurfaceGrid& grid) {
+  grid = mobius_grid({v[0]}, u, w);
+}
+SurfaceExtent klein_row_extent(const SurfaceValues& v) {
+  return klein_extent({v[0]});
+}
+void build_klein_row(const SurfaceValues& v, int u, int w, SurfaceGrid& grid) {
+  grid = klein_grid({v[0]}, u, w);
+}
+
 constexpr SurfaceParameter kNoParameter{};
 
 const std::array kSurfaces = {
@@ -92,6 +125,58 @@ const std::array kSurfaces = {
                 .orientable = true,
                 .extent = superquadric_row_extent,
                 .build = build_superquadric_row},
+    SurfaceSpec{
+        .name = "knot",
+        .description = "a tube around the (p,q) torus knot, the trefoil by default",
+        .kind = SurfaceKind::Grid,
+        .parameter_count = 3,
+        .parameters = {{{"p", "p", "turns about the axis", kKnotTurnsMin, kKnotTurnsMax, 2.0, 1.0},
+                        {"q", "q", "windings around the core", kKnotTurnsMin, kKnotTurnsMax, 3.0,
+                         1.0},
+                        {"tube", "tube", "the tube's radius", kKnotTubeRadiusMin,
+                         kKnotTubeRadiusMax, KnotParams{}.tube_radius, 0.05}}},
+        .closed = kKnotClosed,
+        .orientable = kKnotOrientable,
+        .extent = knot_row_extent,
+        .build = build_knot_row},
+    SurfaceSpec{.name = "spring",
+                .description = "a helical tube closed by a cap at each end",
+                .kind = SurfaceKind::Grid,
+                .parameter_count = 3,
+                .parameters = {{{"turns", "turns", "the helix's turns", kSpringTurnsMin,
+                                 kSpringTurnsMax, SpringParams{}.turns, 0.5},
+                                {"pitch", "pitch", "the rise per turn", kSpringPitchMin,
+                                 kSpringPitchMax, SpringParams{}.pitch, 0.2},
+                                {"tube", "tube", "the tube's radius", kSpringTubeRadiusMin,
+                                 kSpringTubeRadiusMax, SpringParams{}.tube_radius, 0.05}}},
+                .closed = kSpringClosed,
+                .orientable = kSpringOrientable,
+                .extent = spring_row_extent,
+                .build = build_spring_row},
+    SurfaceSpec{.name = "mobius",
+                .description = "the Moebius strip: one side, one edge",
+                .kind = SurfaceKind::Grid,
+                .parameter_count = 1,
+                .parameters = {{{"width", "width", "the strip's width", kMobiusWidthMin,
+                                 kMobiusWidthMax, MobiusParams{}.width, 0.2},
+                                kNoParameter,
+                                kNoParameter}},
+                .closed = kMobiusClosed,
+                .orientable = kMobiusOrientable,
+                .extent = mobius_row_extent,
+                .build = build_mobius_row},
+    SurfaceSpec{.name = "klein",
+                .description = "the figure-8 Klein bottle: one side, crossing itself",
+                .kind = SurfaceKind::Grid,
+                .parameter_count = 1,
+                .parameters = {{{"radius", "radius", "the circle the figure eight goes round",
+                                 kKleinRadiusMin, kKleinRadiusMax, KleinParams{}.radius, 0.25},
+                                kNoParameter,
+                                kNoParameter}},
+                .closed = kKleinClosed,
+                .orientable = kKleinOrientable,
+                .extent = klein_row_extent,
+                .build = build_klein_row},
 };
 
 }  // namespace
