@@ -168,6 +168,9 @@ TEST(StatusLine, FieldsKeepTheirPlacesAsSettingsChange) {
     for (const DonutState& start : starts) {
       for (const KeyCommand& command : key_table()) {
         for (const KeyBinding& binding : command.bindings) {
+          if (binding.action == Action::NextShape || binding.action == Action::PreviousShape) {
+            continue;  // another shape shows its own field where the torus shows R
+          }
           Model model(start, {140, 40, 2.0});
           ViewState view;
           const std::string before = status_line(model, names[model.state().ramp], width, plain());
