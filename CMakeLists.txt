@@ -53,6 +53,8 @@ add_library(donut_tomlplusplus INTERFACE)
 target_include_directories(donut_tomlplusplus SYSTEM INTERFACE ${DONUT_TOMLPLUSPLUS_INCLUDE_DIRS})
 target_compile_definitions(donut_tomlplusplus INTERFACE TOML_HEADER_ONLY=1
                                                         TOML_ENABLE_FORMATTERS=0)
+# Model files (--model) are read through Open Asset Import Library (Debian: libassimp-dev).
+find_package(assimp CONFIG REQUIRED)
 set(CURSES_NEED_NCURSES TRUE)
 set(CURSES_NEED_WIDE TRUE)
 find_package(Curses REQUIRED)

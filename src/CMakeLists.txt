@@ -8,6 +8,7 @@
 #
 #   text  math  colour      UTF-8, quoting, locale | vectors, rotation | palettes, SGR
 #   surface                 the torus and its pristine cloud
+#   mesh                    triangle meshes and the model files they are read from
 #   scene                   camera, light, sampling, what a mode means for sampling, the model
 #   render                  raster, rasterizer
 #   files                   output and text files, the asciicast writer
@@ -40,14 +41,14 @@ function(donut_layer name)
   endif()
 endfunction()
 
-foreach(layer text math colour surface scene render files ramps frame input ui options app view)
+foreach(layer text math colour surface mesh scene render files ramps frame input ui options app view)
   add_subdirectory(${layer})
 endforeach()
 
 # Every layer but the view, for the tests, the benchmarks and donut-tui-docs (no curses in it).
 add_library(donut_core INTERFACE)
 target_link_libraries(donut_core INTERFACE donut_text donut_math donut_colour donut_surface
-                                           donut_scene donut_render donut_files donut_ramps
-                                           donut_frame donut_input donut_ui donut_options
-                                           donut_app)
+                                           donut_mesh donut_scene donut_render donut_files
+                                           donut_ramps donut_frame donut_input donut_ui
+                                           donut_options donut_app)
 target_include_directories(donut_core INTERFACE "${DONUT_GENERATED_DIR}")

@@ -160,6 +160,8 @@ add_executable(donut_unit_tests
   unit/frame_test.cpp
   unit/input_test.cpp
   unit/keys_test.cpp
+  unit/mesh_render_test.cpp
+  unit/mesh_test.cpp
   unit/model_test.cpp
   unit/modes_test.cpp
   unit/options_test.cpp

@@ -9,6 +9,11 @@ const Raster& FrameRenderer::rasterize(const Model& model) {
   if (raster_.geometry() != model.viewport()) {
     raster_.resize(model.viewport());
   }
+  if (const Mesh* mesh = model.mesh()) {
+    triangles_.draw(*mesh, bounding_radius(model.state().major_radius), model.angles(),
+                    model.scene(), raster_);
+    return raster_;
+  }
   rasterizer_.draw(model.cloud(), model.angles(), model.scene(), raster_);
   return raster_;
 }

@@ -1,4 +1,5 @@
-# render: the raster and the rasterizer that draws the cloud into it.
+# render: the raster, the rasterizer that draws the cloud into it, and the one for meshes.
 donut_layer(render DEPENDS scene SOURCES
   raster.cpp
-  rasterizer.cpp)
+  rasterizer.cpp
+  triangle_rasterizer.cpp)

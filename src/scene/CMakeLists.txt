@@ -1,6 +1,6 @@
 # scene: the camera, the light, how many samples a screen needs, what a mode means for
 # sampling (pixels a cell, sample limit), and the model, through which alone time moves.
-donut_layer(scene DEPENDS surface colour SOURCES
+donut_layer(scene DEPENDS surface mesh colour SOURCES
   lighting.cpp
   model.cpp
   projection.cpp

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// An independent picture of the torus for the renderer's tests: exact rays, no sampling.
+// An independent picture of the torus and of meshes for the renderer's tests: exact rays, no
+// sampling.
 
 #include <cmath>
 #include <optional>
 
 #include "donut/math/rotation.hpp"
+#include "donut/mesh/mesh.hpp"
 #include "donut/scene/projection.hpp"
 #include "donut/surface/torus.hpp"
 
@@ -44,6 +46,50 @@ inline std::optional<RayHit> cast(const Ray& ray, const Mat3& turn, double major
     t += d;
   }
   return std::nullopt;
+}
+
+}  // namespace donut::testing
+
+// The same for a triangle mesh (its unit sphere scaled by `scale`, then turned by `turn`): the
+// nearest triangle the ray meets (Moeller and Trumbore), its face normal turned towards the ray.
+namespace donut::testing {
+
+inline std::optional<RayHit> cast(const Ray& ray, const Mat3& turn, double scale, const Mesh& mesh,
+                                  const ScreenMapping& mapping) {
+  const auto place = [&](std::uint32_t corner) {
+    const Vec3f v = mesh.vertices[corner];
+    return turn * (scale * Vec3d{v.x, v.y, v.z});
+  };
+  std::optional<RayHit> nearest;
+  double nearest_t = 1e300;
+  for (const TriangleIndices& t : mesh.triangles) {
+    const Vec3d a = place(t[0]);
+    const Vec3d ab = place(t[1]) - a;
+    const Vec3d ac = place(t[2]) - a;
+    const Vec3d p = cross(ray.direction, ac);
+    const double determinant = dot(ab, p);
+    if (std::abs(determinant) < 1e-14) {
+      continue;
+    }
+    const Vec3d from_a = ray.origin - a;
+    const double u = dot(from_a, p) / determinant;
+    const Vec3d q = cross(from_a, ab);
+    const double v = dot(ray.direction, q) / determinant;
+    const double distance = dot(ac, q) / determinant;
+    if (u < 0.0 || v < 0.0 || u + v > 1.0 || distance <= 0.0 || distance >= nearest_t) {
+      continue;
+    }
+    nearest_t = distance;
+    Vec3d normal = normalized(cross(ab, ac));
+    if (dot(normal, ray.direction) > 0.0) {
+      normal = -1.0 * normal;
+    }
+    const Vec3d hit = ray.origin + distance * ray.direction;
+    const double depth =
+        mapping.projection == Projection::Perspective ? hit.z + mapping.camera_distance : hit.z;
+    nearest = RayHit{depth, normal};
+  }
+  return nearest;
 }
 
 }  // namespace donut::testing

@@ -5,6 +5,7 @@
 #include "donut/ramps/ramp.hpp"
 #include "donut/render/raster.hpp"
 #include "donut/render/rasterizer.hpp"
+#include "donut/render/triangle_rasterizer.hpp"
 #include "donut/scene/model.hpp"
 
 namespace donut {
@@ -24,6 +25,7 @@ class FrameRenderer {
 
  private:
   Rasterizer rasterizer_;
+  TriangleRasterizer triangles_;  // for a model's mesh
   Raster raster_;
   CellFrame frame_;
 };

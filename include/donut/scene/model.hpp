@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <memory>
 #include <optional>
+#include <utility>
 
 #include "donut/math/angles.hpp"
+#include "donut/mesh/mesh.hpp"
 #include "donut/scene/lighting.hpp"
 #include "donut/scene/projection.hpp"
 #include "donut/scene/render_mode.hpp"
@@ -90,6 +93,10 @@ class Model {
   // Turns the light about the view axis (counterclockwise as seen, for a positive angle).
   void orbit_light(double radians);
   void set_screen(CellGrid screen);
+  // A mesh read from a file (--model), drawn instead of the torus while it is set, fitted to
+  // the torus's bounding sphere; null for the torus again.
+  void set_mesh(std::shared_ptr<const Mesh> mesh) { mesh_ = std::move(mesh); }
+  const Mesh* mesh() const { return mesh_.get(); }
 
   const DonutState& state() const { return state_; }
   const EulerAngles& angles() const { return state_.angles; }
@@ -120,6 +127,7 @@ class Model {
   int fps_;
   ScreenMapping mapping_;
   PristineCloud cloud_;
+  std::shared_ptr<const Mesh> mesh_;
 };
 
 }  // namespace donut

@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: MIT
+#include "donut/mesh/mesh.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "donut/text/input_error.hpp"
+
+namespace donut {
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+Vec3d to_double(Vec3f v) {
+  return {v.x, v.y, v.z};
+}
+
+bool finite(Vec3f v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// splitmix64's finaliser: every bit of the key moves the whole hash.
+std::uint64_t mixed(std::uint64_t key) {
+  key = (key ^ (key >> 30U)) * 0xBF58476D1CE4E5B9ULL;
+  key = (key ^ (key >> 27U)) * 0x94D049BB133111EBULL;
+  return key ^ (key >> 31U);
+}
+
+// A power of two at least twice `count`: open addressing with linear probing stays short.
+std::size_t table_size(std::size_t count) {
+  return std::bit_ceil(2 * count + 2);
+}
+
+std::uint64_t place_hash(Vec3f v) {
+  // +0.0 for -0.0, which compares equal to it.
+  const auto bits = [](float f) { return std::bit_cast<std::uint32_t>(f == 0.0F ? 0.0F : f); };
+  return mixed(bits(v.x) | (std::uint64_t{bits(v.y)} << 32U)) ^ mixed(bits(v.z) + 0x9E3779B9ULL);
+}
+
+// For each position, the first position at the same place: shared corners found however the
+// file wrote them (STL and the importer's OBJ repeat a vertex for every triangle it is in).
+std::vector<std::uint32_t> first_at_same_place(const std::vector<Vec3f>& positions) {
+  const std::size_t mask = table_size(positions.size()) - 1;
+  std::vector<std::uint32_t> table(mask + 1, kNone);
+  std::vector<std::uint32_t> first(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const Vec3f p = positions[i];
+    std::size_t slot = place_hash(p) & mask;
+    while (table[slot] != kNone && !(positions[table[slot]] == p)) {
+      slot = (slot + 1) & mask;
+    }
+    if (table[slot] == kNone) {
+      table[slot] = static_cast<std::uint32_t>(i);
+    }
+    first[i] = table[slot];
+  }
+  return first;
+}
+
+// Whether every edge, corners taken by place, is run once each way: a closed surface whose
+// triangles all wind the same way round.
+bool closed_and_oriented(const std::vector<TriangleIndices>& triangles,
+                         const std::vector<std::uint32_t>& place) {
+  const std::size_t mask = table_size(3 * triangles.size()) - 1;
+  constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
+  std::vector<std::uint64_t> edges(mask + 1, kEmpty);
+  // Adds the edge when `insert`, else looks it up; whether it was there before.
+  const auto visit = [&](std::uint32_t from, std::uint32_t to, bool insert) {
+    const std::uint64_t key = (std::uint64_t{from} << 32U) | to;
+    std::size_t slot = mixed(key) & mask;
+    while (edges[slot] != kEmpty && edges[slot] != key) {
+      slot = (slot + 1) & mask;
+    }
+    const bool found = edges[slot] == key;
+    if (insert) {
+      edges[slot] = key;
+    }
+    return found;
+  };
+  for (bool insert : {true, false}) {
+    for (const TriangleIndices& t : triangles) {
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = place[t[static_cast<std::size_t>(k)]];
+        const std::uint32_t b = place[t[static_cast<std::size_t>((k + 1) % 3)]];
+        if (insert ? visit(a, b, true) : !visit(b, a, false)) {
+          return false;  // an edge run twice the same way, or one with no triangle beyond it
+        }
+      }
+    }
+  }
+  return true;
+}
+
+Vec3d area_vector(const std::vector<Vec3f>& positions, const TriangleIndices& t) {
+  const Vec3d a = to_double(positions[t[0]]);
+  return cross(to_double(positions[t[1]]) - a, to_double(positions[t[2]]) - a);
+}
+
+// Checks the numbers and drops the triangles of zero area.
+void keep_proper_triangles(MeshSource& source, std::string_view name) {
+  const std::string at = std::string(name) + ": ";
+  for (std::size_t i = 0; i < source.positions.size(); ++i) {
+    if (!finite(source.positions[i])) {
+      throw InputError(at + "vertex " + std::to_string(i + 1) +
+                       " has a coordinate that is not a finite number; the file is broken");
+    }
+  }
+  std::size_t kept = 0;
+  for (const TriangleIndices& t : source.triangles) {
+    for (std::uint32_t corner : t) {
+      if (corner >= source.positions.size()) {
+        throw InputError(at + "a triangle names vertex " + std::to_string(corner + 1ULL) + " of " +
+                         std::to_string(source.positions.size()) + "; the file is broken");
+      }
+    }
+    const double area = length(area_vector(source.positions, t));
+    if (area > 0.0 && std::isfinite(area)) {
+      source.triangles[kept++] = t;
+    }
+  }
+  source.triangles.resize(kept);
+  if (kept == 0) {
+    throw InputError(at + "no triangle with any area in it; is it a mesh of lines or points?");
+  }
+}
+
+// One vertex a place, the triangles renumbered: for computing smooth normals.
+void merge_shared_corners(MeshSource& source, std::vector<std::uint32_t>& place) {
+  std::vector<std::uint32_t> renumbered(source.positions.size(), kNone);
+  std::uint32_t count = 0;
+  for (std::size_t i = 0; i < source.positions.size(); ++i) {
+    if (place[i] == i) {
+      renumbered[i] = count;
+      source.positions[count++] = source.positions[i];
+    }
+  }
+  source.positions.resize(count);
+  for (TriangleIndices& t : source.triangles) {
+    for (std::uint32_t& corner : t) {
+      corner = renumbered[place[corner]];
+    }
+  }
+  for (std::uint32_t i = 0; i < count; ++i) {
+    place[i] = i;
+  }
+  place.resize(count);
+}
+
+// The centroid of the surface (triangles weighted by area).
+Vec3d surface_centroid(const MeshSource& source) {
+  Vec3d sum{};
+  double area = 0.0;
+  for (const TriangleIndices& t : source.triangles) {
+    const double weight = length(area_vector(source.positions, t));
+    sum = sum +
+          (weight / 3.0) * (to_double(source.positions[t[0]]) + to_double(source.positions[t[1]]) +
+                            to_double(source.positions[t[2]]));
+    area += weight;
+  }
+  return (1.0 / area) * sum;
+}
+
+// Moves the centroid to the origin and scales the bounding sphere about it to radius 1.
+void fit_unit_sphere(MeshSource& source) {
+  const Vec3d centre = surface_centroid(source);
+  double radius = 0.0;
+  for (const TriangleIndices& t : source.triangles) {
+    for (std::uint32_t corner : t) {
+      radius = std::max(radius, length(to_double(source.positions[corner]) - centre));
+    }
+  }
+  const double scale = radius > 0.0 ? 1.0 / radius : 1.0;
+  for (Vec3f& p : source.positions) {
+    p = to_float(scale * (to_double(p) - centre));
+  }
+}
+
+// Closed and wound clockwise seen from outside (a negative volume): turned the other way round.
+void wind_outward(MeshSource& source) {
+  double volume = 0.0;
+  for (const TriangleIndices& t : source.triangles) {
+    volume += dot(to_double(source.positions[t[0]]), area_vector(source.positions, t));
+  }
+  if (volume < 0.0) {
+    for (TriangleIndices& t : source.triangles) {
+      std::swap(t[1], t[2]);
+    }
+  }
+}
+
+// Unit normals: the file's where it has one, else the area-weighted mean of the triangles'
+// around the vertex.
+std::vector<Vec3f> unit_normals(MeshSource& source, bool closed) {
+  std::vector<Vec3f> normals = std::move(source.normals);
+  const bool given = normals.size() == source.positions.size();
+  bool complete = given;
+  for (Vec3f& n : normals) {
+    const float size = length(n);
+    n = size > 0.0F && std::isfinite(size) ? (1.0F / size) * n : Vec3f{};
+    complete = complete && size > 0.0F && std::isfinite(size);
+  }
+  if (complete) {
+    // A closed mesh is drawn from outside only: normals that point in are turned out.
+    double agreement = 0.0;
+    for (const TriangleIndices& t : source.triangles) {
+      agreement += dot(area_vector(source.positions, t),
+                       to_double(normals[t[0]] + normals[t[1]] + normals[t[2]]));
+    }
+    if (closed && agreement < 0.0) {
+      for (Vec3f& n : normals) {
+        n = -1.0F * n;
+      }
+    }
+    return normals;
+  }
+  std::vector<Vec3d> sums(source.positions.size());
+  for (const TriangleIndices& t : source.triangles) {
+    const Vec3d area = area_vector(source.positions, t);
+    for (std::uint32_t corner : t) {
+      sums[corner] = sums[corner] + area;
+    }
+  }
+  normals.resize(source.positions.size());
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    if (given && normals[i] != Vec3f{}) {
+      continue;
+    }
+    const double size = length(sums[i]);
+    // Where the triangles around cancel out (a sheet folded flat), outward from the centre.
+    const Vec3d p = to_double(source.positions[i]);
+    normals[i] = to_float(size > 0.0        ? (1.0 / size) * sums[i]
+                          : length(p) > 0.0 ? normalized(p)
+                                            : Vec3d{0.0, 0.0, -1.0});
+  }
+  return normals;
+}
+
+}  // namespace
+
+Mesh build_mesh(MeshSource&& source, std::string_view name) {
+  keep_proper_triangles(source, name);
+  std::vector<std::uint32_t> place = first_at_same_place(source.positions);
+  if (source.normals.size() != source.positions.size()) {
+    source.normals.clear();
+    merge_shared_corners(source, place);
+  }
+  const bool closed = closed_and_oriented(source.triangles, place);
+  place = {};
+  fit_unit_sphere(source);
+  if (closed) {
+    wind_outward(source);
+  }
+  Mesh mesh;
+  mesh.normals = unit_normals(source, closed);
+  mesh.vertices = std::move(source.positions);
+  mesh.triangles = std::move(source.triangles);
+  mesh.closed = closed;
+  return mesh;
+}
+
+}  // namespace donut

@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: MIT
+#include "donut/mesh/mesh_file.hpp"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <new>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "donut/text/input_error.hpp"
+#include "donut/text/printable.hpp"
+
+namespace donut {
+namespace {
+
+// Enough of the start of a file for a binary STL's count and a PLY header's face element.
+constexpr std::size_t kHeadBytes = 4096;
+constexpr std::uintmax_t kStlHeaderBytes = 84;
+constexpr std::uintmax_t kStlTriangleBytes = 50;
+
+std::string triangles_over_limit(std::uintmax_t count) {
+  return std::to_string(count) + " triangles, more than the limit of " +
+         std::to_string(kMaxModelTriangles) + "; simplify the model first";
+}
+
+// The triangle count a binary STL or a PLY header declares, refused before reading the rest
+// when it is over the limit.
+void check_declared_triangles(std::string_view head, std::uintmax_t size, const std::string& at) {
+  if (head.size() >= kStlHeaderBytes) {
+    std::uint32_t count = 0;
+    std::memcpy(&count, head.data() + 80, sizeof count);  // little-endian, as STL is
+    if constexpr (std::endian::native == std::endian::big) {
+      count = __builtin_bswap32(count);
+    }
+    if (kStlHeaderBytes + kStlTriangleBytes * count == size && count > kMaxModelTriangles) {
+      throw InputError(at + "binary STL of " + triangles_over_limit(count));
+    }
+  }
+  if (!head.starts_with("ply")) {
+    return;
+  }
+  const std::string_view header = head.substr(0, head.find("end_header"));
+  constexpr std::string_view kFace = "element face ";
+  const std::size_t face = header.find(kFace);
+  if (face == std::string_view::npos) {
+    return;
+  }
+  std::uintmax_t count = 0;
+  const char* digits = header.data() + face + kFace.size();
+  std::from_chars(digits, header.data() + header.size(), count);
+  if (count > kMaxModelTriangles) {
+    throw InputError(at + "PLY of " + triangles_over_limit(count));
+  }
+}
+
+// Points and lines are dropped, polygons cut into triangles; no other post-processing, whose
+// vertex joining would cost more than the reading (build_mesh joins corners itself).
+constexpr unsigned kImportSteps = aiProcess_Triangulate | aiProcess_SortByPType;
+
+void configure(Assimp::Importer& importer) {
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+}
+
+struct Instance {
+  const aiMesh* mesh;
+  aiMatrix4x4 transform;
+};
+
+// Every mesh the node tree places, with its transform; `triangles` counts their faces.
+void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+             std::vector<Instance>& out, std::uintmax_t& triangles, int depth) {
+  if (depth > 256) {
+    return;  // a tree that deep is no model's
+  }
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+    if (node.mMeshes[i] < scene.mNumMeshes) {
+      const aiMesh* mesh = scene.mMeshes[node.mMeshes[i]];
+      out.push_back({mesh, transform});
+      triangles += mesh->mNumFaces;
+    }
+  }
+  for (unsigned i = 0; i < node.mNumChildren; ++i) {
+    collect(scene, *node.mChildren[i], transform, out, triangles, depth + 1);
+  }
+}
+
+void append(const Instance& instance, MeshSource& source) {
+  const aiMesh& mesh = *instance.mesh;
+  const auto base = static_cast<std::uint32_t>(source.positions.size());
+  aiMatrix3x3 turn(instance.transform);
+  turn.Inverse().Transpose();  // normals turn by the inverse transpose
+  const bool normals = mesh.mNormals != nullptr;
+  for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+    const aiVector3D p = instance.transform * mesh.mVertices[i];
+    source.positions.push_back({p.x, p.y, p.z});
+    if (normals) {
+      const aiVector3D n = turn * mesh.mNormals[i];
+      source.normals.push_back({n.x, n.y, n.z});
+    }
+  }
+  if (!normals) {
+    source.normals.resize(source.positions.size());  // zero: computed
+  }
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+    const aiFace& face = mesh.mFaces[f];
+    if (face.mNumIndices == 3) {
+      source.triangles.push_back(
+          {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+    }
+  }
+}
+
+Mesh mesh_of(const aiScene* scene, const Assimp::Importer& importer, const std::string& at,
+             std::string_view name) {
+  if (scene == nullptr) {
+    throw InputError(at + "not a model the importer can read (" +
+                     printable(importer.GetErrorString()) + ")");
+  }
+  std::vector<Instance> instances;
+  std::uintmax_t triangles = 0;
+  if (scene->mRootNode != nullptr) {
+    collect(*scene, *scene->mRootNode, aiMatrix4x4(), instances, triangles, 0);
+  }
+  if (triangles > kMaxModelTriangles) {
+    throw InputError(at + triangles_over_limit(triangles));
+  }
+  MeshSource source;
+  std::uintmax_t vertices = 0;
+  for (const Instance& instance : instances) {
+    vertices += instance.mesh->mNumVertices;
+  }
+  if (vertices > 3 * kMaxModelTriangles) {
+    throw InputError(at + std::to_string(vertices) + " vertices, more than the limit of " +
+                     std::to_string(3 * kMaxModelTriangles) + "; simplify the model first");
+  }
+  source.positions.reserve(vertices);
+  source.normals.reserve(vertices);
+  source.triangles.reserve(triangles);
+  for (const Instance& instance : instances) {
+    append(instance, source);
+  }
+  if (source.triangles.empty()) {
+    throw InputError(at + "holds no triangles; is it a model of lines or points?");
+  }
+  return build_mesh(std::move(source), name);
+}
+
+// Runs `read` (which imports), turning what the importer throws into InputError.
+template <typename Read>
+Mesh imported(const std::string& at, std::string_view name, Read read) {
+  try {
+    Assimp::Importer importer;
+    configure(importer);
+    return mesh_of(read(importer), importer, at, name);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw InputError(at + "not enough memory to read it");
+  } catch (const std::exception& error) {
+    throw InputError(at + "the importer failed (" + printable(error.what()) + ")");
+  }
+}
+
+}  // namespace
+
+Mesh load_mesh_bytes(std::span<const std::byte> bytes, std::string_view name) {
+  const std::string at = std::string(name) + ": ";
+  if (bytes.empty()) {
+    throw InputError(at + "is empty");
+  }
+  if (bytes.size() > kMaxModelFileBytes) {
+    throw InputError(at + "larger than the limit of 256 MB");
+  }
+  check_declared_triangles(std::string_view(reinterpret_cast<const char*>(bytes.data()),
+                                            std::min(bytes.size(), kHeadBytes)),
+                           bytes.size(), at);
+  return imported(at, name, [&](Assimp::Importer& importer) {
+    return importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportSteps);
+  });
+}
+
+Mesh load_mesh_file(const std::string& path) {
+  const std::string name = "model file " + in_quotes(path);
+  const std::string at = name + ": ";
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status)) {
+    throw InputError(at + "no such file; check the path");
+  }
+  if (std::filesystem::is_directory(status)) {
+    throw InputError(at + "is a directory, not a model file");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error || !std::filesystem::is_regular_file(status)) {
+    throw InputError(at + "not a regular file that can be read");
+  }
+  if (size == 0) {
+    throw InputError(at + "is empty");
+  }
+  if (size > kMaxModelFileBytes) {
+    throw InputError(at + std::to_string((size + (std::uintmax_t{1} << 20U) - 1) >> 20U) +
+                     " MB, larger than the limit of 256 MB; simplify the model first");
+  }
+  std::ifstream file(path, std::ios::binary);
+  std::array<char, kHeadBytes> head{};
+  file.read(head.data(), head.size());
+  if (file.bad() || (!file && file.gcount() == 0)) {
+    throw InputError(at + "cannot be read; check its permissions");
+  }
+  check_declared_triangles(std::string_view(head.data(), static_cast<std::size_t>(file.gcount())),
+                           size, at);
+  return imported(
+      at, name, [&](Assimp::Importer& importer) { return importer.ReadFile(path, kImportSteps); });
+}
+
+}  // namespace donut
