@@ -30,6 +30,10 @@ target_link_libraries(donut_naive_curses PRIVATE donut_core donut_ncursesw)
 add_executable(donut_terminal_floor terminal_floor.c)
 target_compile_options(donut_terminal_floor PRIVATE -O2 -Wall -Wextra -Wpedantic -Wconversion)
 
+# The mesh budgets (issue 19): a frame of 100k triangles, reading 1M, the memory that takes.
+add_executable(donut_mesh_bench mesh_bench.cpp)
+target_link_libraries(donut_mesh_bench PRIVATE donut_core)
+
 add_executable(donut_frame_bench frame_bench.cpp baseline_renderer.cpp)
 target_link_libraries(donut_frame_bench PRIVATE donut_core donut_c benchmark::benchmark)
 

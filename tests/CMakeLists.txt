@@ -196,6 +196,7 @@ set_tests_properties(unit.glyph_names PROPERTIES LABELS unit)
 # operator new and delete.
 add_executable(donut_alloc_tests alloc/no_allocation_test.cpp)
 target_link_libraries(donut_alloc_tests PRIVATE donut_core GTest::gtest_main)
+target_compile_definitions(donut_alloc_tests PRIVATE DONUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(donut_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 donut_isolate_config_home()

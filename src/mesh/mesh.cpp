@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "donut/mesh/mesh.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -62,33 +63,39 @@ std::vector<std::uint32_t> first_at_same_place(const std::vector<Vec3f>& positio
 }
 
 // Whether every edge, corners taken by place, is run once each way: a closed surface whose
-// triangles all wind the same way round.
+// triangles all wind the same way round. The edges are listed under their lower corner (its
+// higher corner and which way it runs), and each list must come in pairs of the two ways.
 bool closed_and_oriented(const std::vector<TriangleIndices>& triangles,
                          const std::vector<std::uint32_t>& place) {
-  const std::size_t mask = table_size(3 * triangles.size()) - 1;
-  constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
-  std::vector<std::uint64_t> edges(mask + 1, kEmpty);
-  // Adds the edge when `insert`, else looks it up; whether it was there before.
-  const auto visit = [&](std::uint32_t from, std::uint32_t to, bool insert) {
-    const std::uint64_t key = (std::uint64_t{from} << 32U) | to;
-    std::size_t slot = mixed(key) & mask;
-    while (edges[slot] != kEmpty && edges[slot] != key) {
-      slot = (slot + 1) & mask;
-    }
-    const bool found = edges[slot] == key;
-    if (insert) {
-      edges[slot] = key;
-    }
-    return found;
-  };
-  for (bool insert : {true, false}) {
+  std::vector<std::uint32_t> start(place.size() + 1, 0);
+  const auto each_edge = [&](auto visit) {
     for (const TriangleIndices& t : triangles) {
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t a = place[t[static_cast<std::size_t>(k)]];
-        const std::uint32_t b = place[t[static_cast<std::size_t>((k + 1) % 3)]];
-        if (insert ? visit(a, b, true) : !visit(b, a, false)) {
-          return false;  // an edge run twice the same way, or one with no triangle beyond it
-        }
+      for (std::size_t k = 0; k < 3; ++k) {
+        visit(place[t[k]], place[t[(k + 1) % 3]]);
+      }
+    }
+  };
+  each_edge([&](std::uint32_t a, std::uint32_t b) { ++start[std::min(a, b) + 1]; });
+  for (std::size_t i = 1; i < start.size(); ++i) {
+    start[i] += start[i - 1];
+  }
+  std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+  std::vector<std::uint32_t> edges(start.back());
+  each_edge([&](std::uint32_t a, std::uint32_t b) {
+    edges[next[std::min(a, b)]++] = (std::max(a, b) << 1U) | (a > b ? 1U : 0U);
+  });
+  for (std::size_t corner = 0; corner + 1 < start.size(); ++corner) {
+    const auto first = edges.begin() + start[corner];
+    const auto last = edges.begin() + start[corner + 1];
+    std::sort(first, last);
+    if ((last - first) % 2 != 0) {
+      return false;
+    }
+    for (auto edge = first; edge != last; edge += 2) {
+      // One each way, and no third triangle at the edge.
+      if ((*edge & 1U) != 0 || edge[1] != (*edge | 1U) ||
+          (edge + 2 != last && (edge[2] >> 1U) == (*edge >> 1U))) {
+        return false;
       }
     }
   }

@@ -101,11 +101,12 @@ void append(const Instance& instance, MeshSource& source) {
   aiMatrix3x3 turn(instance.transform);
   turn.Inverse().Transpose();  // normals turn by the inverse transpose
   const bool normals = mesh.mNormals != nullptr;
+  const bool moved = !instance.transform.IsIdentity();
   for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
-    const aiVector3D p = instance.transform * mesh.mVertices[i];
+    const aiVector3D p = moved ? instance.transform * mesh.mVertices[i] : mesh.mVertices[i];
     source.positions.push_back({p.x, p.y, p.z});
     if (normals) {
-      const aiVector3D n = turn * mesh.mNormals[i];
+      const aiVector3D n = moved ? turn * mesh.mNormals[i] : mesh.mNormals[i];
       source.normals.push_back({n.x, n.y, n.z});
     }
   }
@@ -121,7 +122,7 @@ void append(const Instance& instance, MeshSource& source) {
   }
 }
 
-Mesh mesh_of(const aiScene* scene, const Assimp::Importer& importer, const std::string& at,
+Mesh mesh_of(const aiScene* scene, Assimp::Importer& importer, const std::string& at,
              std::string_view name) {
   if (scene == nullptr) {
     throw InputError(at + "not a model the importer can read (" +
@@ -150,6 +151,7 @@ Mesh mesh_of(const aiScene* scene, const Assimp::Importer& importer, const std::
   for (const Instance& instance : instances) {
     append(instance, source);
   }
+  importer.FreeScene();  // before building: not both in memory at once
   if (source.triangles.empty()) {
     throw InputError(at + "holds no triangles; is it a model of lines or points?");
   }
@@ -185,8 +187,10 @@ Mesh load_mesh_bytes(std::span<const std::byte> bytes, std::string_view name) {
   check_declared_triangles(std::string_view(reinterpret_cast<const char*>(bytes.data()),
                                             std::min(bytes.size(), kHeadBytes)),
                            bytes.size(), at);
+  const std::size_t dot = name.rfind('.');
+  const std::string hint(dot == std::string_view::npos ? "" : name.substr(dot + 1));
   return imported(at, name, [&](Assimp::Importer& importer) {
-    return importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportSteps);
+    return importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportSteps, hint.c_str());
   });
 }
 

@@ -7,11 +7,13 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdlib>
+#include <memory>
 #include <new>
 #include <string>
 #include <vector>
 
 #include "donut/frame/frame_renderer.hpp"
+#include "donut/mesh/mesh_file.hpp"
 #include "donut/ramps/ramp.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/ui/status_line.hpp"
@@ -249,6 +251,20 @@ TEST(SteadyStateWithMultibyteGlyphs, NoAllocation) {
   const LuminanceRamp ramp("blocks", {"\u00b7", "\u2591", "\u2592", "\u2593", "\u2588"},
                            "no_allocation_test");
   EXPECT_EQ(allocations_in_frames(model, ramp, 3, 1000), 0);
+}
+
+// A model's mesh: reading it allocates, drawing it frame after frame does not, in the sub-cell
+// modes too.
+TEST(SteadyStateWithAMesh, NoAllocation) {
+  const LuminanceRamp ramp = classic_ramp();
+  for (RenderMode mode : {RenderMode::Text, RenderMode::Braille}) {
+    DonutState start;
+    start.mode = mode;
+    Model model(start, {200, 60, 2.0});
+    model.set_mesh(std::make_shared<const Mesh>(
+        load_mesh_file(std::string(DONUT_SOURCE_DIR) + "/assets/models/asteroid.ply")));
+    EXPECT_EQ(allocations_in_frames(model, ramp, 3, 1000, true), 0);
+  }
 }
 
 }  // namespace

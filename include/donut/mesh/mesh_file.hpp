@@ -21,7 +21,8 @@ inline constexpr std::size_t kMaxModelTriangles = 5'000'000;
 // wrong with it, for a file that is missing, unreadable, too large, not a mesh or a broken one.
 Mesh load_mesh_file(const std::string& path);
 
-// The same from bytes in memory (for the fuzz target); `name` is what messages call them.
+// The same from bytes in memory (for the fuzz target); `name` is what messages call them, and
+// its extension tells the importer the format (it guesses from the bytes without one).
 Mesh load_mesh_bytes(std::span<const std::byte> bytes, std::string_view name);
 
 }  // namespace donut
