@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -85,18 +86,30 @@ double status_mb(const char* field) {
   return 0.0;
 }
 
+double cpu_seconds() {
+  timespec now{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+struct Timing {
+  double wall, cpu;  // the least of the runs, each
+};
+
 int load_once(const std::string& path) {
   const double before = status_mb("VmRSS");
   const auto start = Clock::now();
+  const double cpu = cpu_seconds();
   const donut::Mesh mesh = donut::load_mesh_file(path);
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  std::printf("%.3f %.1f %.1f %.1f %zu\n", seconds, before, status_mb("VmRSS"), status_mb("VmHWM"),
-              mesh.triangles.size());
+  std::printf("%.3f %.3f %.1f %.1f %.1f %zu\n", seconds, cpu_seconds() - cpu, before,
+              status_mb("VmRSS"), status_mb("VmHWM"), mesh.triangles.size());
   return 0;
 }
 
-// The least time per frame over `runs` runs of `frames` frames.
-double frame_ms(const donut::Mesh& mesh, donut::RenderMode mode, int frames, int runs) {
+// The least time per frame over `runs` runs of `frames` frames: by the clock, and in processor
+// time (which a busy machine inflates less).
+Timing frame_ms(const donut::Mesh& mesh, donut::RenderMode mode, int frames, int runs) {
   donut::DonutState start;
   start.mode = mode;
   donut::Model model(start, {200, 60, 2.0});
@@ -104,15 +117,18 @@ double frame_ms(const donut::Mesh& mesh, donut::RenderMode mode, int frames, int
   const donut::LuminanceRamp ramp(
       "classic", {".", ",", "-", "~", ":", ";", "=", "!", "*", "#", "$", "@"}, "mesh_bench");
   donut::FrameRenderer renderer;
-  double best = 1e300;
+  Timing best{1e300, 1e300};
   for (int run = 0; run < runs; ++run) {
     const auto begin = Clock::now();
+    const double cpu = cpu_seconds();
     for (int frame = 0; frame < frames; ++frame) {
       model.step();
       renderer.render(model, ramp);
     }
-    best = std::min(
-        best, std::chrono::duration<double, std::milli>(Clock::now() - begin).count() / frames);
+    best.wall =
+        std::min(best.wall,
+                 std::chrono::duration<double, std::milli>(Clock::now() - begin).count() / frames);
+    best.cpu = std::min(best.cpu, 1e3 * (cpu_seconds() - cpu) / frames);
   }
   return best;
 }
@@ -132,35 +148,41 @@ int main(int argc, char** argv) {
   donut::MeshSource open_source = torus(250, 200);
   open_source.triangles.resize(open_source.triangles.size() - 2 * 200);  // one ring of quads off
   const donut::Mesh open = donut::build_mesh(std::move(open_source), "open torus");
-  std::printf("mesh frame, %zu triangles, closed, 200x60 braille: %.2f ms (budget 3 ms)\n",
-              closed.triangles.size(), frame_ms(closed, donut::RenderMode::Braille, 200, 5));
-  std::printf("mesh frame, %zu triangles, open (both sides), 200x60 braille: %.2f ms\n",
-              open.triangles.size(), frame_ms(open, donut::RenderMode::Braille, 200, 5));
-  std::printf("mesh frame, %zu triangles, closed, 200x60 text: %.2f ms\n", closed.triangles.size(),
-              frame_ms(closed, donut::RenderMode::Text, 200, 5));
+  const auto frame_row = [](const char* what, const donut::Mesh& mesh, donut::RenderMode mode,
+                            const char* budget) {
+    const Timing t = frame_ms(mesh, mode, 200, 5);
+    std::printf("mesh frame, %zu triangles, %s: %.2f ms (processor time %.2f ms)%s\n",
+                mesh.triangles.size(), what, t.wall, t.cpu, budget);
+  };
+  frame_row("closed, 200x60 braille", closed, donut::RenderMode::Braille, " (budget 3 ms)");
+  frame_row("open (both sides), 200x60 braille", open, donut::RenderMode::Braille, "");
+  frame_row("closed, 200x60 text", closed, donut::RenderMode::Text, "");
 
   const std::string stl = dir + "/million.stl";
   write_binary_stl(stl, torus(1000, 500));
-  double best = 1e300, resident = 0.0, peak = 0.0;
+  double best = 1e300, best_cpu = 1e300, resident = 0.0, peak = 0.0;
   for (int run = 0; run < 3; ++run) {
     const std::string command = "'" + std::string(argv[0]) + "' --load '" + stl + "'";
     FILE* child = ::popen(command.c_str(), "r");
-    double seconds = 0.0, before = 0.0, after = 0.0, high = 0.0;
+    double seconds = 0.0, cpu = 0.0, before = 0.0, after = 0.0, high = 0.0;
     std::size_t triangles = 0;
     if (child == nullptr ||
-        std::fscanf(child, "%lf %lf %lf %lf %zu", &seconds, &before, &after, &high, &triangles) !=
-            5 ||
+        std::fscanf(child, "%lf %lf %lf %lf %lf %zu", &seconds, &cpu, &before, &after, &high,
+                    &triangles) != 6 ||
         ::pclose(child) != 0) {
       std::fprintf(stderr, "mesh_bench: reading %s failed\n", stl.c_str());
       std::filesystem::remove_all(dir);
       return 1;
     }
     best = std::min(best, seconds);
+    best_cpu = std::min(best_cpu, cpu);
     resident = after - before;
     peak = high - before;
   }
-  std::printf("reading a 1000000-triangle binary STL (%.0f MB): %.3f s (budget 1 s)\n",
-              static_cast<double>(std::filesystem::file_size(stl)) / (1 << 20), best);
+  std::printf(
+      "reading a 1000000-triangle binary STL (%.0f MB): %.3f s (processor time %.3f s) "
+      "(budget 1 s)\n",
+      static_cast<double>(std::filesystem::file_size(stl)) / (1 << 20), best, best_cpu);
   std::printf("memory for it: %.0f MB kept, %.0f MB at the peak of reading (budget 200 MB)\n",
               resident, peak);
   std::filesystem::remove_all(dir);

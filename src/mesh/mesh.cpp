@@ -224,9 +224,9 @@ std::vector<Vec3f> unit_normals(MeshSource& source, bool closed) {
     }
     return normals;
   }
-  std::vector<Vec3d> sums(source.positions.size());
+  std::vector<Vec3f> sums(source.positions.size());  // float: half the memory of double
   for (const TriangleIndices& t : source.triangles) {
-    const Vec3d area = area_vector(source.positions, t);
+    const Vec3f area = to_float(area_vector(source.positions, t));
     for (std::uint32_t corner : t) {
       sums[corner] = sums[corner] + area;
     }
@@ -236,10 +236,10 @@ std::vector<Vec3f> unit_normals(MeshSource& source, bool closed) {
     if (given && normals[i] != Vec3f{}) {
       continue;
     }
-    const double size = length(sums[i]);
+    const double size = length(to_double(sums[i]));
     // Where the triangles around cancel out (a sheet folded flat), outward from the centre.
     const Vec3d p = to_double(source.positions[i]);
-    normals[i] = to_float(size > 0.0        ? (1.0 / size) * sums[i]
+    normals[i] = to_float(size > 0.0        ? (1.0 / size) * to_double(sums[i])
                           : length(p) > 0.0 ? normalized(p)
                                             : Vec3d{0.0, 0.0, -1.0});
   }

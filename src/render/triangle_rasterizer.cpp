@@ -55,15 +55,14 @@ float edge(const Corner& a, const Corner& b, float x, float y) {
 template <bool kShaded, bool kTwoSided>
 void fill(const FrameSetup& frame, const Corner& a, const Corner& b, const Corner& c, float area,
           Raster& raster) {
-  const float low_x = std::min({a.x, b.x, c.x});
-  const float high_x = std::max({a.x, b.x, c.x});
-  const float low_y = std::min({a.y, b.y, c.y});
-  const float high_y = std::max({a.y, b.y, c.y});
-  // Pixel x is covered when x + 0.5 is inside.
-  const int first_x = std::max(0, static_cast<int>(std::ceil(low_x - 0.5F)));
-  const int last_x = std::min(frame.width - 1, static_cast<int>(std::floor(high_x - 0.5F)));
-  const int first_y = std::max(0, static_cast<int>(std::ceil(low_y - 0.5F)));
-  const int last_y = std::min(frame.height - 1, static_cast<int>(std::floor(high_y - 0.5F)));
+  // Pixel x is covered when its centre x + 0.5 is inside: from ceil(low - 0.5) to
+  // floor(high - 0.5), by truncation (the corners are on the raster, so never negative).
+  const auto first = [](float low) { return static_cast<int>(std::max(low, 0.0F) + 0.5F); };
+  const auto last = [](float high) { return static_cast<int>(std::max(high, 0.0F) + 0.5F) - 1; };
+  const int first_x = first(std::min({a.x, b.x, c.x}));
+  const int last_x = std::min(frame.width - 1, last(std::max({a.x, b.x, c.x})));
+  const int first_y = first(std::min({a.y, b.y, c.y}));
+  const int last_y = std::min(frame.height - 1, last(std::max({a.y, b.y, c.y})));
   if (first_x > last_x || first_y > last_y) {
     return;
   }
