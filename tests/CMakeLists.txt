@@ -71,6 +71,14 @@ foreach(mode help version list-ramps dump)
   endforeach()
 endforeach()
 
+# --model: the shipped models draw, and each kind of bad file gets its one line and exit 2.
+foreach(case shipped missing empty truncated junk degenerate nan too_big too_many)
+  add_test(NAME cli.model.${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_check.py
+                   $<TARGET_FILE:donut-tui> ${PROJECT_SOURCE_DIR} ${case})
+  set_tests_properties(cli.model.${case} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()
+
 # The C++ sources are as clang-format writes them (scripts/test installs it).
 # Other major versions format differently: the check runs with the one .clang-format was
 # written for (Debian 12's).

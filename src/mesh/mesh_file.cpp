@@ -95,29 +95,31 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
   }
 }
 
+// Adds one placed mesh's vertices and triangles (into room reserved for them all).
 void append(const Instance& instance, MeshSource& source) {
   const aiMesh& mesh = *instance.mesh;
-  const auto base = static_cast<std::uint32_t>(source.positions.size());
+  const std::size_t base = source.positions.size();
   aiMatrix3x3 turn(instance.transform);
   turn.Inverse().Transpose();  // normals turn by the inverse transpose
-  const bool normals = mesh.mNormals != nullptr;
   const bool moved = !instance.transform.IsIdentity();
+  source.positions.resize(base + mesh.mNumVertices);
+  source.normals.resize(base + mesh.mNumVertices);  // zero where the mesh has none: computed
   for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
     const aiVector3D p = moved ? instance.transform * mesh.mVertices[i] : mesh.mVertices[i];
-    source.positions.push_back({p.x, p.y, p.z});
-    if (normals) {
+    source.positions[base + i] = {p.x, p.y, p.z};
+  }
+  if (mesh.mNormals != nullptr) {
+    for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
       const aiVector3D n = moved ? turn * mesh.mNormals[i] : mesh.mNormals[i];
-      source.normals.push_back({n.x, n.y, n.z});
+      source.normals[base + i] = {n.x, n.y, n.z};
     }
   }
-  if (!normals) {
-    source.normals.resize(source.positions.size());  // zero: computed
-  }
+  const auto first = static_cast<std::uint32_t>(base);
   for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
     const aiFace& face = mesh.mFaces[f];
     if (face.mNumIndices == 3) {
       source.triangles.push_back(
-          {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+          {first + face.mIndices[0], first + face.mIndices[1], first + face.mIndices[2]});
     }
   }
 }
@@ -148,8 +150,13 @@ Mesh mesh_of(const aiScene* scene, Assimp::Importer& importer, const std::string
   source.positions.reserve(vertices);
   source.normals.reserve(vertices);
   source.triangles.reserve(triangles);
+  bool normals = false;
   for (const Instance& instance : instances) {
     append(instance, source);
+    normals = normals || instance.mesh->mNormals != nullptr;
+  }
+  if (!normals) {
+    source.normals = {};  // none at all: smooth ones, across the corners the meshes share
   }
   importer.FreeScene();  // before building: not both in memory at once
   if (source.triangles.empty()) {

@@ -230,6 +230,9 @@ TEST(MeshFile, TheSameMeshFromEveryFormat) {
     const Mesh mesh = load_mesh_file(dir.write(name, text).string());
     EXPECT_EQ(mesh.triangles.size(), 4U);
     EXPECT_TRUE(mesh.closed);
+    if (std::string(name) != "t.stl") {  // no normals: smooth ones, one vertex a corner
+      EXPECT_EQ(mesh.vertices.size(), 4U);
+    }
     EXPECT_NEAR(signed_volume(mesh), signed_volume(load_mesh_file(dir.write("ref.obj", obj))),
                 1e-5);
   }
