@@ -146,7 +146,8 @@ int main(int argc, char** argv) {
   }
   const donut::Mesh closed = donut::build_mesh(torus(250, 200), "100k torus");
   donut::MeshSource open_source = torus(250, 200);
-  open_source.triangles.resize(open_source.triangles.size() - 2 * 200);  // one ring of quads off
+  open_source.triangles.resize(open_source.triangles.size() -
+                               std::size_t{2 * 200});  // one ring of quads off
   const donut::Mesh open = donut::build_mesh(std::move(open_source), "open torus");
   const auto frame_row = [](const char* what, const donut::Mesh& mesh, donut::RenderMode mode,
                             const char* budget) {

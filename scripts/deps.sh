@@ -37,9 +37,10 @@ SCREENSHOT_PACKAGES=(xvfb xterm imagemagick fonts-dejavu-core)
 CI_PACKAGES+=(clang)  # the clang preset
 # scripts/test-arm64: the cross compiler, qemu-user to run what it builds, and the arm64 libraries
 # the program and the unit tests link (multiarch; CLI11 and nlohmann-json are headers only, for
-# any architecture, toml++ is a library).
+# any architecture, toml++ is a library; assimp's CMake package names zlib's libz.so, which
+# zlib1g-dev:arm64 brings).
 ARM64_PACKAGES=(g++-aarch64-linux-gnu qemu-user libc6:arm64 libstdc++6:arm64 libncurses-dev:arm64
-  libgtest-dev:arm64 libtomlplusplus-dev:arm64 libassimp-dev:arm64)
+  libgtest-dev:arm64 libtomlplusplus-dev:arm64 libassimp-dev:arm64 zlib1g-dev:arm64)
 
 # Configures and builds the tree at $1 with the CMake preset $2 (CMakePresets.json: release is
 # build/). Configuring every time is cheap, picks up packages installed since, and mends a

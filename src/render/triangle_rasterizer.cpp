@@ -56,9 +56,17 @@ template <bool kShaded, bool kTwoSided>
 void fill(const FrameSetup& frame, const Corner& a, const Corner& b, const Corner& c, float area,
           Raster& raster) {
   // Pixel x is covered when its centre x + 0.5 is inside: from ceil(low - 0.5) to
-  // floor(high - 0.5), by truncation (the corners are on the raster, so never negative).
-  const auto first = [](float low) { return static_cast<int>(std::max(low, 0.0F) + 0.5F); };
-  const auto last = [](float high) { return static_cast<int>(std::max(high, 0.0F) + 0.5F) - 1; };
+  // floor(high - 0.5), by truncation and a correction (cheaper than the library's).
+  const auto first = [](float low) {
+    const float centre = std::max(low, 0.0F) - 0.5F;
+    const auto n = static_cast<int>(centre);
+    return static_cast<float>(n) < centre ? n + 1 : n;
+  };
+  const auto last = [](float high) {
+    const float centre = std::max(high, 0.0F) - 0.5F;
+    const auto n = static_cast<int>(centre);
+    return static_cast<float>(n) > centre ? n - 1 : n;
+  };
   const int first_x = first(std::min({a.x, b.x, c.x}));
   const int last_x = std::min(frame.width - 1, last(std::max({a.x, b.x, c.x})));
   const int first_y = first(std::min({a.y, b.y, c.y}));
