@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
   const donut::Mesh closed = donut::build_mesh(torus(250, 200), "100k torus");
   donut::MeshSource open_source = torus(250, 200);
   open_source.triangles.resize(open_source.triangles.size() -
-                               std::size_t{2 * 200});  // one ring of quads off
+                               std::size_t{400});  // one ring of 200 quads off
   const donut::Mesh open = donut::build_mesh(std::move(open_source), "open torus");
   const auto frame_row = [](const char* what, const donut::Mesh& mesh, donut::RenderMode mode,
                             const char* budget) {
