@@ -53,8 +53,19 @@ add_library(donut_tomlplusplus INTERFACE)
 target_include_directories(donut_tomlplusplus SYSTEM INTERFACE ${DONUT_TOMLPLUSPLUS_INCLUDE_DIRS})
 target_compile_definitions(donut_tomlplusplus INTERFACE TOML_HEADER_ONLY=1
                                                         TOML_ENABLE_FORMATTERS=0)
-# Model files (--model) are read through Open Asset Import Library (Debian: libassimp-dev).
+# Model files (--model) are read through Open Asset Import Library (Debian: libassimp-dev):
+# its headers at build time, its library (by its soname) loaded with dlopen when a model is read,
+# so that a run without one does not pay for loading it and the C++ runtime it brings.
 find_package(assimp CONFIG REQUIRED)
+get_target_property(DONUT_ASSIMP_INCLUDE_DIRS assimp::assimp INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(DONUT_ASSIMP_SONAME assimp::assimp IMPORTED_SONAME_NONE)
+if(NOT DONUT_ASSIMP_SONAME)
+  set(DONUT_ASSIMP_SONAME libassimp.so.5)
+endif()
+add_library(donut_assimp INTERFACE)
+target_include_directories(donut_assimp SYSTEM INTERFACE ${DONUT_ASSIMP_INCLUDE_DIRS})
+target_compile_definitions(donut_assimp INTERFACE DONUT_ASSIMP_LIBRARY="${DONUT_ASSIMP_SONAME}")
+target_link_libraries(donut_assimp INTERFACE ${CMAKE_DL_LIBS})
 set(CURSES_NEED_NCURSES TRUE)
 set(CURSES_NEED_WIDE TRUE)
 find_package(Curses REQUIRED)

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "donut/mesh/mesh_file.hpp"
 
+#include <assimp/cimport.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <assimp/Importer.hpp>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <array>
@@ -11,8 +12,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <new>
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -66,9 +70,47 @@ void check_declared_triangles(std::string_view head, std::uintmax_t size, const 
 // vertex joining would cost more than the reading (build_mesh joins corners itself).
 constexpr unsigned kImportSteps = aiProcess_Triangulate | aiProcess_SortByPType;
 
-void configure(Assimp::Importer& importer) {
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+// The importer's C interface, loaded the first time a model is read rather than linked: the
+// library and the C++ runtime it brings would cost every start of the program, model or not.
+struct Importer {
+  decltype(&aiImportFileExWithProperties) read_file;
+  decltype(&aiImportFileFromMemoryWithProperties) read_memory;
+  decltype(&aiReleaseImport) release;
+  decltype(&aiGetErrorString) error;
+  decltype(&aiCreatePropertyStore) create_properties;
+  decltype(&aiSetImportPropertyInteger) set_integer;
+  decltype(&aiReleasePropertyStore) release_properties;
+};
+
+std::optional<Importer> load_importer() {
+  void* library = ::dlopen(DONUT_ASSIMP_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+  if (library == nullptr) {
+    return std::nullopt;
+  }
+  const auto find = [library](auto& function, const char* name) {
+    function =
+        reinterpret_cast<std::remove_reference_t<decltype(function)>>(::dlsym(library, name));
+    return function != nullptr;
+  };
+  Importer importer{};
+  if (find(importer.read_file, "aiImportFileExWithProperties") &&
+      find(importer.read_memory, "aiImportFileFromMemoryWithProperties") &&
+      find(importer.release, "aiReleaseImport") && find(importer.error, "aiGetErrorString") &&
+      find(importer.create_properties, "aiCreatePropertyStore") &&
+      find(importer.set_integer, "aiSetImportPropertyInteger") &&
+      find(importer.release_properties, "aiReleasePropertyStore")) {
+    return importer;
+  }
+  return std::nullopt;
+}
+
+const Importer& importer(const std::string& at) {
+  static const std::optional<Importer> loaded = load_importer();
+  if (!loaded) {
+    throw InputError(at + "reading model files needs " DONUT_ASSIMP_LIBRARY
+                          ", which did not load (Debian: apt-get install libassimp5)");
+  }
+  return *loaded;
 }
 
 struct Instance {
@@ -124,11 +166,12 @@ void append(const Instance& instance, MeshSource& source) {
   }
 }
 
-Mesh mesh_of(const aiScene* scene, Assimp::Importer& importer, const std::string& at,
-             std::string_view name) {
+using Scene = std::unique_ptr<const aiScene, void (*)(const aiScene*)>;
+
+Mesh mesh_of(Scene scene, const Importer& importer, const std::string& at, std::string_view name) {
   if (scene == nullptr) {
-    throw InputError(at + "not a model the importer can read (" +
-                     printable(importer.GetErrorString()) + ")");
+    throw InputError(at + "not a model the importer can read (" + printable(importer.error()) +
+                     ")");
   }
   std::vector<Instance> instances;
   std::uintmax_t triangles = 0;
@@ -158,26 +201,26 @@ Mesh mesh_of(const aiScene* scene, Assimp::Importer& importer, const std::string
   if (!normals) {
     source.normals = {};  // none at all: smooth ones, across the corners the meshes share
   }
-  importer.FreeScene();  // before building: not both in memory at once
+  scene.reset();  // before building: not both in memory at once
   if (source.triangles.empty()) {
     throw InputError(at + "holds no triangles; is it a model of lines or points?");
   }
   return build_mesh(std::move(source), name);
 }
 
-// Runs `read` (which imports), turning what the importer throws into InputError.
+// Runs `read` (which imports, given the importer and its settings), turning what goes wrong into
+// InputError.
 template <typename Read>
 Mesh imported(const std::string& at, std::string_view name, Read read) {
+  const Importer& library = importer(at);
+  const std::unique_ptr<aiPropertyStore, void (*)(aiPropertyStore*)> properties(
+      library.create_properties(), library.release_properties);
+  library.set_integer(properties.get(), AI_CONFIG_PP_SBP_REMOVE,
+                      aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   try {
-    Assimp::Importer importer;
-    configure(importer);
-    return mesh_of(read(importer), importer, at, name);
-  } catch (const InputError&) {
-    throw;
+    return mesh_of(Scene(read(library, properties.get()), library.release), library, at, name);
   } catch (const std::bad_alloc&) {
     throw InputError(at + "not enough memory to read it");
-  } catch (const std::exception& error) {
-    throw InputError(at + "the importer failed (" + printable(error.what()) + ")");
   }
 }
 
@@ -196,8 +239,10 @@ Mesh load_mesh_bytes(std::span<const std::byte> bytes, std::string_view name) {
                            bytes.size(), at);
   const std::size_t dot = name.rfind('.');
   const std::string hint(dot == std::string_view::npos ? "" : name.substr(dot + 1));
-  return imported(at, name, [&](Assimp::Importer& importer) {
-    return importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportSteps, hint.c_str());
+  return imported(at, name, [&](const Importer& library, const aiPropertyStore* properties) {
+    return library.read_memory(reinterpret_cast<const char*>(bytes.data()),
+                               static_cast<unsigned>(bytes.size()), kImportSteps, hint.c_str(),
+                               properties);
   });
 }
 
@@ -231,8 +276,9 @@ Mesh load_mesh_file(const std::string& path) {
   }
   check_declared_triangles(std::string_view(head.data(), static_cast<std::size_t>(file.gcount())),
                            size, at);
-  return imported(
-      at, name, [&](Assimp::Importer& importer) { return importer.ReadFile(path, kImportSteps); });
+  return imported(at, name, [&](const Importer& library, const aiPropertyStore* properties) {
+    return library.read_file(path.c_str(), kImportSteps, nullptr, properties);
+  });
 }
 
 }  // namespace donut
