@@ -135,6 +135,37 @@ void keep_proper_triangles(MeshSource& source, std::string_view name) {
   }
 }
 
+// Only the vertices some triangle uses, renumbered in order (with their normals).
+void drop_unused_vertices(MeshSource& source) {
+  std::vector<std::uint32_t> renumbered(source.positions.size(), kNone);
+  for (const TriangleIndices& t : source.triangles) {
+    for (std::uint32_t corner : t) {
+      renumbered[corner] = 0;
+    }
+  }
+  const bool normals = source.normals.size() == source.positions.size();
+  std::uint32_t count = 0;
+  for (std::size_t i = 0; i < renumbered.size(); ++i) {
+    if (renumbered[i] != kNone) {
+      renumbered[i] = count;
+      source.positions[count] = source.positions[i];
+      if (normals) {
+        source.normals[count] = source.normals[i];
+      }
+      ++count;
+    }
+  }
+  source.positions.resize(count);
+  if (normals) {
+    source.normals.resize(count);
+  }
+  for (TriangleIndices& t : source.triangles) {
+    for (std::uint32_t& corner : t) {
+      corner = renumbered[corner];
+    }
+  }
+}
+
 // One vertex a place, the triangles renumbered: for computing smooth normals.
 void merge_shared_corners(MeshSource& source, std::vector<std::uint32_t>& place) {
   std::vector<std::uint32_t> renumbered(source.positions.size(), kNone);
@@ -250,6 +281,7 @@ std::vector<Vec3f> unit_normals(MeshSource& source, bool closed) {
 
 Mesh build_mesh(MeshSource&& source, std::string_view name) {
   keep_proper_triangles(source, name);
+  drop_unused_vertices(source);
   std::vector<std::uint32_t> place = first_at_same_place(source.positions);
   if (source.normals.size() != source.positions.size()) {
     source.normals.clear();

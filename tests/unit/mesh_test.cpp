@@ -146,6 +146,22 @@ TEST(Mesh, TrianglesOfZeroAreaAreSkipped) {
   EXPECT_TRUE(mesh.closed);
 }
 
+TEST(Mesh, VerticesNoTriangleUsesAreDropped) {
+  MeshSource source = cube();
+  source.positions.insert(source.positions.begin(), Vec3f{1e6F, 0.0F, 0.0F});
+  for (TriangleIndices& t : source.triangles) {
+    for (std::uint32_t& corner : t) {
+      ++corner;
+    }
+  }
+  source.positions.push_back({0.0F, -1e6F, 0.0F});
+  const Mesh mesh = build_mesh(std::move(source), "cube");
+  EXPECT_EQ(mesh.vertices.size(), 8U);
+  for (const Vec3f v : mesh.vertices) {
+    EXPECT_NEAR(length(v), 1.0F, 1e-6F);
+  }
+}
+
 TEST(Mesh, NothingButZeroAreaIsAnError) {
   MeshSource source;
   source.positions = {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}};
