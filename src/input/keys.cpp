@@ -4,7 +4,29 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "donut/colour/palette.hpp"
+#include "donut/scene/lighting.hpp"
+#include "donut/scene/render_mode.hpp"
+
 namespace donut {
+
+namespace {
+
+// "what: first, second, ... / back", for a key that steps through `rows` forward (and its capital
+// back): the choices named from their table, so that none is left out.
+template <typename Rows>
+std::string stepping_through(std::string_view what, const Rows& rows) {
+  std::string text(what);
+  const char* separator = ": ";
+  for (const auto& row : rows) {
+    text += separator;
+    text += row.name;
+    separator = ", ";
+  }
+  return text + " / back";
+}
+
+}  // namespace
 
 const std::vector<KeyCommand>& key_table() {
   static const std::vector<KeyCommand> table = {
@@ -33,16 +55,16 @@ const std::vector<KeyCommand>& key_table() {
        {{key::kTab, Action::NextRamp}, {key::kBackTab, Action::PreviousRamp}}},
       {"o", "perspective / orthographic projection", {{'o', Action::ToggleProjection}}},
       {"l / L",
-       "light: front, above, upper-left, right, behind / back",
+       stepping_through("light", light_presets()),
        {{'l', Action::NextLight}, {'L', Action::PreviousLight}}},
       {"< / >",
        "turn the light about the view axis, 15 degrees",
        {{'<', Action::OrbitLightLeft}, {'>', Action::OrbitLightRight}}},
       {"c / C",
-       "colour: off, gray, amber, ice, fire, green / back",
+       stepping_through("colour", colour_palettes()),
        {{'c', Action::NextPalette}, {'C', Action::PreviousPalette}}},
       {"m / M",
-       "mode: text, half, quadrant, sextant, braille / back",
+       stepping_through("mode", render_modes()),
        {{'m', Action::NextMode}, {'M', Action::PreviousMode}}},
       {"arrows",
        "nudge alpha (up, down) or beta (left, right)",
@@ -126,145 +148,6 @@ std::optional<Command> InputBindings::mouse_command(const MouseReport& report) {
 
 namespace {
 
-// What an action does; `context` has what the loop knows besides the model and the view.
-struct ActionContext {
-  std::size_t ramp_count;
-  DragStep drag;
-};
-using Effect = void (*)(Model&, ViewState&, const ActionContext&);
-
-void rate(Model& model, Axis axis, double delta) {
-  model.change_rate(axis, delta);
-}
-
-void toggle_help(Model& model, ViewState& view, const ActionContext&) {
-  const CellGrid screen = model.screen();  // the help is laid out in cells, whatever the mode
-  if (!view.help) {
-    view.help = help_readable(screen.columns, screen.rows);
-    view.help_page = 0;
-  } else if (view.help_page + 1 < help_page_count(screen.columns, screen.rows)) {
-    ++view.help_page;
-  } else {
-    view.help = false;
-  }
-}
-
-void close_help_or_quit(Model&, ViewState& view, const ActionContext&) {
-  if (view.help) {
-    view.help = false;
-    view.help_page = 0;
-  } else {
-    view.quit = true;
-  }
-}
-
-// One row per action, in the enum's order: what it does, and the setting whose field in the
-// status line answers it. The key table binds keys and gestures to these.
-struct ActionRow {
-  Action action;
-  StatusField answer;
-  Effect effect;
-};
-
-using enum Action;
-using F = StatusField;
-const std::array<ActionRow, kActionCount> kActions = {{
-    {Quit, F::None, [](Model&, ViewState& v, const ActionContext&) { v.quit = true; }},
-    {CloseHelpOrQuit, F::None, close_help_or_quit},
-    {TogglePause, F::None, [](Model& m, ViewState&, const ActionContext&) { m.toggle_pause(); }},
-    {Step, F::None, [](Model& m, ViewState&, const ActionContext&) { m.step(); }},
-    {AlphaRateDown, F::None,
-     [](Model& m, ViewState&, const ActionContext&) { rate(m, Axis::Alpha, -kRateStep); }},
-    {AlphaRateUp, F::None,
-     [](Model& m, ViewState&, const ActionContext&) { rate(m, Axis::Alpha, kRateStep); }},
-    {BetaRateDown, F::None,
-     [](Model& m, ViewState&, const ActionContext&) { rate(m, Axis::Beta, -kRateStep); }},
-    {BetaRateUp, F::None,
-     [](Model& m, ViewState&, const ActionContext&) { rate(m, Axis::Beta, kRateStep); }},
-    {GammaRateDown, F::None,
-     [](Model& m, ViewState&, const ActionContext&) { rate(m, Axis::Gamma, -kRateStep); }},
-    {GammaRateUp, F::None,
-     [](Model& m, ViewState&, const ActionContext&) { rate(m, Axis::Gamma, kRateStep); }},
-    {StopRotation, F::None, [](Model& m, ViewState&, const ActionContext&) { m.stop_rotation(); }},
-    {RadiusSmaller, F::Radius,
-     [](Model& m, ViewState&, const ActionContext&) { m.change_major_radius(-kRadiusStep); }},
-    {RadiusBigger, F::Radius,
-     [](Model& m, ViewState&, const ActionContext&) { m.change_major_radius(kRadiusStep); }},
-    {DensityDown, F::Density,
-     [](Model& m, ViewState&, const ActionContext&) { m.scale_density(1.0 / kDensityStep); }},
-    {DensityUp, F::Density,
-     [](Model& m, ViewState&, const ActionContext&) { m.scale_density(kDensityStep); }},
-    {NextRamp, F::Ramp,
-     [](Model& m, ViewState&, const ActionContext& c) { m.cycle_ramp(1, c.ramp_count); }},
-    {PreviousRamp, F::Ramp,
-     [](Model& m, ViewState&, const ActionContext& c) { m.cycle_ramp(-1, c.ramp_count); }},
-    {ToggleProjection, F::Projection,
-     [](Model& m, ViewState&, const ActionContext&) { m.toggle_projection(); }},
-    {NextLight, F::Light, [](Model& m, ViewState&, const ActionContext&) { m.cycle_light(1); }},
-    {PreviousLight, F::Light,
-     [](Model& m, ViewState&, const ActionContext&) { m.cycle_light(-1); }},
-    // Seen from the viewer, '<' turns the light counterclockwise.
-    {OrbitLightLeft, F::Light,
-     [](Model& m, ViewState&, const ActionContext&) { m.orbit_light(kLightOrbitStep); }},
-    {OrbitLightRight, F::Light,
-     [](Model& m, ViewState&, const ActionContext&) { m.orbit_light(-kLightOrbitStep); }},
-    {NextPalette, F::Colour,
-     [](Model& m, ViewState&, const ActionContext&) { m.cycle_palette(1); }},
-    {PreviousPalette, F::Colour,
-     [](Model& m, ViewState&, const ActionContext&) { m.cycle_palette(-1); }},
-    {NextMode, F::Mode,
-     [](Model& m, ViewState& v, const ActionContext&) { m.cycle_mode(1, v.unicode); }},
-    {PreviousMode, F::Mode,
-     [](Model& m, ViewState& v, const ActionContext&) { m.cycle_mode(-1, v.unicode); }},
-    // Seen face-on, the near side of the donut moves the way the arrow points.
-    {NudgeUp, F::None,
-     [](Model& m, ViewState&, const ActionContext&) {
-       m.nudge({kNudgeStep, 0.0, 0.0});
-     }},
-    {NudgeDown, F::None,
-     [](Model& m, ViewState&, const ActionContext&) {
-       m.nudge({-kNudgeStep, 0.0, 0.0});
-     }},
-    {NudgeLeft, F::None,
-     [](Model& m, ViewState&, const ActionContext&) { m.nudge({0.0, kNudgeStep, 0.0}); }},
-    {NudgeRight, F::None,
-     [](Model& m, ViewState&, const ActionContext&) { m.nudge({0.0, -kNudgeStep, 0.0}); }},
-    {TurnByDrag, F::None,
-     [](Model& m, ViewState&,
-        const ActionContext& c) { m.turn_by_drag(c.drag.columns, c.drag.rows); }},
-    {Reset, F::None, [](Model& m, ViewState&, const ActionContext&) { m.reset(); }},
-    {ToggleStatusLine, F::None,
-     [](Model&, ViewState& v, const ActionContext&) { v.status_line = !v.status_line; }},
-    {ToggleHelp, F::None, toggle_help},
-    {Redraw, F::None, [](Model&, ViewState& v, const ActionContext&) { v.redraw = true; }},
-    {SaveSnapshot, F::None, [](Model&, ViewState& v, const ActionContext&) { v.snapshot = true; }},
-}};
-
-const ActionRow& row_of(Action action) {
-  return kActions[static_cast<std::size_t>(action)];
-}
-
-}  // namespace
-
-bool action_table_in_order() {
-  for (std::size_t i = 0; i < kActions.size(); ++i) {
-    if (static_cast<std::size_t>(kActions[i].action) != i) {
-      return false;
-    }
-  }
-  return true;
-}
-
-void apply(Action action, Model& model, ViewState& view, std::size_t ramp_count, DragStep drag) {
-  row_of(action).effect(model, view, {ramp_count, drag});
-}
-
-StatusField field_changed_by(Action action) {
-  return row_of(action).answer;
-}
-
-namespace {
-
 constexpr std::string_view kHelpTitle = " donut-tui keys ";
 // Below this many columns for the descriptions, an entry's description goes under its keys.
 constexpr int kNarrowestDescription = 16;
@@ -276,7 +159,8 @@ constexpr int kMostHelpPages = 13;
 int longest_word() {
   std::size_t longest = 0;
   for (const KeyCommand& command : key_table()) {
-    for (const std::string_view text : {command.keys, command.description}) {
+    for (const std::string_view text :
+         std::array<std::string_view, 2>{command.keys, command.description}) {
       for (std::size_t start = 0; start < text.size();) {
         const std::size_t end = std::min(text.find(' ', start), text.size());
         longest = std::max(longest, end - start);

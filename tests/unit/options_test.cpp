@@ -59,7 +59,7 @@ TEST(Options, Defaults) {
   EXPECT_EQ(options.start.toward_light, kLightFromViewer);
   EXPECT_EQ(options.start.light, 0);
   EXPECT_TRUE(options.status_line);
-  EXPECT_FALSE(options.dump);
+  EXPECT_EQ(options.run, kRunInteractive);
   EXPECT_EQ(options.frames, 1);
   EXPECT_EQ(options.width, 80);
   EXPECT_EQ(options.height, 24);
@@ -68,6 +68,31 @@ TEST(Options, Defaults) {
   EXPECT_FALSE(options.screensaver);
   EXPECT_TRUE(options.record.empty());
   EXPECT_FALSE(options.printed_config);
+}
+
+// The range text is the row's bounds and choices, never restated: each bound refuses the value
+// just past it, and --help shows the text.
+TEST(Options, TheRangeTextIsTheBounds) {
+  for (const OptionRow& row : option_table()) {
+    const std::string range = row.range();
+    if (row.bounds && row.kind == ValueKind::Number) {
+      EXPECT_EQ(range, number_text(row.bounds->low) + " to " + number_text(row.bounds->high))
+          << row.names;
+      EXPECT_THROW(row.number(number_text(row.bounds->high + 1), "x"), InputError) << row.names;
+      EXPECT_THROW(row.number(number_text(row.bounds->low - 1), "x"), InputError) << row.names;
+    }
+    for (const std::string& choice : row.choices) {
+      EXPECT_NE(range.find(choice), std::string::npos) << row.names << ": " << choice;
+    }
+    if (!range.empty()) {
+      EXPECT_NE(row.help().find(range), std::string::npos) << row.names;
+    }
+  }
+  EXPECT_EQ(find_option("--size")->range(), "12x5 to 1000x1000");
+  EXPECT_EQ(find_option("--rates")->range().rfind("each ", 0), 0U);
+  EXPECT_EQ(find_option("--projection")->range(), "perspective or orthographic");
+  EXPECT_EQ(find_option("--projection")->default_value, "perspective");
+  EXPECT_EQ(find_option("--radius")->default_value, number_text(Options{}.start.major_radius));
 }
 
 TEST(Options, EveryOptionIsRead) {
@@ -115,7 +140,7 @@ TEST(Options, EveryOptionIsRead) {
   EXPECT_EQ(options.start.projection, Projection::Orthographic);
   EXPECT_FALSE(options.status_line);
   EXPECT_TRUE(options.start.paused);
-  EXPECT_TRUE(options.dump);
+  EXPECT_EQ(options.run, kRunDump);
   EXPECT_EQ(options.frames, 7);
   EXPECT_EQ(options.width, 100);
   EXPECT_EQ(options.height, 40);
@@ -148,12 +173,12 @@ TEST(Options, AFlagTakesTrueOrFalseAndAModeTurnedOffIsNoMode) {
         << value << ": " << message;
   }
   // --dump=false asks for no dump: what follows is judged as without it.
-  EXPECT_FALSE(parse_ok({"--dump", "--dump=false"}).dump);
+  EXPECT_EQ(parse_ok({"--dump", "--dump=false"}).run, kRunInteractive);
   EXPECT_EQ(refusal_of({"--dump=false", "--size", "20x6"}), refusal_of({"--size", "20x6"}));
   EXPECT_NE(refusal_of({"--size", "20x6"}), "");
   EXPECT_TRUE(parse_ok({"--dump=false", "--benchmark", "5"}).benchmark_frames);
   EXPECT_EQ(parse_ok({"--help=false", "--version=false"}).fps, 30);  // the live run's options
-  EXPECT_TRUE(parse_ok({"--print-config=false", "--dump"}).dump);
+  EXPECT_EQ(parse_ok({"--print-config=false", "--dump"}).run, kRunDump);
 }
 
 TEST(Options, ALightPresetByName) {
@@ -175,7 +200,7 @@ TEST(Options, SamplesDensityAndBenchmark) {
   const Options bench = parse_ok({"--benchmark", "500", "--size", "200x60"});
   EXPECT_EQ(bench.benchmark_frames, 500);
   EXPECT_EQ(bench.width, 200);
-  EXPECT_TRUE(parse_ok({"--list-ramps"}).list_ramps);
+  EXPECT_EQ(parse_ok({"--list-ramps"}).run, kRunListRamps);
   EXPECT_EQ(parse_ok({"--colour", "amber"}).start.palette, find_palette("amber"));
   EXPECT_EQ(parse_ok({"--color", "ice"}).start.palette, find_palette("ice"));
   EXPECT_EQ(parse_ok({}).start.palette, 0U);
@@ -566,9 +591,9 @@ std::string fingerprint(const Options& options) {
       << static_cast<int>(start.mode) << ' ' << start.ramp << ' ' << start.palette << ' '
       << start.paused << " ramp=" << options.ramp << ' ' << options.fps << ' '
       << options.cell_aspect << ' ' << options.status_line << ' ' << options.mouse << ' '
-      << options.screensaver << ' ' << options.list_ramps << ' ' << options.dump << ' '
-      << options.frames << ' ' << options.benchmark_frames.value_or(0) << ' ' << options.width
-      << 'x' << options.height << " log=" << options.frame_log << " record=" << options.record;
+      << options.screensaver << ' ' << options.run << ' ' << options.frames << ' '
+      << options.benchmark_frames.value_or(0) << ' ' << options.width << 'x' << options.height
+      << " log=" << options.frame_log << " record=" << options.record;
   return out.str();
 }
 
