@@ -172,12 +172,20 @@ def write_ply(path, points, tris):
             out.write("3 " + " ".join(str(i) for i in t) + "\n")
 
 
+def upright(points):
+    """Turned a quarter about x, so that the model's z axis points up the screen (donut-tui
+    looks along +z, with y up): (x, y, z) to (x, z, -y), a rotation, so windings keep."""
+    return [(x, z, -y) for x, y, z in points]
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     target = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "..", "assets", "models")
     os.makedirs(target, exist_ok=True)
-    write_obj(os.path.join(target, "gem.obj"), *gem())
-    write_stl(os.path.join(target, "rocket.stl"), *rocket())
+    points, tris = gem()
+    write_obj(os.path.join(target, "gem.obj"), upright(points), tris)
+    points, tris = rocket()
+    write_stl(os.path.join(target, "rocket.stl"), upright(points), tris)
     write_ply(os.path.join(target, "asteroid.ply"), *asteroid())
 
 

@@ -22,7 +22,9 @@ namespace donut {
 namespace {
 
 Model headless_model(const Options& options) {
-  return Model(options.start, {options.width, options.height, options.cell_aspect}, options.fps);
+  Model model(options.start, {options.width, options.height, options.cell_aspect}, options.fps);
+  model.set_mesh(options.mesh);  // --model's, or none
+  return model;
 }
 
 // The most resident memory this process has used, from /proc/self/status, in KiB (0 if unknown).

@@ -157,6 +157,16 @@ void add_shape_rows(std::vector<OptionRow>& rows) {
                   .runs = kSettingRuns,
                   .config_key = true,
                   .read = read_samples});
+  rows.push_back(file_name_into(
+      &Options::model,
+      {.names = "--model",
+       .summary = "draw a mesh from a file instead of the torus",
+       .details = "draw the triangle mesh in FILE (OBJ, STL, PLY, glTF and the other formats of "
+                  "Open Asset Import Library) instead of the torus, fitted to the screen as the "
+                  "torus is (see MODEL FILES)",
+       .unset = "the torus",
+       .runs = kSettingRuns,
+       .config_key = true}));
   rows.push_back({.names = "--ramp",
                   .value_name = "NAME|PATH",
                   .kind = ValueKind::Text,

@@ -15,6 +15,7 @@
 
 #include "donut/files/output_file.hpp"
 #include "donut/input/keys.hpp"
+#include "donut/mesh/mesh_file.hpp"
 #include "donut/options/config_file.hpp"
 #include "donut/options/option_table.hpp"
 #include "donut/ramps/ramp_search.hpp"
@@ -325,6 +326,8 @@ Options options_from(Settings settings, Run run, const OptionEnvironment& enviro
   options.dump_depth = environment.direct_colour ? ColourDepth::Direct : ColourDepth::Indexed;
   if (run == kRunPrintConfig) {
     options.printed_config = printed_config(settings, colour_off_for_no_color, program);
+  } else if (!options.model.empty()) {
+    options.mesh = std::make_shared<const Mesh>(load_mesh_file(options.model));
   }
   return options;
 }

@@ -116,6 +116,7 @@ class InteractiveLoop {
     context_.ramp_count = ramps_.size();
     context_.unicode = unicode_locale();
     context_.ramps_left_out = shown.ramps_left_out;
+    model_.set_mesh(options_.mesh);  // --model's, or none
   }
 
   // Returns 0, or the errno of a read from the terminal that failed.

@@ -37,7 +37,7 @@ BAD = {
                  b"property list uchar int vertex_indices\nend_header\n",
                  "more than the limit of 5000000"),
 }
-EXTENSION = {"truncated": ".stl", "degenerate": ".stl", "nan": ".stl", "too_big": ".stl",
+EXTENSION = {"junk": ".bin", "truncated": ".stl", "degenerate": ".stl", "nan": ".stl", "too_big": ".stl",
              "too_many": ".ply"}
 
 

@@ -355,6 +355,7 @@ TEST(Options, OneRuleForModesAndTheOptionsThatGoWithThem) {
       {{"--size", "40x12"}, {"--dump", "--benchmark"}},
       {{"--frame-log", "frames.log"}, {"interactive"}},
       {{"--record", "run.cast"}, {"interactive"}},
+      {{"--model", std::string(DONUT_SOURCE_DIR) + "/assets/models/gem.obj"}, drawing},
       {{"--no-mouse"}, {"interactive", "--print-config"}},
       {{"--screensaver"}, {"interactive"}},
       {{"-s"}, {"interactive"}},
@@ -561,6 +562,26 @@ TEST(Options, AListWrittenWithSpacesIsExplained) {
   const auto early = std::get<EarlyExit>(parse({"--rates", "1", "2", "3"}));
   EXPECT_NE(early.err.find("unexpected argument '2'"), std::string::npos) << early.err;
   EXPECT_NE(early.err.find("lists take commas"), std::string::npos) << early.err;
+}
+
+TEST(Options, AModelFileIsReadWithTheOptions) {
+  const std::string gem = std::string(DONUT_SOURCE_DIR) + "/assets/models/gem.obj";
+  EXPECT_EQ(parse_ok({}).mesh, nullptr);
+  const Options options = parse_ok({"--model", gem, "--dump"});
+  EXPECT_EQ(options.model, gem);
+  ASSERT_NE(options.mesh, nullptr);
+  EXPECT_GT(options.mesh->triangles.size(), 10U);
+  // --print-config only names it.
+  const Options printing = parse_ok({"--model", gem, "--print-config"});
+  EXPECT_EQ(printing.mesh, nullptr);
+  EXPECT_NE(printing.printed_config->find("model = "), std::string::npos)
+      << *printing.printed_config;
+  // A bad one is a usage error naming it.
+  const testing::TempDir directory;
+  const std::string empty = directory.write("empty.stl", "").string();
+  const auto early = std::get<EarlyExit>(parse({"--model", empty, "--dump"}));
+  EXPECT_EQ(early.code, kExitUsage);
+  EXPECT_EQ(early.err, "donut-tui: model file '" + empty + "': is empty\n");
 }
 
 TEST(Options, ARepeatedOptionTakesTheLastValue) {

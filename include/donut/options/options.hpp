@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,6 +11,7 @@
 
 #include "donut/colour/palette.hpp"
 #include "donut/math/vec3.hpp"
+#include "donut/mesh/mesh.hpp"
 #include "donut/ramps/ramp_search.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/scene/projection.hpp"
@@ -58,6 +60,8 @@ struct Options {
   ColourDepth dump_depth = ColourDepth::Indexed;  // --dump --colour: 24-bit where COLORTERM says
   std::string frame_log;  // --frame-log: when each frame was drawn, for pacing measurements
   std::string record;     // --record: an asciicast v2 recording of what the terminal was sent
+  std::string model;      // --model: a mesh file, drawn instead of the torus
+  std::shared_ptr<const Mesh> mesh;  // read from `model` (not for --print-config)
   // --print-config: the settings as a config file, to print once the ramp is found.
   std::optional<std::string> printed_config;
 };
