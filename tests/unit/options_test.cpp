@@ -614,7 +614,8 @@ std::string fingerprint(const Options& options) {
       << options.cell_aspect << ' ' << options.status_line << ' ' << options.mouse << ' '
       << options.screensaver << ' ' << options.run << ' ' << options.frames << ' '
       << options.benchmark_frames.value_or(0) << ' ' << options.width << 'x' << options.height
-      << " log=" << options.frame_log << " record=" << options.record;
+      << " log=" << options.frame_log << " record=" << options.record << " model=" << options.model
+      << " mesh=" << (options.mesh ? options.mesh->triangles.size() : 0);
   return out.str();
 }
 
@@ -1054,6 +1055,7 @@ const std::map<std::string, std::vector<std::string>>& non_defaults() {
       {"--no-hud", {""}},
       {"--paused", {""}},
       {"--no-mouse", {""}},
+      {"--model", {std::string(DONUT_SOURCE_DIR) + "/assets/models/gem.obj"}},
   };
   return values;
 }
