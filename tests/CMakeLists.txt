@@ -71,6 +71,14 @@ foreach(mode help version list-ramps dump)
   endforeach()
 endforeach()
 
+# --model: the shipped models draw, and each kind of bad file gets its one line and exit 2.
+foreach(case shipped missing empty truncated junk degenerate nan too_big too_many)
+  add_test(NAME cli.model.${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_check.py
+                   $<TARGET_FILE:donut-tui> ${PROJECT_SOURCE_DIR} ${case})
+  set_tests_properties(cli.model.${case} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()
+
 # The C++ sources are as clang-format writes them (scripts/test installs it).
 # Other major versions format differently: the check runs with the one .clang-format was
 # written for (Debian 12's).
@@ -161,6 +169,8 @@ add_executable(donut_unit_tests
   unit/frame_test.cpp
   unit/input_test.cpp
   unit/keys_test.cpp
+  unit/mesh_render_test.cpp
+  unit/mesh_test.cpp
   unit/model_test.cpp
   unit/modes_test.cpp
   unit/options_test.cpp
@@ -197,6 +207,7 @@ set_tests_properties(unit.glyph_names PROPERTIES LABELS unit)
 # operator new and delete.
 add_executable(donut_alloc_tests alloc/no_allocation_test.cpp)
 target_link_libraries(donut_alloc_tests PRIVATE donut_core GTest::gtest_main)
+target_compile_definitions(donut_alloc_tests PRIVATE DONUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(donut_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 donut_isolate_config_home()

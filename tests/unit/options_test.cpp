@@ -356,6 +356,7 @@ TEST(Options, OneRuleForModesAndTheOptionsThatGoWithThem) {
       {{"--size", "40x12"}, {"--dump", "--benchmark"}},
       {{"--frame-log", "frames.log"}, {"interactive"}},
       {{"--record", "run.cast"}, {"interactive"}},
+      {{"--model", std::string(DONUT_SOURCE_DIR) + "/assets/models/gem.obj"}, drawing},
       {{"--no-mouse"}, {"interactive", "--print-config"}},
       {{"--screensaver"}, {"interactive"}},
       {{"-s"}, {"interactive"}},
@@ -564,6 +565,26 @@ TEST(Options, AListWrittenWithSpacesIsExplained) {
   EXPECT_NE(early.err.find("lists take commas"), std::string::npos) << early.err;
 }
 
+TEST(Options, AModelFileIsReadWithTheOptions) {
+  const std::string gem = std::string(DONUT_SOURCE_DIR) + "/assets/models/gem.obj";
+  EXPECT_EQ(parse_ok({}).mesh, nullptr);
+  const Options options = parse_ok({"--model", gem, "--dump"});
+  EXPECT_EQ(options.model, gem);
+  ASSERT_NE(options.mesh, nullptr);
+  EXPECT_GT(options.mesh->triangles.size(), 10U);
+  // --print-config only names it.
+  const Options printing = parse_ok({"--model", gem, "--print-config"});
+  EXPECT_EQ(printing.mesh, nullptr);
+  EXPECT_NE(printing.printed_config->find("model = "), std::string::npos)
+      << *printing.printed_config;
+  // A bad one is a usage error naming it.
+  const testing::TempDir directory;
+  const std::string empty = directory.write("empty.stl", "").string();
+  const auto early = std::get<EarlyExit>(parse({"--model", empty, "--dump"}));
+  EXPECT_EQ(early.code, kExitUsage);
+  EXPECT_EQ(early.err, "donut-tui: model file '" + empty + "': is empty\n");
+}
+
 TEST(Options, ARepeatedOptionTakesTheLastValue) {
   EXPECT_EQ(parse_ok({"--radius", "2", "--radius", "3"}).start.major_radius, 3.0);
   EXPECT_EQ(parse_ok({"--samples", "90X315"}).start.samples, (SampleCounts{90, 315}));
@@ -594,7 +615,8 @@ std::string fingerprint(const Options& options) {
       << options.cell_aspect << ' ' << options.status_line << ' ' << options.mouse << ' '
       << options.screensaver << ' ' << options.run << ' ' << options.frames << ' '
       << options.benchmark_frames.value_or(0) << ' ' << options.width << 'x' << options.height
-      << " log=" << options.frame_log << " record=" << options.record;
+      << " log=" << options.frame_log << " record=" << options.record << " model=" << options.model
+      << " mesh=" << (options.mesh ? options.mesh->triangles.size() : 0);
   return out.str();
 }
 
@@ -1034,6 +1056,7 @@ const std::map<std::string, std::vector<std::string>>& non_defaults() {
       {"--no-hud", {""}},
       {"--paused", {""}},
       {"--no-mouse", {""}},
+      {"--model", {std::string(DONUT_SOURCE_DIR) + "/assets/models/gem.obj"}},
   };
   return values;
 }

@@ -6,6 +6,7 @@
 #include "donut/render/grid_rasterizer.hpp"
 #include "donut/render/raster.hpp"
 #include "donut/render/rasterizer.hpp"
+#include "donut/render/triangle_rasterizer.hpp"
 #include "donut/scene/model.hpp"
 
 namespace donut {
@@ -26,6 +27,7 @@ class FrameRenderer {
  private:
   Rasterizer rasterizer_;
   GridRasterizer grid_rasterizer_;
+  TriangleRasterizer triangles_;  // for a model's mesh
   Raster raster_;
   CellFrame frame_;
 };
