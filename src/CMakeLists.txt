@@ -9,7 +9,7 @@
 #   text  math  colour      UTF-8, quoting, locale | vectors, rotation | palettes, SGR
 #   surface                 the torus and its pristine cloud
 #   scene                   camera, light, sampling, what a mode means for sampling, the model
-#   render                  raster, rasterizer
+#   render                  raster, rasterizer, shadow map
 #   files                   output and text files, the asciicast writer
 #   ramps                   luminance ramps and where ramp files are found
 #   frame                   cells, composers, the ANSI frame, snapshots, the frame renderer

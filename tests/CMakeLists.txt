@@ -167,6 +167,7 @@ add_executable(donut_unit_tests
   unit/ramp_search_test.cpp
   unit/ramp_test.cpp
   unit/render_test.cpp
+  unit/shadow_test.cpp
   unit/rotation_test.cpp
   unit/snapshot_test.cpp
   unit/status_line_test.cpp

@@ -1,4 +1,5 @@
 # render: the raster and the rasterizer that draws the cloud into it.
 donut_layer(render DEPENDS scene SOURCES
   raster.cpp
-  rasterizer.cpp)
+  rasterizer.cpp
+  shadow_map.cpp)

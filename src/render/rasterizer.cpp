@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "donut/math/rotation.hpp"
+#include "donut/scene/sampling.hpp"
 
 #if defined(__x86_64__) || defined(__i386__)
 #define DONUT_HAS_AVX2_PASS 1  // see project_run_avx2
@@ -49,10 +50,20 @@ struct FrameProjection {
 // pixel when it faces away or falls outside). No branches, so the loops around it vectorise.
 // Shaded, the light adds the ambient fill and the highlight of surface_brightness(); plain, it
 // is the seed's n . L.
-template <bool kPerspective, bool kShaded>
+// Samples, their depths, lights and pixels; with kFill, also the part of the light that is the
+// ambient fill, which a shadow leaves.
+struct ProjectedRun {
+  float* __restrict depths;
+  float* __restrict lights;
+  float* __restrict fills;
+  std::int32_t* __restrict pixels;
+};
+
+template <bool kPerspective, bool kShaded, bool kFill>
 [[gnu::always_inline]] inline void project_sample(const FrameProjection& r, float s, float c,
                                                   float rx, float ry, float rz, float& depth_out,
-                                                  float& light_out, std::int32_t& pixel_out) {
+                                                  float& light_out, float& fill_out,
+                                                  std::int32_t& pixel_out) {
   const float nx = s * rx + c * r.axis.x;
   const float ny = s * ry + c * r.axis.y;
   const float nz = s * rz + c * r.axis.z;
@@ -83,8 +94,11 @@ template <bool kPerspective, bool kShaded>
     for (int square = 0; square < 5; ++square) {
       highlight *= highlight;
     }
-    light_out = r.ambient * std::max(0.0F, -nz) + (1.0F - r.ambient) * std::max(0.0F, diffuse) +
-                r.specular * highlight;
+    const float fill = r.ambient * std::max(0.0F, -nz);
+    light_out = fill + (1.0F - r.ambient) * std::max(0.0F, diffuse) + r.specular * highlight;
+    if constexpr (kFill) {
+      fill_out = fill;
+    }
   } else {
     light_out = diffuse;
   }
@@ -106,21 +120,27 @@ struct CircleRun {
   float sin_phi, cos_phi;
 };
 
-template <bool kPerspective, bool kShaded, typename Run>
+template <bool kPerspective, bool kShaded, bool kFill, typename Run>
 [[gnu::always_inline]] inline void project_run(const FrameProjection& frame, const Run& run,
-                                               int length, float* __restrict depths,
-                                               float* __restrict lights,
-                                               std::int32_t* __restrict pixels) {
+                                               int length, const ProjectedRun& out) {
   const FrameProjection r = frame;
   const Run u = run;
+  float* __restrict depths = out.depths;
+  float* __restrict lights = out.lights;
+  float* __restrict fills = out.fills;
+  std::int32_t* __restrict pixels = out.pixels;
+  float unused = 0.0F;
   for (int block = 0; block < length; block += kProjectBlock) {
     for (int k = block; k < block + kProjectBlock; ++k) {
+      float& fill = kFill ? fills[k] : unused;
       if constexpr (std::is_same_v<Run, RingRun>) {
-        project_sample<kPerspective, kShaded>(r, u.sin_phi[k], u.cos_phi[k], u.radial.x, u.radial.y,
-                                              u.radial.z, depths[k], lights[k], pixels[k]);
+        project_sample<kPerspective, kShaded, kFill>(r, u.sin_phi[k], u.cos_phi[k], u.radial.x,
+                                                     u.radial.y, u.radial.z, depths[k], lights[k],
+                                                     fill, pixels[k]);
       } else {
-        project_sample<kPerspective, kShaded>(r, u.sin_phi, u.cos_phi, u.radial_x[k], u.radial_y[k],
-                                              u.radial_z[k], depths[k], lights[k], pixels[k]);
+        project_sample<kPerspective, kShaded, kFill>(r, u.sin_phi, u.cos_phi, u.radial_x[k],
+                                                     u.radial_y[k], u.radial_z[k], depths[k],
+                                                     lights[k], fill, pixels[k]);
       }
     }
   }
@@ -130,24 +150,20 @@ template <bool kPerspective, bool kShaded, typename Run>
 // lanes where the processor has them. (No FMA in either, so both give the same bits.) Chosen by
 // hand rather than with target_clones, which clang does not take on templates. Elsewhere, the
 // portable pass alone, which the compiler vectorises for that processor's baseline.
-using ProjectRunFunction = void (*)(const FrameProjection&, const void*, int, float*, float*,
-                                    std::int32_t*);
+using ProjectRunFunction = void (*)(const FrameProjection&, const void*, int, const ProjectedRun&);
 
 #ifdef DONUT_HAS_AVX2_PASS
-template <bool kPerspective, bool kShaded, typename Run>
+template <bool kPerspective, bool kShaded, bool kFill, typename Run>
 [[gnu::target("avx2")]] void project_run_avx2(const FrameProjection& frame, const void* run,
-                                              int length, float* depths, float* lights,
-                                              std::int32_t* pixels) {
-  project_run<kPerspective, kShaded>(frame, *static_cast<const Run*>(run), length, depths, lights,
-                                     pixels);
+                                              int length, const ProjectedRun& out) {
+  project_run<kPerspective, kShaded, kFill>(frame, *static_cast<const Run*>(run), length, out);
 }
 #endif
 
-template <bool kPerspective, bool kShaded, typename Run>
-void project_run_portable(const FrameProjection& frame, const void* run, int length, float* depths,
-                          float* lights, std::int32_t* pixels) {
-  project_run<kPerspective, kShaded>(frame, *static_cast<const Run*>(run), length, depths, lights,
-                                     pixels);
+template <bool kPerspective, bool kShaded, bool kFill, typename Run>
+void project_run_portable(const FrameProjection& frame, const void* run, int length,
+                          const ProjectedRun& out) {
+  project_run<kPerspective, kShaded, kFill>(frame, *static_cast<const Run*>(run), length, out);
 }
 
 bool processor_has_avx2() {
@@ -159,14 +175,14 @@ bool processor_has_avx2() {
 #endif
 }
 
-template <bool kPerspective, bool kShaded, typename Run>
+template <bool kPerspective, bool kShaded, bool kFill, typename Run>
 ProjectRunFunction project_run_function([[maybe_unused]] bool avx2) {
 #ifdef DONUT_HAS_AVX2_PASS
   if (avx2) {
-    return project_run_avx2<kPerspective, kShaded, Run>;
+    return project_run_avx2<kPerspective, kShaded, kFill, Run>;
   }
 #endif
-  return project_run_portable<kPerspective, kShaded, Run>;
+  return project_run_portable<kPerspective, kShaded, kFill, Run>;
 }
 
 // Pass 2: the nearest sample in each pixel wins. Samples that land nowhere go to the spare
@@ -181,6 +197,57 @@ void depth_test(const std::int32_t* __restrict pixels, const float* __restrict d
       raster_depth[pixel] = depths[k];
       raster_light[pixel] = lights[k];
     }
+  }
+}
+
+// Pass 2 keeping the fill too, for the shadows.
+void depth_test_with_fill(const ProjectedRun& run, int length, float* __restrict raster_depth,
+                          float* __restrict raster_light, float* __restrict raster_fill) {
+  for (int k = 0; k < length; ++k) {
+    const std::int32_t pixel = run.pixels[k];
+    if (run.depths[k] < raster_depth[pixel]) {
+      raster_depth[pixel] = run.depths[k];
+      raster_light[pixel] = run.lights[k];
+      raster_fill[pixel] = run.fills[k];
+    }
+  }
+}
+
+// The shadow pass, the samples seen from the light: per sample its depth along the light and
+// its texel, the spare one unless it faces away from the light (see ShadowMap). As pass 1,
+// branch-free and in whole blocks.
+struct ShadowProjection {
+  Vec3f axis;
+  float major_radius;
+  const ShadowMap* map;
+};
+
+template <typename Run>
+void project_shadow_run(const ShadowProjection& frame, const Run& run, int length,
+                        float* __restrict depths, std::int32_t* __restrict texels) {
+  const ShadowProjection r = frame;
+  const ShadowMap::Frame light = r.map->frame();
+  const Run u = run;
+  for (int k = 0; k < length; ++k) {
+    float s, c, rx, ry, rz;
+    if constexpr (std::is_same_v<Run, RingRun>) {
+      s = u.sin_phi[k], c = u.cos_phi[k], rx = u.radial.x, ry = u.radial.y, rz = u.radial.z;
+    } else {
+      s = u.sin_phi, c = u.cos_phi, rx = u.radial_x[k], ry = u.radial_y[k], rz = u.radial_z[k];
+    }
+    const Vec3f normal{s * rx + c * r.axis.x, s * ry + c * r.axis.y, s * rz + c * r.axis.z};
+    const Vec3f point =
+        Vec3f{r.major_radius * rx, r.major_radius * ry, r.major_radius * rz} + normal;
+    const std::int32_t texel = r.map->texel_of(dot(point, light.across), dot(point, light.up));
+    texels[k] = dot(normal, light.along) >= 0.0F ? texel : light.spare;
+    depths[k] = dot(point, light.along);
+  }
+}
+
+void shadow_depth_test(const std::int32_t* __restrict texels, const float* __restrict depths,
+                       int length, float* __restrict map) {
+  for (int k = 0; k < length; ++k) {
+    map[texels[k]] = std::min(map[texels[k]], depths[k]);
   }
 }
 
@@ -265,69 +332,56 @@ SampleRuns front_facing_runs(const FacingWave& wave, double c, int count) {
 void Rasterizer::draw(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
                       Raster& raster) {
   if (scene.plain_light()) {
-    draw_runs<true, false>(cloud, angles, scene, raster);
+    draw_runs<true, false, false>(cloud, angles, scene, raster);
+  } else if (scene.shadows) {
+    draw_runs<true, true, true>(cloud, angles, scene, raster);
   } else {
-    draw_runs<true, true>(cloud, angles, scene, raster);
+    draw_runs<true, true, false>(cloud, angles, scene, raster);
+  }
+  if (scene.shadows && !scene.mapping.empty()) {
+    cast_shadows(cloud, rotation_zyx(angles), scene);
+    apply_shadows(shadow_map_, scene.mapping, scene.plain_light() ? nullptr : pixel_fill_.data(),
+                  raster);
   }
 }
 
 void Rasterizer::transform_only(const PristineCloud& cloud, const EulerAngles& angles,
                                 const Scene& scene, Raster& raster) {
-  draw_runs<false, false>(cloud, angles, scene, raster);
+  draw_runs<false, false, false>(cloud, angles, scene, raster);
 }
 
-template <bool kDepthTest, bool kShaded>
-void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles,
-                           const Scene& scene, Raster& raster) {
-  raster.clear();
-  if (scene.mapping.empty()) {
-    return;
+void Rasterizer::turn_radials(const PristineCloud& cloud, const Mat3& turn) {
+  // Every ring's radial direction, turned once, wrapped as the tube circle is, for the circles
+  // around the axis.
+  const auto thetas = static_cast<std::size_t>(cloud.counts().theta);
+  radial_x_.resize(2 * thetas + PristineCloud::kWrapPadding);
+  radial_y_.resize(radial_x_.size());
+  radial_z_.resize(radial_x_.size());
+  for (std::size_t i = 0; i < thetas; ++i) {
+    const PristineCloud::Ring& ring = cloud.rings()[i];
+    const Vec3f radial =
+        to_float(ring.cos_theta * turn.column(0) + ring.sin_theta * turn.column(1));
+    radial_x_[i] = radial.x;
+    radial_y_[i] = radial.y;
+    radial_z_[i] = radial.z;
   }
+  for (std::vector<float>* radials : {&radial_x_, &radial_y_, &radial_z_}) {
+    for (std::size_t i = thetas; i < radials->size(); ++i) {
+      (*radials)[i] = (*radials)[i - thetas];
+    }
+  }
+}
+
+template <typename DrawArc>
+void Rasterizer::visit_arcs(const PristineCloud& cloud, const Mat3& turn, const Facing& facing,
+                            DrawArc&& draw_arc) {
   const SampleCounts counts = cloud.counts();
-  const auto longest = static_cast<std::size_t>(std::max(counts.theta, counts.phi));
-  if (pixel_.size() < longest + kProjectBlock) {
-    depth_.resize(longest + kProjectBlock);
-    illumination_.resize(longest + kProjectBlock);
-    pixel_.resize(longest + kProjectBlock);
-  }
-  const Mat3 turn = rotation_zyx(angles);
   const Vec3d turned_x = turn.column(0);
   const Vec3d turned_y = turn.column(1);
-  const Vec3d turned_axis = turn.column(2);
+  const double x_w = dot(turned_x, facing.toward);
+  const double y_w = dot(turned_y, facing.toward);
+  const double axis_w = dot(turn.column(2), facing.toward);
   const double major_radius = cloud.major_radius();
-  const bool perspective = scene.mapping.projection == Projection::Perspective;
-  const double distance = perspective ? scene.mapping.camera_distance : 0.0;
-  FrameProjection frame{};
-  frame.axis = to_float(turned_axis);
-  frame.light = to_float(scene.toward_light);
-  frame.half = to_float(half_vector(scene.toward_light));
-  frame.ambient = static_cast<float>(scene.ambient);
-  frame.specular = static_cast<float>(scene.specular);
-  frame.major_radius = static_cast<float>(major_radius);
-  frame.camera_distance = static_cast<float>(distance);
-  frame.center_x = static_cast<float>(scene.mapping.center_x);
-  frame.center_y = static_cast<float>(scene.mapping.center_y);
-  frame.scale_x = static_cast<float>(scene.mapping.scale_x);
-  frame.scale_y = static_cast<float>(scene.mapping.scale_y);
-  frame.width = static_cast<float>(raster.width());
-  frame.height = static_cast<float>(raster.height());
-  frame.stride = raster.width();
-  frame.spare_pixel = static_cast<std::int32_t>(raster.spare_pixel());
-  const bool avx2 =
-      pass_ == ProjectionPass::Avx2 || (pass_ == ProjectionPass::Automatic && processor_has_avx2());
-
-  // Projects and depth-tests one arc of `length` samples from `begin` of a wrapped run.
-  const auto draw_arc = [&](const auto& run, int length) {
-    const int blocks = (length + kProjectBlock - 1) / kProjectBlock * kProjectBlock;
-    using Run = std::decay_t<decltype(run)>;
-    (perspective ? project_run_function<true, kShaded, Run>(avx2)
-                 : project_run_function<false, kShaded, Run>(avx2))(
-        frame, &run, blocks, depth_.data(), illumination_.data(), pixel_.data());
-    if constexpr (kDepthTest) {
-      depth_test(pixel_.data(), depth_.data(), illumination_.data(), length, raster.depth_data(),
-                 raster.illumination_data());
-    }
-  };
   // The arc of the runs as one stretch of a wrapped circle: its start and its length.
   const auto arc = [](const SampleRuns& runs) {
     return std::pair{runs.begin[0], runs.runs == 0
@@ -337,18 +391,15 @@ void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles
   };
 
   if (counts.phi >= counts.theta) {
-    // Ring by ring: T turns each ring's radial direction once; the front-facing samples of a
-    // ring form one arc of the tube circle. With normal n = s radial + c axis and point
-    // p = R radial + n, the facing test n . (p - camera) = R s + 1 + D n.z (perspective) or n.z
-    // (orthographic) is linear in s and c.
+    // Ring by ring: T turns each ring's radial direction once. With normal n = s radial + c axis
+    // and point p = R radial + n, n . p = R s + 1, so the facing test is linear in s and c.
     // Every ring's arc first, as for the circles below.
     const std::vector<PristineCloud::Ring>& rings = cloud.rings();
     arcs_.resize(rings.size());
     for (std::size_t i = 0; i < rings.size(); ++i) {
-      const double radial_z = rings[i].cos_theta * turned_x.z + rings[i].sin_theta * turned_y.z;
-      arcs_[i] = arc(perspective ? front_facing_runs(major_radius + distance * radial_z,
-                                                     distance * turned_axis.z, 1.0, counts.phi)
-                                 : front_facing_runs(radial_z, turned_axis.z, 0.0, counts.phi));
+      const double radial_w = rings[i].cos_theta * x_w + rings[i].sin_theta * y_w;
+      arcs_[i] = arc(front_facing_runs(facing.along_point * major_radius + radial_w, axis_w,
+                                       facing.along_point, counts.phi));
     }
     for (std::size_t i = 0; i < rings.size(); ++i) {
       const auto [begin, length] = arcs_[i];
@@ -360,38 +411,19 @@ void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles
     return;
   }
   // Circle by circle around the axis, when the rings are the short way: the same samples with
-  // the same arithmetic, in longer runs. Every ring's radial direction, turned once, wrapped as
-  // the tube circle is; along a circle the facing test is linear in cos theta and sin theta
-  // (radial.z = cos theta T.x.z + sin theta T.y.z).
-  const auto thetas = static_cast<std::size_t>(counts.theta);
-  radial_x_.resize(2 * thetas + PristineCloud::kWrapPadding);
-  radial_y_.resize(radial_x_.size());
-  radial_z_.resize(radial_x_.size());
-  for (std::size_t i = 0; i < thetas; ++i) {
-    const PristineCloud::Ring& ring = cloud.rings()[i];
-    const Vec3f radial = to_float(ring.cos_theta * turned_x + ring.sin_theta * turned_y);
-    radial_x_[i] = radial.x;
-    radial_y_[i] = radial.y;
-    radial_z_[i] = radial.z;
-  }
-  for (std::vector<float>* radials : {&radial_x_, &radial_y_, &radial_z_}) {
-    for (std::size_t i = thetas; i < radials->size(); ++i) {
-      (*radials)[i] = (*radials)[i - thetas];
-    }
-  }
-  // The wave's phase is the same for every circle (its amplitude scales with sin phi), so it is
-  // found once. Every circle's arc first, in a loop of its own: each is a chain of divisions and
-  // square roots, which that way overlap.
-  const FacingWave wave = perspective ? facing_wave(distance * turned_y.z, distance * turned_x.z)
-                                      : facing_wave(turned_y.z, turned_x.z);
+  // the same arithmetic, in longer runs (turn_radials() has turned the radial directions). Along
+  // a circle the facing test is linear in cos theta and sin theta, and the wave's phase is the
+  // same for every circle (its amplitude scales with sin phi), so it is found once. Every
+  // circle's arc first, in a loop of its own: each is a chain of divisions and square roots,
+  // which that way overlap.
+  const FacingWave wave = facing_wave(y_w, x_w);
   arcs_.resize(static_cast<std::size_t>(counts.phi));
   for (std::size_t j = 0; j < arcs_.size(); ++j) {
     const double s = cloud.sin_phi_exact()[j];
     const double c = cloud.cos_phi_exact()[j];
-    arcs_[j] = arc(front_facing_runs(
-        scaled_wave(wave, s),
-        perspective ? major_radius * s + 1.0 + distance * c * turned_axis.z : c * turned_axis.z,
-        counts.theta));
+    arcs_[j] = arc(front_facing_runs(scaled_wave(wave, s),
+                                     facing.along_point * (major_radius * s + 1.0) + c * axis_w,
+                                     counts.theta));
   }
   for (std::size_t j = 0; j < arcs_.size(); ++j) {
     const auto [begin, length] = arcs_[j];
@@ -400,6 +432,92 @@ void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles
                        cloud.sin_phi()[j], cloud.cos_phi()[j]},
              length);
   }
+}
+
+template <bool kDepthTest, bool kShaded, bool kFill>
+void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles,
+                           const Scene& scene, Raster& raster) {
+  raster.clear();
+  if (scene.mapping.empty()) {
+    return;
+  }
+  const SampleCounts counts = cloud.counts();
+  const auto longest = static_cast<std::size_t>(std::max(counts.theta, counts.phi));
+  if (pixel_.size() < longest + kProjectBlock) {
+    depth_.resize(longest + kProjectBlock);
+    illumination_.resize(longest + kProjectBlock);
+    fill_.resize(longest + kProjectBlock);
+    pixel_.resize(longest + kProjectBlock);
+  }
+  if (kFill && pixel_fill_.size() < raster.spare_pixel() + 1) {
+    pixel_fill_.resize(raster.spare_pixel() + 1);
+  }
+  const Mat3 turn = rotation_zyx(angles);
+  const bool perspective = scene.mapping.projection == Projection::Perspective;
+  const double distance = perspective ? scene.mapping.camera_distance : 0.0;
+  FrameProjection frame{};
+  frame.axis = to_float(turn.column(2));
+  frame.light = to_float(scene.toward_light);
+  frame.half = to_float(half_vector(scene.toward_light));
+  frame.ambient = static_cast<float>(scene.ambient);
+  frame.specular = static_cast<float>(scene.specular);
+  frame.major_radius = static_cast<float>(cloud.major_radius());
+  frame.camera_distance = static_cast<float>(distance);
+  frame.center_x = static_cast<float>(scene.mapping.center_x);
+  frame.center_y = static_cast<float>(scene.mapping.center_y);
+  frame.scale_x = static_cast<float>(scene.mapping.scale_x);
+  frame.scale_y = static_cast<float>(scene.mapping.scale_y);
+  frame.width = static_cast<float>(raster.width());
+  frame.height = static_cast<float>(raster.height());
+  frame.stride = raster.width();
+  frame.spare_pixel = static_cast<std::int32_t>(raster.spare_pixel());
+  const bool avx2 =
+      pass_ == ProjectionPass::Avx2 || (pass_ == ProjectionPass::Automatic && processor_has_avx2());
+  const ProjectedRun out{depth_.data(), illumination_.data(), fill_.data(), pixel_.data()};
+
+  if (counts.phi < counts.theta) {
+    turn_radials(cloud, turn);
+  }
+  // The viewer sees the samples with n . (p - camera) = R s + 1 + D n.z <= 0 (perspective) or
+  // n.z <= 0 (orthographic).
+  const Facing facing =
+      perspective ? Facing{Vec3d{0.0, 0.0, distance}, 1.0} : Facing{Vec3d{0.0, 0.0, 1.0}, 0.0};
+  // Projects and depth-tests one arc of `length` samples from `begin` of a wrapped run.
+  visit_arcs(cloud, turn, facing, [&](const auto& run, int length) {
+    const int blocks = (length + kProjectBlock - 1) / kProjectBlock * kProjectBlock;
+    using Run = std::decay_t<decltype(run)>;
+    (perspective
+         ? project_run_function<true, kShaded, kFill, Run>(avx2)
+         : project_run_function<false, kShaded, kFill, Run>(avx2))(frame, &run, blocks, out);
+    if constexpr (kDepthTest && kFill) {
+      depth_test_with_fill(out, length, raster.depth_data(), raster.illumination_data(),
+                           pixel_fill_.data());
+    } else if constexpr (kDepthTest) {
+      depth_test(pixel_.data(), depth_.data(), illumination_.data(), length, raster.depth_data(),
+                 raster.illumination_data());
+    }
+  });
+}
+
+void Rasterizer::cast_shadows(const PristineCloud& cloud, const Mat3& turn, const Scene& scene) {
+  // Texels a pixel wide where the torus is nearest, or wider where the samples are sparser
+  // than the picture needs, so that the map has no holes either.
+  const SampleCounts counts = cloud.counts();
+  const double major_radius = cloud.major_radius();
+  const double bound = bounding_radius(major_radius);
+  const double spacing = kTwoPi * std::max(bound / counts.theta, kTubeRadius / counts.phi);
+  const double texel = std::max(1.0 / scene.mapping.max_pixels_per_unit(major_radius),
+                                spacing / kMaxSampleSpacingPixels);
+  // A lit point meets only occluders' far sides (see ShadowMap): the bias covers the half pixel
+  // by which its point, taken at the pixel's centre, may be off the surface.
+  shadow_map_.begin(scene.toward_light, bound, texel, texel);
+  const ShadowProjection frame{to_float(turn.column(2)), static_cast<float>(major_radius),
+                               &shadow_map_};
+  // The light's back faces: n . L <= 0.
+  visit_arcs(cloud, turn, Facing{scene.toward_light, 0.0}, [&](const auto& run, int length) {
+    project_shadow_run(frame, run, length, depth_.data(), pixel_.data());
+    shadow_depth_test(pixel_.data(), depth_.data(), length, shadow_map_.depth_data());
+  });
 }
 
 void rasterize(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,

@@ -242,6 +242,41 @@ INSTANTIATE_TEST_SUITE_P(Modes, EveryMode,
                                   std::to_string(c.param.height);
                          });
 
+// Self-shadowing in every mode, under a low light with the fill and the highlight, after the
+// light, the projection and R changed.
+class EveryModeShadowed : public ::testing::TestWithParam<ModeCase> {};
+
+TEST_P(EveryModeShadowed, ThousandFramesMakeNoAllocation) {
+  const ModeCase c = GetParam();
+  DonutState start;
+  start.mode = c.mode;
+  start.shadows = true;
+  start.light = 3;
+  start.toward_light = light_presets()[3].toward;
+  start.ambient = 0.2;
+  start.specular = 0.4;
+  Model model(start, {c.width, c.height, 2.0});
+  const LuminanceRamp ramp = classic_ramp();
+  EXPECT_EQ(allocations_in_frames(model, ramp, 3, 1000, c.colour), 0);
+  model.cycle_light(1);
+  model.toggle_projection();
+  model.change_major_radius(-0.5);
+  EXPECT_EQ(allocations_in_frames(model, ramp, 3, 300, c.colour), 0) << "after l, p and R";
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, EveryModeShadowed,
+                         ::testing::Values(ModeCase{RenderMode::Text, true, 80, 24},
+                                           ModeCase{RenderMode::Half, true, 200, 60},
+                                           ModeCase{RenderMode::Quadrant, false, 80, 24},
+                                           ModeCase{RenderMode::Sextant, true, 80, 24},
+                                           ModeCase{RenderMode::Braille, true, 200, 60}),
+                         [](const ::testing::TestParamInfo<ModeCase>& c) {
+                           return std::string(mode_spec(c.param.mode).name) +
+                                  (c.param.colour ? "_colour_" : "_plain_") +
+                                  std::to_string(c.param.width) + "x" +
+                                  std::to_string(c.param.height);
+                         });
+
 // A ramp file may hold non-ASCII glyphs; a row's length in bytes then depends on how many of its
 // cells are covered, so a row could outgrow the capacity earlier frames gave it.
 TEST(SteadyStateWithMultibyteGlyphs, NoAllocation) {

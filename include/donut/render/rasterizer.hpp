@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "donut/math/angles.hpp"
+#include "donut/math/rotation.hpp"
 #include "donut/math/vec3.hpp"
 #include "donut/render/raster.hpp"
+#include "donut/render/shadow_map.hpp"
 #include "donut/scene/scene.hpp"
 #include "donut/surface/torus.hpp"
 
@@ -19,7 +21,8 @@ enum class ProjectionPass { Automatic, Portable, Avx2 };
 bool projection_pass_available(ProjectionPass pass);  // Avx2: on x86 with AVX2 only
 
 // Draws the pristine cloud turned by T(angles) into a raster: in each pixel the nearest sample
-// wins, then it is lit (surface_brightness() in lighting.hpp, in float). Samples facing away from
+// wins, then it is lit (surface_brightness() in lighting.hpp, in float), and with the scene's
+// shadows on, shadowed (ShadowMap, from the same samples). Samples facing away from
 // the viewer are skipped: on a closed surface a nearer front-facing sample always hides them.
 //
 // T is applied once per ring (see PristineCloud). Per ring, the front-facing samples form one
@@ -39,17 +42,33 @@ class Rasterizer {
   void use_projection_pass(ProjectionPass pass);
 
  private:
-  template <bool kDepthTest, bool kShaded>
+  // The samples a pass visits: those with n . toward + along_point (n . p) <= 0, n the
+  // sample's normal and p its point.
+  struct Facing {
+    Vec3d toward;
+    double along_point;
+  };
+  template <bool kDepthTest, bool kShaded, bool kFill>
   void draw_runs(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
                  Raster& raster);
+  void turn_radials(const PristineCloud& cloud, const Mat3& turn);
+  // Calls draw_arc(run, length) on the arc of each ring or circle that `facing` keeps.
+  template <typename DrawArc>
+  void visit_arcs(const PristineCloud& cloud, const Mat3& turn, const Facing& facing,
+                  DrawArc&& draw_arc);
+  // The shadow map of the cloud turned by `turn`, under the scene's light.
+  void cast_shadows(const PristineCloud& cloud, const Mat3& turn, const Scene& scene);
 
   std::vector<float> radial_x_;  // every ring's radial direction, turned, wrapped
   std::vector<float> radial_y_;
   std::vector<float> radial_z_;
   std::vector<float> depth_;
   std::vector<float> illumination_;
+  std::vector<float> fill_;        // the ambient part of illumination_, with shadows
+  std::vector<float> pixel_fill_;  // per raster pixel: the ambient part of its light
   std::vector<std::int32_t> pixel_;
   std::vector<std::pair<int, int>> arcs_;  // per ring or circle: its arc's first sample, length
+  ShadowMap shadow_map_;
   ProjectionPass pass_ = ProjectionPass::Automatic;
 };
 

@@ -48,8 +48,9 @@ struct DonutState {
                                   // light preset's own
   double specular = 0.0;          // the highlight's strength, 0 to 1
   RenderMode mode = RenderMode::Text;
-  std::size_t ramp = 0;     // index into the ramp library
-  std::size_t palette = 0;  // index into colour_palettes(); kPaletteOff (0) is off
+  std::size_t ramp = 0;         // index into the ramp library
+  std::size_t palette = 0;      // index into colour_palettes(); kPaletteOff (0) is off
+  std::optional<bool> shadows;  // self-shadowing; empty: on where a palette is (Model::shadows)
   bool paused = false;
 };
 
@@ -102,6 +103,9 @@ class Model {
   const ScreenMapping& mapping() const { return mapping_; }
   // What the rasterizer needs besides the cloud: the mapping and the light.
   Scene scene() const;
+  // Whether the torus shades itself: as set, or else in colour only, so that the monochrome
+  // pictures stay the seed's.
+  bool shadows() const;
   const PristineCloud& cloud() const { return cloud_; }
   // The density drawn: the one asked for, or less where the sample limit stops it. A resize to
   // a huge terminal and back does not lose what was asked for.

@@ -14,6 +14,7 @@ struct Scene {
   Vec3d toward_light = kLightFromViewer;  // unit vector from the surface towards the light
   double ambient = 0.0;                   // see surface_brightness()
   double specular = 0.0;
+  bool shadows = false;  // the torus shades itself: where it blocks the light, the fill alone
 
   // The seed's lighting alone: each pixel keeps n . L, negative where it faces away.
   bool plain_light() const { return ambient == 0.0 && specular == 0.0; }
