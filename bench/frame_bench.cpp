@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "baseline_renderer.hpp"
+#include "donut/colour/palette.hpp"
 #include "donut/frame/composers.hpp"
 #include "donut/frame/frame_renderer.hpp"
 #include "donut/ramps/ramp.hpp"
@@ -174,6 +175,26 @@ void baseline_frame(benchmark::State& state, const Setup& setup, BackFaces back_
 // A whole frame in each render mode at the automatic density, monochrome.
 void mode_frame(benchmark::State& state, RenderMode mode, int width, int height) {
   whole_frame(state, width, height, std::nullopt, mode);
+}
+
+// A whole frame in colour under a low light from the side ("right"), with the self-shadowing on
+// or off, to measure what the shadows cost in each mode.
+void shadow_frame(benchmark::State& state, RenderMode mode, int width, int height, bool shadows) {
+  DonutState start;
+  start.mode = mode;
+  start.palette = kPaletteOff + 1;
+  start.light = 3;
+  start.toward_light = light_presets()[3].toward;
+  start.shadows = shadows;
+  Model model(start, {width, height, 2.0}, kFps);
+  Spin spin(model);
+  FrameRenderer renderer;
+  for (auto _ : state) {
+    spin.next();
+    benchmark::DoNotOptimize(renderer.render(model, classic_ramp(), true).row(0));
+    benchmark::ClobberMemory();
+  }
+  count_samples(state, model);
 }
 
 // donut.c's frames (donut_c.h): one frame drawn and the angles stepped per iteration, started
@@ -336,6 +357,17 @@ void register_benchmarks() {
       benchmark::RegisterBenchmark(name.c_str(), mode_frame, mode.mode, width, height)
           ->Unit(benchmark::kMicrosecond)
           ->ComputeStatistics("min", least);
+    }
+  }
+  for (const ModeSpec& mode : render_modes()) {
+    for (const auto& [width, height] : std::array<std::array<int, 2>, 2>{{{80, 24}, {200, 60}}}) {
+      for (const bool shadows : {false, true}) {
+        const std::string name = "shadows/" + std::string(mode.name) + "/" + std::to_string(width) +
+                                 "x" + std::to_string(height) + (shadows ? "/on" : "/off");
+        benchmark::RegisterBenchmark(name.c_str(), shadow_frame, mode.mode, width, height, shadows)
+            ->Unit(benchmark::kMicrosecond)
+            ->ComputeStatistics("min", least);
+      }
     }
   }
   auto* samples = benchmark::RegisterBenchmark("sweep_samples", sample_sweep);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "donut/colour/palette.hpp"
@@ -30,10 +31,9 @@ struct TruePicture {
 };
 
 // Through each pixel's centre: the point seen, and whether the ray from it to the light meets
-// the torus. Points that face away from the light, or nearly so (n . L below `grazing`), are
-// not compared: they are dark whether or not anything shadows them.
-TruePicture cast_shadows_by_rays(const Picture& picture, const EulerAngles& angles, Vec3d light,
-                                 double grazing = 0.05) {
+// the torus; a point that faces away from the light is in its own shadow, the ray going
+// straight in (the edge of that shadow is the terminator, n . L = 0).
+TruePicture cast_shadows_by_rays(const Picture& picture, const EulerAngles& angles, Vec3d light) {
   const Mat3 turn = rotation_zyx(angles);
   const Raster& raster = picture.raster;
   const auto pixels = static_cast<std::size_t>(raster.width() * raster.height());
@@ -49,7 +49,8 @@ TruePicture cast_shadows_by_rays(const Picture& picture, const EulerAngles& angl
       }
       const std::size_t at = raster.index(x, y);
       truth.normal[at] = hit->normal;
-      if (dot(hit->normal, light) < grazing) {
+      if (dot(hit->normal, light) <= 0.0) {
+        truth.shadowed[at] = 1;
         continue;
       }
       const double z = picture.mapping.projection == Projection::Perspective
@@ -88,6 +89,7 @@ std::vector<float> light_reaching(const Picture& picture, const EulerAngles& ang
 struct ShadowComparison {
   int compared = 0;
   int shadowed = 0;  // by the rays
+  int edge = 0;      // neighbours, across or down, on either side of the rays' edge
   int at_edge = 0;   // disagree, with the rays' edge within a pixel
   int wrong = 0;     // disagree, away from any edge
   int wrong_depth = 0;
@@ -101,12 +103,20 @@ ShadowComparison compare(const Picture& picture, const EulerAngles& angles, Vec3
   for (int y = 0; y < raster.height(); ++y) {
     for (int x = 0; x < raster.width(); ++x) {
       const std::size_t at = raster.index(x, y);
-      if (truth.shadowed[at] < 0 || share[at] < 0.0F) {
+      if (truth.shadowed[at] < 0) {
         continue;
       }
       ++result.compared;
-      result.shadowed += truth.shadowed[at];
+      for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}}) {
+        const int nx = x + dx, ny = y + dy;
+        const int next =
+            nx < raster.width() && ny < raster.height() ? truth.shadowed[raster.index(nx, ny)] : -1;
+        result.edge += next >= 0 && next != truth.shadowed[at] ? 1 : 0;
+      }
+      // No light drawn beyond the fill is the drawing's shadow too.
       const int drawn = share[at] < 0.5F ? 1 : 0;
+      const bool facing_light = dot(truth.normal[at], light) > 0.0;
+      result.shadowed += facing_light ? truth.shadowed[at] : 0;
       if (drawn == truth.shadowed[at]) {
         continue;
       }
@@ -170,8 +180,8 @@ TEST(Shadows, APointIsInShadowExactlyWhenTheRayToTheLightMeetsTheTorus) {
                               std::to_string(c.light.z);
     EXPECT_GT(result.compared, 300) << where;
     EXPECT_EQ(result.wrong, 0) << where << ": " << result.at_edge << " at the edge";
-    // The edge is a line: what disagrees there is a thin share of the shadow.
-    EXPECT_LE(result.at_edge, std::max(8, result.shadowed / 4)) << where;
+    // Along the edge, not a band about it.
+    EXPECT_LE(result.at_edge, result.edge) << where;
   }
 }
 
@@ -190,7 +200,10 @@ TEST(Shadows, ALowLightShadowsTheInnerRing) {
     int inside = 0;
     for (std::size_t at = 0; at < truth.shadowed.size(); ++at) {
       const Vec3d point = back * truth.point[at];  // in the torus's frame
-      inside += truth.shadowed[at] == 1 && std::hypot(point.x, point.y) < kRadius ? 1 : 0;
+      inside += truth.shadowed[at] == 1 && dot(truth.normal[at], kLowSideLight) > 0.0 &&
+                        std::hypot(point.x, point.y) < kRadius
+                    ? 1
+                    : 0;
     }
     EXPECT_GT(inside, result.shadowed * 9 / 10);
   }
@@ -216,8 +229,8 @@ TEST(Shadows, TheShadowedPartKeepsTheFillOnly) {
           all_shadowed &= truth.shadowed[raster.index(nx, ny)] == 1;
         }
       }
-      if (!all_shadowed) {
-        continue;
+      if (!all_shadowed || dot(truth.normal[raster.index(x, y)], kLowSideLight) <= 0.0) {
+        continue;  // not in a cast shadow, or dark anyway
       }
       ++deep;
       const double fill = kAmbient * std::max(0.0, -truth.normal[raster.index(x, y)].z);

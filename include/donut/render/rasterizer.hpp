@@ -52,10 +52,10 @@ class Rasterizer {
   void draw_runs(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
                  Raster& raster);
   void turn_radials(const PristineCloud& cloud, const Mat3& turn);
-  // Calls draw_arc(run, length) on the arc of each ring or circle that `facing` keeps.
+  // Calls draw_arc(run, length) on the arc that `facing` keeps of every `step`-th ring or circle.
   template <typename DrawArc>
   void visit_arcs(const PristineCloud& cloud, const Mat3& turn, const Facing& facing,
-                  DrawArc&& draw_arc);
+                  DrawArc&& draw_arc, int step = 1);
   // The shadow map of the cloud turned by `turn`, under the scene's light.
   void cast_shadows(const PristineCloud& cloud, const Mat3& turn, const Scene& scene);
 

@@ -43,19 +43,20 @@ class ShadowMap {
   void begin(Vec3d toward_light, double bound, double texel, double bias);
   const Frame& frame() const { return frame_; }
 
-  // The texel that light-space point (u, v) falls in, or the spare one; no branches.
-  std::int32_t texel_of(float u, float v) const {
-    const float column = frame_.origin + u * frame_.per_unit;
-    const float row = frame_.origin + v * frame_.per_unit;
-    const auto size = static_cast<float>(frame_.size);
+  // The texel that light-space point (u, v) falls in, or the spare one; no branches, so that
+  // the callers' loops vectorise.
+  static std::int32_t texel_in(const Frame& frame, float u, float v) {
+    const float column = frame.origin + u * frame.per_unit;
+    const float row = frame.origin + v * frame.per_unit;
+    const auto size = static_cast<float>(frame.size);
     const bool inside = (column >= 0.0F) & (row >= 0.0F) & (column < size) & (row < size);
     const auto x = static_cast<std::int32_t>(std::min(std::max(column, 0.0F), size - 1.0F));
     const auto y = static_cast<std::int32_t>(std::min(std::max(row, 0.0F), size - 1.0F));
-    return inside ? y * frame_.size + x : frame_.spare;
+    return inside ? y * frame.size + x : frame.spare;
   }
   // Adds an occluder at world point p.
   void add(Vec3f p) {
-    const std::int32_t texel = texel_of(dot(p, frame_.across), dot(p, frame_.up));
+    const std::int32_t texel = texel_in(frame_, dot(p, frame_.across), dot(p, frame_.up));
     depth_[static_cast<std::size_t>(texel)] =
         std::min(depth_[static_cast<std::size_t>(texel)], dot(p, frame_.along));
   }
