@@ -215,18 +215,14 @@ void depth_test_with_fill(const ProjectedRun& run, int length, float* __restrict
 
 // The shadow pass, the samples seen from the light: per sample its depth along the light and
 // its texel, the spare one unless it faces away from the light (see ShadowMap). As pass 1,
-// branch-free and in whole blocks. It takes every kStride-th sample each way: the map needs no
-// more than a pixel's detail at the donut's middle, and in perspective, where the samples are
-// close enough for the nearest points, two times nearer than that, a quarter of them give it.
-constexpr int kMaxShadowStride = 2;
-
+// branch-free and in whole blocks, built for AVX2 too.
 struct ShadowProjection {
   Vec3f axis;
   float major_radius;
   ShadowMap::Frame light;
 };
 
-template <int kStride, typename Run>
+template <typename Run>
 [[gnu::always_inline]] inline void project_shadow_run(const ShadowProjection& frame, const Run& run,
                                                       int length, float* __restrict depths,
                                                       std::int32_t* __restrict texels) {
@@ -234,12 +230,11 @@ template <int kStride, typename Run>
   const Run u = run;
   for (int block = 0; block < length; block += kProjectBlock) {
     for (int k = block; k < block + kProjectBlock; ++k) {
-      const int at = kStride * k;
       float s, c, rx, ry, rz;
       if constexpr (std::is_same_v<Run, RingRun>) {
-        s = u.sin_phi[at], c = u.cos_phi[at], rx = u.radial.x, ry = u.radial.y, rz = u.radial.z;
+        s = u.sin_phi[k], c = u.cos_phi[k], rx = u.radial.x, ry = u.radial.y, rz = u.radial.z;
       } else {
-        s = u.sin_phi, c = u.cos_phi, rx = u.radial_x[at], ry = u.radial_y[at], rz = u.radial_z[at];
+        s = u.sin_phi, c = u.cos_phi, rx = u.radial_x[k], ry = u.radial_y[k], rz = u.radial_z[k];
       }
       const Vec3f normal{s * rx + c * r.axis.x, s * ry + c * r.axis.y, s * rz + c * r.axis.z};
       const Vec3f point =
@@ -252,6 +247,36 @@ template <int kStride, typename Run>
   }
 }
 
+using ShadowRunFunction = void (*)(const ShadowProjection&, const void*, int, float*,
+                                   std::int32_t*);
+
+#ifdef DONUT_HAS_AVX2_PASS
+template <typename Run>
+[[gnu::target("avx2")]] void project_shadow_run_avx2(const ShadowProjection& frame, const void* run,
+                                                     int length, float* depths,
+                                                     std::int32_t* texels) {
+  project_shadow_run(frame, *static_cast<const Run*>(run), length, depths, texels);
+}
+#endif
+
+template <typename Run>
+void project_shadow_run_portable(const ShadowProjection& frame, const void* run, int length,
+                                 float* depths, std::int32_t* texels) {
+  project_shadow_run(frame, *static_cast<const Run*>(run), length, depths, texels);
+}
+
+template <typename Run>
+ShadowRunFunction shadow_run_function([[maybe_unused]] bool avx2) {
+#ifdef DONUT_HAS_AVX2_PASS
+  if (avx2) {
+    return project_shadow_run_avx2<Run>;
+  }
+#endif
+  return project_shadow_run_portable<Run>;
+}
+
+// As pass 2, the nearest sample to the light wins, but without a branch: texels are wider than
+// the samples are apart, so the test would often compare near-equal depths, mispredicted.
 void shadow_depth_test(const std::int32_t* __restrict texels, const float* __restrict depths,
                        int length, float* __restrict map) {
   for (int k = 0; k < length; ++k) {
@@ -382,8 +407,7 @@ void Rasterizer::turn_radials(const PristineCloud& cloud, const Mat3& turn) {
 
 template <typename DrawArc>
 void Rasterizer::visit_arcs(const PristineCloud& cloud, const Mat3& turn, const Facing& facing,
-                            DrawArc&& draw_arc, int step) {
-  const auto every = static_cast<std::size_t>(step);
+                            DrawArc&& draw_arc) {
   const SampleCounts counts = cloud.counts();
   const Vec3d turned_x = turn.column(0);
   const Vec3d turned_y = turn.column(1);
@@ -405,12 +429,12 @@ void Rasterizer::visit_arcs(const PristineCloud& cloud, const Mat3& turn, const 
     // Every ring's arc first, as for the circles below.
     const std::vector<PristineCloud::Ring>& rings = cloud.rings();
     arcs_.resize(rings.size());
-    for (std::size_t i = 0; i < rings.size(); i += every) {
+    for (std::size_t i = 0; i < rings.size(); ++i) {
       const double radial_w = rings[i].cos_theta * x_w + rings[i].sin_theta * y_w;
       arcs_[i] = arc(front_facing_runs(facing.along_point * major_radius + radial_w, axis_w,
                                        facing.along_point, counts.phi));
     }
-    for (std::size_t i = 0; i < rings.size(); i += every) {
+    for (std::size_t i = 0; i < rings.size(); ++i) {
       const auto [begin, length] = arcs_[i];
       const Vec3d radial = rings[i].cos_theta * turned_x + rings[i].sin_theta * turned_y;
       draw_arc(RingRun{cloud.sin_phi_wrapped().data() + begin,
@@ -427,14 +451,14 @@ void Rasterizer::visit_arcs(const PristineCloud& cloud, const Mat3& turn, const 
   // which that way overlap.
   const FacingWave wave = facing_wave(y_w, x_w);
   arcs_.resize(static_cast<std::size_t>(counts.phi));
-  for (std::size_t j = 0; j < arcs_.size(); j += every) {
+  for (std::size_t j = 0; j < arcs_.size(); ++j) {
     const double s = cloud.sin_phi_exact()[j];
     const double c = cloud.cos_phi_exact()[j];
     arcs_[j] = arc(front_facing_runs(scaled_wave(wave, s),
                                      facing.along_point * (major_radius * s + 1.0) + c * axis_w,
                                      counts.theta));
   }
-  for (std::size_t j = 0; j < arcs_.size(); j += every) {
+  for (std::size_t j = 0; j < arcs_.size(); ++j) {
     const auto [begin, length] = arcs_[j];
     const auto at = static_cast<std::size_t>(begin);
     draw_arc(CircleRun{radial_x_.data() + at, radial_y_.data() + at, radial_z_.data() + at,
@@ -511,34 +535,40 @@ void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles
 void Rasterizer::cast_shadows(const PristineCloud& cloud, const Mat3& turn, const Scene& scene) {
   // Texels a pixel wide at the donut's middle, wider where the samples are sparse: each texel the
   // surface covers must hold a sample, so they lie no further apart than kMaxSampleSpacingPixels
-  // of a texel; every second sample each way where that leaves them close enough.
+  // of a texel. Where the samples are closer than that need (in perspective, at the automatic
+  // density, they are close enough for the nearest points, twice as near), the map is drawn
+  // from a cloud with fewer of them: a quarter.
   const SampleCounts counts = cloud.counts();
   const double major_radius = cloud.major_radius();
   const double bound = bounding_radius(major_radius);
   const double spacing = kTwoPi * std::max(bound / counts.theta, kTubeRadius / counts.phi);
   const double pixel = 1.0 / std::max(scene.mapping.scale_x, scene.mapping.scale_y);
-  const int stride =
-      std::clamp(static_cast<int>(pixel * kMaxSampleSpacingPixels / spacing), 1, kMaxShadowStride);
+  const int stride = std::clamp(static_cast<int>(pixel * kMaxSampleSpacingPixels / spacing), 1, 2);
+  const SampleCounts sparse{(counts.theta + stride - 1) / stride,
+                            (counts.phi + stride - 1) / stride};
+  if (!shadow_cloud_ || shadow_cloud_->counts() != sparse ||
+      shadow_cloud_->major_radius() != major_radius) {
+    shadow_cloud_.emplace(major_radius, sparse);
+  }
   const double texel = std::max(pixel, stride * spacing / kMaxSampleSpacingPixels);
   // A lit point meets only occluders' far sides (see ShadowMap): the bias covers the half pixel
   // by which its point, taken at the pixel's centre, may be off the surface.
   shadow_map_.begin(scene.toward_light, bound, texel, texel);
   const ShadowProjection frame{to_float(turn.column(2)), static_cast<float>(major_radius),
                                shadow_map_.frame()};
+  if (sparse.phi < sparse.theta) {
+    turn_radials(*shadow_cloud_, turn);
+  }
+  const bool avx2 =
+      pass_ == ProjectionPass::Avx2 || (pass_ == ProjectionPass::Automatic && processor_has_avx2());
   // The light's back faces: n . L <= 0.
-  visit_arcs(
-      cloud, turn, Facing{scene.toward_light, 0.0},
-      [&](const auto& run, int length) {
-        const int taken = (length + stride - 1) / stride;
-        const int blocks = (taken + kProjectBlock - 1) / kProjectBlock * kProjectBlock;
-        if (stride == 1) {
-          project_shadow_run<1>(frame, run, blocks, depth_.data(), pixel_.data());
-        } else {
-          project_shadow_run<kMaxShadowStride>(frame, run, blocks, depth_.data(), pixel_.data());
-        }
-        shadow_depth_test(pixel_.data(), depth_.data(), taken, shadow_map_.depth_data());
-      },
-      stride);
+  visit_arcs(*shadow_cloud_, turn, Facing{scene.toward_light, 0.0},
+             [&](const auto& run, int length) {
+               const int blocks = (length + kProjectBlock - 1) / kProjectBlock * kProjectBlock;
+               shadow_run_function<std::decay_t<decltype(run)>>(avx2)(frame, &run, blocks,
+                                                                      depth_.data(), pixel_.data());
+               shadow_depth_test(pixel_.data(), depth_.data(), length, shadow_map_.depth_data());
+             });
 }
 
 void rasterize(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,

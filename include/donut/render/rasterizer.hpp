@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -52,10 +53,10 @@ class Rasterizer {
   void draw_runs(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
                  Raster& raster);
   void turn_radials(const PristineCloud& cloud, const Mat3& turn);
-  // Calls draw_arc(run, length) on the arc that `facing` keeps of every `step`-th ring or circle.
+  // Calls draw_arc(run, length) on the arc of each ring or circle that `facing` keeps.
   template <typename DrawArc>
   void visit_arcs(const PristineCloud& cloud, const Mat3& turn, const Facing& facing,
-                  DrawArc&& draw_arc, int step = 1);
+                  DrawArc&& draw_arc);
   // The shadow map of the cloud turned by `turn`, under the scene's light.
   void cast_shadows(const PristineCloud& cloud, const Mat3& turn, const Scene& scene);
 
@@ -69,6 +70,7 @@ class Rasterizer {
   std::vector<std::int32_t> pixel_;
   std::vector<std::pair<int, int>> arcs_;  // per ring or circle: its arc's first sample, length
   ShadowMap shadow_map_;
+  std::optional<PristineCloud> shadow_cloud_;  // the samples the shadow map is drawn from
   ProjectionPass pass_ = ProjectionPass::Automatic;
 };
 
