@@ -43,6 +43,7 @@ DONUT_C = {
     "seed": "the seed's method (double; every sample's sines and rotation every frame)",
 }
 MODES = ("text", "half", "quadrant", "sextant", "braille")
+SHADOW_COST_TARGET = 1.5  # the frame with self-shadowing over the same frame without (issue 18)
 
 rows = []
 
@@ -327,6 +328,19 @@ def modes(benchmarks, term):
         "≤ %.1fx" % BRAILLE_COLOUR_BYTES_TARGET, share <= BRAILLE_COLOUR_BYTES_TARGET)
 
 
+def shadows(benchmarks):
+    """Self-shadowing against the same frame without it, side by side in one run."""
+    section("Self-shadowing (--shadows): the frame in colour under the light from the right, "
+            "with the shadow map against without (Google Benchmark, least of the runs)")
+    for size in ("80x24", "200x60"):
+        for mode in MODES:
+            off = benchmarks["shadows/%s/%s/off" % (mode, size)][0]
+            on = benchmarks["shadows/%s/%s/on" % (mode, size)][0]
+            row("shadows, `--mode %s`, %s" % (mode, size),
+                "**%.2fx** (%s vs %s)" % (on / off, micros(on), micros(off)),
+                "≤ %.1fx" % SHADOW_COST_TARGET, on / off <= SHADOW_COST_TARGET)
+
+
 def terminal(term):
     section("Terminal: the real program in a %dx%d tmux pane (TERM=%s), --no-hud"
             % (term["width"], term["height"], term["term"]))
@@ -435,6 +449,7 @@ def main():
     with open(os.path.join(directory, "terminal.json")) as f:
         term = json.load(f)
     modes(benchmarks, term)
+    shadows(benchmarks)
     scaling(benchmarks)
     memory(directory)
     terminal(term)
