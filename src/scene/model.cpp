@@ -164,6 +164,10 @@ void Model::toggle_projection() {
   refit();
 }
 
+void Model::toggle_shadows() {
+  state_.shadows = !shadows();
+}
+
 void Model::cycle_light(int steps) {
   // From a direction that is no preset, forward starts at the first and back at the last.
   const auto count = static_cast<int>(light_presets().size());

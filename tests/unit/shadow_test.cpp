@@ -301,6 +301,22 @@ TEST(Shadows, OnByDefaultWithAPaletteAndOffInMonochrome) {
   EXPECT_TRUE(Model(start, {80, 24, 2.0}).scene().shadows);
 }
 
+TEST(Shadows, TheToggleFlipsWhatThePaletteChoseAndResetRestoresIt) {
+  DonutState start;
+  start.palette = kPaletteOff + 1;
+  Model model(start, {80, 24, 2.0});
+  model.toggle_shadows();
+  EXPECT_FALSE(model.shadows());
+  model.cycle_palette(1);  // the palette no longer decides
+  EXPECT_FALSE(model.shadows());
+  model.toggle_shadows();
+  EXPECT_TRUE(model.shadows());
+  model.toggle_shadows();
+  model.reset();
+  EXPECT_TRUE(model.shadows());
+  EXPECT_FALSE(model.state().shadows.has_value());
+}
+
 TEST(ShadowMap, AnOccluderShadowsWhatIsBehindItAlongTheLight) {
   ShadowMap map;
   const Vec3d light{0.0, 1.0, 0.0};

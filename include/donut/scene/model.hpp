@@ -82,6 +82,9 @@ class Model {
   void change_major_radius(double delta);
   void scale_density(double factor);
   void toggle_projection();
+  // Shadows off where they are on and on where they are off; from then on the palette no longer
+  // decides.
+  void toggle_shadows();
   // Steps (+1 or -1) through the light presets, the palettes, the ramps and the modes; a mode
   // that needs Unicode is skipped unless `unicode`.
   void cycle_light(int steps);
