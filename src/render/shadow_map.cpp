@@ -34,7 +34,8 @@ void ShadowMap::begin(Vec3d toward_light, double bound, double texel, double bia
 }
 
 float ShadowMap::occluded(std::int32_t x, std::int32_t y, float depth) const {
-  return depth_[static_cast<std::size_t>(y * frame_.size + x)] < depth - bias_ ? 1.0F : 0.0F;
+  const std::int32_t texel = y * frame_.size + x;
+  return depth_[static_cast<std::size_t>(texel)] < depth - bias_ ? 1.0F : 0.0F;
 }
 
 float ShadowMap::light_reaching(Vec3f p) const {

@@ -36,7 +36,7 @@ struct TruePicture {
 TruePicture cast_shadows_by_rays(const Picture& picture, const EulerAngles& angles, Vec3d light) {
   const Mat3 turn = rotation_zyx(angles);
   const Raster& raster = picture.raster;
-  const auto pixels = static_cast<std::size_t>(raster.width() * raster.height());
+  const std::size_t pixels = raster.spare_pixel();  // the raster's pixels, the spare one aside
   TruePicture truth{std::vector<int>(pixels, -1), std::vector<Vec3d>(pixels),
                     std::vector<Vec3d>(pixels)};
   for (int y = 0; y < raster.height(); ++y) {
@@ -75,7 +75,7 @@ std::vector<float> light_reaching(const Picture& picture, const EulerAngles& ang
   rasterizer.draw(picture.cloud, angles, scene, lit);
   scene.shadows = true;
   rasterizer.draw(picture.cloud, angles, scene, shadowed);
-  std::vector<float> share(static_cast<std::size_t>(lit.width() * lit.height()), -1.0F);
+  std::vector<float> share(lit.spare_pixel(), -1.0F);  // per pixel, the spare one aside
   for (int y = 0; y < lit.height(); ++y) {
     for (int x = 0; x < lit.width(); ++x) {
       if (lit.covered(x, y) && lit.illumination(x, y) > 0.0F) {
