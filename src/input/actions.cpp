@@ -136,6 +136,11 @@ const std::array<ActionRow, kActionCount> kActions = {{
        t.model.toggle_projection();
        return Reaction::featuring(F::Projection);
      }},
+    {ToggleShadows,
+     [](const Target& t) {
+       t.model.toggle_shadows();
+       return Reaction::featuring(F::Shadows);
+     }},
     {NextLight,
      [](const Target& t) {
        t.model.cycle_light(1);

@@ -220,6 +220,15 @@ void add_look_rows(std::vector<OptionRow>& rows) {
                               .details = "the strength of a specular highlight (Blinn-Phong)",
                               .runs = kSettingRuns,
                               .config_key = true}));
+  rows.push_back(on_off_into(&DonutState::shadows,
+                             {.names = "--shadows",
+                              .value_name = "on|off",
+                              .summary = "the donut shades itself",
+                              .details = "whether the donut shades itself: where another part of "
+                                         "it blocks the light, the ambient fill alone",
+                              .unset = "on in colour, off in monochrome",
+                              .runs = kSettingRuns,
+                              .config_key = true}));
   rows.push_back(choice_into(&DonutState::projection,
                              names_of(kProjectionNames, &ProjectionName::name),
                              {.names = "--projection",

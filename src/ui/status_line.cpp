@@ -26,6 +26,7 @@ enum Slot : int {
   kSlotLight,
   kSlotDensity,
   kSlotColour,
+  kSlotShadows,
   kSlotSamples,
   kSlotNotice,  // a message for a while (a snapshot saved): after the rest, so it moves nothing
   kSlotHelp,    // at the right end
@@ -51,6 +52,7 @@ enum Keep : int {
   kKeepLight,
   kKeepDensity,
   kKeepColour,
+  kKeepShadows,
   kKeepSamples,
   kKeepCount
 };
@@ -136,18 +138,20 @@ constexpr int kRatesWidth = 23;
 constexpr int kRadiusWidth = 6;
 constexpr int kDensityWidth = 16;
 constexpr int kSamplesWidth = 17;
-constexpr int kGap = 2;  // columns between slots
+constexpr int kShadowsWidth = 7;  // "shadows"; "shadows off" as the answer to the key
+constexpr int kGap = 2;           // columns between slots
 
 // The field a key just changed is kept first; it keeps its place on the line.
 void keep_featured_first(StatusField featured, std::array<Field, kSlotCount>& fields) {
-  const std::array<std::pair<StatusField, Slot>, 7> slot_of = {
+  const std::array<std::pair<StatusField, Slot>, 8> slot_of = {
       {{StatusField::Radius, kSlotRadius},
        {StatusField::Mode, kSlotMode},
        {StatusField::Density, kSlotDensity},
        {StatusField::Projection, kSlotProjection},
        {StatusField::Light, kSlotLight},
        {StatusField::Ramp, kSlotRamp},
-       {StatusField::Colour, kSlotColour}}};
+       {StatusField::Colour, kSlotColour},
+       {StatusField::Shadows, kSlotShadows}}};
   for (const auto& [field, slot] : slot_of) {
     if (field == featured) {
       fields[static_cast<std::size_t>(slot)].keep = kKeepFeatured;
@@ -246,6 +250,14 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
            model.density_at_limit() ? " max" : "");
   }
   compose_colour_field(state, extras, fields);
+  // "shadows" while they are on; "shadows off" only as the answer to the key.
+  if (model.shadows()) {
+    format(fields[kSlotShadows], kKeepShadows, kShadowsWidth, "%s", "shadows");
+  } else if (extras.featured == StatusField::Shadows) {
+    format(fields[kSlotShadows], kKeepShadows, kShadowsWidth, "%s", "shadows off");
+  } else {
+    blank(fields[kSlotShadows], kKeepShadows, kShadowsWidth);
+  }
   format(fields[kSlotSamples], kKeepSamples, kSamplesWidth, "samples %dx%d", counts.theta,
          counts.phi);
   format(fields[kSlotNotice], kKeepNotice, 0, "%.*s", static_cast<int>(extras.notice.size()),

@@ -142,6 +142,7 @@ bool has_effect(Action action) {
     case Action::NextRamp: return b.ramp == 2;
     case Action::PreviousRamp: return b.ramp == 0;
     case Action::ToggleProjection: return b.projection != a.projection;
+    case Action::ToggleShadows: return after.model.shadows() != before.model.shadows();
     case Action::NextLight: return b.light == 1 && b.toward_light != a.toward_light;
     case Action::PreviousLight:
       return b.light == static_cast<int>(light_presets().size()) - 1 &&
@@ -213,6 +214,7 @@ TEST(ActionTable, EachActionReactsAsTheLoopNeeds) {
                                                   {NextRamp, StatusField::Ramp},
                                                   {PreviousRamp, StatusField::Ramp},
                                                   {ToggleProjection, StatusField::Projection},
+                                                  {ToggleShadows, StatusField::Shadows},
                                                   {NextLight, StatusField::Light},
                                                   {PreviousLight, StatusField::Light},
                                                   {OrbitLightLeft, StatusField::Light},

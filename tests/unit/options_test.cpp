@@ -349,6 +349,7 @@ TEST(Options, OneRuleForModesAndTheOptionsThatGoWithThem) {
       {{"--mode", "braille"}, drawing},
       {{"--ambient", "0.2"}, drawing},
       {{"--specular", "0.5"}, drawing},
+      {{"--shadows", "off"}, drawing},
       {{"--no-hud"}, drawing},
       {{"--paused"}, drawing},
       {{"--frames", "2"}, {"--dump"}},
@@ -563,6 +564,15 @@ TEST(Options, AListWrittenWithSpacesIsExplained) {
   EXPECT_NE(early.err.find("lists take commas"), std::string::npos) << early.err;
 }
 
+TEST(Options, ShadowsOnOrOffOrElseThePaletteDecides) {
+  EXPECT_FALSE(parse_ok({}).start.shadows.has_value());
+  EXPECT_EQ(parse_ok({"--shadows", "on"}).start.shadows, std::optional<bool>(true));
+  EXPECT_EQ(parse_ok({"--shadows=off"}).start.shadows, std::optional<bool>(false));
+  const auto early = std::get<EarlyExit>(parse({"--shadows", "yes"}));
+  EXPECT_NE(early.err.find("--shadows 'yes' is unknown; use on or off"), std::string::npos)
+      << early.err;
+}
+
 TEST(Options, ARepeatedOptionTakesTheLastValue) {
   EXPECT_EQ(parse_ok({"--radius", "2", "--radius", "3"}).start.major_radius, 3.0);
   EXPECT_EQ(parse_ok({"--samples", "90X315"}).start.samples, (SampleCounts{90, 315}));
@@ -588,6 +598,7 @@ std::string fingerprint(const Options& options) {
       << ' ' << static_cast<int>(start.projection) << ' ' << start.toward_light.x << ' '
       << start.toward_light.y << ' ' << start.toward_light.z << ' ' << start.light << ' '
       << (start.ambient ? *start.ambient : -1.0) << ' ' << start.specular << ' '
+      << (start.shadows ? static_cast<int>(*start.shadows) : -1) << ' '
       << static_cast<int>(start.mode) << ' ' << start.ramp << ' ' << start.palette << ' '
       << start.paused << " ramp=" << options.ramp << ' ' << options.fps << ' '
       << options.cell_aspect << ' ' << options.status_line << ' ' << options.mouse << ' '
@@ -1027,6 +1038,7 @@ const std::map<std::string, std::vector<std::string>>& non_defaults() {
       {"--light", {"0,3,-4", "above", "1e-300,1e300,-1", "0,1,-1"}},
       {"--ambient", {"0.2", "0"}},
       {"--specular", {"0.5", "1"}},
+      {"--shadows", {"on", "off"}},
       {"--projection", {"orthographic"}},
       {"--mode", {"braille", "half"}},
       {"--colour", {"ice", "grey"}},

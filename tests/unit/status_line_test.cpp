@@ -215,6 +215,17 @@ TEST(StatusLine, TurningColourOnMovesNothingWhereItsSlotFits) {
   }
 }
 
+TEST(StatusLine, SaysWhenShadowsAreOnAndAnswersTheKey) {
+  Model model(DonutState{}, {200, 40, 2.0});
+  EXPECT_EQ(status_line(model, "classic", 200, plain()).find("shadows"), std::string::npos);
+  model.cycle_palette(1);  // colour: shadows on
+  EXPECT_NE(status_line(model, "classic", 200, plain()).find("shadows"), std::string::npos);
+  model.toggle_shadows();
+  EXPECT_EQ(status_line(model, "classic", 200, plain()).find("shadows"), std::string::npos);
+  const std::string answer = status_line(model, "classic", 40, featuring(StatusField::Shadows));
+  EXPECT_NE(answer.find("shadows off"), std::string::npos) << answer;
+}
+
 // A mode the locale cannot show: the status line says why in the words the messages use, the
 // missing locale named when the one asked for is not installed.
 TEST(StatusLine, AModeTheLocaleCannotShowSaysWhyAsTheMessagesDo) {

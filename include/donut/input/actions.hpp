@@ -29,6 +29,7 @@ enum class Action {
   NextRamp,
   PreviousRamp,
   ToggleProjection,
+  ToggleShadows,
   NextLight,
   PreviousLight,
   OrbitLightLeft,
@@ -52,7 +53,7 @@ inline constexpr std::size_t kActionCount = static_cast<std::size_t>(Action::Sav
 
 // A setting an action changes: the status line keeps its field first for a while, so that the
 // key gets a visible answer even when the line is short.
-enum class StatusField { None, Radius, Mode, Density, Projection, Light, Ramp, Colour };
+enum class StatusField { None, Radius, Mode, Density, Projection, Light, Ramp, Colour, Shadows };
 
 inline constexpr double kRateStep = 0.2;                // rad/s per press
 inline constexpr double kRadiusStep = 0.25;             // per press

@@ -159,6 +159,19 @@ OptionRow flag_off_into(Member member, OptionRow row) {
   return flag_into(member, std::move(row), false);
 }
 
+// On or off into an optional switch, which left empty lets the program decide (say how in
+// row.unset).
+inline OptionRow on_off_into(std::optional<bool> DonutState::*member, OptionRow row) {
+  row.kind = ValueKind::Text;
+  row.completion = Completion::Choices;
+  row.choices = {"on", "off"};
+  row.read = [member](const OptionRow& self, const std::string& text, const std::string& label,
+                      Options& options) {
+    field(options, member) = read_choice(self, text, label, index_of(self.choices, text)) == 0;
+  };
+  return row;
+}
+
 // A file's name.
 inline OptionRow file_name_into(std::string Options::*member, OptionRow row) {
   row.kind = ValueKind::Text;
