@@ -10,7 +10,7 @@
 #   surface                 the torus and its pristine cloud
 #   mesh                    triangle meshes and the model files they are read from
 #   scene                   camera, light, sampling, what a mode means for sampling, the model
-#   render                  raster, rasterizer
+#   render                  raster, rasterizer, shadow map
 #   files                   output and text files, the asciicast writer
 #   ramps                   luminance ramps and where ramp files are found
 #   frame                   cells, composers, the ANSI frame, snapshots, the frame renderer

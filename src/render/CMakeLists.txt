@@ -4,4 +4,5 @@ donut_layer(render DEPENDS scene SOURCES
   grid_rasterizer.cpp
   raster.cpp
   rasterizer.cpp
+  shadow_map.cpp
   triangle_rasterizer.cpp)

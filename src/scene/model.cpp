@@ -178,6 +178,10 @@ void Model::toggle_projection() {
   refit();
 }
 
+void Model::toggle_shadows() {
+  state_.shadows = !shadows();
+}
+
 void Model::cycle_light(int steps) {
   // From a direction that is no preset, forward starts at the first and back at the last.
   const auto count = static_cast<int>(light_presets().size());
@@ -219,7 +223,12 @@ void Model::set_screen(CellGrid screen) {
 Scene Model::scene() const {
   const double preset_ambient =
       state_.light >= 0 ? light_presets()[static_cast<std::size_t>(state_.light)].ambient : 0.0;
-  return {mapping_, state_.toward_light, state_.ambient.value_or(preset_ambient), state_.specular};
+  return {mapping_, state_.toward_light, state_.ambient.value_or(preset_ambient), state_.specular,
+          shadows()};
+}
+
+bool Model::shadows() const {
+  return state_.shadows.value_or(state_.palette != kPaletteOff);
 }
 
 void Model::refit() {

@@ -54,8 +54,9 @@ struct DonutState {
                                   // light preset's own
   double specular = 0.0;          // the highlight's strength, 0 to 1
   RenderMode mode = RenderMode::Text;
-  std::size_t ramp = 0;     // index into the ramp library
-  std::size_t palette = 0;  // index into colour_palettes(); kPaletteOff (0) is off
+  std::size_t ramp = 0;         // index into the ramp library
+  std::size_t palette = 0;      // index into colour_palettes(); kPaletteOff (0) is off
+  std::optional<bool> shadows;  // self-shadowing; empty: on where a palette is (Model::shadows)
   bool paused = false;
   // The surface drawn (its row of surface_table()) and every row's parameters; the torus's R is
   // major_radius above, its row's first value unused.
@@ -115,6 +116,9 @@ class Model {
   SurfaceValues surface_values() const;
   void scale_density(double factor);
   void toggle_projection();
+  // Shadows off where they are on and on where they are off; from then on the palette no longer
+  // decides.
+  void toggle_shadows();
   // Steps (+1 or -1) through the light presets, the palettes, the ramps and the modes; a mode
   // that needs Unicode is skipped unless `unicode`.
   void cycle_light(int steps);
@@ -140,6 +144,9 @@ class Model {
   const ScreenMapping& mapping() const { return mapping_; }
   // What the rasterizer needs besides the cloud: the mapping and the light.
   Scene scene() const;
+  // Whether the torus shades itself: as set, or else in colour only, so that the monochrome
+  // pictures stay the seed's.
+  bool shadows() const;
   // The torus's cloud at its current parameters (kept whatever the shape), and the current
   // surface's grid when it is another.
   const PristineCloud& cloud() const { return cloud_; }
