@@ -1,3 +1,4 @@
-# colour: the palettes, xterm's colours, SGR sequences (OKLab goes here).
+# colour: the palettes, xterm's colours, SGR sequences (OKLab goes here), the tone curve.
 donut_layer(colour DEPENDS  SOURCES
-  palette.cpp)
+  palette.cpp
+  tone.cpp)

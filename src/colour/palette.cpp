@@ -226,17 +226,38 @@ double hue_of(const OkLab& colour) {
   return std::atan2(colour.b, colour.a);
 }
 
-const std::vector<ColourPalette>& colour_palettes() {
+namespace {
+
+std::vector<ColourPalette>& palette_list() {
   // The anchors, dimmest first: a start that still shows on black, the hue turning one way.
-  static const std::vector<ColourPalette> palettes = {
+  static std::vector<ColourPalette> palettes = {
       palette_of("off", {}),
       palette_of("gray", {0x3A3A3A, 0xFFFFFF}),
-      palette_of("amber", {0x870000, 0xD75F00, 0xFFAF00, 0xFFFFD7}),
+      palette_of("amber", {0x4A2800, 0xA86800, 0xFFB000, 0xFFE9B8}),  // as an amber monitor
       palette_of("ice", {0x1060A0, 0x00AAFF, 0x87FFFF, 0xE0FFFF}),
       palette_of("fire", {0x800000, 0xE02000, 0xFF8C00, 0xFFE060, 0xFFFFF0}),
       palette_of("green", {0x005F00, 0x00C000, 0x80FF80, 0xE8FFE8}),  // as cmatrix's rain
   };
   return palettes;
+}
+
+}  // namespace
+
+const std::vector<ColourPalette>& colour_palettes() {
+  return palette_list();
+}
+
+ColourPalette custom_palette(std::string_view name, std::vector<int> anchors) {
+  return palette_of(name, std::move(anchors));
+}
+
+std::size_t use_custom_palette(std::vector<int> anchors) {
+  std::vector<ColourPalette>& palettes = palette_list();
+  if (palettes.back().name == kCustomPalette) {
+    palettes.pop_back();
+  }
+  palettes.push_back(palette_of(kCustomPalette, std::move(anchors)));
+  return palettes.size() - 1;
 }
 
 int eight_colour_rgb(const PaletteColour8& colour) {

@@ -4,6 +4,8 @@
 #include <array>
 #include <bit>
 
+#include "donut/colour/tone.hpp"
+
 namespace donut {
 namespace {
 
@@ -19,11 +21,13 @@ constexpr std::array<char32_t, 16> kQuadrants = {
 constexpr std::array<unsigned, 8> kBrailleDotBits = {0x01, 0x08, 0x02, 0x10,
                                                      0x04, 0x20, 0x40, 0x80};
 
-// The pixels of one cell: which are covered and their shades, in the cell's row-major order.
+// The pixels of one cell: which are covered, the luminances shown (linear, as luminance_code()
+// gives them) and their shades (perceived lightness), in the cell's row-major order.
 template <int kWide, int kTall>
 struct CellPixels {
   unsigned covered = 0;
   unsigned covered_above = 0;  // the top row's pixels whose neighbour above is covered
+  std::array<std::uint16_t, static_cast<std::size_t>(kWide* kTall)> luminances{};
   std::array<std::uint8_t, static_cast<std::size_t>(kWide* kTall)> shades{};
 };
 
@@ -42,25 +46,27 @@ CellPixels<kWide, kTall> gather(const Raster& raster, int cell_x, int cell_y) {
       if (raster.covered(x, y)) {
         const int bit = r * kWide + c;
         pixels.covered |= 1U << static_cast<unsigned>(bit);
-        pixels.shades[static_cast<std::size_t>(bit)] = shade_of(raster.illumination(x, y));
+        const std::uint16_t code = luminance_code(raster.illumination(x, y));
+        pixels.luminances[static_cast<std::size_t>(bit)] = code;
+        pixels.shades[static_cast<std::size_t>(bit)] = shade_of_luminance(code);
       }
     }
   }
   return pixels;
 }
 
-// The mean shade of the pixels in `pattern`.
+// The shade of the pixels in `pattern` together: their luminances' mean, as light mixes.
 template <std::size_t kCount>
-std::int16_t mean_shade(const std::array<std::uint8_t, kCount>& shades, unsigned pattern) {
+std::int16_t mean_shade(const std::array<std::uint16_t, kCount>& luminances, unsigned pattern) {
   int sum = 0;
   int count = 0;
   for (std::size_t bit = 0; bit < kCount; ++bit) {
     if ((pattern >> bit & 1U) != 0) {
-      sum += shades[bit];
+      sum += luminances[bit];
       ++count;
     }
   }
-  return static_cast<std::int16_t>((sum + count / 2) / count);
+  return shade_of_luminance(static_cast<std::uint16_t>((sum + count / 2) / count));
 }
 
 // How a cell's pixels become its colours.
@@ -94,7 +100,7 @@ Cell coloured_cell(const CellPixels<kWide, kTall>& pixels, char32_t (*glyph)(uns
                    Colouring colouring) {
   constexpr unsigned kWhole = (1U << static_cast<unsigned>(kWide * kTall)) - 1;
   constexpr unsigned kTopRow = (1U << static_cast<unsigned>(kWide)) - 1;
-  const std::int16_t mean = mean_shade(pixels.shades, pixels.covered);
+  const std::int16_t mean = mean_shade(pixels.luminances, pixels.covered);
   if (colouring == Colouring::Mean) {
     return {glyph(pixels.covered), mean, kNoShade};
   }
@@ -119,8 +125,8 @@ Cell coloured_cell(const CellPixels<kWide, kTall>& pixels, char32_t (*glyph)(uns
     top = pixels.shades[bit] > pixels.shades[top] ? bit : top;
   }
   const unsigned drawn = (bright >> top & 1U) != 0 ? kWhole & ~bright : bright;
-  return {glyph(drawn), mean_shade(pixels.shades, drawn),
-          mean_shade(pixels.shades, kWhole & ~drawn)};
+  return {glyph(drawn), mean_shade(pixels.luminances, drawn),
+          mean_shade(pixels.luminances, kWhole & ~drawn)};
 }
 
 // Without colour, the dither decides which covered pixels are drawn.
@@ -210,7 +216,7 @@ void compose_text(const Raster& raster, const CompositionStyle& style, CellFrame
   for (std::size_t i = 0; i < count; ++i) {
     cells[i] = depth[i] == Raster::kEmpty
                    ? Cell{}
-                   : Cell{ramp.code_point_for(light[i]), shade_of(light[i]), kNoShade};
+                   : Cell{ramp.code_point_for(light[i]), perceived_shade(light[i]), kNoShade};
   }
 }
 

@@ -3,16 +3,39 @@
 
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <set>
 #include <vector>
 
+#include "donut/colour/tone.hpp"
 #include "donut/frame/composers.hpp"
 
 namespace donut {
 namespace {
 
-// A raster of `width` x `height` pixels; `shade` says each pixel's brightness (0 to 255) or
-// -1 for no surface.
+// The intensity that a pixel shows at `shade` (perceived_shade() undone, by bisection).
+float intensity_of(int shade) {
+  float below = 0.0F;
+  float above = kBrightest;
+  for (int step = 0; step < 40; ++step) {
+    const float middle = (below + above) / 2.0F;
+    (perceived_shade(middle) < shade ? below : above) = middle;
+  }
+  return above;
+}
+
+// What pixels of these shades show together: their luminances' mean, as a shade.
+int mixed(std::initializer_list<int> shades) {
+  int sum = 0;
+  for (int shade : shades) {
+    sum += luminance_code(intensity_of(shade));
+  }
+  const int count = static_cast<int>(shades.size());
+  return shade_of_luminance(static_cast<std::uint16_t>((sum + count / 2) / count));
+}
+
+// A raster of `width` x `height` pixels; `shade` says each pixel's shade (0 to 255) or -1 for no
+// surface.
 template <typename Shade>
 Raster raster_of(int width, int height, Shade shade) {
   Raster raster({width, height, 1.0});
@@ -20,22 +43,17 @@ Raster raster_of(int width, int height, Shade shade) {
     for (int x = 0; x < width; ++x) {
       const int value = shade(x, y);
       if (value >= 0) {
-        raster.plot(raster.index(x, y), 1.0F, static_cast<float>(value) / 255.0F);
+        raster.plot(raster.index(x, y), 1.0F, intensity_of(value));
       }
     }
   }
   return raster;
 }
 
-TEST(ShadeOf, MapsBrightnessOntoZeroTo255) {
-  EXPECT_EQ(shade_of(1.0F), 255);
-  EXPECT_EQ(shade_of(7.0F), 255);
-  EXPECT_EQ(shade_of(0.5F), 128);
-  EXPECT_EQ(shade_of(0.0F), 0);
-  EXPECT_EQ(shade_of(-0.3F), 0);
-  EXPECT_EQ(shade_of(std::nanf("")), 0);
-  for (int shade = 0; shade < 256; ++shade) {
-    EXPECT_EQ(shade_of(static_cast<float>(shade) / 255.0F), shade);
+TEST(ShadeOf, EveryShadeTheTestsUseIsOnePixelsShade) {
+  for (int shade :
+       {0, 10, 20, 30, 40, 90, 100, 102, 110, 111, 120, 130, 140, 180, 200, 220, 250, 255}) {
+    EXPECT_EQ(perceived_shade(intensity_of(shade)), shade);
   }
 }
 
@@ -156,29 +174,36 @@ TEST(Blocks, InColourTheBackgroundHoldsTheTopRowAndThePictureIsTheSame) {
     const Cell cell = frame.at(0, 0);
     const std::array<int, 4> shown = quadrant_pixels(cell);
     int covered = 0;
-    int sum = 0;
+    std::vector<int> lit;
     for (int shade : shades) {
       covered += shade >= 0 ? 1 : 0;
-      sum += shade >= 0 ? shade : 0;
+      if (shade >= 0) {
+        lit.push_back(shade);
+      }
     }
+    const auto mix = [](const std::vector<int>& group) {
+      switch (group.size()) {
+        case 1: return mixed({group[0]});
+        case 2: return mixed({group[0], group[1]});
+        case 3: return mixed({group[0], group[1], group[2]});
+        default: return mixed({group[0], group[1], group[2], group[3]});
+      }
+    };
     for (std::size_t bit = 0; bit < 4; ++bit) {
       EXPECT_EQ(shown[bit] < 0, shades[bit] < 0) << code << " pixel " << bit;
       if (covered < 4 && shades[bit] >= 0) {
-        EXPECT_EQ(shown[bit], (sum + covered / 2) / covered) << code << " pixel " << bit;
+        EXPECT_EQ(shown[bit], mix(lit)) << code << " pixel " << bit;
       }
       if (covered == 4) {
         // Brighter than the mean or not: the same group, shown in that group's mean.
-        const int mean = (sum + 2) / 4;
-        int group_sum = 0;
-        int group_count = 0;
+        const int mean = mix(lit);
+        std::vector<int> group;
         for (int other : shades) {
           if ((other > mean) == (shades[bit] > mean)) {
-            group_sum += other;
-            ++group_count;
+            group.push_back(other);
           }
         }
-        EXPECT_EQ(shown[bit], (group_sum + group_count / 2) / group_count)
-            << code << " pixel " << bit;
+        EXPECT_EQ(shown[bit], mix(group)) << code << " pixel " << bit;
       }
     }
     if (covered == 4) {
@@ -200,16 +225,16 @@ TEST(Blocks, AWholeCellSplitsIntoItsBrighterPixelsAndTheRestEachInItsMean) {
   CellFrame frame;
   compose_quadrant(raster_of(2, 2, [&](int x, int y) { return shades[y][x]; }), {nullptr, true},
                    frame);
-  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2584', 210, 20}));
+  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2584', mixed({200, 220}), mixed({10, 30})}));
   // Without background colours (an 8-colour terminal) the cell is whole, in the mean of all.
   compose_quadrant(raster_of(2, 2, [&](int x, int y) { return shades[y][x]; }),
                    {nullptr, true, false}, frame);
-  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2588', 115, kNoShade}));
+  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2588', mixed({10, 30, 200, 220}), kNoShade}));
   // A cell partly covered draws its covered pixels in their mean; the rest is the terminal's.
   const int partial[3][2] = {{-1, 90}, {-1, 100}, {-1, 111}};
   compose_sextant(raster_of(2, 3, [&](int x, int y) { return partial[y][x]; }), {nullptr, true},
                   frame);
-  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2590', 100, kNoShade}));
+  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2590', mixed({90, 100, 111}), kNoShade}));
 }
 
 TEST(Braille, InColourEveryCoveredDotIsDrawnInTheMeanShade) {
@@ -217,7 +242,7 @@ TEST(Braille, InColourEveryCoveredDotIsDrawnInTheMeanShade) {
   compose_braille(raster_of(2, 4, [](int x, int y) { return x == 0 ? 100 + 10 * y : -1; }),
                   {nullptr, true}, frame);
   // Dots 1, 2, 3 and 7: the left column.
-  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2847', 115, kNoShade}));
+  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2847', mixed({100, 110, 120, 130}), kNoShade}));
 }
 
 TEST(Braille, WithoutColourTheDitherDecidesAndNothingIsColoured) {

@@ -59,14 +59,14 @@ TEST(Digest, FramesOfEveryModeAreAsTheyWere) {
       {RenderMode::Text, 80, 24, 1, 2.0, "off", 0xdb7d6c39b7ff04e5ULL},
       {RenderMode::Text, 80, 24, 45, 2.0, "off", 0xc24b658ba75fdaebULL},
       {RenderMode::Text, 200, 60, 100, 3.0, "off", 0x221b63d5c561821ULL},
-      {RenderMode::Half, 80, 24, 45, 2.0, "off", 0x3e362831343a13e1ULL},
-      {RenderMode::Half, 80, 24, 45, 2.0, "amber", 0xf483eef6f6582d46ULL},
-      {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0x14490668f3c4ce43ULL},
-      {RenderMode::Quadrant, 120, 40, 200, 1.5, "gray", 0x461568fce4f45756ULL},
-      {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0xec3178eeab9d5750ULL},
-      {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0x886025a268db4d84ULL},
-      {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0x5e798fcf7092e296ULL},
-      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x71730bba8a489786ULL},
+      {RenderMode::Half, 80, 24, 45, 2.0, "off", 0x144f3c5c08fb3579ULL},
+      {RenderMode::Half, 80, 24, 45, 2.0, "amber", 0xc271c4e78acfb973ULL},
+      {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0xedd74e45151ac481ULL},
+      {RenderMode::Quadrant, 120, 40, 200, 1.5, "gray", 0x3a10bc2c04b0c394ULL},
+      {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0xbfa061697eabf4e9ULL},
+      {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0xae3f7f86b4be502ULL},
+      {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0x87286bb99911f5f9ULL},
+      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x815c92187f50b6a1ULL},
   };
   for (const Case& c : cases) {
     EXPECT_EQ(digest_of(c), c.digest)

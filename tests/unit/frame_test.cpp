@@ -12,6 +12,7 @@
 
 #include "donut/app/headless.hpp"
 #include "donut/colour/palette.hpp"
+#include "donut/colour/tone.hpp"
 #include "donut/frame/ansi_frame.hpp"
 #include "donut/frame/composers.hpp"
 #include "donut/frame/frame_renderer.hpp"
@@ -61,8 +62,8 @@ TEST(TextFrame, ShadesFollowTheIlluminationAndBlankCellsHaveNone) {
   CellFrame frame;
   compose_text(raster, {&kClassic}, frame);
   ASSERT_EQ(frame.width(), 4);
-  EXPECT_EQ(frame.at(0, 0).foreground, 255);
-  EXPECT_EQ(frame.at(1, 0).foreground, 128);
+  EXPECT_EQ(frame.at(0, 0).foreground, perceived_shade(1.0F));  // its perceived lightness
+  EXPECT_EQ(frame.at(1, 0).foreground, perceived_shade(0.5F));
   EXPECT_EQ(frame.at(2, 0).foreground, 0) << "not a number is the dimmest, as for the glyph";
   EXPECT_EQ(frame.at(3, 0), Cell{}) << "blank";
   for (int x = 0; x < 3; ++x) {
@@ -342,7 +343,7 @@ TEST(Dump, ColourIsTheFramesShadesThroughThePalette) {
   // level, and every line that set a colour ends with a reset.
   const CtypeLocale utf8("C.UTF-8");
   Raster raster({3, 1, 2.0});
-  raster.plot(raster.index(0, 0), 1.0F, 1.0F);
+  raster.plot(raster.index(0, 0), 1.0F, kBrightest);  // the palette's top is a highlight's
   raster.plot(raster.index(1, 0), 1.0F, 0.0F);
   CellFrame frame;
   compose_text(raster, {&kClassic}, frame);

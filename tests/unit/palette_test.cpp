@@ -224,3 +224,22 @@ TEST(Palette, GreyIsGray) {
 
 }  // namespace
 }  // namespace donut
+
+namespace donut {
+namespace {
+
+// Amber (a monitor's phosphor, one hue) and fire (red through orange to yellow) look apart all
+// the way up, not only at their ends: their quarter, middle and three-quarter colours differ by
+// several just-noticeable steps (OKLab deltaE about 0.02 each).
+TEST(Palette, AmberAndFireLookApartInTheirMiddleTones) {
+  const ColourPalette& amber = colour_palettes()[find_palette("amber")];
+  const ColourPalette& fire = colour_palettes()[find_palette("fire")];
+  for (std::size_t level : {kDirectLevels / 4, kDirectLevels / 2, kDirectLevels * 3 / 4}) {
+    EXPECT_GT(oklab_distance(oklab_of(amber.colours24[level]), oklab_of(fire.colours24[level])),
+              0.07)
+        << "level " << level;
+  }
+}
+
+}  // namespace
+}  // namespace donut

@@ -10,9 +10,9 @@ namespace donut {
 
 inline constexpr std::int16_t kNoShade = -1;
 
-// One terminal cell of a finished picture: a glyph, the brightness (0 to 255) of the pixels it
-// draws and of the rest of the cell behind them. kNoShade: plain, or the terminal's own background;
-// a glyph with no foreground shade on a background shade is drawn in the terminal's own
+// One terminal cell of a finished picture: a glyph, the lightness (0 to 255, see tone.hpp) of the
+// pixels it draws and of the rest of the cell behind them. kNoShade: plain, or the terminal's own
+// background; a glyph with no foreground shade on a background shade is drawn in the terminal's own
 // background colour (reverse video), as the colour block modes draw a cell's uncovered pixels.
 struct Cell {
   char32_t glyph = U' ';

@@ -23,7 +23,7 @@ struct CompositionStyle {
 // warmed up. The raster is the cells times the mode's pixels (see render_mode.hpp); a cell with
 // no surface in it stays blank, with the terminal's own background.
 
-// One pixel per cell: the ramp's glyph for its brightness, the brightness as the shade.
+// One pixel per cell: the ramp's glyph for its intensity, its perceived lightness as the shade.
 void compose_text(const Raster& raster, const CompositionStyle& style, CellFrame& frame);
 // 1x2, 2x2, 2x3 pixels per cell in block elements; 2x4 in braille dots.
 void compose_half(const Raster& raster, const CompositionStyle& style, CellFrame& frame);
@@ -31,19 +31,8 @@ void compose_quadrant(const Raster& raster, const CompositionStyle& style, CellF
 void compose_sextant(const Raster& raster, const CompositionStyle& style, CellFrame& frame);
 void compose_braille(const Raster& raster, const CompositionStyle& style, CellFrame& frame);
 
-// A pixel's brightness as a shade, 0 to 255: unlit (or not a number) is 0, 1 and above is 255.
-inline std::uint8_t shade_of(float brightness) {
-  if (!(brightness > 0.0F)) {
-    return 0;
-  }
-  const float clamped = brightness < 1.0F ? brightness : 1.0F;
-  // + 0.5 then truncation rounds: the value is never negative here.
-  // NOLINTBEGIN(bugprone-incorrect-roundings)
-  return static_cast<std::uint8_t>(clamped * 255.0F + 0.5F);
-  // NOLINTEND(bugprone-incorrect-roundings)
-}
-
-// The ordered dither: whether a covered pixel at raster position (x, y) with this shade is drawn.
+// The ordered dither: whether a covered pixel at raster position (x, y) with this shade (its
+// perceived lightness, perceived_shade() in tone.hpp) is drawn.
 // A 4x4 Bayer matrix; even an unlit surface keeps one pixel in sixteen, so its shape shows.
 bool dithered_on(int x, int y, std::uint8_t shade);
 
