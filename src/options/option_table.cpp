@@ -450,7 +450,10 @@ std::vector<OptionRow> build_table() {
        .kind = ValueKind::Text,
        .summary = "colour by brightness",
        .details = "colour the picture by brightness (24-bit where the terminal has it, 256 or 8 "
-                  "colours otherwise; with --dump, SGR colour sequences)",
+                  "colours otherwise; with --dump, SGR colour sequences); unless a --colour or "
+                  "NO_COLOR says otherwise, the picture is in fire where the terminal has 256 "
+                  "colours or more (--dump stays plain), and --colour off gives the monochrome "
+                  "picture",
        .range = either(palette_names()),
        .default_value = std::string(colour_palettes().at(start.palette).name),
        .runs = kSettingRuns,

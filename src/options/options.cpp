@@ -322,6 +322,7 @@ Options options_from(Settings settings, Run run, const OptionEnvironment& enviro
     options.start.palette = kPaletteOff;  // read all the same: a bad name is an error
   }
   options.dump_depth = environment.direct_colour ? ColourDepth::Direct : ColourDepth::Indexed;
+  options.colour_by_default = colour == settings.end() && !environment.no_color;
   if (run == kRunPrintConfig) {
     options.printed_config = printed_config(settings, colour_off_for_no_color, program);
   }

@@ -84,6 +84,17 @@ Displayable displayable(const Options& options, const RampLibrary& ramps) {
   return shown;
 }
 
+// Colour where nothing asked for it or against it and the terminal has 256 colours or more.
+Displayable coloured_by_default(const Displayable& shown, const TerminalColours& colours) {
+  Displayable coloured = shown;
+  const std::size_t palette = find_palette(kDefaultPalette);
+  if (shown.options.colour_by_default && colours.depth() != ColourDepth::Eight &&
+      colours.available(palette)) {
+    coloured.options.start.palette = palette;
+  }
+  return coloured;
+}
+
 // The picture fills the part of the terminal drawn in, which drawn_size() already keeps within
 // the largest frame --size allows (a terminal can claim any size, and so can LINES and COLUMNS
 // where it reports none).
@@ -276,7 +287,7 @@ class InteractiveLoop {
       // One column short: the bottom-right cell stays unwritten (see screen.cpp).
       compose_status_line(model_, ramp.name(), frame.width() - 1, extras, status_);
     }
-    screen.draw(frame, status_, view_);
+    terminal_.note_write_error(screen.draw(frame, status_, view_));
     terminal_.frame_drawn();
     shown_ = {&frame, colours.shown() ? palette : kPaletteOff,
               colours.depth() == ColourDepth::Direct ? ColourDepth::Direct : ColourDepth::Indexed};
@@ -453,7 +464,8 @@ int run_interactive(const Options& options, const RampLibrary& ramps) {
       TerminalSession terminal(signals, options.mouse, recording ? &*recording : nullptr);
       try {
         inject_start_fault_if_asked();
-        InteractiveLoop loop(shown, terminal, frame_log);
+        const Displayable drawn = coloured_by_default(shown, terminal.screen().colours());
+        InteractiveLoop loop(drawn, terminal, frame_log);
         read_error = loop.run();
         terminal.end();
         write_error = terminal.write_error();

@@ -2,6 +2,7 @@
 #include "donut/view/screen.hpp"
 
 #include <curses.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "donut/colour/palette.hpp"
+#include "donut/files/write_all.hpp"
 #include "donut/input/keys.hpp"
 #include "donut/view/terminfo.hpp"
 
@@ -70,6 +72,12 @@ struct Screen::Scratch {
 };
 
 Screen::Screen() : scratch_(std::make_unique<Scratch>()) {}
+
+void Screen::start() {
+  colours_.start();
+  synchronized_ = !terminfo_string("Sync").empty();
+  rewrite_all();
+}
 Screen::~Screen() = default;
 
 // Writes cells [first, end) of one row of the picture: each cell's glyph, and the colour pair
@@ -155,7 +163,7 @@ void Screen::draw_help_box(int columns, int rows, int page) {
   }
 }
 
-void Screen::draw(const CellFrame& frame, const StatusLine& status_line, const ViewState& view) {
+int Screen::draw(const CellFrame& frame, const StatusLine& status_line, const ViewState& view) {
   // Only the cells that differ from the last frame go to curses (about a quarter of them while
   // it spins, none while it is paused), unless something else that decides the picture's look
   // changed: then every row is written whole. The status line's row is written every frame.
@@ -199,7 +207,14 @@ void Screen::draw(const CellFrame& frame, const StatusLine& status_line, const V
     draw_help_box(frame.width(), frame.height(), view.help_page);
   }
   wnoutrefresh(stdscr);
+  // Straight to standard output around curses' update, whose buffer is empty before it and
+  // flushed at its end (as the session's mode switches are written).
+  int error = synchronized_ ? write_all(STDOUT_FILENO, "\x1b[?2026h") : 0;
   doupdate();
+  if (synchronized_) {
+    const int end_error = write_all(STDOUT_FILENO, "\x1b[?2026l");
+    error = error != 0 ? error : end_error;
+  }
   shown_.frame = frame;  // the same size as before in steady state: no allocation
   shown_.colours = colours_.generation();
   shown_.help = view.help;
@@ -207,6 +222,7 @@ void Screen::draw(const CellFrame& frame, const StatusLine& status_line, const V
   shown_.columns = COLS;
   shown_.rows = LINES;
   shown_.valid = true;
+  return error;
 }
 
 void Screen::draw_too_small(TerminalSize size, std::string_view notice,

@@ -671,21 +671,37 @@ def tall_terminal():
 
 @scenario("colour")
 def colour():
+    """Colour by default where the terminal has 256 colours and NO_COLOR is unset (in fire);
+    plain with NO_COLOR, with 8 colours or with --colour off; c steps through the palettes."""
+    for prefix, args, why in ((["TERM=screen-256color", "NO_COLOR=1"], [], "NO_COLOR is set"),
+                              (["TERM=screen"], [], "the terminal has 8 colours"),
+                              (["TERM=screen-256color"], ["--colour", "off"], "--colour off")):
+        with Tmux("plain") as t:
+            t.start_wrapped(["--paused"] + args, 100, 30, prefix=prefix)
+            t.wait_donut()
+            plain = t.capture(escapes=True)
+            check(uncoloured(plain), "%s, but the picture is coloured:\n%s"
+                  % (why, "\n".join(plain)))
     with Tmux("colour") as t:
         t.start_wrapped(["--paused"], 100, 30, prefix=["TERM=screen-256color"])
         t.wait_donut()
-        plain = t.capture(escapes=True)
-        check(uncoloured(plain), "colour is off by default, but the picture is coloured:\n"
-              + "\n".join(plain))
-        for name in ("gray", "amber", "ice", "fire", "green"):
-            lines = press_c_for(t, name)
-            problems = colour_problems(lines, xterm_luma)
-            check(not problems, "%s in 256 colours: %s\n%s" % (name, problems, "\n".join(lines)))
-        press_c_for(t, "off")
-        t.wait_status(lambda s: s["colour"] is None, 5.0, "'colour off' to go after a while")
         lines = t.capture(escapes=True)
-        check(uncoloured(lines), "colour off again, but the picture is coloured:\n"
-              + "\n".join(lines))
+        check(not uncoloured(lines) and not colour_problems(lines, xterm_luma),
+              "256 colours and no NO_COLOR: the picture should be in fire: %s\n%s"
+              % (colour_problems(lines, xterm_luma), "\n".join(lines)))
+        for names in (("green",), ("off",), ("gray", "amber", "ice", "fire")):
+            for name in names:
+                lines = press_c_for(t, name)
+                if name == "off":
+                    t.wait_status(lambda s: s["colour"] is None, 5.0,
+                                  "'colour off' to go after a while")
+                    lines = t.capture(escapes=True)
+                    check(uncoloured(lines), "colour off, but the picture is coloured:\n"
+                          + "\n".join(lines))
+                    continue
+                problems = colour_problems(lines, xterm_luma)
+                check(not problems, "%s in 256 colours: %s\n%s"
+                      % (name, problems, "\n".join(lines)))
     # 120 columns and more show the colour in the status line also when no key just changed it.
     with Tmux("colour8") as t:
         t.start_wrapped(["--paused", "--colour", "gray"], 140, 30, prefix=["TERM=screen"])

@@ -51,7 +51,7 @@ endforeach()
 # what a recording carries, an existing --record file, a crash's last recorded event.
 set(DONUT_REL_OUTPUT_CASES nonblocking_stall nonblocking_stall_recording nonblocking_suspend
     file_limit_screen recording_modes record_keeps_file crash_recording crash_before_frame
-    drain_takes_crash_signals dump_nonblocking)
+    drain_takes_crash_signals dump_nonblocking synchronized_updates)
 donut_reliability_tests(output terminal_output.py ${DONUT_REL_OUTPUT_CASES})
 foreach(case IN LISTS DONUT_REL_OUTPUT_CASES)
   set_property(TEST reliability.output.${case} APPEND PROPERTY ENVIRONMENT

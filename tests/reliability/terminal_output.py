@@ -329,6 +329,48 @@ def case_recording_modes(binary):
         print("%d bytes recorded, no input mode switched" % len(recorded))
 
 
+SYNC_BEGIN = b"\x1b[?2026h"
+SYNC_END = b"\x1b[?2026l"
+
+
+def case_synchronized_updates(binary):
+    """Frames are wrapped in DEC private mode 2026 where the terminal's terminfo has Sync (an
+    entry of its own made here with tic: xterm-256color and Sync, as kitty's and foot's have),
+    each begin closed before the next, the last one too; nothing of it where the entry has no
+    Sync."""
+    if subprocess.run(["sh", "-c", "command -v tic"], capture_output=True).returncode != 0:
+        raise TestSkipped("no tic (Debian: ncurses-bin)")
+    with tempfile.TemporaryDirectory(prefix="donut-rel-sync-") as directory:
+        source = os.path.join(directory, "sync.ti")
+        with open(source, "w", encoding="ascii") as entry:
+            entry.write("xterm-sync|xterm-256color with synchronized updates,\n"
+                        "\tSync=\\E[?2026%?%p1%{1}%-%tl%eh%;,\n\tuse=xterm-256color,\n")
+        made = subprocess.run(["tic", "-x", "-o", directory, source], capture_output=True)
+        check(made.returncode == 0, "tic failed: %r" % made.stderr)
+        for term, wrapped in (("xterm-sync", True), ("xterm-256color", False)):
+            env = environment(TERMINFO=directory)
+            env["TERM"] = term
+            with PtyRun([binary], env) as run:
+                run.read_until(lambda: b"help" in run.output, 10, "the first frame")
+                if wrapped:
+                    run.read_until(lambda: run.output.count(SYNC_END) >= 3, 10, "three frames")
+                else:
+                    time.sleep(0.3)  # a few frames more, none of them wrapped
+                    run.read_some()
+                run.type(b"q")
+                check(run.finish() == 0, "exit status not 0: %s" % run.stderr())
+                markers = re.findall(rb"\x1b\[\?2026[hl]", run.output)
+            if not wrapped:
+                check(not markers, "%s has no Sync, but was sent %r" % (term, markers[:4]))
+                continue
+            check(len(markers) >= 6, "%s: only %d markers" % (term, len(markers)))
+            check(markers == [SYNC_BEGIN, SYNC_END] * (len(markers) // 2),
+                  "%s: the markers do not pair up: %r" % (term, markers[:8]))
+            before = run.output[:run.output.index(SYNC_BEGIN)]
+            check(b"\x1b[?1049h" in before, "a frame began before the alternate screen")
+            print("%s: %d frames wrapped" % (term, len(markers) // 2))
+
+
 def case_record_keeps_file(binary):
     """--record naming an existing file: a run that cannot start (ulimit -n 6) leaves it as it
     was, and nothing beside it; a run that starts replaces it (keeping its permissions) once
@@ -468,6 +510,7 @@ CASES = {
     "file_limit_screen": case_file_limit_screen,
     "recording_modes": case_recording_modes,
     "record_keeps_file": case_record_keeps_file,
+    "synchronized_updates": case_synchronized_updates,
     "crash_recording": case_crash_recording,
     "crash_before_frame": case_crash_before_frame,
     "drain_takes_crash_signals": case_drain_takes_crash_signals,

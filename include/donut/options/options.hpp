@@ -20,6 +20,7 @@ inline constexpr int kMaxFrameSide = 1000;     // --size, either way
 inline constexpr int kMaxFrames = 10'000'000;  // --frames
 inline constexpr int kMaxBenchmarkFrames = 1'000'000;
 inline constexpr RasterGeometry kDefaultDumpSize{80, 24, 2.0};
+inline constexpr std::string_view kDefaultPalette = "fire";
 
 // What the command line (and the config file) ask for, validated.
 struct Options {
@@ -39,6 +40,9 @@ struct Options {
   int width = kDefaultDumpSize.width;  // --size, for --dump and --benchmark
   int height = kDefaultDumpSize.height;
   ColourDepth dump_depth = ColourDepth::Indexed;  // --dump --colour: 24-bit where COLORTERM says
+  // No --colour anywhere and NO_COLOR unset: the interactive run colours the picture in
+  // kDefaultPalette where the terminal has 256 colours or more (--dump stays plain).
+  bool colour_by_default = false;
   std::string frame_log;  // --frame-log: when each frame was drawn, for pacing measurements
   std::string record;     // --record: an asciicast v2 recording of what the terminal was sent
   // --print-config: the settings as a config file, to print once the ramp is found.

@@ -26,10 +26,7 @@ class Screen {
   ~Screen();
 
   // On every entry into curses mode: what this terminal has.
-  void start() {
-    colours_.start();
-    rewrite_all();
-  }
+  void start();
   // The next frame is written whole, not only where it differs from the last one.
   void rewrite_all() { shown_.valid = false; }
   TerminalColours& colours() { return colours_; }
@@ -37,8 +34,12 @@ class Screen {
 
   // Puts one finished frame on the screen: the picture (its shades through the palette in use),
   // the status line on the bottom row (its start emphasised as it says), and the help box on top
-  // when the view shows it. One doupdate; curses sends only what changed.
-  void draw(const CellFrame& frame, const StatusLine& status_line, const ViewState& view);
+  // when the view shows it. One doupdate; curses sends only what changed. Where the terminal
+  // says it takes synchronized updates (terminfo's Sync), the update is wrapped in DEC private
+  // mode 2026, so that the terminal shows it whole or not at all.
+  // Returns 0 or the errno that stopped a marker's write.
+  int draw(const CellFrame& frame, const StatusLine& status_line, const ViewState& view);
+  bool synchronized() const { return synchronized_; }
   // "too small" and "q quits" in the middle; a notice (a key's answer), when there is one, on
   // the bottom row, in its short form when the whole does not fit.
   void draw_too_small(TerminalSize size, std::string_view notice = {},
@@ -51,6 +52,7 @@ class Screen {
   void draw_help_box(int columns, int rows, int page);
 
   TerminalColours colours_;
+  bool synchronized_ = false;
   std::unique_ptr<Scratch> scratch_;
   // What the screen shows, to write only the cells that change: the last frame and what else
   // decided how it looks. Anything else changed, and every row is written again.

@@ -99,6 +99,8 @@ class TerminalSession {
   void end();
   // The errno of the first write to the terminal that failed (curses' own aside), or 0.
   int write_error() const { return write_error_; }
+  // Keeps `error` (an errno, or 0 for none) as write_error() when it is the first.
+  void note_write_error(int error);
 
  private:
   // When what the decoder holds unfinished is settled: a lone Esc after the escape delay. None
@@ -123,7 +125,6 @@ class TerminalSession {
   // Back to the terminal as it was: normal screen and cursor, no mouse reports or bracketed
   // paste, tty modes.
   void leave_full_screen();
-  void note_write_error(int error);
 
   SignalHandlers& signals_;
   // Before everything else and after it: the flags come back on every way out, throws included.
