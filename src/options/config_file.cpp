@@ -146,6 +146,18 @@ std::string option_text(const OptionRow& row, const toml::node& node, const std:
   if (row.kind == ValueKind::Number) {
     throw wrong("a number");
   }
+  if (row.kind == ValueKind::Texts && node.is_array()) {
+    std::string joined;
+    for (const toml::node& item : *node.as_array()) {
+      const auto* text = item.as_string();
+      if (text == nullptr || text->get().find(',') != std::string::npos) {
+        throw InputError(label + " expects texts in quotes in its array, like [\"#201000\", " +
+                         "\"#ffffe0\"], got " + described(item));
+      }
+      joined += (joined.empty() ? "" : ",") + text->get();
+    }
+    return joined;
+  }
   const auto* text = node.as_string();
   if (text == nullptr) {
     throw wrong(row.kind == ValueKind::Numbers ? "an array of numbers or a name in quotes"
@@ -279,6 +291,18 @@ std::string config_line(const OptionRow& row, const std::string& text, const std
     written += "]";
   } else if (row.kind == ValueKind::Flag) {
     written = canonical;
+  } else if (row.kind == ValueKind::Texts) {
+    for (std::size_t start = 0; start <= text.size();) {
+      const std::size_t comma = std::min(text.find(',', start), text.size());
+      const auto quoted = basic_string(text.substr(start, comma - start));
+      if (!quoted) {
+        throw InputError(label + " " + in_quotes(text) +
+                         " cannot be written in a config file: " + "it is not UTF-8");
+      }
+      written += (written.empty() ? "[" : ", ") + *quoted;
+      start = comma + 1;
+    }
+    written += "]";
   } else if (const auto quoted = basic_string(text)) {
     written = *quoted;
   } else {

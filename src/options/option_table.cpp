@@ -89,6 +89,61 @@ void read_ramp(const OptionRow&, const std::string& text, const std::string& lab
   options.ramp_origin = label;
 }
 
+// The most anchors a palette of one's own takes.
+constexpr std::size_t kMostAnchors = 16;
+
+// "#RRGGBB" as 0xRRGGBB, or -1.
+int colour_of(std::string_view text) {
+  if (text.size() != 7 || text[0] != '#') {
+    return -1;
+  }
+  int rgb = 0;
+  for (const char digit : text.substr(1)) {
+    const auto lower = static_cast<char>(digit | 0x20);
+    const int value = digit >= '0' && digit <= '9'   ? digit - '0'
+                      : lower >= 'a' && lower <= 'f' ? lower - 'a' + 10
+                                                     : -1;
+    if (value < 0) {
+      return -1;
+    }
+    rgb = rgb << 4 | value;
+  }
+  return rgb;
+}
+
+// --palette: #RRGGBB anchors, dimmest first, made into the palette "mine" and put in use.
+void read_palette(const OptionRow&, const std::string& text, const std::string& label,
+                  Options& options) {
+  std::vector<int> anchors;
+  std::string_view rest = text;
+  std::string_view previous;
+  while (!text.empty()) {
+    const std::size_t comma = rest.find(',');
+    const std::string_view item = rest.substr(0, comma);
+    const int rgb = colour_of(item);
+    if (rgb < 0) {
+      throw InputError(label + " " + in_quotes(std::string(item)) +
+                       " is not a colour; write each as #RRGGBB, like \"#ff8000\"");
+    }
+    if (!anchors.empty() && oklab_of(rgb).lightness <= oklab_of(anchors.back()).lightness) {
+      throw InputError(label + " " + in_quotes(std::string(item)) + " is not lighter than " +
+                       in_quotes(std::string(previous)) + "; give the colours dimmest first");
+    }
+    anchors.push_back(rgb);
+    previous = item;
+    if (comma == std::string_view::npos) {
+      break;
+    }
+    rest.remove_prefix(comma + 1);
+  }
+  if (anchors.size() < 2 || anchors.size() > kMostAnchors) {
+    throw InputError(label + " takes 2 to " + std::to_string(kMostAnchors) +
+                     " colours, dimmest first, like [\"#201000\", \"#ff8000\", \"#ffffe0\"]; got " +
+                     std::to_string(anchors.size()));
+  }
+  options.start.palette = use_custom_palette(std::move(anchors));
+}
+
 constexpr unsigned kSettingRuns = kDrawingRuns | kRunPrintConfig;
 
 // The rows that choose the run and say where the settings are.
@@ -252,6 +307,20 @@ void add_look_rows(std::vector<OptionRow>& rows) {
        .runs = kSettingRuns,
        .config_key = true},
       find_palette));
+  rows.push_back(
+      {.names = "--palette",
+       .value_name = "#RGB,...",
+       .kind = ValueKind::Texts,
+       .summary = "colour by a palette of your own",
+       .details = "colour the picture by a palette of your own, in place of --colour's: 2 to 16 "
+                  "anchor colours, dimmest first, joined in OKLCh as the built-in palettes are "
+                  "(in the config file an array, palette = [\"#201000\", \"#ff8000\", "
+                  "\"#ffffe0\"]); the c key calls it mine",
+       .form = "#RRGGBB colours, each lighter than the one before",
+       .unset = "the --colour palette",
+       .runs = kSettingRuns,
+       .config_key = true,
+       .read = read_palette});
 }
 
 // The rows of the interactive run's manners.

@@ -308,7 +308,9 @@ Options options_from(Settings settings, Run run, const OptionEnvironment& enviro
   // NO_COLOR turns off a colour the file asked for; one asked for on the command line stays. So
   // does --dump, whose text goes to files and pipes: coloured only when its command line says.
   const auto colour = settings.find(&row_named("--colour"));
-  const bool colour_from_file = colour != settings.end() && colour->second.from_file;
+  const auto own_palette = settings.find(&row_named("--palette"));
+  const bool colour_from_file = (colour != settings.end() && colour->second.from_file) ||
+                                (own_palette != settings.end() && own_palette->second.from_file);
   const bool colour_off_for_no_color = environment.no_color && colour_from_file;
   const bool file_colour_off = colour_off_for_no_color || (colour_from_file && run == kRunDump);
   Options options;
@@ -323,7 +325,8 @@ Options options_from(Settings settings, Run run, const OptionEnvironment& enviro
     options.start.palette = kPaletteOff;  // read all the same: a bad name is an error
   }
   options.dump_depth = environment.direct_colour ? ColourDepth::Direct : ColourDepth::Indexed;
-  options.colour_by_default = colour == settings.end() && !environment.no_color;
+  options.colour_by_default =
+      colour == settings.end() && own_palette == settings.end() && !environment.no_color;
   if (run == kRunPrintConfig) {
     options.printed_config = printed_config(settings, colour_off_for_no_color, program);
   }

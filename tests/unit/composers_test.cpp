@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <set>
 #include <vector>
@@ -25,7 +26,7 @@ float intensity_of(int shade) {
 }
 
 // What pixels of these shades show together: their luminances' mean, as a shade.
-int mixed(std::initializer_list<int> shades) {
+std::int16_t mixed(std::initializer_list<int> shades) {
   int sum = 0;
   for (int shade : shades) {
     sum += luminance_code(intensity_of(shade));
@@ -181,7 +182,7 @@ TEST(Blocks, InColourTheBackgroundHoldsTheTopRowAndThePictureIsTheSame) {
         lit.push_back(shade);
       }
     }
-    const auto mix = [](const std::vector<int>& group) {
+    const auto mix = [](const std::vector<int>& group) -> int {
       switch (group.size()) {
         case 1: return mixed({group[0]});
         case 2: return mixed({group[0], group[1]});

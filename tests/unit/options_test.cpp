@@ -345,6 +345,7 @@ TEST(Options, OneRuleForModesAndTheOptionsThatGoWithThem) {
       {{"--light", "0,1,-1"}, drawing},
       {{"--projection", "orthographic"}, drawing},
       {{"--colour", "ice"}, drawing},
+      {{"--palette", "#201000,#ffffe0"}, drawing},
       {{"--color", "ice"}, drawing},
       {{"--mode", "braille"}, drawing},
       {{"--ambient", "0.2"}, drawing},
@@ -1030,6 +1031,7 @@ const std::map<std::string, std::vector<std::string>>& non_defaults() {
       {"--projection", {"orthographic"}},
       {"--mode", {"braille", "half"}},
       {"--colour", {"ice", "grey"}},
+      {"--palette", {"#201000,#ff8000,#ffffe0", "#000000,#FFFFFF"}},
       {"--no-hud", {""}},
       {"--paused", {""}},
       {"--no-mouse", {""}},
@@ -1179,6 +1181,65 @@ TEST(OptionTable, TheExampleConfigFileIsValid) {
   ASSERT_TRUE(std::holds_alternative<Options>(parsed)) << std::get<EarlyExit>(parsed).err;
   EXPECT_NE(fingerprint(std::get<Options>(parsed)), fingerprint(parse_ok({})));
 }
+
+// A palette of one's own from the config file: its anchors joined as the built-in ones are, in
+// use as "mine", written back by --print-config; NO_COLOR and --dump drop it as they drop
+// colour = "..." from the file.
+TEST(ConfigFile, APaletteOfOnesOwnIsMadeFromItsAnchors) {
+  const ConfigHome config("palette = [\"#201000\", \"#ff8000\", \"#FFFFE0\"]\n");
+  const Options options = std::get<Options>(parse_in(config.environment, {}));
+  const ColourPalette& custom = colour_palettes().at(options.start.palette);
+  EXPECT_EQ(custom.name, kCustomPalette);
+  EXPECT_EQ(custom.anchors, (std::vector<int>{0x201000, 0xFF8000, 0xFFFFE0}));
+  EXPECT_EQ(custom.colours24.front(), 0x201000);
+  EXPECT_EQ(custom.colours24.back(), 0xFFFFE0);
+  EXPECT_EQ(custom.colours24, custom_palette("again", custom.anchors).colours24);
+  EXPECT_FALSE(options.colour_by_default);
+  const Options printed = std::get<Options>(parse_in(config.environment, {"--print-config"}));
+  ASSERT_TRUE(printed.printed_config);
+  EXPECT_NE(printed.printed_config->find("palette = [\"#201000\", \"#ff8000\", \"#FFFFE0\"]"),
+            std::string::npos)
+      << *printed.printed_config;
+  OptionEnvironment no_color = config.environment;
+  no_color.no_color = true;
+  EXPECT_EQ(std::get<Options>(parse_in(no_color, {})).start.palette, kPaletteOff);
+  EXPECT_EQ(std::get<Options>(parse_in(config.environment, {"--dump"})).start.palette, kPaletteOff);
+  const Options line = std::get<Options>(parse_in({}, {"--palette", "#000000,#ffffff"}));
+  EXPECT_EQ(colour_palettes().at(line.start.palette).anchors,
+            (std::vector<int>{0x000000, 0xFFFFFF}));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Palettes, BadConfigFiles,
+    ::testing::Values(
+        BadConfig{"palette = [\"#201000\"]\n",
+                  "line 1: palette takes 2 to 16 colours, dimmest first, like [\"#201000\", "
+                  "\"#ff8000\", \"#ffffe0\"]; got 1"},
+        BadConfig{"radius = 3\npalette = []\n",
+                  "line 2: palette takes 2 to 16 colours, dimmest first, like [\"#201000\", "
+                  "\"#ff8000\", \"#ffffe0\"]; got 0"},
+        BadConfig{"palette = \"#201000\"\n",
+                  "line 1: palette takes 2 to 16 colours, dimmest first, like [\"#201000\", "
+                  "\"#ff8000\", \"#ffffe0\"]; got 1"},
+        BadConfig{"palette = [\"#20100\", \"#ffffff\"]\n",
+                  "line 1: palette '#20100' is not a colour; write each as #RRGGBB, like "
+                  "\"#ff8000\""},
+        BadConfig{"palette = [\"red\", \"#ffffff\"]\n",
+                  "line 1: palette 'red' is not a colour; write each as #RRGGBB, like "
+                  "\"#ff8000\""},
+        BadConfig{"palette = [\"#201000\", \"#ff80zz\"]\n",
+                  "line 1: palette '#ff80zz' is not a colour; write each as #RRGGBB, like "
+                  "\"#ff8000\""},
+        BadConfig{"palette = [\"#ffffe0\", \"#201000\"]\n",
+                  "line 1: palette '#201000' is not lighter than '#ffffe0'; give the colours "
+                  "dimmest first"},
+        BadConfig{"palette = [1, 2]\n",
+                  "line 1: palette expects texts in quotes in its array, like [\"#201000\", "
+                  "\"#ffffe0\"], got the number 1"},
+        BadConfig{"palette = [\"#201000,#ffffe0\"]\n",
+                  "line 1: palette expects texts in quotes in its array, like [\"#201000\", "
+                  "\"#ffffe0\"], got the string '#201000,#ffffe0'"},
+        BadConfig{"palette = 3\n", "line 1: palette expects a text in quotes, got the number 3"}));
 
 }  // namespace
 }  // namespace donut

@@ -69,6 +69,9 @@ TEST(Palette, ColoursLightenInOrderFromAVisibleStart) {
     return 0.2126 * (rgb >> 16 & 0xFF) + 0.7152 * (rgb >> 8 & 0xFF) + 0.0722 * (rgb & 0xFF);
   };
   for (std::size_t i = 1; i < colour_palettes().size(); ++i) {
+    if (colour_palettes()[i].name == kCustomPalette) {
+      continue;  // one of the config file's, made by another test: anything goes
+    }
     const ColourPalette& palette = colour_palettes()[i];
     double previous = 0.0;
     for (short colour : palette.colours256) {
@@ -102,6 +105,9 @@ TEST(OkLab, OttossonsReferenceValuesAndBack) {
 // coarse, and only colours near the palette's path and lighter than the last are taken).
 TEST(Palette, EnoughLevelsAtEachDepthLighteningInOrder) {
   for (std::size_t i = 1; i < colour_palettes().size(); ++i) {
+    if (colour_palettes()[i].name == kCustomPalette) {
+      continue;  // one of the config file's, made by another test: anything goes
+    }
     const ColourPalette& palette = colour_palettes()[i];
     const auto indexed = palette_colours(palette, ColourDepth::Indexed);
     const auto direct = palette_colours(palette, ColourDepth::Direct);
@@ -146,6 +152,9 @@ TEST(Palette, EnoughLevelsAtEachDepthLighteningInOrder) {
 // turning one way only (where there is colour enough to have a hue).
 TEST(Palette, TwentyFourBitStepsAreEqualAndHueAndChromaSmooth) {
   for (std::size_t i = 1; i < colour_palettes().size(); ++i) {
+    if (colour_palettes()[i].name == kCustomPalette) {
+      continue;  // one of the config file's, made by another test: anything goes
+    }
     const ColourPalette& palette = colour_palettes()[i];
     std::vector<OkLab> colours;
     for (int rgb : palette.colours24) {

@@ -53,10 +53,10 @@ inline constexpr std::size_t kPaletteOff = 0;  // the first palette: no colours
 
 // A palette made from `anchors` (0xRRGGBB, at least 2, dimmest first) as the built-in ones are.
 ColourPalette custom_palette(std::string_view name, std::vector<int> anchors);
-// Puts a palette "custom" made from `anchors` at the end of colour_palettes() (in place of the
+// Puts a palette "mine" made from `anchors` at the end of colour_palettes() (in place of the
 // one put there before) and returns its index: the config file's `palette = [...]`.
 std::size_t use_custom_palette(std::vector<int> anchors);
-inline constexpr std::string_view kCustomPalette = "custom";
+inline constexpr std::string_view kCustomPalette = "mine";
 
 // The palette called `name` ("grey" is gray), or colour_palettes().size() when there is none.
 std::size_t find_palette(std::string_view name);

@@ -18,6 +18,7 @@ enum class ValueKind {
   Number,   // one number; bare in the file
   Numbers,  // numbers separated by commas; an array in the file (a preset's name for --light)
   Text,     // a name, a path or a size like 80x24; a string in the file
+  Texts,    // texts separated by commas; an array of strings in the file
 };
 
 // What the shell offers for the value.
