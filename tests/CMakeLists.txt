@@ -184,6 +184,7 @@ add_executable(donut_unit_tests
   unit/status_line_test.cpp
   unit/surfaces_test.cpp
   unit/terminal_size_test.cpp
+  unit/tone_test.cpp
   unit/torus_test.cpp
   unit/tubes_test.cpp
   unit/write_all_test.cpp)
