@@ -213,6 +213,11 @@ struct ModeCase {
 
 class EveryMode : public ::testing::TestWithParam<ModeCase> {};
 
+std::string mode_case_name(const ::testing::TestParamInfo<ModeCase>& c) {
+  return std::string(mode_spec(c.param.mode).name) + (c.param.colour ? "_colour_" : "_plain_") +
+         std::to_string(c.param.width) + "x" + std::to_string(c.param.height);
+}
+
 TEST_P(EveryMode, ThousandFramesMakeNoAllocation) {
   const ModeCase c = GetParam();
   DonutState start;
@@ -235,12 +240,7 @@ INSTANTIATE_TEST_SUITE_P(Modes, EveryMode,
                                            ModeCase{RenderMode::Sextant, true, 80, 24},
                                            ModeCase{RenderMode::Braille, false, 80, 24},
                                            ModeCase{RenderMode::Braille, true, 200, 60}),
-                         [](const ::testing::TestParamInfo<ModeCase>& c) {
-                           return std::string(mode_spec(c.param.mode).name) +
-                                  (c.param.colour ? "_colour_" : "_plain_") +
-                                  std::to_string(c.param.width) + "x" +
-                                  std::to_string(c.param.height);
-                         });
+                         mode_case_name);
 
 // Self-shadowing in every mode, under a low light with the fill and the highlight, after the
 // light, the projection and R changed.
@@ -270,12 +270,7 @@ INSTANTIATE_TEST_SUITE_P(Modes, EveryModeShadowed,
                                            ModeCase{RenderMode::Quadrant, false, 80, 24},
                                            ModeCase{RenderMode::Sextant, true, 80, 24},
                                            ModeCase{RenderMode::Braille, true, 200, 60}),
-                         [](const ::testing::TestParamInfo<ModeCase>& c) {
-                           return std::string(mode_spec(c.param.mode).name) +
-                                  (c.param.colour ? "_colour_" : "_plain_") +
-                                  std::to_string(c.param.width) + "x" +
-                                  std::to_string(c.param.height);
-                         });
+                         mode_case_name);
 
 // A ramp file may hold non-ASCII glyphs; a row's length in bytes then depends on how many of its
 // cells are covered, so a row could outgrow the capacity earlier frames gave it.
