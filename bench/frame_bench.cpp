@@ -185,6 +185,17 @@ void surface_frame(benchmark::State& state, std::size_t shape, RenderMode mode, 
   DonutState start;
   start.shape = shape;
   start.mode = mode;
+  Model model(start, {width, height, 2.0}, kFps);
+  Spin spin(model);
+  FrameRenderer renderer;
+  for (auto _ : state) {
+    spin.next();
+    benchmark::DoNotOptimize(renderer.render(model, classic_ramp()).row(0));
+    benchmark::ClobberMemory();
+  }
+  count_samples(state, model);
+}
+
 // A whole frame in colour under a low light from the side ("right"), with the self-shadowing on
 // or off, to measure what the shadows cost in each mode.
 void shadow_frame(benchmark::State& state, RenderMode mode, int width, int height, bool shadows) {
@@ -199,7 +210,6 @@ void shadow_frame(benchmark::State& state, RenderMode mode, int width, int heigh
   FrameRenderer renderer;
   for (auto _ : state) {
     spin.next();
-    benchmark::DoNotOptimize(renderer.render(model, classic_ramp()).row(0));
     benchmark::DoNotOptimize(renderer.render(model, classic_ramp(), true).row(0));
     benchmark::ClobberMemory();
   }
@@ -377,6 +387,8 @@ void register_benchmarks() {
       benchmark::RegisterBenchmark(name.c_str(), surface_frame, shape, mode, width, height)
           ->Unit(benchmark::kMicrosecond)
           ->ComputeStatistics("min", least);
+    }
+  }
   for (const ModeSpec& mode : render_modes()) {
     for (const auto& [width, height] : std::array<std::array<int, 2>, 2>{{{80, 24}, {200, 60}}}) {
       for (const bool shadows : {false, true}) {

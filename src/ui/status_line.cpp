@@ -143,7 +143,7 @@ constexpr int kGap = 2;           // columns between slots
 
 // The field a key just changed is kept first; it keeps its place on the line.
 void keep_featured_first(StatusField featured, std::array<Field, kSlotCount>& fields) {
-  const std::array<std::pair<StatusField, Slot>, 8> slot_of = {
+  constexpr auto slot_of = std::to_array<std::pair<StatusField, Slot>>(
       {{StatusField::Radius, kSlotRadius},
        {StatusField::Shape, kSlotRadius},
        {StatusField::Mode, kSlotMode},
@@ -152,7 +152,7 @@ void keep_featured_first(StatusField featured, std::array<Field, kSlotCount>& fi
        {StatusField::Light, kSlotLight},
        {StatusField::Ramp, kSlotRamp},
        {StatusField::Colour, kSlotColour},
-       {StatusField::Shadows, kSlotShadows}}};
+       {StatusField::Shadows, kSlotShadows}});
   for (const auto& [field, slot] : slot_of) {
     if (field == featured) {
       fields[static_cast<std::size_t>(slot)].keep = kKeepFeatured;
