@@ -582,7 +582,8 @@ std::string fingerprint(const Options& options) {
   const DonutState& start = options.start;
   out << start.angles.alpha << ' ' << start.angles.beta << ' ' << start.angles.gamma << ' '
       << start.rates.alpha << ' ' << start.rates.beta << ' ' << start.rates.gamma << ' '
-      << start.major_radius << ' ' << start.density << ' '
+      << start.major_radius << ' ' << start.shape << ' ' << start.shape_values[start.shape][0]
+      << ' ' << start.density << ' '
       << (start.samples
               ? std::to_string(start.samples->theta) + "x" + std::to_string(start.samples->phi)
               : "auto")
@@ -1017,6 +1018,7 @@ const std::map<std::string, std::vector<std::string>>& non_defaults() {
       {"--rates", {"0.5,-1,2", "1e-3,0.35,-10"}},
       {"--angles", {"-1,7,0.25", "0.1,0.2,0.30000000000000004"}},
       {"--radius", {"3.25", "1", "9.999999999999998"}},
+      {"--shape", {"sphere", "superquadric:e1=0.5,e2=1.5"}},
       {"--density", {"0.5", "0.01"}},
       {"--samples", {"90x315", "4X100000"}},
       {"--ramp",
