@@ -1853,7 +1853,9 @@ def snapshot():
     with Tmux("snapshot") as t:
         where = os.path.join(t.dir, "snapshots")
         os.mkdir(where)
-        t.start_wrapped(args, 80, 24, prefix=["-C", where, "-u", "COLORTERM", "LC_ALL=C.UTF-8"])
+        # Monochrome: the picture is compared with --dump's plain text.
+        t.start_wrapped(args, 80, 24,
+                        prefix=["-C", where, "-u", "COLORTERM", "LC_ALL=C.UTF-8", "NO_COLOR=1"])
         t.wait_donut(glyphs=MODE_GLYPHS["quadrant"])
         t.type("S")
         screen = t.wait_screen(lambda s: SNAPSHOT_NAME.search(s.last_row), 3.0,
@@ -1938,7 +1940,9 @@ def burst_snapshot():
     with Tmux("burst") as t:
         where = os.path.join(t.dir, "snapshots")
         os.mkdir(where)
-        t.start_wrapped(args, 80, 24, prefix=["-C", where, "-u", "COLORTERM", "LC_ALL=C.UTF-8"])
+        # Monochrome: the picture is compared with --dump's plain text.
+        t.start_wrapped(args, 80, 24,
+                        prefix=["-C", where, "-u", "COLORTERM", "LC_ALL=C.UTF-8", "NO_COLOR=1"])
         t.wait_donut()
         t.type("mS")
         saved = newest_snapshot(where, 1)
