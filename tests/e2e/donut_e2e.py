@@ -806,7 +806,7 @@ def modes():
     """m goes through the modes and M back, each drawn with its own glyphs (with and without
     colour); --mode starts in one; 24-bit colour where COLORTERM announces it."""
     with Tmux("modes") as t:
-        t.start_wrapped(["--paused", "--angles", "0.9,0.3,0.4"], 100, 30)
+        t.start_wrapped(["--paused", "--angles", "0.9,0.3,0.4", "--colour", "off"], 100, 30)
         t.wait_donut()
         for colour in (False, True):
             if colour:
@@ -1295,7 +1295,7 @@ def status_places():
     """PAUSED stands out; pausing, colour, rates, R and the light move no other field; no
     '? help' while the help is open (issue 8, item 16)."""
     with Tmux("places") as t:
-        t.start_wrapped(["--paused"], 140, 30)
+        t.start_wrapped(["--paused", "--colour", "off"], 140, 30)
         t.wait_status(lambda s: s["paused"] and s["ramp"], what="PAUSED and the fields")
         line = t.capture(escapes=True)[-1]
         on, after = paused_emphasis(line)
