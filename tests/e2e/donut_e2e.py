@@ -830,7 +830,7 @@ def modes():
         t.check_restored(0, "q in braille")
     for mode in MODE_ORDER:
         with Tmux("mode_" + mode) as t:
-            t.start_wrapped(["--paused", "--mode", mode], 80, 24)
+            t.start_wrapped(["--paused", "--mode", mode, "--colour", "off"], 80, 24)
             t.wait_status(lambda s, m=mode: s["mode"] == m, 3.0, "--mode " + mode)
             screen = t.wait_screen(lambda s, m=mode: not mode_problems(s, m), 3.0,
                                    "--mode %s glyphs" % mode)
