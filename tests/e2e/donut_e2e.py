@@ -806,7 +806,7 @@ def modes():
     """m goes through the modes and M back, each drawn with its own glyphs (with and without
     colour); --mode starts in one; 24-bit colour where COLORTERM announces it."""
     with Tmux("modes") as t:
-        t.start_wrapped(["--paused", "--angles", "0.9,0.3,0.4"], 100, 30)
+        t.start_wrapped(["--paused", "--angles", "0.9,0.3,0.4", "--colour", "off"], 100, 30)
         t.wait_donut()
         for colour in (False, True):
             if colour:
@@ -830,7 +830,7 @@ def modes():
         t.check_restored(0, "q in braille")
     for mode in MODE_ORDER:
         with Tmux("mode_" + mode) as t:
-            t.start_wrapped(["--paused", "--mode", mode], 80, 24)
+            t.start_wrapped(["--paused", "--mode", mode, "--colour", "off"], 80, 24)
             t.wait_status(lambda s, m=mode: s["mode"] == m, 3.0, "--mode " + mode)
             screen = t.wait_screen(lambda s, m=mode: not mode_problems(s, m), 3.0,
                                    "--mode %s glyphs" % mode)
@@ -1295,7 +1295,7 @@ def status_places():
     """PAUSED stands out; pausing, colour, rates, R and the light move no other field; no
     '? help' while the help is open (issue 8, item 16)."""
     with Tmux("places") as t:
-        t.start_wrapped(["--paused"], 140, 30)
+        t.start_wrapped(["--paused", "--colour", "off"], 140, 30)
         t.wait_status(lambda s: s["paused"] and s["ramp"], what="PAUSED and the fields")
         line = t.capture(escapes=True)[-1]
         on, after = paused_emphasis(line)
@@ -1853,7 +1853,9 @@ def snapshot():
     with Tmux("snapshot") as t:
         where = os.path.join(t.dir, "snapshots")
         os.mkdir(where)
-        t.start_wrapped(args, 80, 24, prefix=["-C", where, "-u", "COLORTERM", "LC_ALL=C.UTF-8"])
+        # Monochrome: the picture is compared with --dump's plain text.
+        t.start_wrapped(args, 80, 24,
+                        prefix=["-C", where, "-u", "COLORTERM", "LC_ALL=C.UTF-8", "NO_COLOR=1"])
         t.wait_donut(glyphs=MODE_GLYPHS["quadrant"])
         t.type("S")
         screen = t.wait_screen(lambda s: SNAPSHOT_NAME.search(s.last_row), 3.0,
@@ -1938,7 +1940,9 @@ def burst_snapshot():
     with Tmux("burst") as t:
         where = os.path.join(t.dir, "snapshots")
         os.mkdir(where)
-        t.start_wrapped(args, 80, 24, prefix=["-C", where, "-u", "COLORTERM", "LC_ALL=C.UTF-8"])
+        # Monochrome: the picture is compared with --dump's plain text.
+        t.start_wrapped(args, 80, 24,
+                        prefix=["-C", where, "-u", "COLORTERM", "LC_ALL=C.UTF-8", "NO_COLOR=1"])
         t.wait_donut()
         t.type("mS")
         saved = newest_snapshot(where, 1)
