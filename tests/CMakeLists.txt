@@ -169,6 +169,7 @@ add_executable(donut_unit_tests
   unit/ramp_test.cpp
   unit/render_test.cpp
   unit/rotation_test.cpp
+  unit/screen_plan_test.cpp
   unit/snapshot_test.cpp
   unit/status_line_test.cpp
   unit/terminal_size_test.cpp

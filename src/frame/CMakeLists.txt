@@ -6,4 +6,5 @@ donut_layer(frame DEPENDS render ramps SOURCES
   composers.cpp
   frame_renderer.cpp
   mode_drawing.cpp
+  screen_plan.cpp
   snapshot.cpp)

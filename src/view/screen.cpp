@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "donut/colour/palette.hpp"
+#include "donut/frame/screen_plan.hpp"
 #include "donut/input/keys.hpp"
 #include "donut/view/terminfo.hpp"
 
@@ -157,8 +158,8 @@ void Screen::draw_help_box(int columns, int rows, int page) {
 
 void Screen::draw(const CellFrame& frame, const StatusLine& status_line, const ViewState& view) {
   // Only the cells that differ from the last frame go to curses (about a quarter of them while
-  // it spins, none while it is paused), unless something else that decides the picture's look
-  // changed: then every row is written whole. The status line's row is written every frame.
+  // it spins, none while it is paused; see span_to_write), unless something else that decides
+  // the picture's look changed: then every row is written whole.
   const bool same = shown_.valid && shown_.frame.width() == frame.width() &&
                     shown_.frame.height() == frame.height() &&
                     shown_.colours == colours_.generation() && shown_.help == view.help &&
@@ -168,22 +169,10 @@ void Screen::draw(const CellFrame& frame, const StatusLine& status_line, const V
   if (!same && (frame.width() != COLS || frame.height() != LINES)) {
     erase();
   }
-  const int status_row = frame.height() - 1;
   for (int row = 0; row < frame.height(); ++row) {
-    int first = 0;
-    int end = frame.width();
-    if (same && row != status_row) {
-      const Cell* now = frame.row(row);
-      const Cell* before = shown_.frame.row(row);
-      while (first < end && now[first] == before[first]) {
-        ++first;
-      }
-      while (end > first && now[end - 1] == before[end - 1]) {
-        --end;
-      }
-    }
-    if (first < end) {
-      put_cells(frame, row, first, end);
+    const Span span = span_to_write(frame, same ? &shown_.frame : nullptr, row);
+    if (span.first < span.end) {
+      put_cells(frame, row, span.first, span.end);
     }
   }
   // On the terminal's bottom row, which is the frame's unless the terminal is taller than the

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "donut/frame/frame_renderer.hpp"
+#include "donut/frame/screen_plan.hpp"
 #include "donut/ramps/ramp.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/ui/status_line.hpp"
@@ -241,6 +242,41 @@ INSTANTIATE_TEST_SUITE_P(Modes, EveryMode,
                                   std::to_string(c.param.width) + "x" +
                                   std::to_string(c.param.height);
                          });
+
+// What Screen::draw works out before it calls curses: the span of each row to write over the
+// frame shown, each cell's pair and attributes, and the frame kept for the next diff.
+TEST_P(EveryMode, TheScreensSpansAndStylesMakeNoAllocation) {
+  const ModeCase c = GetParam();
+  DonutState start;
+  start.mode = c.mode;
+  Model model(start, {c.width, c.height, 2.0});
+  const LuminanceRamp ramp = classic_ramp();
+  const ColourPlan plan =
+      plan_colours(1, true, {ColourDepth::Indexed, 32767, -1, true, true, true});
+  FrameRenderer renderer;
+  CellFrame shown;
+  long written = 0;  // kept, so that the work is not optimised away
+  const auto draw = [&] {
+    model.advance(1.0 / model.fps());
+    const CellFrame& next = renderer.render(model, ramp, c.colour, plan.backgrounds);
+    const bool same = shown.width() == next.width() && shown.height() == next.height();
+    for (int row = 0; row < next.height(); ++row) {
+      const Span span = span_to_write(next, same ? &shown : nullptr, row);
+      for (int x = span.first; x < span.end; ++x) {
+        written += plan.style_of(next.at(x, row)).pair;
+      }
+    }
+    shown = next;
+  };
+  for (int i = 0; i < 3; ++i) {
+    draw();
+  }
+  const long before = g_allocations.load();
+  for (int i = 0; i < 1000; ++i) {
+    draw();
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0) << written;
+}
 
 // A ramp file may hold non-ASCII glyphs; a row's length in bytes then depends on how many of its
 // cells are covered, so a row could outgrow the capacity earlier frames gave it.

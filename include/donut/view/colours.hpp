@@ -6,12 +6,13 @@
 
 #include "donut/colour/palette.hpp"
 #include "donut/frame/cell_frame.hpp"
+#include "donut/frame/screen_plan.hpp"
 
 namespace donut::view {
 
-// The picture's colours on this terminal: the colour pairs of the palette in use, one per
-// (foreground level, background level or none), quantised to what the terminal's pairs allow.
-// Pairs are set up when the palette or the need for backgrounds changes, never per frame.
+// The picture's colours on this terminal: the colour pairs of the palette in use as
+// plan_colours() plans them for what this terminal has, set up in curses when the palette or the
+// need for backgrounds changes, never per frame.
 class TerminalColours {
  public:
   // Reads what the terminal has (colours, pairs, which attributes go with colour). Call on
@@ -23,16 +24,16 @@ class TerminalColours {
   // changed.
   void use(std::size_t palette, bool backgrounds);
   // Whether the pairs in use have background levels: what the composers may use.
-  bool backgrounds() const { return backgrounds_; }
+  bool backgrounds() const { return plan_.backgrounds; }
 
   // Whether the palette in use shows in colour here.
-  bool shown() const { return !colours_.empty(); }
+  bool shown() const { return !plan_.levels.empty(); }
   // Whether a palette could show here at all (a colour terminal with pairs to spare).
   bool available(std::size_t palette) const;
   // Levels in use, and whether that is fewer than the palette has at this depth.
-  std::size_t levels() const { return colours_.size(); }
-  bool fewer_levels() const { return colours_.size() < wanted_levels_; }
-  ColourDepth depth() const { return depth_; }
+  std::size_t levels() const { return plan_.levels.size(); }
+  bool fewer_levels() const { return plan_.levels.size() < plan_.wanted_levels; }
+  ColourDepth depth() const { return terminal_.depth; }
   // Changes whenever the pairs are set up anew: cells drawn before may now show other colours.
   unsigned generation() const { return generation_; }
 
@@ -44,21 +45,14 @@ class TerminalColours {
   Style style_of(const Cell& cell) const;
 
  private:
-  void set_up_pairs();
+  void set_up_pairs(bool backgrounds);
 
   bool colour_terminal_ = false;
-  ColourDepth depth_ = ColourDepth::Eight;
-  int pair_budget_ = 0;
-  int background_ = -1;  // the terminal's own, where it lets us say so
-  bool dim_with_colour_ = false;
-  bool bold_with_colour_ = false;
+  ColourTerminal terminal_;
   std::size_t palette_ = kPaletteOff;
-  bool backgrounds_ = false;
   bool set_up_ = false;
   unsigned generation_ = 0;
-  std::size_t wanted_levels_ = 0;
-  std::vector<PaletteColour> colours_;    // the levels in use, dimmest first
-  std::vector<unsigned long> intensity_;  // each level's dim or bold, as attr_t
+  ColourPlan plan_;
 };
 
 }  // namespace donut::view

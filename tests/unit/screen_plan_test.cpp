@@ -1,0 +1,253 @@
+// SPDX-License-Identifier: MIT
+// The view without a terminal (issue 17): what the screen writes of each frame (span_to_write)
+// and in which colours (plan_colours), checked as FTXUI checks its screen: a virtual terminal
+// that is sent only the spans must show what it shows when sent every cell, frame after frame.
+
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "donut/colour/palette.hpp"
+#include "donut/frame/frame_renderer.hpp"
+#include "donut/frame/screen_plan.hpp"
+#include "donut/ramps/ramp.hpp"
+#include "donut/scene/model.hpp"
+
+namespace donut {
+namespace {
+
+// What a terminal cell shows: its glyph, the colours it is drawn in, and their dim or bold.
+struct Shown {
+  char32_t glyph = U' ';
+  int foreground = -1;
+  int background = -1;
+  Intensity intensity = Intensity::Normal;
+
+  friend bool operator==(const Shown&, const Shown&) = default;
+};
+
+// A terminal as curses would drive it: pairs set up by number, cells written with a pair, an
+// intensity and reverse video. Pair 0 is the terminal's own colours.
+class VirtualTerminal {
+ public:
+  VirtualTerminal(int width, int height, const ColourPlan& plan)
+      : width_(width), plan_(plan), cells_(static_cast<std::size_t>(width * height)) {
+    for (const ColourPair& pair : plan.pairs) {
+      EXPECT_TRUE(pairs_.emplace(pair.number, pair).second) << "pair " << pair.number << " twice";
+    }
+  }
+
+  void write(const CellFrame& frame, int row, Span span) {
+    ASSERT_LE(0, span.first);
+    ASSERT_LE(span.end, frame.width());
+    for (int x = span.first; x < span.end; ++x) {
+      const Cell& cell = frame.at(x, row);
+      const CellStyle style = plan_.style_of(cell);
+      Shown shown{cell.glyph, -1, -1, style.intensity};
+      if (style.pair != 0) {
+        const auto pair = pairs_.find(style.pair);
+        ASSERT_NE(pair, pairs_.end()) << "pair " << style.pair << " was never set up";
+        shown.foreground = pair->second.foreground;
+        shown.background = pair->second.background;
+      }
+      if (style.reverse) {
+        std::swap(shown.foreground, shown.background);
+      }
+      cells_[static_cast<std::size_t>(row * width_ + x)] = shown;
+    }
+  }
+  const Shown& at(int x, int y) const { return cells_[static_cast<std::size_t>(y * width_ + x)]; }
+  bool operator==(const VirtualTerminal& other) const { return cells_ == other.cells_; }
+
+ private:
+  int width_;
+  const ColourPlan& plan_;
+  std::map<int, ColourPair> pairs_;
+  std::vector<Shown> cells_;
+};
+
+// Every cell shows its shades in their levels' colours, as the plan has them at this depth.
+void expect_shades_shown(const VirtualTerminal& terminal, const CellFrame& frame,
+                         const ColourPlan& plan, const ColourTerminal& colours) {
+  const auto colour_of = [&](std::int16_t shade) {
+    const std::size_t level = palette_level(static_cast<std::uint8_t>(shade), plan.levels.size());
+    return terminal_colour(plan.levels[level], colours.depth);
+  };
+  for (int y = 0; y < frame.height(); ++y) {
+    for (int x = 0; x < frame.width(); ++x) {
+      const Cell& cell = frame.at(x, y);
+      const Shown& shown = terminal.at(x, y);
+      Shown expected{cell.glyph, -1, -1, Intensity::Normal};
+      if (cell.foreground != kNoShade) {
+        expected.foreground = colour_of(cell.foreground);
+        expected.background = plan.backgrounds && cell.background != kNoShade
+                                  ? colour_of(cell.background)
+                                  : colours.background;
+        const std::size_t level =
+            palette_level(static_cast<std::uint8_t>(cell.foreground), plan.levels.size());
+        expected.intensity = plan.levels[level].intensity;
+      } else if (cell.background != kNoShade) {
+        expected = {cell.glyph, colours.background, colour_of(cell.background), Intensity::Normal};
+      }
+      ASSERT_EQ(shown, expected) << "cell " << x << "," << y;
+    }
+  }
+}
+
+LuminanceRamp classic_ramp() {
+  return LuminanceRamp("classic", {".", ",", "-", "~", ":", ";", "=", "!", "*", "#", "$", "@"},
+                       "screen_plan_test");
+}
+
+struct Depth {
+  const char* name;
+  ColourTerminal terminal;
+};
+
+// An xterm's 8 colours and 64 pairs, xterm-256color's 256 and 32767 pairs (and a console's 256
+// with only 255), xterm-direct's 24-bit colours.
+const Depth kDepths[] = {
+    {"eight", {ColourDepth::Eight, 63, -1, true, true, true}},
+    {"indexed", {ColourDepth::Indexed, 32767, -1, true, true, true}},
+    {"indexed_few_pairs", {ColourDepth::Indexed, 255, 0, false, true, true}},
+    {"direct", {ColourDepth::Direct, 32767, -1, true, false, true}},
+};
+
+// Changes some cells at random: glyphs from a small set, any shade or none.
+void scramble(CellFrame& frame, std::mt19937& random) {
+  static constexpr char32_t kGlyphs[] = {U' ', U'.', U'@', U'\u2580', U'\u2588', U'\u28ff'};
+  std::uniform_int_distribution<int> cell(0, frame.width() * frame.height() - 1);
+  std::uniform_int_distribution<int> shade(-1, 255);
+  std::uniform_int_distribution<int> glyph(0, std::size(kGlyphs) - 1);
+  const int changes = std::uniform_int_distribution<int>(0, 20)(random);
+  for (int i = 0; i < changes; ++i) {
+    Cell& changed = frame.cells()[cell(random)];
+    changed = {kGlyphs[glyph(random)], static_cast<std::int16_t>(shade(random)),
+               static_cast<std::int16_t>(shade(random))};
+  }
+}
+
+// Hundreds of frames of one mode on one terminal: each one sent as spans over the last must show
+// as if sent whole.
+void check_frames(RenderMode mode, std::size_t palette, const Depth& depth, unsigned seed) {
+  const bool wants_backgrounds = mode != RenderMode::Text && mode != RenderMode::Braille;
+  const ColourPlan plan = plan_colours(palette, wants_backgrounds, depth.terminal);
+  ASSERT_GE(plan.levels.size(), 2U);
+  ASSERT_LE(static_cast<int>(plan.pairs.size()), depth.terminal.pair_budget);
+  DonutState start;
+  start.mode = mode;
+  Model model(start, {40, 12, 2.0});
+  const LuminanceRamp ramp = classic_ramp();
+  FrameRenderer renderer;
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> step(0.0, 0.5);
+  CellFrame shown;
+  VirtualTerminal patched(40, 12, plan);
+  for (int index = 0; index < 300; ++index) {
+    model.advance(step(random));
+    CellFrame next = renderer.render(model, ramp, true, plan.backgrounds);
+    if (index % 4 == 1) {
+      scramble(next, random);
+    }
+    const bool first = index == 0;
+    VirtualTerminal whole(40, 12, plan);
+    for (int row = 0; row < next.height(); ++row) {
+      const Span span = span_to_write(next, first ? nullptr : &shown, row);
+      if (!first && span.first < span.end && row != next.height() - 1) {
+        // No wider than the change: its first and last cells differ from what is shown.
+        EXPECT_NE(next.at(span.first, row), shown.at(span.first, row));
+        EXPECT_NE(next.at(span.end - 1, row), shown.at(span.end - 1, row));
+      }
+      patched.write(next, row, span);
+      whole.write(next, row, {0, next.width()});
+    }
+    ASSERT_TRUE(patched == whole) << "frame " << index;
+    expect_shades_shown(patched, next, plan, depth.terminal);
+    if (::testing::Test::HasFatalFailure()) {
+      return;
+    }
+    shown = next;
+  }
+}
+
+struct PlanCase {
+  RenderMode mode;
+  Depth depth;
+};
+
+class EveryModeAndDepth : public ::testing::TestWithParam<PlanCase> {};
+
+TEST_P(EveryModeAndDepth, SpansOverTheLastFrameShowTheNextOne) {
+  const PlanCase c = GetParam();
+  for (std::size_t palette = 1; palette < colour_palettes().size(); ++palette) {
+    SCOPED_TRACE(std::string(colour_palettes()[palette].name));
+    check_frames(c.mode, palette, c.depth, static_cast<unsigned>(palette * 7919));
+  }
+}
+
+std::vector<PlanCase> every_mode_and_depth() {
+  std::vector<PlanCase> cases;
+  for (const ModeSpec& mode : render_modes()) {
+    for (const Depth& depth : kDepths) {
+      cases.push_back({mode.mode, depth});
+    }
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Frames, EveryModeAndDepth, ::testing::ValuesIn(every_mode_and_depth()),
+                         [](const ::testing::TestParamInfo<PlanCase>& c) {
+                           return std::string(mode_spec(c.param.mode).name) + "_" +
+                                  c.param.depth.name;
+                         });
+
+TEST(SpanToWrite, WholeRowsWithoutAFrameOfTheSameSizeAndOnTheStatusRow) {
+  CellFrame next;
+  next.resize(10, 3);
+  CellFrame shown = next;
+  EXPECT_EQ(span_to_write(next, &shown, 0).first, span_to_write(next, &shown, 0).end);
+  EXPECT_EQ(span_to_write(next, &shown, 2).end - span_to_write(next, &shown, 2).first, 10);
+  EXPECT_EQ(span_to_write(next, nullptr, 0).end, 10);
+  shown.resize(10, 4);
+  EXPECT_EQ(span_to_write(next, &shown, 0).end - span_to_write(next, &shown, 0).first, 10);
+  shown.resize(10, 3);
+  next.at(3, 1).glyph = U'x';
+  next.at(6, 1).foreground = 4;
+  const Span span = span_to_write(next, &shown, 1);
+  EXPECT_EQ(span.first, 3);
+  EXPECT_EQ(span.end, 7);
+}
+
+TEST(PlanColours, EightColoursHaveNoBackgroundLevels) {
+  const ColourPlan plan = plan_colours(1, true, kDepths[0].terminal);
+  EXPECT_FALSE(plan.backgrounds);
+  EXPECT_EQ(plan.pairs.size(), plan.levels.size());
+  EXPECT_TRUE(plan_colours(1, true, kDepths[1].terminal).backgrounds);
+  ColourTerminal no_reverse = kDepths[1].terminal;
+  no_reverse.reverse = false;
+  EXPECT_FALSE(plan_colours(1, true, no_reverse).backgrounds);
+}
+
+TEST(PlanColours, FewPairsMeanFewerLevelsAndNoneBelowTwo) {
+  ColourTerminal terminal = kDepths[1].terminal;
+  terminal.pair_budget = 29;  // 4 levels of 5 pairs each (none and 4 backgrounds) fit; 5 of 6 not
+  const ColourPlan plan = plan_colours(1, true, terminal);
+  EXPECT_EQ(plan.levels.size(), 4U);
+  EXPECT_LT(plan.levels.size(), plan.wanted_levels);
+  EXPECT_EQ(plan.pairs.size(), 20U);
+  terminal.pair_budget = 1;
+  EXPECT_TRUE(plan_colours(1, false, terminal).levels.empty());
+  EXPECT_TRUE(plan_colours(kPaletteOff, false, kDepths[1].terminal).levels.empty());
+}
+
+TEST(PlanColours, DirectColoursBelow0x100StayColours) {
+  EXPECT_EQ(terminal_colour({0x0000FF, Intensity::Normal}, ColourDepth::Direct), 0x1FF);
+  EXPECT_EQ(terminal_colour({0x0000FF, Intensity::Normal}, ColourDepth::Indexed), 0xFF);
+}
+
+}  // namespace
+}  // namespace donut
