@@ -52,14 +52,22 @@ constexpr double kSlowestRate = 1e-12;
 struct Displayable {
   Options options;
   RampLibrary ramps;
-  std::string_view mode_unavailable;  // the mode asked for, when it fell back to text
+  std::string_view mode_unavailable;  // the mode asked for, when it fell back
   bool ramps_left_out = false;        // ramps with non-ASCII glyphs are not in the Tab cycle
   std::string locale_note;            // and why, when the locale asked for is missing
 };
 
 Displayable displayable(const Options& options, const RampLibrary& ramps) {
   Displayable shown{options, ramps, {}, false, {}};
-  if (unicode_locale()) {
+  const bool unicode = unicode_locale();
+  // The mode asked for, or the first one along its fallback chain that this locale shows.
+  const RenderMode mode = showable_mode(options.start.mode, unicode ? kAllGlyphs : 0);
+  if (mode != options.start.mode) {
+    shown.mode_unavailable = mode_spec(options.start.mode).name;
+    shown.locale_note = missing_locale_note();
+    shown.options.start.mode = mode;
+  }
+  if (unicode) {
     return shown;
   }
   const LuminanceRamp& asked = ramps[options.start.ramp];
@@ -76,12 +84,6 @@ Displayable displayable(const Options& options, const RampLibrary& ramps) {
   shown.ramps_left_out = ascii.size() < ramps.size();
   shown.ramps = RampLibrary(std::move(ascii));
   shown.options.start.ramp = shown.ramps.find(asked.name());
-  const ModeSpec& mode = mode_spec(options.start.mode);
-  if (mode.needs_unicode) {
-    shown.mode_unavailable = mode.name;
-    shown.locale_note = missing_locale_note();
-    shown.options.start.mode = RenderMode::Text;
-  }
   return shown;
 }
 

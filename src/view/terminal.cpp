@@ -302,6 +302,34 @@ void check_terminal_usable() {
   }
 }
 
+namespace {
+
+// What the crash handler writes: leave the alternate screen, normal cursor and attributes, no
+// mouse reports (when `mouse`), no bracketed paste, the scroll region over the whole screen
+// (`scroll_region_reset`, for the size at the start).
+std::string crash_restore(bool mouse, const std::string& scroll_region_reset) {
+  return without_padding(terminfo_string("sgr0") + terminfo_string("op") +
+                         terminfo_string("cnorm")) +
+         std::string(mouse ? kMouseOff : "") + std::string(kPasteOff) + scroll_region_reset +
+         without_padding(terminfo_string("rmkx") + terminfo_string("rmcup"));
+}
+
+// The input as it comes, byte by byte and without waiting; no cursor to keep.
+void set_input_and_output_modes() {
+  cbreak();
+  noecho();
+  nonl();
+  disable_flow_control();
+  nodelay(stdscr, TRUE);
+  keypad(stdscr, FALSE);  // the bytes as they come (see InputDecoder)
+  leaveok(stdscr, TRUE);
+  // No typeahead check during updates: it polls and flushes every few lines, and our frames are
+  // small enough to finish before a key needs an answer.
+  typeahead(-1);
+}
+
+}  // namespace
+
 TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile* recording)
     : signals_(signals) {
   termios modes{};
@@ -322,23 +350,7 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
     recording_ = recording;
     tee_ = std::make_unique<RecordingTee>(*recording);
   }
-  // curses reads the terminal's description from a file; without a descriptor left for it,
-  // it would only say the terminal is unknown.
-  if (const UniqueFd probe(::open("/dev/null", O_RDONLY | O_CLOEXEC));
-      !probe.valid() && (errno == EMFILE || errno == ENFILE)) {
-    throw SystemError("cannot start curses: " + std::string(std::strerror(errno)) +
-                      " (see ulimit -n)");
-  }
-  errno = 0;
-  curses_ = newterm(type.name.empty() ? nullptr : type.name.c_str(), stdout, stdin);
-  if (curses_ == nullptr) {
-    if (errno == ENOMEM) {  // the terminal type was found usable before
-      throw SystemError(out_of_memory("starting curses", drawn_size(claimed_)));
-    }
-    throw InputError(
-        "cannot start curses on this terminal; check TERM (and LINES and COLUMNS, "
-        "if set), or use --dump");
-  }
+  start_curses(type.name);
   // From here curses has the terminal: anything that throws leaves it as the destructor would.
   try {
     set_term(curses_);
@@ -356,40 +368,44 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
       recorded_size_ = size();
       tee_->start(recorded_size_);
     }
-    // What the crash handler writes: leave the alternate screen, normal cursor and attributes, no
-    // mouse reports, no bracketed paste, the scroll region over the whole screen (for the size at
-    // the start).
-    SignalHandlers::set_crash_restore(
-        without_padding(terminfo_string("sgr0") + terminfo_string("op") +
-                        terminfo_string("cnorm")) +
-            std::string(mouse_ ? kMouseOff : "") + std::string(kPasteOff) + scroll_region_reset() +
-            without_padding(terminfo_string("rmkx") + terminfo_string("rmcup")),
-        modes, terminal_fd());
+    // What the crash handler writes (see crash_restore).
+    SignalHandlers::set_crash_restore(crash_restore(mouse_, scroll_region_reset()), modes,
+                                      terminal_fd());
     SignalHandlers::set_crash_descriptor_flags(blocking_.input_flags(), blocking_.output_flags());
     if (recording_ != nullptr) {
       // A crash before the first frame leaves the old file: not the new one beside it too.
       SignalHandlers::set_crash_unlink(recording_->replacement_path());
     }
-    cbreak();
-    noecho();
-    nonl();
-    disable_flow_control();
-    nodelay(stdscr, TRUE);
-    keypad(stdscr, FALSE);  // the bytes as they come (see InputDecoder above)
-    leaveok(stdscr, TRUE);
-    // No typeahead check during updates: it polls and flushes every few lines, and our frames are
-    // small enough to finish before a key needs an answer.
-    typeahead(-1);
+    set_input_and_output_modes();
     // Enter the alternate screen before hiding the cursor: tmux otherwise keeps it hidden on exit.
     refresh();
     curs_set(0);
     switch_input_modes(true);
     screen_.start();
     send_output();
-
   } catch (...) {
     leave_full_screen();
     throw;
+  }
+}
+
+void TerminalSession::start_curses(const std::string& name) {
+  // curses reads the terminal's description from a file; without a descriptor left for it,
+  // it would only say the terminal is unknown.
+  if (const UniqueFd probe(::open("/dev/null", O_RDONLY | O_CLOEXEC));
+      !probe.valid() && (errno == EMFILE || errno == ENFILE)) {
+    throw SystemError("cannot start curses: " + std::string(std::strerror(errno)) +
+                      " (see ulimit -n)");
+  }
+  errno = 0;
+  curses_ = newterm(name.empty() ? nullptr : name.c_str(), stdout, stdin);
+  if (curses_ == nullptr) {
+    if (errno == ENOMEM) {  // the terminal type was found usable before
+      throw SystemError(out_of_memory("starting curses", drawn_size(claimed_)));
+    }
+    throw InputError(
+        "cannot start curses on this terminal; check TERM (and LINES and COLUMNS, "
+        "if set), or use --dump");
   }
 }
 

@@ -101,6 +101,9 @@ class TerminalSession {
   int write_error() const { return write_error_; }
 
  private:
+  // curses started on the terminal type `name` (empty: TERM), at drawn_size(claimed_); throws
+  // when it cannot be, saying why.
+  void start_curses(const std::string& name);
   // When what the decoder holds unfinished is settled: a lone Esc after the escape delay. None
   // for a stalled sequence: only the next byte would continue it, and it is forgotten then.
   std::optional<Clock::time_point> pending_input_deadline() const;
