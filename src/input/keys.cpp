@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
+#include <tuple>
 
 #include "donut/colour/palette.hpp"
 #include "donut/scene/lighting.hpp"
+#include "donut/scene/projection.hpp"
 #include "donut/scene/render_mode.hpp"
 
 namespace donut {
@@ -24,6 +27,13 @@ std::string stepping_through(std::string_view what, const Rows& rows) {
     separator = ", ";
   }
   return text + " / back";
+}
+
+// "first / second what", for a key that toggles between the two rows of `rows`.
+template <typename Rows>
+std::string toggling_between(const Rows& rows, std::string_view what) {
+  static_assert(std::tuple_size_v<Rows> == 2, "a toggle has two sides");
+  return std::string(rows[0].name) + " / " + std::string(rows[1].name) + " " + std::string(what);
 }
 
 }  // namespace
@@ -53,7 +63,7 @@ const std::vector<KeyCommand>& key_table() {
       {"Tab / Shift-Tab",
        "next / previous ramp",
        {{key::kTab, Action::NextRamp}, {key::kBackTab, Action::PreviousRamp}}},
-      {"o", "perspective / orthographic projection", {{'o', Action::ToggleProjection}}},
+      {"o", toggling_between(kProjectionNames, "projection"), {{'o', Action::ToggleProjection}}},
       {"l / L",
        stepping_through("light", light_presets()),
        {{'l', Action::NextLight}, {'L', Action::PreviousLight}}},
