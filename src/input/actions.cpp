@@ -85,7 +85,7 @@ struct ActionRow {
 
 using enum Action;
 using F = StatusField;
-const std::array<ActionRow, kActionCount> kActions = {{
+constexpr std::array<ActionRow, kActionCount> kActions = {{
     {Quit, [](const Target&) { return quitting(); }},
     {CloseHelpOrQuit, close_help_or_quit},
     {TogglePause,
@@ -220,6 +220,17 @@ const std::array<ActionRow, kActionCount> kActions = {{
      }},
 }};
 
+// A row for every action, in the enum's order: apply() finds an action's row by its number.
+constexpr bool in_the_enums_order(const std::array<ActionRow, kActionCount>& rows) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (static_cast<std::size_t>(rows[i].action) != i) {
+      return false;
+    }
+  }
+  return true;
+}
+static_assert(in_the_enums_order(kActions), "kActions: one row per Action, in the enum's order");
+
 }  // namespace
 
 Reaction Reaction::featuring(StatusField field) {
@@ -232,15 +243,6 @@ Reaction Reaction::saying(Notice notice) {
   Reaction reaction;
   reaction.notice = notice;
   return reaction;
-}
-
-bool action_table_in_order() {
-  for (std::size_t i = 0; i < kActions.size(); ++i) {
-    if (static_cast<std::size_t>(kActions[i].action) != i) {
-      return false;
-    }
-  }
-  return true;
 }
 
 Reaction apply(Action action, Model& model, ViewState& view, const ActionContext& context) {

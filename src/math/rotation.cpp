@@ -18,22 +18,6 @@ double distance(const EulerAngles& a, const EulerAngles& b) {
 
 }  // namespace
 
-Mat3 Mat3::transposed() const {
-  Mat3 t;
-  for (std::size_t r = 0; r < 3; ++r) {
-    for (std::size_t c = 0; c < 3; ++c) {
-      t.m[r][c] = m[c][r];
-    }
-  }
-  return t;
-}
-
-double Mat3::determinant() const {
-  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-}
-
 Mat3 operator*(const Mat3& a, const Mat3& b) {
   Mat3 p;
   for (std::size_t r = 0; r < 3; ++r) {

@@ -51,15 +51,6 @@ const ModeSpec& mode_spec(RenderMode mode) {
   return render_modes()[static_cast<std::size_t>(mode)];
 }
 
-std::optional<RenderMode> find_mode(std::string_view name) {
-  for (const ModeSpec& spec : render_modes()) {
-    if (spec.name == name) {
-      return spec.mode;
-    }
-  }
-  return std::nullopt;
-}
-
 RenderMode next_mode(RenderMode mode, int steps, bool unicode) {
   const auto count = static_cast<int>(render_modes().size());
   const unsigned shown = unicode ? kAllGlyphs : 0U;

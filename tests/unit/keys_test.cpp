@@ -55,10 +55,6 @@ std::string trigger_name(const Trigger& trigger) {
   return "gesture " + std::to_string(static_cast<int>(std::get<Gesture>(trigger)));
 }
 
-TEST(ActionTable, HasARowForEveryActionInOrder) {
-  EXPECT_TRUE(action_table_in_order());
-}
-
 TEST(KeyTable, NoKeyIsBoundTwice) {
   std::set<Trigger> seen;
   for (const KeyCommand& command : key_table()) {

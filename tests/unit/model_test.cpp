@@ -12,6 +12,7 @@
 #include "donut/math/rotation.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/scene/sampling.hpp"
+#include "mat3_checks.hpp"
 
 namespace donut {
 namespace {
@@ -341,7 +342,7 @@ Vec3d nearest_point(const EulerAngles& angles, double major_radius) {
 
 // The angle of the turn that takes T(a) to T(b).
 double turn_between(const EulerAngles& a, const EulerAngles& b) {
-  const Mat3 turn = rotation_zyx(b) * rotation_zyx(a).transposed();
+  const Mat3 turn = rotation_zyx(b) * transposed(rotation_zyx(a));
   const double trace = turn.m[0][0] + turn.m[1][1] + turn.m[2][2];
   return std::acos(std::clamp((trace - 1.0) / 2.0, -1.0, 1.0));
 }

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "donut/frame/frame_renderer.hpp"
 #include "donut/frame/mode_drawing.hpp"
@@ -17,6 +19,16 @@ namespace donut {
 namespace {
 
 using namespace testing;  // NOLINT: the shared checks
+
+// The first mode of the table called `name`: each name must find its own row.
+std::optional<RenderMode> find_mode(std::string_view name) {
+  for (const ModeSpec& spec : render_modes()) {
+    if (spec.name == name) {
+      return spec.mode;
+    }
+  }
+  return std::nullopt;
+}
 
 constexpr std::array kSubCellModes = {RenderMode::Half, RenderMode::Quadrant, RenderMode::Sextant,
                                       RenderMode::Braille};

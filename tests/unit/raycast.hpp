@@ -9,6 +9,7 @@
 #include "donut/math/rotation.hpp"
 #include "donut/scene/projection.hpp"
 #include "donut/surface/torus.hpp"
+#include "mat3_checks.hpp"
 
 namespace donut::testing {
 
@@ -25,7 +26,7 @@ inline double torus_distance(Vec3d p, double major_radius) {
 // Sphere tracing in the torus's own frame (T^-1 = T^T); the distance function is exact.
 inline std::optional<RayHit> cast(const Ray& ray, const Mat3& turn, double major_radius,
                                   const ScreenMapping& mapping) {
-  const Mat3 back = turn.transposed();
+  const Mat3 back = transposed(turn);
   const Vec3d origin = back * ray.origin;
   const Vec3d direction = back * ray.direction;
   double t = 0.0;

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "donut/math/rotation.hpp"
+#include "mat3_checks.hpp"
 
 namespace donut {
 namespace {
@@ -66,8 +67,8 @@ TEST(Rotation, ClosedFormEqualsProductZYX) {
 TEST(Rotation, IsOrthonormalWithDeterminantOne) {
   for (const EulerAngles& a : random_angles(200)) {
     const Mat3 t = rotation_zyx(a);
-    expect_near(t * t.transposed(), Mat3::identity());
-    EXPECT_NEAR(t.determinant(), 1.0, 1e-12);
+    expect_near(t * transposed(t), Mat3::identity());
+    EXPECT_NEAR(determinant(t), 1.0, 1e-12);
   }
 }
 
@@ -99,8 +100,8 @@ TEST(Rotation, AboutAnAxisTurnsCounterclockwiseLookingDownIt) {
   expect_near(rotation_about({0, 0, 1}, 0.7), rotation_z(0.7));
   const double third = 1.0 / std::sqrt(3.0);
   const Mat3 r = rotation_about({third, third, third}, 2.0);
-  expect_near(r * r.transposed(), Mat3::identity());
-  EXPECT_NEAR(r.determinant(), 1.0, 1e-12);
+  expect_near(r * transposed(r), Mat3::identity());
+  EXPECT_NEAR(determinant(r), 1.0, 1e-12);
   expect_near(r * Vec3d{third, third, third}, {third, third, third});  // the axis stays
 }
 

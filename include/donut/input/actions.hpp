@@ -108,7 +108,5 @@ struct Reaction {
 // Model::turn_by_drag). A mode or ramp key that finds nothing else to show says why, when the
 // locale is the reason.
 Reaction apply(Action action, Model& model, ViewState& view, const ActionContext& context);
-// Whether the action table has a row for every action, in the enum's order (for the tests).
-bool action_table_in_order();
 
 }  // namespace donut

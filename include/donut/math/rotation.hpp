@@ -15,8 +15,6 @@ struct Mat3 {
 
   static constexpr Mat3 identity() { return {{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}}; }
   constexpr Vec3d column(std::size_t c) const { return {m[0][c], m[1][c], m[2][c]}; }
-  Mat3 transposed() const;
-  double determinant() const;
 };
 
 Mat3 operator*(const Mat3& a, const Mat3& b);

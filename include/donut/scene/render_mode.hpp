@@ -3,7 +3,6 @@
 
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <string_view>
 
 #include "donut/scene/projection.hpp"
@@ -55,7 +54,6 @@ struct ModeSpec {
 
 const std::array<ModeSpec, 5>& render_modes();
 const ModeSpec& mode_spec(RenderMode mode);
-std::optional<RenderMode> find_mode(std::string_view name);
 // The mode `steps` (+1 or -1) along the table, skipping those that need Unicode when
 // `unicode` is false.
 RenderMode next_mode(RenderMode mode, int steps, bool unicode);
