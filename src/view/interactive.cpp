@@ -90,7 +90,7 @@ Displayable displayable(const Options& options, const RampLibrary& ramps) {
 // The picture fills the part of the terminal drawn in, which drawn_size() already keeps within
 // the largest frame --size allows (a terminal can claim any size, and so can LINES and COLUMNS
 // where it reports none).
-CellGrid viewport_for(TerminalSize size, double cell_aspect) {
+CellGrid cell_grid_for(TerminalSize size, double cell_aspect) {
   return {std::clamp(size.columns, 0, kMaxFrameSide), std::clamp(size.rows, 0, kMaxFrameSide),
           cell_aspect};
 }
@@ -108,7 +108,7 @@ class InteractiveLoop {
         mode_unavailable_(shown.mode_unavailable),
         locale_note_(shown.locale_note),
         terminal_(terminal),
-        model_(options_.start, viewport_for(terminal.size(), options_.cell_aspect), options_.fps),
+        model_(options_.start, cell_grid_for(terminal.size(), options_.cell_aspect), options_.fps),
         period_(std::chrono::duration_cast<Clock::duration>(
             std::chrono::duration<double>(1.0 / options_.fps))),
         frame_rate_(period_),
@@ -287,7 +287,7 @@ class InteractiveLoop {
     while (const auto event = terminal_.read_event()) {
       if (std::holds_alternative<Resize>(*event)) {
         terminal_.record_resize();
-        model_.set_screen(viewport_for(terminal_.size(), options_.cell_aspect));
+        model_.set_screen(cell_grid_for(terminal_.size(), options_.cell_aspect));
         repaint_ = true;
         changed = true;
       } else if (const auto command = bindings_.command_for(*event)) {
