@@ -214,11 +214,16 @@ struct ModeCase {
 
 class EveryMode : public ::testing::TestWithParam<ModeCase> {};
 
-TEST_P(EveryMode, ThousandFramesMakeNoAllocation) {
-  const ModeCase c = GetParam();
+// The default donut in the case's mode, at its size.
+Model model_of(const ModeCase& c) {
   DonutState start;
   start.mode = c.mode;
-  Model model(start, {c.width, c.height, 2.0});
+  return Model(start, {c.width, c.height, 2.0});
+}
+
+TEST_P(EveryMode, ThousandFramesMakeNoAllocation) {
+  const ModeCase c = GetParam();
+  Model model = model_of(c);
   const LuminanceRamp ramp = classic_ramp();
   EXPECT_EQ(allocations_in_frames(model, ramp, 3, 1000, c.colour), 0);
   model.cycle_mode(1, true);
@@ -247,9 +252,7 @@ INSTANTIATE_TEST_SUITE_P(Modes, EveryMode,
 // frame shown, each cell's pair and attributes, and the frame kept for the next diff.
 TEST_P(EveryMode, TheScreensSpansAndStylesMakeNoAllocation) {
   const ModeCase c = GetParam();
-  DonutState start;
-  start.mode = c.mode;
-  Model model(start, {c.width, c.height, 2.0});
+  Model model = model_of(c);
   const LuminanceRamp ramp = classic_ramp();
   const ColourPlan plan =
       plan_colours(1, true, {ColourDepth::Indexed, 32767, -1, true, true, true});
