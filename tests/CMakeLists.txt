@@ -180,6 +180,7 @@ add_executable(donut_unit_tests
   unit/render_test.cpp
   unit/shadow_test.cpp
   unit/rotation_test.cpp
+  unit/screen_plan_test.cpp
   unit/snapshot_test.cpp
   unit/status_line_test.cpp
   unit/surfaces_test.cpp

@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
+#include <tuple>
 
 #include "donut/colour/palette.hpp"
 #include "donut/scene/lighting.hpp"
 #include "donut/scene/model.hpp"
+#include "donut/scene/projection.hpp"
 #include "donut/scene/render_mode.hpp"
 
 namespace donut {
@@ -25,6 +28,13 @@ std::string stepping_through(std::string_view what, const Rows& rows) {
     separator = ", ";
   }
   return text + " / back";
+}
+
+// "first / second what", for a key that toggles between the two rows of `rows`.
+template <typename Rows>
+std::string toggling_between(const Rows& rows, std::string_view what) {
+  static_assert(std::tuple_size_v<Rows> == 2, "a toggle has two sides");
+  return std::string(rows[0].name) + " / " + std::string(rows[1].name) + " " + std::string(what);
 }
 
 }  // namespace
@@ -59,7 +69,7 @@ const std::vector<KeyCommand>& key_table() {
        "next / previous ramp",
        {{key::kTab, Action::NextRamp}, {key::kBackTab, Action::PreviousRamp}}},
       {"o / g",
-       "perspective / orthographic projection; shadows on / off",
+       toggling_between(kProjectionNames, "projection") + "; shadows on / off",
        {{'o', Action::ToggleProjection}, {'g', Action::ToggleShadows}}},
       {"l / L",
        stepping_through("light", light_presets()),

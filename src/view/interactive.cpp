@@ -52,14 +52,22 @@ constexpr double kSlowestRate = 1e-12;
 struct Displayable {
   Options options;
   RampLibrary ramps;
-  std::string_view mode_unavailable;  // the mode asked for, when it fell back to text
+  std::string_view mode_unavailable;  // the mode asked for, when it fell back
   bool ramps_left_out = false;        // ramps with non-ASCII glyphs are not in the Tab cycle
   std::string locale_note;            // and why, when the locale asked for is missing
 };
 
 Displayable displayable(const Options& options, const RampLibrary& ramps) {
   Displayable shown{options, ramps, {}, false, {}};
-  if (unicode_locale()) {
+  const bool unicode = unicode_locale();
+  // The mode asked for, or the first one along its fallback chain that this locale shows.
+  const RenderMode mode = showable_mode(options.start.mode, unicode ? kAllGlyphs : 0);
+  if (mode != options.start.mode) {
+    shown.mode_unavailable = mode_spec(options.start.mode).name;
+    shown.locale_note = missing_locale_note();
+    shown.options.start.mode = mode;
+  }
+  if (unicode) {
     return shown;
   }
   const LuminanceRamp& asked = ramps[options.start.ramp];
@@ -76,12 +84,6 @@ Displayable displayable(const Options& options, const RampLibrary& ramps) {
   shown.ramps_left_out = ascii.size() < ramps.size();
   shown.ramps = RampLibrary(std::move(ascii));
   shown.options.start.ramp = shown.ramps.find(asked.name());
-  const ModeSpec& mode = mode_spec(options.start.mode);
-  if (mode.needs_unicode) {
-    shown.mode_unavailable = mode.name;
-    shown.locale_note = missing_locale_note();
-    shown.options.start.mode = RenderMode::Text;
-  }
   return shown;
 }
 
@@ -99,7 +101,7 @@ Displayable coloured_by_default(const Displayable& shown, const TerminalColours&
 // The picture fills the part of the terminal drawn in, which drawn_size() already keeps within
 // the largest frame --size allows (a terminal can claim any size, and so can LINES and COLUMNS
 // where it reports none).
-CellGrid viewport_for(TerminalSize size, double cell_aspect) {
+CellGrid cell_grid_for(TerminalSize size, double cell_aspect) {
   return {std::clamp(size.columns, 0, kMaxFrameSide), std::clamp(size.rows, 0, kMaxFrameSide),
           cell_aspect};
 }
@@ -117,7 +119,7 @@ class InteractiveLoop {
         mode_unavailable_(shown.mode_unavailable),
         locale_note_(shown.locale_note),
         terminal_(terminal),
-        model_(options_.start, viewport_for(terminal.size(), options_.cell_aspect), options_.fps),
+        model_(options_.start, cell_grid_for(terminal.size(), options_.cell_aspect), options_.fps),
         period_(std::chrono::duration_cast<Clock::duration>(
             std::chrono::duration<double>(1.0 / options_.fps))),
         frame_rate_(period_),
@@ -297,7 +299,7 @@ class InteractiveLoop {
     while (const auto event = terminal_.read_event()) {
       if (std::holds_alternative<Resize>(*event)) {
         terminal_.record_resize();
-        model_.set_screen(viewport_for(terminal_.size(), options_.cell_aspect));
+        model_.set_screen(cell_grid_for(terminal_.size(), options_.cell_aspect));
         repaint_ = true;
         changed = true;
       } else if (const auto command = bindings_.command_for(*event)) {

@@ -14,6 +14,7 @@
 
 #include "donut/frame/frame_renderer.hpp"
 #include "donut/mesh/mesh_file.hpp"
+#include "donut/frame/screen_plan.hpp"
 #include "donut/ramps/ramp.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/ui/status_line.hpp"
@@ -220,11 +221,16 @@ std::string mode_case_name(const ::testing::TestParamInfo<ModeCase>& c) {
          std::to_string(c.param.width) + "x" + std::to_string(c.param.height);
 }
 
-TEST_P(EveryMode, ThousandFramesMakeNoAllocation) {
-  const ModeCase c = GetParam();
+// The default donut in the case's mode, at its size.
+Model model_of(const ModeCase& c) {
   DonutState start;
   start.mode = c.mode;
-  Model model(start, {c.width, c.height, 2.0});
+  return Model(start, {c.width, c.height, 2.0});
+}
+
+TEST_P(EveryMode, ThousandFramesMakeNoAllocation) {
+  const ModeCase c = GetParam();
+  Model model = model_of(c);
   const LuminanceRamp ramp = classic_ramp();
   EXPECT_EQ(allocations_in_frames(model, ramp, 3, 1000, c.colour), 0);
   model.cycle_mode(1, true);
@@ -273,6 +279,39 @@ INSTANTIATE_TEST_SUITE_P(Modes, EveryModeShadowed,
                                            ModeCase{RenderMode::Sextant, true, 80, 24},
                                            ModeCase{RenderMode::Braille, true, 200, 60}),
                          mode_case_name);
+
+// What Screen::draw works out before it calls curses: the span of each row to write over the
+// frame shown, each cell's pair and attributes, and the frame kept for the next diff.
+TEST_P(EveryMode, TheScreensSpansAndStylesMakeNoAllocation) {
+  const ModeCase c = GetParam();
+  Model model = model_of(c);
+  const LuminanceRamp ramp = classic_ramp();
+  const ColourPlan plan =
+      plan_colours(1, true, {ColourDepth::Indexed, 32767, -1, true, true, true});
+  FrameRenderer renderer;
+  CellFrame shown;
+  long written = 0;  // kept, so that the work is not optimised away
+  const auto draw = [&] {
+    model.advance(1.0 / model.fps());
+    const CellFrame& next = renderer.render(model, ramp, c.colour, plan.backgrounds);
+    const bool same = shown.width() == next.width() && shown.height() == next.height();
+    for (int row = 0; row < next.height(); ++row) {
+      const Span span = span_to_write(next, same ? &shown : nullptr, row);
+      for (int x = span.first; x < span.end; ++x) {
+        written += plan.style_of(next.at(x, row)).pair;
+      }
+    }
+    shown = next;
+  };
+  for (int i = 0; i < 3; ++i) {
+    draw();
+  }
+  const long before = g_allocations.load();
+  for (int i = 0; i < 1000; ++i) {
+    draw();
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0) << written;
+}
 
 // A ramp file may hold non-ASCII glyphs; a row's length in bytes then depends on how many of its
 // cells are covered, so a row could outgrow the capacity earlier frames gave it.
