@@ -155,6 +155,7 @@ include(GoogleTest)
 
 add_executable(donut_unit_tests
   unit/asciicast_test.cpp
+  unit/blue_noise_test.cpp
   unit/composers_test.cpp
   unit/digest_test.cpp
   unit/frame_test.cpp

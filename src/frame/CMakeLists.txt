@@ -2,6 +2,7 @@
 # frame renderer (model -> raster -> cells).
 donut_layer(frame DEPENDS render ramps SOURCES
   ansi_frame.cpp
+  blue_noise.cpp
   cell_frame.cpp
   composers.cpp
   frame_renderer.cpp

@@ -13,9 +13,9 @@ struct Colours {
   friend constexpr bool operator==(const Colours&, const Colours&) = default;
 };
 
-// A shade's level in `colours`, or kNoShade.
+// A shade's level in `colours`, or kNoShade (for kNoShade and kReversed).
 std::int16_t level_of(std::int16_t shade, std::size_t levels) {
-  return shade == kNoShade
+  return shade < 0
              ? kNoShade
              : static_cast<std::int16_t>(palette_level(static_cast<std::uint8_t>(shade), levels));
 }

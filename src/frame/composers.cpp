@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "donut/frame/composers.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 
+#include "donut/frame/blue_noise.hpp"
+
 namespace donut {
 namespace {
-
-// Thresholds 0 to 15 spread so that every level's pixels are evenly scattered.
-constexpr std::array<std::array<int, 4>, 4> kBayer = {
-    {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}}};
 
 constexpr std::array<char32_t, 16> kQuadrants = {
     U' ',      U'\u2598', U'\u259D', U'\u2580', U'\u2596', U'\u258C', U'\u259E', U'\u259B',
@@ -24,6 +23,7 @@ template <int kWide, int kTall>
 struct CellPixels {
   unsigned covered = 0;
   unsigned covered_above = 0;  // the top row's pixels whose neighbour above is covered
+  std::array<std::uint8_t, static_cast<std::size_t>(kWide)> shades_above{};
   std::array<std::uint8_t, static_cast<std::size_t>(kWide* kTall)> shades{};
 };
 
@@ -31,9 +31,12 @@ template <int kWide, int kTall>
 CellPixels<kWide, kTall> gather(const Raster& raster, int cell_x, int cell_y) {
   CellPixels<kWide, kTall> pixels;
   for (int c = 0; c < kWide && cell_y > 0; ++c) {
-    pixels.covered_above |= raster.covered(cell_x * kWide + c, cell_y * kTall - 1)
-                                ? 1U << static_cast<unsigned>(c)
-                                : 0U;
+    const int x = cell_x * kWide + c;
+    const int y = cell_y * kTall - 1;
+    if (raster.covered(x, y)) {
+      pixels.covered_above |= 1U << static_cast<unsigned>(c);
+      pixels.shades_above[static_cast<std::size_t>(c)] = shade_of(raster.illumination(x, y));
+    }
   }
   for (int r = 0; r < kTall; ++r) {
     for (int c = 0; c < kWide; ++c) {
@@ -123,11 +126,24 @@ Cell coloured_cell(const CellPixels<kWide, kTall>& pixels, char32_t (*glyph)(uns
           mean_shade(pixels.shades, kWhole & ~drawn)};
 }
 
-// Without colour, the dither decides which covered pixels are drawn.
+// Without colour, the dither decides which covered pixels are drawn. A block glyph in a font
+// that leaves the cell's top pixel row out shows a dark line there over drawn pixels below drawn
+// ones; reversed (kReversed) the line is drawn, wrong over undrawn pixels below undrawn ones. Of
+// the two, the way with fewer such pixels (the plain way when even).
 template <int kWide, int kTall>
 Cell dithered_cell(const CellPixels<kWide, kTall>& pixels, int cell_x, int cell_y,
-                   char32_t (*glyph)(unsigned)) {
+                   char32_t (*glyph)(unsigned), bool blocks) {
+  constexpr unsigned kTopRow = (1U << static_cast<unsigned>(kWide)) - 1;
   unsigned pattern = 0;
+  unsigned above = 0;
+  for (int c = 0; c < kWide; ++c) {
+    const auto bit = static_cast<unsigned>(c);
+    if ((pixels.covered_above >> bit & 1U) != 0 &&
+        dithered_on(cell_x * kWide + c, cell_y * kTall - 1,
+                    pixels.shades_above[static_cast<std::size_t>(c)])) {
+      above |= 1U << bit;
+    }
+  }
   for (int r = 0; r < kTall; ++r) {
     for (int c = 0; c < kWide; ++c) {
       const auto bit = static_cast<unsigned>(r * kWide + c);
@@ -137,18 +153,22 @@ Cell dithered_cell(const CellPixels<kWide, kTall>& pixels, int cell_x, int cell_
       }
     }
   }
-  return {glyph(pattern), kNoShade, kNoShade};
+  const unsigned top = pattern & kTopRow;
+  const bool reversed =
+      blocks && std::popcount(kTopRow & ~top & ~above) < std::popcount(top & above);
+  return {glyph(pattern), kNoShade, reversed ? kReversed : kNoShade};
 }
 
 template <int kWide, int kTall>
 void compose_cells(const Raster& raster, Colouring colouring, char32_t (*glyph)(unsigned),
                    CellFrame& frame) {
+  const bool blocks = glyph != braille_glyph;
   frame.resize(raster.width() / kWide, raster.height() / kTall);
   for (int y = 0; y < frame.height(); ++y) {
     for (int x = 0; x < frame.width(); ++x) {
       const auto pixels = gather<kWide, kTall>(raster, x, y);
       frame.at(x, y) = pixels.covered == 0              ? Cell{}
-                       : colouring == Colouring::Dither ? dithered_cell(pixels, x, y, glyph)
+                       : colouring == Colouring::Dither ? dithered_cell(pixels, x, y, glyph, blocks)
                                                         : coloured_cell(pixels, glyph, colouring);
     }
   }
@@ -157,9 +177,11 @@ void compose_cells(const Raster& raster, Colouring colouring, char32_t (*glyph)(
 }  // namespace
 
 bool dithered_on(int x, int y, std::uint8_t shade) {
-  // The shade mapped onto 16..256, so that 0 keeps the one pixel in sixteen with threshold 0.
+  // The shade mapped onto 16..256 sixteenths of the pixels of the map, so that 0 keeps one in
+  // sixteen: the pixels of lower rank than that share.
+  constexpr int kRanks = kBlueNoiseSize * kBlueNoiseSize;
   const int level = 16 + shade * 240 / 255;
-  return level > kBayer[static_cast<std::size_t>(y & 3)][static_cast<std::size_t>(x & 3)] * 16 + 8;
+  return blue_noise_rank(x, y) * 256 < level * kRanks;
 }
 
 char32_t half_glyph(unsigned pattern) {
@@ -196,6 +218,21 @@ char32_t braille_glyph(unsigned pattern) {
     dots |= (pattern >> bit & 1U) != 0 ? kBrailleDotBits[bit] : 0U;
   }
   return U'\u2800' + dots;
+}
+
+char32_t reversed_block(char32_t glyph) {
+  const auto* quadrant = std::find(kQuadrants.begin(), kQuadrants.end(), glyph);
+  if (quadrant != kQuadrants.end()) {
+    return kQuadrants[static_cast<std::size_t>(kQuadrants.end() - 1 - quadrant)];
+  }
+  if (glyph < U'\U0001FB00' || glyph > U'\U0001FB3B') {
+    return glyph;
+  }
+  // sextant_glyph backwards: the 60 patterns without the blank, the left half and the right half.
+  unsigned pattern = glyph - U'\U0001FB00' + 1U;
+  pattern += pattern >= 21U ? 1U : 0U;
+  pattern += pattern >= 42U ? 1U : 0U;
+  return sextant_glyph(63U & ~pattern);
 }
 
 void compose_text(const Raster& raster, const CompositionStyle& style, CellFrame& frame) {

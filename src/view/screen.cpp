@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "donut/colour/palette.hpp"
+#include "donut/frame/composers.hpp"
 #include "donut/input/keys.hpp"
 #include "donut/view/terminfo.hpp"
 
@@ -95,14 +96,18 @@ void Screen::put_cells(const CellFrame& frame, int row, int first, int end) {
   }
   std::vector<cchar_t>& cells = scratch_->row;
   cells.resize(static_cast<std::size_t>(frame.width()));
+  const bool can_reverse = (term_attrs() & A_REVERSE) != 0;
   for (int x = first; x < end; ++x) {
     const Cell& cell = source[x];
-    const wchar_t glyph[2] = {static_cast<wchar_t>(cell.glyph), L'\0'};
+    // A kReversed cell (monochrome blocks): the other pixels' glyph in reverse video.
+    const bool reversed = cell.background == kReversed && can_reverse;
+    const wchar_t glyph[2] = {
+        static_cast<wchar_t>(reversed ? reversed_block(cell.glyph) : cell.glyph), L'\0'};
     const TerminalColours::Style style = colours_.style_of(cell);
     int pair = style.pair;
     setcchar(&cells[static_cast<std::size_t>(x - first)], glyph,
-             static_cast<attr_t>(style.attributes), static_cast<short>(std::min(pair, 0x7FFF)),
-             &pair);
+             static_cast<attr_t>(style.attributes | (reversed ? A_REVERSE : 0)),
+             static_cast<short>(std::min(pair, 0x7FFF)), &pair);
   }
   mvadd_wchnstr(row, first, cells.data(), end - first);
 }

@@ -4,9 +4,11 @@
 #include <array>
 #include <cmath>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "donut/frame/composers.hpp"
+#include "donut/frame/mode_drawing.hpp"
 
 namespace donut {
 namespace {
@@ -43,32 +45,71 @@ TEST(Dither, KeepsTheMeanBrightnessAndEvenAnUnlitSurfaceShows) {
   double previous = 0.0;
   for (int shade = 0; shade < 256; ++shade) {
     int on = 0;
-    for (int y = 0; y < 16; ++y) {
-      for (int x = 0; x < 16; ++x) {
+    for (int y = 0; y < 64; ++y) {
+      for (int x = 0; x < 64; ++x) {
         on += dithered_on(x + 3, y + 5, static_cast<std::uint8_t>(shade)) ? 1 : 0;
       }
     }
-    const double fraction = on / 256.0;
+    const double fraction = on / 4096.0;
     // One pixel in sixteen at 0, all at 255, evenly between.
     const double wanted = (1.0 + 15.0 * shade / 255.0) / 16.0;
-    EXPECT_NEAR(fraction, wanted, 1.0 / 16.0) << "shade " << shade;
+    EXPECT_NEAR(fraction, wanted, 1.0 / 256.0) << "shade " << shade;
     EXPECT_GE(fraction, previous) << "shade " << shade;
     previous = fraction;
   }
-  EXPECT_TRUE(dithered_on(0, 0, 0));
-  EXPECT_FALSE(dithered_on(1, 0, 0));
 }
 
-TEST(Dither, SpreadsTheDrawnPixelsOfAMiddleShadeEvenly) {
-  // Half brightness draws about half the pixels of every 2x2 block, not a solid half.
-  for (int y = 0; y < 8; y += 2) {
-    for (int x = 0; x < 8; x += 2) {
-      int on = 0;
-      for (int k = 0; k < 4; ++k) {
-        on += dithered_on(x + k % 2, y + k / 2, 120) ? 1 : 0;
+TEST(Dither, APixelDrawnAtAShadeIsDrawnAtEveryBrighterOne) {
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      for (int shade = 1; shade < 256; ++shade) {
+        if (dithered_on(x, y, static_cast<std::uint8_t>(shade - 1))) {
+          ASSERT_TRUE(dithered_on(x, y, static_cast<std::uint8_t>(shade))) << x << "," << y;
+        }
       }
-      EXPECT_TRUE(on == 2) << x << "," << y;
     }
+  }
+}
+
+TEST(Dither, TheGrainIsFixedToTheScreen) {
+  // Two frames of one flat shade whose surfaces lie apart (a donut that turned): a cell covered
+  // whole in both draws the same pixels in both, as each pixel's threshold is its own.
+  const auto disc = [](int cx, int cy) {
+    return [cx, cy](int x, int y) {
+      return (x - cx) * (x - cx) + (y - cy) * (y - cy) < 26 * 26 ? 100 : -1;
+    };
+  };
+  const auto one = disc(34, 30);
+  const auto other = disc(46, 40);
+  struct Case {
+    Composer compose;
+    int wide;
+    int tall;
+  };
+  for (const Case& mode : {Case{compose_half, 1, 2}, Case{compose_quadrant, 2, 2},
+                           Case{compose_sextant, 2, 3}, Case{compose_braille, 2, 4}}) {
+    CellFrame first;
+    CellFrame second;
+    mode.compose(raster_of(80, 72, one), {}, first);
+    mode.compose(raster_of(80, 72, other), {}, second);
+    int compared = 0;
+    for (int y = 0; y < first.height(); ++y) {
+      for (int x = 0; x < first.width(); ++x) {
+        bool whole = true;
+        for (int r = 0; r < mode.tall; ++r) {
+          for (int c = 0; c < mode.wide; ++c) {
+            const int px = x * mode.wide + c;
+            const int py = y * mode.tall + r;
+            whole = whole && one(px, py) >= 0 && other(px, py) >= 0;
+          }
+        }
+        if (whole) {
+          EXPECT_EQ(first.at(x, y).glyph, second.at(x, y).glyph) << x << "," << y;
+          ++compared;
+        }
+      }
+    }
+    EXPECT_GT(compared, 50);
   }
 }
 
@@ -231,15 +272,15 @@ TEST(Braille, WithoutColourTheDitherDecidesAndNothingIsColoured) {
       EXPECT_EQ(frame.at(x, y), (Cell{U'\u28FF', kNoShade, kNoShade}));
     }
   }
-  compose_braille(raster_of(8, 8, [](int, int) { return 0; }), {nullptr, false}, frame);
+  compose_braille(raster_of(64, 64, [](int, int) { return 0; }), {nullptr, false}, frame);
   int dots = 0;
-  for (int y = 0; y < 2; ++y) {
-    for (int x = 0; x < 4; ++x) {
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 32; ++x) {
       const char32_t glyph = frame.at(x, y).glyph;
       dots += glyph == U' ' ? 0 : __builtin_popcount(glyph - U'\u2800');
     }
   }
-  EXPECT_EQ(dots, 64 / 16);
+  EXPECT_EQ(dots, 64 * 64 / 16);
 }
 
 TEST(Blocks, NoSurfaceIsABlankCellInEveryComposer) {
@@ -270,6 +311,57 @@ TEST(GlyphTables, EveryPatternHasItsOwnGlyphAndOnlyTheEmptyOneIsBlank) {
   check(sextant_glyph, 64);
   check(braille_glyph, 256);
   // The code points themselves are checked against the Unicode names (glyph_names.py).
+}
+
+TEST(GlyphTables, AReversedBlockDrawsTheOtherPixels) {
+  for (unsigned pattern = 0; pattern < 4; ++pattern) {
+    EXPECT_EQ(reversed_block(half_glyph(pattern)), half_glyph(3U & ~pattern)) << pattern;
+  }
+  for (unsigned pattern = 0; pattern < 16; ++pattern) {
+    EXPECT_EQ(reversed_block(quadrant_glyph(pattern)), quadrant_glyph(15U & ~pattern)) << pattern;
+  }
+  for (unsigned pattern = 0; pattern < 64; ++pattern) {
+    EXPECT_EQ(reversed_block(sextant_glyph(pattern)), sextant_glyph(63U & ~pattern)) << pattern;
+  }
+  EXPECT_EQ(reversed_block(U'#'), U'#');
+  EXPECT_EQ(reversed_block(braille_glyph(255)), braille_glyph(255));
+}
+
+TEST(Blocks, WithoutColourACellUnderDrawnPixelsIsReversedSoItsTopRowShowsNoSeam) {
+  // A bright surface draws every pixel. The font's block glyph leaves the top pixel row out: a
+  // dark line between the drawn pixels above and below. Reversed, that row is drawn; but not in
+  // the surface's top cells, where the row above is empty, nor in braille, whose dots leave gaps.
+  struct Case {
+    Composer compose;
+    int tall;
+  };
+  for (const Case& mode :
+       {Case{compose_half, 2}, Case{compose_quadrant, 2}, Case{compose_sextant, 3}}) {
+    const auto bright = [&mode](int, int y) { return y >= mode.tall ? 255 : -1; };
+    CellFrame frame;
+    mode.compose(raster_of(8, 4 * mode.tall, bright), {}, frame);
+    for (int x = 0; x < frame.width(); ++x) {
+      EXPECT_EQ(frame.at(x, 1).background, kNoShade) << x;
+      for (int y = 2; y < frame.height(); ++y) {
+        EXPECT_EQ(frame.at(x, y), (Cell{U'\u2588', kNoShade, kReversed})) << x << "," << y;
+      }
+    }
+    // The text of the frame (--dump) keeps the glyphs.
+    std::string full_row;
+    for (int x = 0; x < frame.width(); ++x) {
+      full_row += "\u2588";
+    }
+    const std::string text = frame.to_text();
+    EXPECT_EQ(text.substr(text.size() - full_row.size() - 1), full_row + "\n");
+  }
+  CellFrame frame;
+  compose_braille(raster_of(8, 16, [](int, int y) { return y >= 4 ? 255 : -1; }), {}, frame);
+  EXPECT_EQ(frame.at(1, 2), (Cell{U'\u28FF', kNoShade, kNoShade}));
+  // In half blocks a cell is reversed exactly when its upper pixel is drawn below a drawn one.
+  compose_half(raster_of(1, 6, [](int, int y) { return y == 0 || y == 3 ? -1 : 255; }), {}, frame);
+  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2584', kNoShade, kNoShade}));
+  EXPECT_EQ(frame.at(0, 1), (Cell{U'\u2580', kNoShade, kReversed}));
+  EXPECT_EQ(frame.at(0, 2), (Cell{U'\u2588', kNoShade, kNoShade})) << "nothing drawn above";
 }
 
 TEST(CellFrame, TextIsUtf8LinesOfItsCells) {

@@ -4,7 +4,8 @@
 // byte); the other modes' pictures are checked by their properties in modes_test.cpp. A change
 // that alters a picture on purpose updates these, and says why: the colour cases changed when
 // the colour block modes put a cell's top row in its background (no seams in xterm) and the
-// palettes came to be interpolated in OKLCh.
+// palettes came to be interpolated in OKLCh; the monochrome block modes' when the 4x4 Bayer
+// dither gave way to blue noise (its grain finer, with no checkers or bricks).
 
 #include <gtest/gtest.h>
 
@@ -59,13 +60,13 @@ TEST(Digest, FramesOfEveryModeAreAsTheyWere) {
       {RenderMode::Text, 80, 24, 1, 2.0, "off", 0xdb7d6c39b7ff04e5ULL},
       {RenderMode::Text, 80, 24, 45, 2.0, "off", 0xc24b658ba75fdaebULL},
       {RenderMode::Text, 200, 60, 100, 3.0, "off", 0x221b63d5c561821ULL},
-      {RenderMode::Half, 80, 24, 45, 2.0, "off", 0x3e362831343a13e1ULL},
+      {RenderMode::Half, 80, 24, 45, 2.0, "off", 0x7c00c7b2a7e6a831ULL},
       {RenderMode::Half, 80, 24, 45, 2.0, "amber", 0xf483eef6f6582d46ULL},
-      {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0x14490668f3c4ce43ULL},
+      {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0x638ae31e351d68cbULL},
       {RenderMode::Quadrant, 120, 40, 200, 1.5, "gray", 0x461568fce4f45756ULL},
-      {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0xec3178eeab9d5750ULL},
+      {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0x7deca66075358513ULL},
       {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0x886025a268db4d84ULL},
-      {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0x5e798fcf7092e296ULL},
+      {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0xf3b499b404dea544ULL},
       {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x71730bba8a489786ULL},
   };
   for (const Case& c : cases) {

@@ -245,8 +245,11 @@ TEST(SubCellModes, AFrameHasTheTerminalsCellsAndOnlyTheModesGlyphs) {
           EXPECT_TRUE(mode == RenderMode::Braille ? braille : blocks || sextant)
               << name_of(mode) << " U+" << std::hex << static_cast<unsigned>(glyph);
           EXPECT_TRUE(mode == RenderMode::Sextant || !sextant) << name_of(mode);
-          // In colour a glyph has a shade, or is the terminal's background on one.
-          EXPECT_EQ(cell.foreground != kNoShade || cell.background != kNoShade, colour)
+          // In colour a glyph has a shade, or is the terminal's background on one; without,
+          // none (a block glyph may be kReversed: drawn in reverse video, see Cell).
+          EXPECT_EQ(cell.foreground != kNoShade ||
+                        (cell.background != kNoShade && cell.background != kReversed),
+                    colour)
               << name_of(mode);
         }
       }

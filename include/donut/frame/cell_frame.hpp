@@ -9,6 +9,10 @@
 namespace donut {
 
 inline constexpr std::int16_t kNoShade = -1;
+// A monochrome cell's background kReversed: its block glyph is drawn as the complement pattern in
+// reverse video (see reversed_block in composers.hpp), so that the cell's top pixel row, which a
+// font's block glyphs may leave out, shows the foreground. Text (--dump) keeps the glyph itself.
+inline constexpr std::int16_t kReversed = -2;
 
 // One terminal cell of a finished picture: a glyph, the brightness (0 to 255) of the pixels it
 // draws and of the rest of the cell behind them. kNoShade: plain, or the terminal's own background;

@@ -44,7 +44,8 @@ inline std::uint8_t shade_of(float brightness) {
 }
 
 // The ordered dither: whether a covered pixel at raster position (x, y) with this shade is drawn.
-// A 4x4 Bayer matrix; even an unlit surface keeps one pixel in sixteen, so its shape shows.
+// The blue-noise map (blue_noise.hpp), fixed to the screen so that the grain stays put as the
+// donut turns; even an unlit surface keeps one pixel in sixteen, so its shape shows.
 bool dithered_on(int x, int y, std::uint8_t shade);
 
 // The code point for a pattern of pixels in a cell: bit r * wide + c is the pixel in row r
@@ -53,5 +54,9 @@ char32_t half_glyph(unsigned pattern);      // 1x2: 2 bits
 char32_t quadrant_glyph(unsigned pattern);  // 2x2: 4 bits
 char32_t sextant_glyph(unsigned pattern);   // 2x3: 6 bits
 char32_t braille_glyph(unsigned pattern);   // 2x4: 8 bits
+
+// The block glyph (half, quadrant or sextant) that draws the other pixels of the cell: what a
+// kReversed cell shows in reverse video. Other glyphs come back as they are.
+char32_t reversed_block(char32_t glyph);
 
 }  // namespace donut
