@@ -130,13 +130,17 @@ foreach(case interactive no_color bad_file print_config print_config_over_itself
 endforeach()
 
 # The picture as a person sees it: xterm with DejaVu Sans Mono on Xvfb (scripts/screenshots), no
-# dark seams at the cells' edges in the colour block modes. Skipped without Xvfb and xterm.
+# dark seams at the cells' edges in the block modes, in colour and without (the dither). Skipped
+# without Xvfb and xterm.
 foreach(mode half quadrant sextant)
   add_test(NAME screenshot.seams.${mode}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/screenshot/seams_check.py
                    ${PROJECT_SOURCE_DIR}/scripts/screenshots $<TARGET_FILE:donut-tui> ${mode})
-  set_tests_properties(screenshot.seams.${mode} PROPERTIES LABELS screenshot TIMEOUT 600
-                       SKIP_RETURN_CODE 77 RESOURCE_LOCK xvfb)
+  add_test(NAME screenshot.seams.${mode}.monochrome
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/screenshot/seams_check.py
+                   ${PROJECT_SOURCE_DIR}/scripts/screenshots $<TARGET_FILE:donut-tui> ${mode} off)
+  set_tests_properties(screenshot.seams.${mode} screenshot.seams.${mode}.monochrome PROPERTIES
+                       LABELS screenshot TIMEOUT 600 SKIP_RETURN_CODE 77 RESOURCE_LOCK xvfb)
 endforeach()
 
 # End-to-end tests: the real program in tmux and through a pty.

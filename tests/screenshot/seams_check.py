@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Seams in a real terminal: donut-tui in xterm with DejaVu Sans Mono (scripts/screenshots), in a
-colour block mode, and a count of the dark lines one pixel tall at the cells' top and bottom
-edges inside the donut (a pixel much darker than the pixels straight above and below it, both lit).
-The block glyphs of that font leave a cell's top pixel row out; drawn carelessly, the terminal's
-background shows there as a dark line across the donut.
+block mode, in colour or without (COLOUR off: the dither), and a count of the dark lines one pixel
+tall at the cells' top and bottom edges inside the donut (a pixel much darker than the pixels
+straight above and below it, both lit). The block glyphs of that font leave a cell's top pixel row
+out; drawn carelessly, the terminal's background shows there as a dark line across the donut.
 
     seams_check.py SCREENSHOTS_SCRIPT DONUT_TUI MODE [COLOUR]
 
@@ -20,6 +20,13 @@ ANGLES = "0.9,0.3,0.4"
 # More than this many seam pixels fails: the screenshots before the fix had about 1500 in half
 # mode at 100x30; a handful may stay where the donut's outline cuts a cell's top row.
 MOST_SEAM_PIXELS = 40
+# Without colour a cell has two colours, and the row the font leaves out takes one of them: where
+# the top row's pixels and those above them disagree (a drawn pixel under a drawn one beside an
+# undrawn one under an undrawn one, in quadrants) a dark dash stays, as wrong as a bright one would
+# be, scattered with the dither's grain. Before the fix: about 4500 in half and quadrant modes and
+# 1200 in sextant mode (DejaVu has no sextants: xterm takes them from another font); after: about
+# 50, 300 and 10.
+MOST_SEAM_PIXELS_MONOCHROME = 400
 
 
 def load_ppm(path):
@@ -71,9 +78,10 @@ def main():
         width, height, pixels = load_ppm(os.path.join(folder, "%s-%s-%dx%d.png"
                                                       % (mode, colour, SIZE[0], SIZE[1])))
         count = seam_pixels(width, height, pixels, *SIZE)
+    most = MOST_SEAM_PIXELS_MONOCHROME if colour == "off" else MOST_SEAM_PIXELS
     print("%s %s at %dx%d: %d seam pixels (at most %d)"
-          % (mode, colour, SIZE[0], SIZE[1], count, MOST_SEAM_PIXELS))
-    return 0 if count <= MOST_SEAM_PIXELS else 1
+          % (mode, colour, SIZE[0], SIZE[1], count, most))
+    return 0 if count <= most else 1
 
 
 if __name__ == "__main__":
