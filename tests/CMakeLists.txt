@@ -143,6 +143,13 @@ foreach(mode half quadrant sextant)
                        LABELS screenshot TIMEOUT 600 SKIP_RETURN_CODE 77 RESOURCE_LOCK xvfb)
 endforeach()
 
+# Braille in colour reads as bright as half blocks (the mean of the donut's cells, within 15%).
+add_test(NAME screenshot.braille_brightness
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/screenshot/brightness_check.py
+                 ${PROJECT_SOURCE_DIR}/scripts/screenshots $<TARGET_FILE:donut-tui>)
+set_tests_properties(screenshot.braille_brightness PROPERTIES LABELS screenshot TIMEOUT 600
+                     SKIP_RETURN_CODE 77 RESOURCE_LOCK xvfb)
+
 # End-to-end tests: the real program in tmux and through a pty.
 add_subdirectory(e2e)
 

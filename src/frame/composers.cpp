@@ -71,13 +71,27 @@ enum class Colouring {
   Dither,  // no colour: the dither decides which covered pixels are drawn
   Mean,    // the covered pixels drawn in their mean shade, the rest the terminal's background
   Split,   // as Mean, but a cell covered whole splits into two colours (see coloured_cell)
+  Dots,    // as Mean, but a cell covered whole has its dots brighter on a dimmer background
 };
 
-Colouring colouring_of(const CompositionStyle& style, bool can_split) {
+// With backgrounds, `whole` (Split or Dots) for a cell the surface covers whole.
+Colouring colouring_of(const CompositionStyle& style, Colouring whole) {
   if (!style.colour) {
     return Colouring::Dither;
   }
-  return can_split && style.backgrounds ? Colouring::Split : Colouring::Mean;
+  return style.backgrounds ? whole : Colouring::Mean;
+}
+
+// Braille's dots cover about a fifth of a cell (2x2 of 9x19 pixels each in DejaVu Sans Mono):
+// drawn in the cell's mean shade alone, the picture reads at a fifth of the half blocks'. So a
+// cell covered whole takes a background a little dimmer than its mean and its dots brighter, and
+// a cell covered in part (the outline, where a background would square it off) brighter dots:
+// measured on screenshots (tests/screenshot), braille then reads as bright as half blocks.
+constexpr int kDotsBackground = 95;  // percent of the mean shade
+constexpr int kDotsLift = 50;        // percent of the way from the mean shade to white
+
+std::int16_t brighter_dots(std::int16_t mean) {
+  return static_cast<std::int16_t>(mean + (255 - mean) * kDotsLift / 100);
 }
 
 // In colour, the covered pixels draw the glyph in their mean shade and the rest keeps the
@@ -100,6 +114,11 @@ Cell coloured_cell(const CellPixels<kWide, kTall>& pixels, char32_t (*glyph)(uns
   const std::int16_t mean = mean_shade(pixels.shades, pixels.covered);
   if (colouring == Colouring::Mean) {
     return {glyph(pixels.covered), mean, kNoShade};
+  }
+  if (colouring == Colouring::Dots) {
+    return {glyph(pixels.covered), brighter_dots(mean),
+            pixels.covered == kWhole ? static_cast<std::int16_t>(mean * kDotsBackground / 100)
+                                     : kNoShade};
   }
   if (pixels.covered != kWhole) {
     // The top line in the terminal's background is wrong over a covered pixel below a covered
@@ -252,20 +271,20 @@ void compose_text(const Raster& raster, const CompositionStyle& style, CellFrame
 }
 
 void compose_half(const Raster& raster, const CompositionStyle& style, CellFrame& frame) {
-  compose_cells<1, 2>(raster, colouring_of(style, true), half_glyph, frame);
+  compose_cells<1, 2>(raster, colouring_of(style, Colouring::Split), half_glyph, frame);
 }
 
 void compose_quadrant(const Raster& raster, const CompositionStyle& style, CellFrame& frame) {
-  compose_cells<2, 2>(raster, colouring_of(style, true), quadrant_glyph, frame);
+  compose_cells<2, 2>(raster, colouring_of(style, Colouring::Split), quadrant_glyph, frame);
 }
 
 void compose_sextant(const Raster& raster, const CompositionStyle& style, CellFrame& frame) {
-  compose_cells<2, 3>(raster, colouring_of(style, true), sextant_glyph, frame);
+  compose_cells<2, 3>(raster, colouring_of(style, Colouring::Split), sextant_glyph, frame);
 }
 
 void compose_braille(const Raster& raster, const CompositionStyle& style, CellFrame& frame) {
-  // Braille draws its dots in one colour: a split would colour the gaps between the dots.
-  compose_cells<2, 4>(raster, colouring_of(style, false), braille_glyph, frame);
+  // Braille's dots in one colour (a split would colour the gaps between them), lifted.
+  compose_cells<2, 4>(raster, colouring_of(style, Colouring::Dots), braille_glyph, frame);
 }
 
 }  // namespace donut

@@ -14,7 +14,7 @@ constexpr std::array<ModeDrawing, 5> kDrawings = {{
     {RenderMode::Half, compose_half, "half blocks", true},
     {RenderMode::Quadrant, compose_quadrant, "quadrant blocks", true},
     {RenderMode::Sextant, compose_sextant, "sextant blocks", true},
-    {RenderMode::Braille, compose_braille, "braille dots", false},
+    {RenderMode::Braille, compose_braille, "braille dots", true},
 }};
 
 // Indexed by mode, as render_modes() is: a row out of place, or one missing, does not build.

@@ -253,12 +253,20 @@ TEST(Blocks, AWholeCellSplitsIntoItsBrighterPixelsAndTheRestEachInItsMean) {
   EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2590', 100, kNoShade}));
 }
 
-TEST(Braille, InColourEveryCoveredDotIsDrawnInTheMeanShade) {
+TEST(Braille, InColourEveryCoveredDotIsDrawnLiftedAndAWholeCellOnABackground) {
+  // The dots cover a fifth of the cell: they are lifted halfway from the mean shade to white,
+  // and a cell covered whole has a background of 95% of its mean, so that it reads as bright as
+  // a half-block cell (tests/screenshot/brightness_check.py measures it).
   CellFrame frame;
   compose_braille(raster_of(2, 4, [](int x, int y) { return x == 0 ? 100 + 10 * y : -1; }),
                   {nullptr, true}, frame);
-  // Dots 1, 2, 3 and 7: the left column.
-  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2847', 115, kNoShade}));
+  // Dots 1, 2, 3 and 7: the left column; the mean 115.
+  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2847', 115 + 140 / 2, kNoShade}));
+  compose_braille(raster_of(2, 4, [](int, int) { return 100; }), {nullptr, true}, frame);
+  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u28FF', 100 + 155 / 2, 95}));
+  // Without background colours (8-colour terminals): the dots in the mean shade.
+  compose_braille(raster_of(2, 4, [](int, int) { return 100; }), {nullptr, true, false}, frame);
+  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u28FF', 100, kNoShade}));
 }
 
 TEST(Braille, WithoutColourTheDitherDecidesAndNothingIsColoured) {

@@ -5,7 +5,8 @@
 // that alters a picture on purpose updates these, and says why: the colour cases changed when
 // the colour block modes put a cell's top row in its background (no seams in xterm) and the
 // palettes came to be interpolated in OKLCh; the monochrome block modes' when the 4x4 Bayer
-// dither gave way to blue noise (its grain finer, with no checkers or bricks).
+// dither gave way to blue noise (its grain finer, with no checkers or bricks); colour braille's
+// when its dots were lifted onto a background to read as bright as half blocks.
 
 #include <gtest/gtest.h>
 
@@ -67,7 +68,7 @@ TEST(Digest, FramesOfEveryModeAreAsTheyWere) {
       {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0x7deca66075358513ULL},
       {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0x886025a268db4d84ULL},
       {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0xf3b499b404dea544ULL},
-      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x71730bba8a489786ULL},
+      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x6622e610811211efULL},
   };
   for (const Case& c : cases) {
     EXPECT_EQ(digest_of(c), c.digest)
