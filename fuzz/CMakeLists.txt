@@ -13,11 +13,12 @@ set(DONUT_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all
 
 # Every layer's sources but the view's (src/CMakeLists.txt gathers them).
 get_property(donut_core_sources GLOBAL PROPERTY DONUT_CORE_SOURCES)
+find_package(PNG REQUIRED)  # the files layer's PNG snapshots
 add_library(donut_core_fuzz STATIC ${donut_core_sources})
 target_include_directories(donut_core_fuzz PUBLIC "${PROJECT_SOURCE_DIR}/include"
                                                   "${DONUT_GENERATED_DIR}")
 target_link_libraries(donut_core_fuzz PUBLIC donut_project_options PRIVATE CLI11::CLI11
-                                                                        donut_tomlplusplus)
+                                                                        donut_tomlplusplus PNG::PNG)
 target_compile_options(donut_core_fuzz PUBLIC -fsanitize=fuzzer-no-link ${DONUT_FUZZ_SANITIZERS})
 target_link_options(donut_core_fuzz PUBLIC ${DONUT_FUZZ_SANITIZERS})
 
@@ -35,7 +36,7 @@ add_library(donut_core_fuzz_cov STATIC EXCLUDE_FROM_ALL ${donut_core_sources})
 target_include_directories(donut_core_fuzz_cov PUBLIC "${PROJECT_SOURCE_DIR}/include"
                                                       "${DONUT_GENERATED_DIR}")
 target_link_libraries(donut_core_fuzz_cov PUBLIC donut_project_options PRIVATE CLI11::CLI11
-                                                                            donut_tomlplusplus)
+                                                                            donut_tomlplusplus PNG::PNG)
 target_compile_options(donut_core_fuzz_cov PUBLIC -fsanitize=fuzzer-no-link
                        -fprofile-instr-generate -fcoverage-mapping)
 target_link_options(donut_core_fuzz_cov PUBLIC -fprofile-instr-generate)

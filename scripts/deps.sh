@@ -24,7 +24,7 @@ install_missing_packages() {
 # ncurses-term has the direct-colour terminfo entries (tmux-direct, xterm-direct) that 24-bit
 # colour under COLORTERM=truecolor needs at run time.
 BUILD_PACKAGES=(cmake make g++ libncurses-dev ncurses-base ncurses-term libcli11-dev
-  nlohmann-json3-dev libtomlplusplus-dev)
+  nlohmann-json3-dev libtomlplusplus-dev libpng-dev)
 # groff-base renders the man page (groff -man), bash-completion runs the completion's test,
 # asciinema replays the recordings.
 TEST_PACKAGES=(libgtest-dev libbenchmark-dev tmux python3 python3-pexpect python3-pyte valgrind
@@ -38,7 +38,7 @@ CI_PACKAGES+=(clang)  # the clang preset
 # the program and the unit tests link (multiarch; CLI11 and nlohmann-json are headers only, for
 # any architecture, toml++ is a library).
 ARM64_PACKAGES=(g++-aarch64-linux-gnu qemu-user libc6:arm64 libstdc++6:arm64 libncurses-dev:arm64
-  libgtest-dev:arm64 libtomlplusplus-dev:arm64)
+  libgtest-dev:arm64 libtomlplusplus-dev:arm64 libpng-dev:arm64)
 
 # Configures and builds the tree at $1 with the CMake preset $2 (CMakePresets.json: release is
 # build/). Configuring every time is cheap, picks up packages installed since, and mends a

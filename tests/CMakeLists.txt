@@ -176,6 +176,7 @@ add_executable(donut_unit_tests
   unit/modes_test.cpp
   unit/options_test.cpp
   unit/palette_test.cpp
+  unit/png_test.cpp
   unit/ramp_search_test.cpp
   unit/ramp_test.cpp
   unit/render_test.cpp
@@ -185,7 +186,9 @@ add_executable(donut_unit_tests
   unit/terminal_size_test.cpp
   unit/torus_test.cpp
   unit/write_all_test.cpp)
-target_link_libraries(donut_unit_tests PRIVATE donut_core GTest::gtest_main nlohmann_json::nlohmann_json)
+find_package(PNG REQUIRED)  # png_test reads the snapshots' PNGs back
+target_link_libraries(donut_unit_tests PRIVATE donut_core GTest::gtest_main nlohmann_json::nlohmann_json
+                                               PNG::PNG)
 if(DONUT_BUILD_DOCS)
   target_sources(donut_unit_tests PRIVATE unit/docs_test.cpp)
   add_dependencies(donut_unit_tests donut_docs)  # docs_test reads the man page

@@ -7,4 +7,5 @@ donut_layer(frame DEPENDS render ramps SOURCES
   composers.cpp
   frame_renderer.cpp
   mode_drawing.cpp
+  picture.cpp
   snapshot.cpp)

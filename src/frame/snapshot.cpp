@@ -11,9 +11,11 @@
 #include <string_view>
 
 #include "donut/colour/palette.hpp"
+#include "donut/files/png.hpp"
 #include "donut/files/unique_fd.hpp"
 #include "donut/files/write_all.hpp"
 #include "donut/frame/ansi_frame.hpp"
+#include "donut/frame/picture.hpp"
 #include "donut/text/printable.hpp"
 
 namespace donut {
@@ -51,20 +53,34 @@ std::string stem_at(std::time_t when) {
 
 }  // namespace
 
-SnapshotSaved save_snapshot(const CellFrame& frame, std::size_t palette, ColourDepth depth,
-                            const fs::path& directory, std::time_t when) {
+SnapshotSaved save_snapshot(const CellFrame& frame, RenderMode mode, std::size_t palette,
+                            ColourDepth depth, const fs::path& directory, std::time_t when) {
   const std::string stem = stem_at(when);
   const std::string text = frame.to_text();
   const std::optional<std::string> coloured =
       palette == kPaletteOff ? std::nullopt : std::optional(to_ansi(frame, palette, depth));
+  const std::string png = encode_png(picture_of(frame, mode, palette));
+  if (png.empty()) {
+    return {"cannot save: the picture could not be made into a PNG", {}};
+  }
   for (int suffix = 0; suffix <= kMostSuffixes; ++suffix) {
     const std::string name = suffix == 0 ? stem : stem + "-" + std::to_string(suffix);
     const fs::path text_file = directory / (name + ".txt");
+    const fs::path ansi_file = directory / (name + ".ans");
     int error = write_new_file(text_file, text);
     if (error == 0 && coloured) {
-      error = write_new_file(directory / (name + ".ans"), *coloured);
+      error = write_new_file(ansi_file, *coloured);
       if (error != 0) {
         ::unlink(text_file.c_str());
+      }
+    }
+    if (error == 0) {
+      error = write_new_file(directory / (name + ".png"), png);
+      if (error != 0) {
+        ::unlink(text_file.c_str());
+        if (coloured) {
+          ::unlink(ansi_file.c_str());
+        }
       }
     }
     if (error == EEXIST) {
@@ -75,7 +91,7 @@ SnapshotSaved save_snapshot(const CellFrame& frame, std::size_t palette, ColourD
           directory == "." ? "the working directory" : in_quotes(directory.string());
       return {"cannot save in " + where + ": " + std::strerror(error), {}};
     }
-    return {"saved " + name + ".txt" + (coloured ? " and .ans" : ""), text_file};
+    return {"saved " + name + ".txt" + (coloured ? ", .ans" : "") + " and .png", text_file};
   }
   return {"cannot save: every name for " + stem + " is taken", {}};
 }

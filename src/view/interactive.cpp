@@ -339,7 +339,9 @@ class InteractiveLoop {
         !terminal_.screen().colours().backgrounds()) {
       frame = &renderer_.render(model_, ramps_[model_.state().ramp], true, true);
     }
-    say(save_snapshot(*frame, shown_.palette, shown_.depth, ".", std::time(nullptr)).notice);
+    say(save_snapshot(*frame, model_.state().mode, shown_.palette, shown_.depth, ".",
+                      std::time(nullptr))
+            .notice);
   }
 
   // Returns whether anything arrived that needs a redraw.

@@ -1812,7 +1812,7 @@ def record_bytes():
     check(b"\x1b[?1049l" in sent[-100:], "the terminal did not get the restore at the end")
 
 
-SNAPSHOT_NAME = re.compile(r"saved (donut-\d{8}-\d{6}(?:-\d+)?\.txt)( and \.ans)?")
+SNAPSHOT_NAME = re.compile(r"saved (donut-\d{8}-\d{6}(?:-\d+)?\.txt)(, \.ans)? and \.png")
 
 
 def read_bytes(path):
@@ -1845,8 +1845,11 @@ def snapshot():
         name = SNAPSHOT_NAME.search(screen.last_row).group(1)
         check(not SNAPSHOT_NAME.search(screen.last_row).group(2), "an .ans without colour",
               screen)
-        check(sorted(os.listdir(where)) == [name], "saved %r, the directory holds %r"
+        png = name[:-len(".txt")] + ".png"
+        check(sorted(os.listdir(where)) == [name, png], "saved %r, the directory holds %r"
               % (name, os.listdir(where)))
+        check(read_bytes(os.path.join(where, png)).startswith(b"\x89PNG\r\n\x1a\n"),
+              "%s is not a PNG" % png)
         expected = dump_bytes(args, env)
         check(read_bytes(os.path.join(where, name)) == expected,
               "%s is not what --dump writes for the same frame:\n%s" % (name, expected.decode()))

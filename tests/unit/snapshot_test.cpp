@@ -76,9 +76,9 @@ std::string dump_of(const Options& options) {
 TEST(Snapshot, TheTextIsWhatDumpWritesForTheSameFrame) {
   const TempDir dir;
   const Drawn drawn(paused_at(60, 20));
-  const SnapshotSaved saved =
-      save_snapshot(drawn.frame, kPaletteOff, ColourDepth::Indexed, dir.path(), at_half_past_two());
-  EXPECT_EQ(saved.notice, "saved donut-20260512-143005.txt");
+  const SnapshotSaved saved = save_snapshot(drawn.frame, RenderMode::Text, kPaletteOff,
+                                            ColourDepth::Indexed, dir.path(), at_half_past_two());
+  EXPECT_EQ(saved.notice, "saved donut-20260512-143005.txt and .png");
   EXPECT_EQ(saved.text_file, dir.path() / "donut-20260512-143005.txt");
   EXPECT_EQ(contents(saved.text_file), dump_of(drawn.options));
   EXPECT_FALSE(fs::exists(dir.path() / "donut-20260512-143005.ans")) << "no colour, no .ans";
@@ -89,9 +89,9 @@ TEST(Snapshot, WithColourTheAnsFileIsWhatDumpColourWrites) {
   Options options = paused_at(60, 20);
   options.start.palette = find_palette("amber");
   const Drawn drawn(options);
-  const SnapshotSaved saved = save_snapshot(drawn.frame, options.start.palette,
+  const SnapshotSaved saved = save_snapshot(drawn.frame, RenderMode::Text, options.start.palette,
                                             ColourDepth::Indexed, dir.path(), at_half_past_two());
-  EXPECT_EQ(saved.notice, "saved donut-20260512-143005.txt and .ans");
+  EXPECT_EQ(saved.notice, "saved donut-20260512-143005.txt, .ans and .png");
   const std::string ansi = contents(dir.path() / "donut-20260512-143005.ans");
   EXPECT_EQ(ansi, dump_of(options));
   EXPECT_NE(ansi.find(";38;5;"), std::string::npos) << "in 256 colours";
@@ -104,8 +104,8 @@ TEST(Snapshot, In24BitColourTheAnsFileIsWhatDumpWritesUnderColorterm) {
   options.start.palette = find_palette("ice");
   options.dump_depth = ColourDepth::Direct;
   const Drawn drawn(options);
-  save_snapshot(drawn.frame, options.start.palette, ColourDepth::Direct, dir.path(),
-                at_half_past_two());
+  save_snapshot(drawn.frame, RenderMode::Text, options.start.palette, ColourDepth::Direct,
+                dir.path(), at_half_past_two());
   const std::string ansi = contents(dir.path() / "donut-20260512-143005.ans");
   EXPECT_EQ(ansi, dump_of(options));
   EXPECT_NE(ansi.find(";38;2;"), std::string::npos) << "in 24-bit colour";
@@ -117,9 +117,9 @@ TEST(Snapshot, ATakenNameGetsANumberAndNothingIsOverwritten) {
   const Drawn drawn(paused_at(40, 12));
   dir.write("donut-20260512-143005.txt", "mine");
   dir.write("donut-20260512-143005-1.ans", "mine too");
-  const SnapshotSaved saved = save_snapshot(drawn.frame, find_palette("ice"), ColourDepth::Indexed,
-                                            dir.path(), at_half_past_two());
-  EXPECT_EQ(saved.notice, "saved donut-20260512-143005-2.txt and .ans");
+  const SnapshotSaved saved = save_snapshot(drawn.frame, RenderMode::Text, find_palette("ice"),
+                                            ColourDepth::Indexed, dir.path(), at_half_past_two());
+  EXPECT_EQ(saved.notice, "saved donut-20260512-143005-2.txt, .ans and .png");
   EXPECT_EQ(contents(dir.path() / "donut-20260512-143005.txt"), "mine");
   EXPECT_EQ(contents(dir.path() / "donut-20260512-143005-1.ans"), "mine too");
   EXPECT_FALSE(fs::exists(dir.path() / "donut-20260512-143005-1.txt")) << "its .ans was taken";
@@ -129,13 +129,14 @@ TEST(Snapshot, ATakenNameGetsANumberAndNothingIsOverwritten) {
 TEST(Snapshot, ADirectoryItCannotWriteToIsSaidNotThrown) {
   const TempDir dir;
   const Drawn drawn(paused_at(40, 12));
-  const SnapshotSaved gone = save_snapshot(drawn.frame, kPaletteOff, ColourDepth::Indexed,
-                                           dir.path() / "gone", at_half_past_two());
+  const SnapshotSaved gone =
+      save_snapshot(drawn.frame, RenderMode::Text, kPaletteOff, ColourDepth::Indexed,
+                    dir.path() / "gone", at_half_past_two());
   EXPECT_EQ(gone.notice,
             "cannot save in '" + (dir.path() / "gone").string() + "': No such file or directory");
   EXPECT_TRUE(gone.text_file.empty());
-  const SnapshotSaved proc = save_snapshot(drawn.frame, kPaletteOff, ColourDepth::Indexed,
-                                           "/proc/self", at_half_past_two());
+  const SnapshotSaved proc = save_snapshot(drawn.frame, RenderMode::Text, kPaletteOff,
+                                           ColourDepth::Indexed, "/proc/self", at_half_past_two());
   EXPECT_EQ(proc.notice.rfind("cannot save in '/proc/self': ", 0), 0U) << proc.notice;
 }
 
@@ -149,8 +150,8 @@ TEST(Snapshot, AFileWrittenInPartIsRemoved) {
   rlimit small = before;
   small.rlim_cur = 100;  // the frame is 492 bytes
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-  const SnapshotSaved saved =
-      save_snapshot(drawn.frame, kPaletteOff, ColourDepth::Indexed, dir.path(), at_half_past_two());
+  const SnapshotSaved saved = save_snapshot(drawn.frame, RenderMode::Text, kPaletteOff,
+                                            ColourDepth::Indexed, dir.path(), at_half_past_two());
   ::setrlimit(RLIMIT_FSIZE, &before);
   std::signal(SIGXFSZ, previous);
   EXPECT_EQ(saved.notice, "cannot save in '" + dir.path().string() + "': File too large");
