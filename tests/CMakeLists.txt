@@ -175,6 +175,7 @@ add_executable(donut_unit_tests
   unit/model_test.cpp
   unit/modes_test.cpp
   unit/options_test.cpp
+  unit/looks_test.cpp
   unit/palette_test.cpp
   unit/png_test.cpp
   unit/ramp_search_test.cpp

@@ -1,3 +1,4 @@
-# ui: the status line and the help's layout.
+# ui: the status line, the help's layout and the looks.
 donut_layer(ui DEPENDS input ramps SOURCES
+  looks.cpp
   status_line.cpp)
