@@ -27,6 +27,7 @@ enum Slot : int {
   kSlotDensity,
   kSlotColour,
   kSlotSamples,
+  kSlotLook,    // the look worn: no slot at all without one, so that dropping it moves nothing
   kSlotNotice,  // a message for a while (a snapshot saved): after the rest, so it moves nothing
   kSlotHelp,    // at the right end
   kSlotCount
@@ -51,6 +52,7 @@ enum Keep : int {
   kKeepLight,
   kKeepDensity,
   kKeepColour,
+  kKeepLook,
   kKeepSamples,
   kKeepCount
 };
@@ -233,6 +235,8 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
   }
   format(fields[kSlotSamples], kKeepSamples, kSamplesWidth, "samples %dx%d", counts.theta,
          counts.phi);
+  format(fields[kSlotLook], kKeepLook, 0, extras.look.empty() ? "%.*s" : "look %.*s",
+         static_cast<int>(extras.look.size()), extras.look.data());
   format(fields[kSlotNotice], kKeepNotice, 0, "%.*s", static_cast<int>(extras.notice.size()),
          extras.notice.data());
   if (extras.help_shown) {

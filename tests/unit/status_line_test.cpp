@@ -442,6 +442,23 @@ TEST(StatusLine, ANoticeComesFirstAndMovesNoOtherField) {
   EXPECT_EQ(status_line(model, "classic", 30, saved), status_line(model, "classic", 30, plain()));
 }
 
+TEST(StatusLine, NamesTheLookWornAfterTheOtherFieldsAndMovesNothing) {
+  DonutState state;
+  state.paused = true;
+  const Model model(state, {200, 50, 2.0});
+  StatusExtras worn = plain();
+  worn.look = "glacier";
+  const std::string wide = status_line(model, "classic", 200, worn);
+  const std::string without = status_line(model, "classic", 200, plain());
+  EXPECT_EQ(field_columns(wide), field_columns(without)) << wide;
+  const std::size_t look = wide.find("  look glacier");
+  ASSERT_NE(look, std::string::npos) << wide;
+  EXPECT_GT(look, wide.find("samples ")) << wide;
+  EXPECT_EQ(without.find("look"), std::string::npos) << without;
+  // Short lines let it go before the colour and after the rest.
+  EXPECT_EQ(status_line(model, "classic", 60, worn), status_line(model, "classic", 60, plain()));
+}
+
 TEST(StatusLine, ANoticeTooLongForTheLineIsSaidInItsShortForm) {
   // The UTF-8 notice at 40 columns (39 usable), paused: 43 columns with PAUSED.
   DonutState state;
