@@ -32,7 +32,8 @@ std::vector<double> blue_noise_map() {
 // The share of a kSize x kSize picture's power (its mean taken out) at low frequencies: within
 // a radius of kSize / 8 of the origin in the discrete Fourier transform, the origin left out.
 double low_frequency_share(const std::vector<double>& picture) {
-  const double mean = std::accumulate(picture.begin(), picture.end(), 0.0) / static_cast<double>(picture.size());
+  const double mean =
+      std::accumulate(picture.begin(), picture.end(), 0.0) / static_cast<double>(picture.size());
   std::vector<std::complex<double>> rows(picture.size());
   const double turn = 2.0 * std::acos(-1.0) / kSize;
   // The transform one axis at a time: rows, then columns.
