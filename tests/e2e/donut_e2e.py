@@ -765,11 +765,30 @@ MODE_GLYPHS = {
 MODE_ORDER = ["text", "half", "quadrant", "sextant", "braille"]
 
 
-def mode_problems(screen, mode, lines=None):
+def reverse_video_spaces(lines):
+    """The spaces drawn in reverse video in a capture's picture (tmux capture -e): the
+    monochrome block modes draw a cell whose pixels are all drawn so (see Cell's kReversed)."""
+    count = 0
+    for line in lines[:-1]:
+        reverse, at = False, 0
+        while at < len(line):
+            if line.startswith("\x1b[", at):
+                end = line.index("m", at)
+                for code in [int(c) if c else 0 for c in line[at + 2:end].split(";")]:
+                    reverse = {0: False, 7: True, 27: False}.get(code, reverse)
+                at = end + 1
+                continue
+            count += 1 if reverse and line[at] == " " else 0
+            at += 1
+    return count
+
+
+def mode_problems(screen, mode, lines=None, plain_lines=None):
     """What is wrong with a picture in `mode`: glyphs of another mode, or too few cells. With
     `lines` (the same screen captured with escapes, in colour) a space on a background colour is
     a drawn cell too: the colour block modes draw a cell of one colour so, and their glyphs are
-    then fewer (half mode in colour draws with the lower half block alone)."""
+    then fewer (half mode in colour draws with the lower half block alone). With `plain_lines`
+    (the same, without colour) so is a space in reverse video."""
     cells = nonblank_cells(screen.picture())
     strange = sorted({ch for _, _, ch in cells if ch not in MODE_GLYPHS[mode]})
     problems = ["%s: glyphs of no %s cell: %r" % (mode, mode, "".join(strange))] if strange else []
@@ -777,6 +796,8 @@ def mode_problems(screen, mode, lines=None):
     if lines is not None:
         drawn += sum(1 for glyph, _, _, background in picture_cells(lines)
                      if glyph == " " and background is not None)
+    if plain_lines is not None:
+        drawn += reverse_video_spaces(plain_lines)
     if drawn < 0.10 * screen.width * screen.height:
         problems.append("%s: only %d cells drawn" % (mode, drawn))
     fewest = 1 if lines is not None else min(4, len(MODE_GLYPHS[mode]))
@@ -801,7 +822,8 @@ def modes():
                 screen, _ = t.wait_status(lambda s, m=mode: s["mode"] == m, 3.0, "m to " + mode)
                 screen = t.wait_screen(
                     lambda s, m=mode, c=colour: not mode_problems(
-                        s, m, t.capture(escapes=True) if c else None), 3.0,
+                        s, m, *((t.capture(escapes=True), None) if c
+                                else (None, t.capture(escapes=True)))), 3.0,
                     "the %s glyphs" % mode)
                 lines = t.capture(escapes=True)
                 check(uncoloured(lines) != colour, "%s: coloured is %s, want %s"
@@ -816,8 +838,9 @@ def modes():
         with Tmux("mode_" + mode) as t:
             t.start_wrapped(["--paused", "--mode", mode], 80, 24)
             t.wait_status(lambda s, m=mode: s["mode"] == m, 3.0, "--mode " + mode)
-            screen = t.wait_screen(lambda s, m=mode: not mode_problems(s, m), 3.0,
-                                   "--mode %s glyphs" % mode)
+            screen = t.wait_screen(
+                lambda s, m=mode: not mode_problems(s, m, None, t.capture(escapes=True)), 3.0,
+                "--mode %s glyphs" % mode)
             t.type("q")
             t.check_restored(0, "q in " + mode)
     # TERM says 256 colours, COLORTERM says 24-bit: the picture comes in 24-bit colour.
@@ -1846,7 +1869,7 @@ def snapshot():
         check(not SNAPSHOT_NAME.search(screen.last_row).group(2), "an .ans without colour",
               screen)
         png = name[:-len(".txt")] + ".png"
-        check(sorted(os.listdir(where)) == [name, png], "saved %r, the directory holds %r"
+        check(sorted(os.listdir(where)) == sorted([name, png]), "saved %r, the directory holds %r"
               % (name, os.listdir(where)))
         check(read_bytes(os.path.join(where, png)).startswith(b"\x89PNG\r\n\x1a\n"),
               "%s is not a PNG" % png)
