@@ -10,12 +10,11 @@ fifth of the half blocks'.
 Exit 77 (skipped) when Xvfb, xterm or ImageMagick is missing."""
 
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
 
-from seams_check import load_ppm
+from seams_check import can_shoot, load_ppm
 
 SIZE = (100, 30)
 ANGLES = "0.9,0.3,0.4"
@@ -44,10 +43,7 @@ def main():
         raise SystemExit(__doc__)
     script, program = sys.argv[1:3]
     colour = sys.argv[3] if len(sys.argv) == 4 else "amber"
-    missing = [tool for tool in ("Xvfb", "xterm", "import", "convert") if not shutil.which(tool)]
-    if missing or not os.path.exists("/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf"):
-        print("SKIPPED: needs xvfb, xterm, imagemagick and fonts-dejavu-core (missing: %s)"
-              % (", ".join(missing) or "DejaVu Sans Mono"))
+    if not can_shoot():
         return 77
     with tempfile.TemporaryDirectory() as folder:
         settings = ["%s:%s:%dx%d:%s" % (mode, colour, SIZE[0], SIZE[1], ANGLES)

@@ -38,6 +38,16 @@ def load_ppm(path):
     return int(width), int(height), pixels
 
 
+def can_shoot():
+    """Whether the screenshots can be taken here; says what is missing when not."""
+    missing = [tool for tool in ("Xvfb", "xterm", "import", "convert") if not shutil.which(tool)]
+    if missing or not os.path.exists("/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf"):
+        print("SKIPPED: needs xvfb, xterm, imagemagick and fonts-dejavu-core (missing: %s)"
+              % (", ".join(missing) or "DejaVu Sans Mono"))
+        return False
+    return True
+
+
 def seam_pixels(width, height, pixels, columns, rows):
     """The dark one-pixel lines at cell edges inside the donut: (count, rows of them per edge)."""
     if width % columns or height % rows:
@@ -66,10 +76,7 @@ def main():
         raise SystemExit(__doc__)
     script, program, mode = sys.argv[1:4]
     colour = sys.argv[4] if len(sys.argv) == 5 else "amber"
-    missing = [tool for tool in ("Xvfb", "xterm", "import", "convert") if not shutil.which(tool)]
-    if missing or not os.path.exists("/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf"):
-        print("SKIPPED: needs xvfb, xterm, imagemagick and fonts-dejavu-core (missing: %s)"
-              % (", ".join(missing) or "DejaVu Sans Mono"))
+    if not can_shoot():
         return 77
     with tempfile.TemporaryDirectory() as folder:
         setting = "%s:%s:%dx%d:%s" % (mode, colour, SIZE[0], SIZE[1], ANGLES)
