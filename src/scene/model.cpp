@@ -180,6 +180,17 @@ void Model::orbit_light(double radians) {
   state_.light = find_light_preset(state_.toward_light);
 }
 
+void Model::wear(const DonutState& dressed) {
+  state_.mode = dressed.mode;
+  state_.palette = dressed.palette;
+  state_.light = dressed.light;
+  state_.toward_light = dressed.toward_light;
+  state_.ambient = dressed.ambient;
+  state_.specular = dressed.specular;
+  state_.ramp = dressed.ramp;
+  refit();
+}
+
 void Model::cycle_palette(int steps) {
   state_.palette = cycled(static_cast<long long>(state_.palette), steps, colour_palettes().size());
 }

@@ -107,6 +107,22 @@ TEST(Looks, ChangingAnyFieldTheLookSetsDropsIt) {
   }
 }
 
+TEST(Looks, AModelWearsTheLookAndKeepsTheRest) {
+  const RampLibrary ramps = classic_and_fine();
+  Model model(unusual(), {80, 24, 2.0});
+  for (const Look& look : looks()) {
+    DonutState dressed = model.state();
+    wear_look(look, ramps, dressed);
+    model.wear(dressed);
+    EXPECT_TRUE(wears_look(look, ramps, model.state())) << look.name;
+    EXPECT_EQ(model.state().major_radius, 3.5) << look.name;
+    EXPECT_EQ(model.state().rates.beta, -0.2) << look.name;
+    // Drawn at the look's mode's pixels.
+    EXPECT_EQ(model.viewport().width, pixel_grid(model.screen(), look.mode).width) << look.name;
+    EXPECT_EQ(model.viewport().height, pixel_grid(model.screen(), look.mode).height) << look.name;
+  }
+}
+
 TEST(Looks, AreFoundByNameAndListed) {
   EXPECT_EQ(find_look("classic"), 0U);
   EXPECT_EQ(find_look("glacier"), 1U);

@@ -89,6 +89,9 @@ class Model {
   void cycle_mode(int steps, bool unicode);
   // Turns the light about the view axis (counterclockwise as seen, for a positive angle).
   void orbit_light(double radians);
+  // Takes from `dressed` the fields a look sets (ui/looks.hpp): the mode, the palette, the light
+  // (preset and direction), the ambient, the specular and the ramp.
+  void wear(const DonutState& dressed);
   void set_screen(CellGrid screen);
 
   const DonutState& state() const { return state_; }
