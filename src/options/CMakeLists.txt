@@ -1,5 +1,5 @@
 # options: the option table, the command line (CLI11), the config file (toml++).
-donut_layer(options DEPENDS input ramps SOURCES
+donut_layer(options DEPENDS input ramps ui SOURCES
   config_file.cpp
   option_table.cpp
   options.cpp)

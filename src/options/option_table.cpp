@@ -15,6 +15,7 @@
 #include "donut/scene/sampling.hpp"
 #include "donut/text/input_error.hpp"
 #include "donut/text/printable.hpp"
+#include "donut/ui/looks.hpp"
 
 namespace donut {
 namespace {
@@ -55,6 +56,18 @@ void read_light(const OptionRow& row, const std::string& text, const std::string
   start.toward_light = (1.0 / length(direction)) * direction;
   // A preset's direction is that preset, so that `l` goes on from it.
   start.light = find_light_preset(start.toward_light);
+}
+
+// A look's fields, read before the options that set them one by one (which follow it in the
+// table), so that those override it; its ramp by name, found with the others later.
+void read_look(const OptionRow& row, const std::string& text, const std::string& label,
+               Options& options) {
+  const std::size_t index = read_choice(row, text, label, index_of(row.choices, text));
+  const Look& look = looks()[index];
+  wear_look(look, RampLibrary{}, options.start);
+  options.ramp = std::string(look.ramp);
+  options.ramp_origin = label + " " + text;
+  options.look = index;
 }
 
 void read_samples(const OptionRow& row, const std::string& text, const std::string& label,
@@ -190,6 +203,19 @@ void add_shape_rows(std::vector<OptionRow>& rows) {
 // The rows of the light and of how the picture is drawn.
 void add_look_rows(std::vector<OptionRow>& rows) {
   const Vec3d light = Options{}.start.toward_light;
+  rows.push_back({.names = "--look",
+                  .value_name = "NAME",
+                  .kind = ValueKind::Text,
+                  .summary = "a named look: mode, colour, light and ramp",
+                  .details = "a named bundle of the mode, the colour, the light, the ambient, the "
+                             "specular and the ramp; classic is the seed's picture. The options "
+                             "that set those one by one override it",
+                  .unset = "each of those as its own option says",
+                  .runs = kSettingRuns,
+                  .config_key = true,
+                  .completion = Completion::Choices,
+                  .choices = names_of(looks(), &Look::name),
+                  .read = read_look});
   rows.push_back(
       {.names = "--light",
        .value_name = "X,Y,Z|NAME",

@@ -27,6 +27,7 @@
 #include "donut/text/printable.hpp"
 #include "donut/text/unicode_locale.hpp"
 #include "donut/ui/controller.hpp"
+#include "donut/ui/looks.hpp"
 #include "donut/ui/status_line.hpp"
 #include "donut/view/fault_injection.hpp"
 #include "donut/view/recording.hpp"
@@ -116,6 +117,7 @@ class InteractiveLoop {
     context_.ramp_count = ramps_.size();
     context_.unicode = unicode_locale();
     context_.ramps_left_out = shown.ramps_left_out;
+    look_ = options_.look;
   }
 
   // Returns 0, or the errno of a read from the terminal that failed.
@@ -205,6 +207,9 @@ class InteractiveLoop {
       extras.locale_note = locale_note_;
       extras.notice = answers_.notice();
       extras.notice_short = answers_.notice_short();
+      if (look_ && wears_look(looks()[*look_], ramps_, model_.state())) {
+        extras.look = looks()[*look_].name;
+      }
       // One column short: the bottom-right cell stays unwritten (see screen.cpp).
       compose_status_line(model_, ramp.name(), frame.width() - 1, extras, status_);
     }
@@ -320,8 +325,9 @@ class InteractiveLoop {
   FrameRateMeter frame_rate_;
   StatusLine status_;  // reused every frame
   InputBindings bindings_;
-  ActionContext context_;  // what every action is told (the drag aside)
-  KeyAnswers answers_;     // the featured field and the notice, each for a while
+  ActionContext context_;            // what every action is told (the drag aside)
+  KeyAnswers answers_;               // the featured field and the notice, each for a while
+  std::optional<std::size_t> look_;  // the look --look chose, worn or not
   bool quit_ = false;
   bool repaint_ = false;  // repaint the whole screen once
   struct {

@@ -25,6 +25,7 @@
 #include "donut/text/input_error.hpp"
 #include "donut/text/printable.hpp"
 #include "donut/text/utf8.hpp"
+#include "donut/ui/looks.hpp"
 #include "temp_dir.hpp"
 
 namespace donut {
@@ -42,6 +43,35 @@ Options parse_ok(const std::vector<std::string>& args) {
     return {};
   }
   return std::get<Options>(result);
+}
+
+TEST(Options, ALookSetsItsFieldsAndTheOptionsAfterItOverride) {
+  const Options glacier = parse_ok({"--look", "glacier"});
+  ASSERT_TRUE(glacier.look.has_value());
+  EXPECT_EQ(looks()[*glacier.look].name, "glacier");
+  EXPECT_EQ(glacier.start.mode, RenderMode::Quadrant);
+  EXPECT_EQ(glacier.start.palette, find_palette("ice"));
+  EXPECT_EQ(glacier.start.light, 1);  // above
+  EXPECT_EQ(glacier.start.ambient, 0.15);
+  EXPECT_EQ(glacier.start.specular, 0.6);
+  EXPECT_EQ(glacier.ramp, "classic");
+  EXPECT_EQ(parse_ok({"--look", "phosphor"}).ramp, "fine");
+  // Wherever --mode comes on the line, it overrides the look's mode; the rest stays the look's.
+  const Options half = parse_ok({"--mode", "half", "--look", "glacier"});
+  EXPECT_EQ(half.start.mode, RenderMode::Half);
+  EXPECT_EQ(half.start.palette, find_palette("ice"));
+  EXPECT_FALSE(parse_ok({}).look.has_value());
+}
+
+TEST(Options, AnUnknownLookIsOneLineNamingTheLooks) {
+  const auto result = parse({"--look", "bad"});
+  const auto* early = std::get_if<EarlyExit>(&result);
+  ASSERT_NE(early, nullptr);
+  EXPECT_EQ(early->code, 2);
+  EXPECT_NE(early->err.find("--look 'bad' is unknown; use one of " + look_names()),
+            std::string::npos)
+      << early->err;
+  EXPECT_EQ(std::count(early->err.begin(), early->err.end(), '\n'), 1) << early->err;
 }
 
 TEST(Options, Defaults) {
@@ -349,6 +379,7 @@ TEST(Options, OneRuleForModesAndTheOptionsThatGoWithThem) {
       {{"--mode", "braille"}, drawing},
       {{"--ambient", "0.2"}, drawing},
       {{"--specular", "0.5"}, drawing},
+      {{"--look", "glacier"}, drawing},
       {{"--no-hud"}, drawing},
       {{"--paused"}, drawing},
       {{"--frames", "2"}, {"--dump"}},
@@ -1027,6 +1058,7 @@ const std::map<std::string, std::vector<std::string>>& non_defaults() {
       {"--light", {"0,3,-4", "above", "1e-300,1e300,-1", "0,1,-1"}},
       {"--ambient", {"0.2", "0"}},
       {"--specular", {"0.5", "1"}},
+      {"--look", {"glacier", "phosphor"}},
       {"--projection", {"orthographic"}},
       {"--mode", {"braille", "half"}},
       {"--colour", {"ice", "grey"}},

@@ -46,6 +46,7 @@ struct Options {
   std::string ramp{kBuiltInRampName};  // a name from the library or a file path
   std::string ramp_origin = "--ramp";  // where `ramp` came from, for messages about it
   std::string mode_origin = "--mode";  // and the mode
+  std::optional<std::size_t> look;     // --look's, an index into looks() (ui/looks.hpp)
   int fps = kDefaultFps;
   double cell_aspect = 2.0;
   bool status_line = true;
