@@ -138,14 +138,25 @@ foreach(case interactive no_color bad_file print_config print_config_over_itself
 endforeach()
 
 # The picture as a person sees it: xterm with DejaVu Sans Mono on Xvfb (scripts/screenshots), no
-# dark seams at the cells' edges in the colour block modes. Skipped without Xvfb and xterm.
+# dark seams at the cells' edges in the block modes, in colour and without (the dither). Skipped
+# without Xvfb and xterm.
 foreach(mode half quadrant sextant)
   add_test(NAME screenshot.seams.${mode}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/screenshot/seams_check.py
                    ${PROJECT_SOURCE_DIR}/scripts/screenshots $<TARGET_FILE:donut-tui> ${mode})
-  set_tests_properties(screenshot.seams.${mode} PROPERTIES LABELS screenshot TIMEOUT 600
-                       SKIP_RETURN_CODE 77 RESOURCE_LOCK xvfb)
+  add_test(NAME screenshot.seams.${mode}.monochrome
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/screenshot/seams_check.py
+                   ${PROJECT_SOURCE_DIR}/scripts/screenshots $<TARGET_FILE:donut-tui> ${mode} off)
+  set_tests_properties(screenshot.seams.${mode} screenshot.seams.${mode}.monochrome PROPERTIES
+                       LABELS screenshot TIMEOUT 600 SKIP_RETURN_CODE 77 RESOURCE_LOCK xvfb)
 endforeach()
+
+# Braille in colour reads as bright as half blocks (the mean of the donut's cells, within 15%).
+add_test(NAME screenshot.braille_brightness
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/screenshot/brightness_check.py
+                 ${PROJECT_SOURCE_DIR}/scripts/screenshots $<TARGET_FILE:donut-tui>)
+set_tests_properties(screenshot.braille_brightness PROPERTIES LABELS screenshot TIMEOUT 600
+                     SKIP_RETURN_CODE 77 RESOURCE_LOCK xvfb)
 
 # End-to-end tests: the real program in tmux and through a pty.
 add_subdirectory(e2e)
@@ -163,6 +174,7 @@ include(GoogleTest)
 
 add_executable(donut_unit_tests
   unit/asciicast_test.cpp
+  unit/blue_noise_test.cpp
   unit/composers_test.cpp
   unit/controller_test.cpp
   unit/digest_test.cpp
@@ -174,7 +186,9 @@ add_executable(donut_unit_tests
   unit/model_test.cpp
   unit/modes_test.cpp
   unit/options_test.cpp
+  unit/looks_test.cpp
   unit/palette_test.cpp
+  unit/png_test.cpp
   unit/ramp_search_test.cpp
   unit/ramp_test.cpp
   unit/render_test.cpp
@@ -189,7 +203,9 @@ add_executable(donut_unit_tests
   unit/torus_test.cpp
   unit/tubes_test.cpp
   unit/write_all_test.cpp)
-target_link_libraries(donut_unit_tests PRIVATE donut_core GTest::gtest_main nlohmann_json::nlohmann_json)
+find_package(PNG REQUIRED)  # png_test reads the snapshots' PNGs back
+target_link_libraries(donut_unit_tests PRIVATE donut_core GTest::gtest_main nlohmann_json::nlohmann_json
+                                               PNG::PNG)
 if(DONUT_BUILD_DOCS)
   target_sources(donut_unit_tests PRIVATE unit/docs_test.cpp)
   add_dependencies(donut_unit_tests donut_docs)  # docs_test reads the man page

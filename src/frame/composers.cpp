@@ -1,17 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "donut/frame/composers.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 
 #include "donut/colour/tone.hpp"
+#include "donut/frame/blue_noise.hpp"
 
 namespace donut {
 namespace {
-
-// Thresholds 0 to 15 spread so that every level's pixels are evenly scattered.
-constexpr std::array<std::array<int, 4>, 4> kBayer = {
-    {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}}};
 
 constexpr std::array<char32_t, 16> kQuadrants = {
     U' ',      U'\u2598', U'\u259D', U'\u2580', U'\u2596', U'\u258C', U'\u259E', U'\u259B',
@@ -28,6 +26,7 @@ struct CellPixels {
   unsigned covered = 0;
   unsigned covered_above = 0;  // the top row's pixels whose neighbour above is covered
   std::array<std::uint16_t, static_cast<std::size_t>(kWide* kTall)> luminances{};
+  std::array<std::uint8_t, static_cast<std::size_t>(kWide)> shades_above{};
   std::array<std::uint8_t, static_cast<std::size_t>(kWide* kTall)> shades{};
 };
 
@@ -35,9 +34,12 @@ template <int kWide, int kTall>
 CellPixels<kWide, kTall> gather(const Raster& raster, int cell_x, int cell_y) {
   CellPixels<kWide, kTall> pixels;
   for (int c = 0; c < kWide && cell_y > 0; ++c) {
-    pixels.covered_above |= raster.covered(cell_x * kWide + c, cell_y * kTall - 1)
-                                ? 1U << static_cast<unsigned>(c)
-                                : 0U;
+    const int x = cell_x * kWide + c;
+    const int y = cell_y * kTall - 1;
+    if (raster.covered(x, y)) {
+      pixels.covered_above |= 1U << static_cast<unsigned>(c);
+      pixels.shades_above[static_cast<std::size_t>(c)] = shade_of(raster.illumination(x, y));
+    }
   }
   for (int r = 0; r < kTall; ++r) {
     for (int c = 0; c < kWide; ++c) {
@@ -74,13 +76,27 @@ enum class Colouring {
   Dither,  // no colour: the dither decides which covered pixels are drawn
   Mean,    // the covered pixels drawn in their mean shade, the rest the terminal's background
   Split,   // as Mean, but a cell covered whole splits into two colours (see coloured_cell)
+  Dots,    // as Mean, but a cell covered whole has its dots brighter on a dimmer background
 };
 
-Colouring colouring_of(const CompositionStyle& style, bool can_split) {
+// With backgrounds, `whole` (Split or Dots) for a cell the surface covers whole.
+Colouring colouring_of(const CompositionStyle& style, Colouring whole) {
   if (!style.colour) {
     return Colouring::Dither;
   }
-  return can_split && style.backgrounds ? Colouring::Split : Colouring::Mean;
+  return style.backgrounds ? whole : Colouring::Mean;
+}
+
+// Braille's dots cover about a fifth of a cell (2x2 of 9x19 pixels each in DejaVu Sans Mono):
+// drawn in the cell's mean shade alone, the picture reads at a fifth of the half blocks'. So a
+// cell covered whole takes a background a little dimmer than its mean and its dots brighter, and
+// a cell covered in part (the outline, where a background would square it off) brighter dots:
+// measured on screenshots (tests/screenshot), braille then reads as bright as half blocks.
+constexpr int kDotsBackground = 95;  // percent of the mean shade
+constexpr int kDotsLift = 50;        // percent of the way from the mean shade to white
+
+std::int16_t brighter_dots(std::int16_t mean) {
+  return static_cast<std::int16_t>(mean + (255 - mean) * kDotsLift / 100);
 }
 
 // In colour, the covered pixels draw the glyph in their mean shade and the rest keeps the
@@ -103,6 +119,11 @@ Cell coloured_cell(const CellPixels<kWide, kTall>& pixels, char32_t (*glyph)(uns
   const std::int16_t mean = mean_shade(pixels.luminances, pixels.covered);
   if (colouring == Colouring::Mean) {
     return {glyph(pixels.covered), mean, kNoShade};
+  }
+  if (colouring == Colouring::Dots) {
+    return {glyph(pixels.covered), brighter_dots(mean),
+            pixels.covered == kWhole ? static_cast<std::int16_t>(mean * kDotsBackground / 100)
+                                     : kNoShade};
   }
   if (pixels.covered != kWhole) {
     // The top line in the terminal's background is wrong over a covered pixel below a covered
@@ -129,11 +150,24 @@ Cell coloured_cell(const CellPixels<kWide, kTall>& pixels, char32_t (*glyph)(uns
           mean_shade(pixels.luminances, kWhole & ~drawn)};
 }
 
-// Without colour, the dither decides which covered pixels are drawn.
+// Without colour, the dither decides which covered pixels are drawn. A block glyph in a font
+// that leaves the cell's top pixel row out shows a dark line there over drawn pixels below drawn
+// ones; reversed (kReversed) the line is drawn, wrong over undrawn pixels below undrawn ones. Of
+// the two, the way with fewer such pixels (the plain way when even).
 template <int kWide, int kTall>
 Cell dithered_cell(const CellPixels<kWide, kTall>& pixels, int cell_x, int cell_y,
-                   char32_t (*glyph)(unsigned)) {
+                   char32_t (*glyph)(unsigned), bool blocks) {
+  constexpr unsigned kTopRow = (1U << static_cast<unsigned>(kWide)) - 1;
   unsigned pattern = 0;
+  unsigned above = 0;
+  for (int c = 0; c < kWide; ++c) {
+    const auto bit = static_cast<unsigned>(c);
+    if ((pixels.covered_above >> bit & 1U) != 0 &&
+        dithered_on(cell_x * kWide + c, cell_y * kTall - 1,
+                    pixels.shades_above[static_cast<std::size_t>(c)])) {
+      above |= 1U << bit;
+    }
+  }
   for (int r = 0; r < kTall; ++r) {
     for (int c = 0; c < kWide; ++c) {
       const auto bit = static_cast<unsigned>(r * kWide + c);
@@ -143,18 +177,22 @@ Cell dithered_cell(const CellPixels<kWide, kTall>& pixels, int cell_x, int cell_
       }
     }
   }
-  return {glyph(pattern), kNoShade, kNoShade};
+  const unsigned top = pattern & kTopRow;
+  const bool reversed =
+      blocks && std::popcount(kTopRow & ~top & ~above) < std::popcount(top & above);
+  return {glyph(pattern), kNoShade, reversed ? kReversed : kNoShade};
 }
 
 template <int kWide, int kTall>
 void compose_cells(const Raster& raster, Colouring colouring, char32_t (*glyph)(unsigned),
                    CellFrame& frame) {
+  const bool blocks = glyph != braille_glyph;
   frame.resize(raster.width() / kWide, raster.height() / kTall);
   for (int y = 0; y < frame.height(); ++y) {
     for (int x = 0; x < frame.width(); ++x) {
       const auto pixels = gather<kWide, kTall>(raster, x, y);
       frame.at(x, y) = pixels.covered == 0              ? Cell{}
-                       : colouring == Colouring::Dither ? dithered_cell(pixels, x, y, glyph)
+                       : colouring == Colouring::Dither ? dithered_cell(pixels, x, y, glyph, blocks)
                                                         : coloured_cell(pixels, glyph, colouring);
     }
   }
@@ -163,9 +201,11 @@ void compose_cells(const Raster& raster, Colouring colouring, char32_t (*glyph)(
 }  // namespace
 
 bool dithered_on(int x, int y, std::uint8_t shade) {
-  // The shade mapped onto 16..256, so that 0 keeps the one pixel in sixteen with threshold 0.
+  // The shade mapped onto 16..256 sixteenths of the pixels of the map, so that 0 keeps one in
+  // sixteen: the pixels of lower rank than that share.
+  constexpr int kRanks = kBlueNoiseSize * kBlueNoiseSize;
   const int level = 16 + shade * 240 / 255;
-  return level > kBayer[static_cast<std::size_t>(y & 3)][static_cast<std::size_t>(x & 3)] * 16 + 8;
+  return blue_noise_rank(x, y) * 256 < level * kRanks;
 }
 
 char32_t half_glyph(unsigned pattern) {
@@ -204,6 +244,21 @@ char32_t braille_glyph(unsigned pattern) {
   return U'\u2800' + dots;
 }
 
+char32_t reversed_block(char32_t glyph) {
+  const auto* quadrant = std::find(kQuadrants.begin(), kQuadrants.end(), glyph);
+  if (quadrant != kQuadrants.end()) {
+    return kQuadrants[static_cast<std::size_t>(kQuadrants.end() - 1 - quadrant)];
+  }
+  if (glyph < U'\U0001FB00' || glyph > U'\U0001FB3B') {
+    return glyph;
+  }
+  // sextant_glyph backwards: the 60 patterns without the blank, the left half and the right half.
+  unsigned pattern = glyph - U'\U0001FB00' + 1U;
+  pattern += pattern >= 21U ? 1U : 0U;
+  pattern += pattern >= 42U ? 1U : 0U;
+  return sextant_glyph(63U & ~pattern);
+}
+
 void compose_text(const Raster& raster, const CompositionStyle& style, CellFrame& frame) {
   const LuminanceRamp& ramp = *style.ramp;
   frame.resize(raster.width(), raster.height());
@@ -221,20 +276,20 @@ void compose_text(const Raster& raster, const CompositionStyle& style, CellFrame
 }
 
 void compose_half(const Raster& raster, const CompositionStyle& style, CellFrame& frame) {
-  compose_cells<1, 2>(raster, colouring_of(style, true), half_glyph, frame);
+  compose_cells<1, 2>(raster, colouring_of(style, Colouring::Split), half_glyph, frame);
 }
 
 void compose_quadrant(const Raster& raster, const CompositionStyle& style, CellFrame& frame) {
-  compose_cells<2, 2>(raster, colouring_of(style, true), quadrant_glyph, frame);
+  compose_cells<2, 2>(raster, colouring_of(style, Colouring::Split), quadrant_glyph, frame);
 }
 
 void compose_sextant(const Raster& raster, const CompositionStyle& style, CellFrame& frame) {
-  compose_cells<2, 3>(raster, colouring_of(style, true), sextant_glyph, frame);
+  compose_cells<2, 3>(raster, colouring_of(style, Colouring::Split), sextant_glyph, frame);
 }
 
 void compose_braille(const Raster& raster, const CompositionStyle& style, CellFrame& frame) {
-  // Braille draws its dots in one colour: a split would colour the gaps between the dots.
-  compose_cells<2, 4>(raster, colouring_of(style, false), braille_glyph, frame);
+  // Braille's dots in one colour (a split would colour the gaps between them), lifted.
+  compose_cells<2, 4>(raster, colouring_of(style, Colouring::Dots), braille_glyph, frame);
 }
 
 }  // namespace donut

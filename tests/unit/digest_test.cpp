@@ -4,7 +4,9 @@
 // byte); the other modes' pictures are checked by their properties in modes_test.cpp. A change
 // that alters a picture on purpose updates these, and says why: the colour cases changed when
 // the colour block modes put a cell's top row in its background (no seams in xterm) and the
-// palettes came to be interpolated in OKLCh.
+// palettes came to be interpolated in OKLCh; the monochrome block modes' when the 4x4 Bayer
+// dither gave way to blue noise (its grain finer, with no checkers or bricks); colour braille's
+// when its dots were lifted onto a background to read as bright as half blocks.
 
 #include <gtest/gtest.h>
 
@@ -59,6 +61,7 @@ TEST(Digest, FramesOfEveryModeAreAsTheyWere) {
       {RenderMode::Text, 80, 24, 1, 2.0, "off", 0xdb7d6c39b7ff04e5ULL},
       {RenderMode::Text, 80, 24, 45, 2.0, "off", 0xc24b658ba75fdaebULL},
       {RenderMode::Text, 200, 60, 100, 3.0, "off", 0x221b63d5c561821ULL},
+<<<<<<< HEAD
       {RenderMode::Half, 80, 24, 45, 2.0, "off", 0x144f3c5c08fb3579ULL},
       {RenderMode::Half, 80, 24, 45, 2.0, "amber", 0xc271c4e78acfb973ULL},
       {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0xedd74e45151ac481ULL},
@@ -67,6 +70,16 @@ TEST(Digest, FramesOfEveryModeAreAsTheyWere) {
       {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0xae3f7f86b4be502ULL},
       {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0x87286bb99911f5f9ULL},
       {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x815c92187f50b6a1ULL},
+=======
+      {RenderMode::Half, 80, 24, 45, 2.0, "off", 0x7c00c7b2a7e6a831ULL},
+      {RenderMode::Half, 80, 24, 45, 2.0, "amber", 0xf483eef6f6582d46ULL},
+      {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0x638ae31e351d68cbULL},
+      {RenderMode::Quadrant, 120, 40, 200, 1.5, "gray", 0x461568fce4f45756ULL},
+      {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0x7deca66075358513ULL},
+      {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0x886025a268db4d84ULL},
+      {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0xf3b499b404dea544ULL},
+      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x6622e610811211efULL},
+>>>>>>> Y-looks
   };
   for (const Case& c : cases) {
     EXPECT_EQ(digest_of(c), c.digest)
