@@ -38,7 +38,8 @@ CellPixels<kWide, kTall> gather(const Raster& raster, int cell_x, int cell_y) {
     const int y = cell_y * kTall - 1;
     if (raster.covered(x, y)) {
       pixels.covered_above |= 1U << static_cast<unsigned>(c);
-      pixels.shades_above[static_cast<std::size_t>(c)] = shade_of(raster.illumination(x, y));
+      pixels.shades_above[static_cast<std::size_t>(c)] =
+          shade_of_luminance(luminance_code(raster.illumination(x, y)));
     }
   }
   for (int r = 0; r < kTall; ++r) {

@@ -286,18 +286,18 @@ TEST(Braille, InColourEveryCoveredDotIsDrawnLiftedAndAWholeCellOnABackground) {
   CellFrame frame;
   compose_braille(raster_of(2, 4, [](int x, int y) { return x == 0 ? 100 + 10 * y : -1; }),
                   {nullptr, true}, frame);
-<<<<<<< HEAD
-  // Dots 1, 2, 3 and 7: the left column.
-  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2847', mixed({100, 110, 120, 130}), kNoShade}));
-=======
-  // Dots 1, 2, 3 and 7: the left column; the mean 115.
-  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2847', 115 + 140 / 2, kNoShade}));
+  // Dots 1, 2, 3 and 7: the left column, lifted halfway from their mean to white.
+  const auto lifted = [](std::int16_t mean) {
+    return static_cast<std::int16_t>(mean + (255 - mean) * 50 / 100);
+  };
+  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2847', lifted(mixed({100, 110, 120, 130})), kNoShade}));
   compose_braille(raster_of(2, 4, [](int, int) { return 100; }), {nullptr, true}, frame);
-  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u28FF', 100 + 155 / 2, 95}));
+  const std::int16_t whole = mixed({100});
+  EXPECT_EQ(frame.at(0, 0),
+            (Cell{U'\u28FF', lifted(whole), static_cast<std::int16_t>(whole * 95 / 100)}));
   // Without background colours (8-colour terminals): the dots in the mean shade.
   compose_braille(raster_of(2, 4, [](int, int) { return 100; }), {nullptr, true, false}, frame);
-  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u28FF', 100, kNoShade}));
->>>>>>> Y-looks
+  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u28FF', whole, kNoShade}));
 }
 
 TEST(Braille, WithoutColourTheDitherDecidesAndNothingIsColoured) {

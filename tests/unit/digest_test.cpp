@@ -61,25 +61,14 @@ TEST(Digest, FramesOfEveryModeAreAsTheyWere) {
       {RenderMode::Text, 80, 24, 1, 2.0, "off", 0xdb7d6c39b7ff04e5ULL},
       {RenderMode::Text, 80, 24, 45, 2.0, "off", 0xc24b658ba75fdaebULL},
       {RenderMode::Text, 200, 60, 100, 3.0, "off", 0x221b63d5c561821ULL},
-<<<<<<< HEAD
-      {RenderMode::Half, 80, 24, 45, 2.0, "off", 0x144f3c5c08fb3579ULL},
+      {RenderMode::Half, 80, 24, 45, 2.0, "off", 0x43e5791e62fac11ULL},
       {RenderMode::Half, 80, 24, 45, 2.0, "amber", 0xc271c4e78acfb973ULL},
-      {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0xedd74e45151ac481ULL},
+      {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0x826f398b8e384cc4ULL},
       {RenderMode::Quadrant, 120, 40, 200, 1.5, "gray", 0x3a10bc2c04b0c394ULL},
-      {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0xbfa061697eabf4e9ULL},
+      {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0x2a7e5c7cf7e2c3a5ULL},
       {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0xae3f7f86b4be502ULL},
-      {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0x87286bb99911f5f9ULL},
-      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x815c92187f50b6a1ULL},
-=======
-      {RenderMode::Half, 80, 24, 45, 2.0, "off", 0x7c00c7b2a7e6a831ULL},
-      {RenderMode::Half, 80, 24, 45, 2.0, "amber", 0xf483eef6f6582d46ULL},
-      {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0x638ae31e351d68cbULL},
-      {RenderMode::Quadrant, 120, 40, 200, 1.5, "gray", 0x461568fce4f45756ULL},
-      {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0x7deca66075358513ULL},
-      {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0x886025a268db4d84ULL},
-      {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0xf3b499b404dea544ULL},
-      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x6622e610811211efULL},
->>>>>>> Y-looks
+      {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0x785755e261c6685bULL},
+      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0xbc3562a97ab3850aULL},
   };
   for (const Case& c : cases) {
     EXPECT_EQ(digest_of(c), c.digest)

@@ -616,6 +616,8 @@ TEST(Options, AModelFileIsReadWithTheOptions) {
   const auto early = std::get<EarlyExit>(parse({"--model", empty, "--dump"}));
   EXPECT_EQ(early.code, kExitUsage);
   EXPECT_EQ(early.err, "donut-tui: model file '" + empty + "': is empty\n");
+}
+
 TEST(Options, ShadowsOnOrOffOrElseThePaletteDecides) {
   EXPECT_FALSE(parse_ok({}).start.shadows.has_value());
   EXPECT_EQ(parse_ok({"--shadows", "on"}).start.shadows, std::optional<bool>(true));

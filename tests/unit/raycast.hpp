@@ -82,7 +82,7 @@ inline std::optional<RayHit> cast_superquadric(const Ray& ray, const Mat3& turn,
                                                const SuperquadricExponents& exponents,
                                                double bounding_radius,
                                                const ScreenMapping& mapping) {
-  const Mat3 back = turn.transposed();
+  const Mat3 back = transposed(turn);
   const Ray local{back * ray.origin, back * ray.direction};
   const auto span = sphere_span(local, bounding_radius * 1.001);
   if (!span) {

@@ -196,7 +196,7 @@ TEST(Shadows, ALowLightShadowsTheInnerRing) {
     EXPECT_EQ(result.wrong, 0);
     // And it lies on the inside of the ring, nearer the axis than the tube's middle circle.
     const TruePicture truth = cast_shadows_by_rays(picture, kTiltedUp, kLowSideLight);
-    const Mat3 back = rotation_zyx(kTiltedUp).transposed();
+    const Mat3 back = transposed(rotation_zyx(kTiltedUp));
     int inside = 0;
     for (std::size_t at = 0; at < truth.shadowed.size(); ++at) {
       const Vec3d point = back * truth.point[at];  // in the torus's frame
