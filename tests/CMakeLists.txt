@@ -173,6 +173,7 @@ add_executable(donut_unit_tests
   unit/status_line_test.cpp
   unit/terminal_size_test.cpp
   unit/torus_test.cpp
+  unit/tour_test.cpp
   unit/write_all_test.cpp)
 target_link_libraries(donut_unit_tests PRIVATE donut_core GTest::gtest_main nlohmann_json::nlohmann_json)
 if(DONUT_BUILD_DOCS)

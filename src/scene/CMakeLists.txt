@@ -5,4 +5,6 @@ donut_layer(scene DEPENDS surface colour SOURCES
   model.cpp
   projection.cpp
   render_mode.cpp
-  sampling.cpp)
+  sampling.cpp
+  speed.cpp
+  tour.cpp)

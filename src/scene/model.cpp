@@ -72,12 +72,18 @@ Model::Model(const DonutState& start, CellGrid screen, int fps)
 
 void Model::advance(double seconds) {
   if (!state_.paused) {
-    state_.angles = donut::advanced(state_.angles, state_.rates, seconds);
+    state_.angles =
+        donut::advanced(state_.angles, state_.rates, seconds * speed_factor(state_.speed));
   }
 }
 
 void Model::step() {
-  state_.angles = donut::advanced(state_.angles, state_.rates, 1.0 / fps_);
+  state_.angles =
+      donut::advanced(state_.angles, state_.rates, speed_factor(state_.speed) / fps_);
+}
+
+void Model::set_speed(int speed) {
+  state_.speed = std::clamp(speed, kMinSpeed, kMaxSpeed);
 }
 
 void Model::reset() {

@@ -10,6 +10,7 @@
 #include "donut/scene/projection.hpp"
 #include "donut/scene/render_mode.hpp"
 #include "donut/scene/scene.hpp"
+#include "donut/scene/speed.hpp"
 #include "donut/surface/torus.hpp"
 
 namespace donut {
@@ -51,6 +52,7 @@ struct DonutState {
   std::size_t ramp = 0;     // index into the ramp library
   std::size_t palette = 0;  // index into colour_palettes(); kPaletteOff (0) is off
   bool paused = false;
+  int speed = kDefaultSpeed;  // times every rate, see speed_factor(); 1 to 9
 };
 
 // The donut: the state above, the pristine cloud it implies and the screen it is fitted to (the
@@ -60,7 +62,7 @@ class Model {
  public:
   Model(const DonutState& start, CellGrid screen, int fps = kDefaultFps);
 
-  // Adds rate * seconds to the angle totals, unless paused.
+  // Adds rate * speed_factor(speed) * seconds to the angle totals, unless paused.
   void advance(double seconds);
   // One frame (1 / fps seconds) of rotation, paused or not.
   void step();
@@ -68,6 +70,8 @@ class Model {
   void reset();
 
   void toggle_pause() { state_.paused = !state_.paused; }
+  // Within kMinSpeed to kMaxSpeed; the rates stay as they are.
+  void set_speed(int speed);
   // Moves the rate to the next multiple of |delta| in delta's direction, within +-kMaxRate.
   void change_rate(Axis axis, double delta);
   void stop_rotation();
@@ -95,6 +99,7 @@ class Model {
   const EulerAngles& angles() const { return state_.angles; }
   const AngularRates& rates() const { return state_.rates; }
   bool paused() const { return state_.paused; }
+  int speed() const { return state_.speed; }
   int fps() const { return fps_; }
   CellGrid screen() const { return screen_; }
   // The raster the picture is drawn into: the screen's cells at the mode's pixels.
