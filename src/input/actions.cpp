@@ -54,6 +54,13 @@ Reaction close_help_or_quit(const Target& t) {
   return {};
 }
 
+// A digit: its speed.
+template <int Speed>
+Reaction to_speed(const Target& t) {
+  t.model.set_speed(Speed);
+  return Reaction::featuring(StatusField::Speed);
+}
+
 // The mode key: the next mode this terminal shows, or why there is no other.
 Reaction cycle_mode(const Target& t, int step) {
   const RenderMode before = t.model.state().mode;
@@ -109,6 +116,15 @@ const std::array<ActionRow, kActionCount> kActions = {{
        t.model.stop_rotation();
        return Reaction{};
      }},
+    {Speed1, to_speed<1>},
+    {Speed2, to_speed<2>},
+    {Speed3, to_speed<3>},
+    {Speed4, to_speed<4>},
+    {Speed5, to_speed<5>},
+    {Speed6, to_speed<6>},
+    {Speed7, to_speed<7>},
+    {Speed8, to_speed<8>},
+    {Speed9, to_speed<9>},
     {RadiusSmaller,
      [](const Target& t) {
        t.model.change_major_radius(-kRadiusStep);

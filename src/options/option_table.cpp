@@ -13,6 +13,7 @@
 #include "donut/scene/lighting.hpp"
 #include "donut/scene/render_mode.hpp"
 #include "donut/scene/sampling.hpp"
+#include "donut/scene/tour.hpp"
 #include "donut/text/input_error.hpp"
 #include "donut/text/printable.hpp"
 
@@ -131,6 +132,15 @@ void add_shape_rows(std::vector<OptionRow>& rows) {
        .details = "start angles about x, y and z in radians (0,0,0 is face-on)",
        .runs = kSettingRuns,
        .config_key = true}));
+  rows.push_back(number_into(&DonutState::speed, {kMinSpeed, kMaxSpeed},
+                             {.names = "--speed",
+                              .value_name = "N",
+                              .summary = "speed of every rate, as the digit keys",
+                              .details = "the speed of every rate, as the digit keys set it: 1 a "
+                                         "quarter, 3 half, 5 as the rates say, 7 twice and 9 "
+                                         "four times as fast",
+                              .runs = kSettingRuns,
+                              .config_key = true}));
   rows.push_back(number_into(&DonutState::major_radius, {kMinMajorRadius, kMaxMajorRadius},
                              {.names = "--radius",
                               .value_name = "R",
@@ -277,6 +287,15 @@ void add_manner_rows(std::vector<OptionRow>& rows) {
                             .details = "a screensaver: no status line, no help, the rates "
                                        "wander, and any key or click quits (a resize does not)",
                             .runs = kRunInteractive}));
+  rows.push_back(number_into(
+      &Options::tour, {kMinTourSeconds, kMaxTourSeconds},
+      {.names = "--tour",
+       .value_name = "SECONDS",
+       .summary = "move on to another mode, colour and light every SECONDS",
+       .details = "move on through a tour of modes, colours and lights every SECONDS seconds, "
+                  "switching halfway through a transition of a second (with -s or without)",
+       .unset = "every " + std::to_string(kDefaultTourSeconds) + " s with -s, else no tour",
+       .runs = kRunInteractive}));
 }
 
 // The rows of the runs without a terminal, and of the files a run writes.

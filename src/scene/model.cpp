@@ -78,8 +78,7 @@ void Model::advance(double seconds) {
 }
 
 void Model::step() {
-  state_.angles =
-      donut::advanced(state_.angles, state_.rates, speed_factor(state_.speed) / fps_);
+  state_.angles = donut::advanced(state_.angles, state_.rates, speed_factor(state_.speed) / fps_);
 }
 
 void Model::set_speed(int speed) {

@@ -30,8 +30,9 @@ constexpr std::array<TourRow, 5> kTourRows = {{
 
 std::optional<int> light_named(std::string_view name) {
   const auto& presets = light_presets();
-  const auto found = std::find_if(presets.begin(), presets.end(),
-                                  [name](const LightPreset& preset) { return preset.name == name; });
+  const auto found =
+      std::find_if(presets.begin(), presets.end(),
+                   [name](const LightPreset& preset) { return preset.name == name; });
   if (found == presets.end()) {
     return std::nullopt;
   }
@@ -79,8 +80,8 @@ void apply_tour_stop(Model& model, const TourStop& stop, bool unicode) {
     model.cycle_palette(static_cast<int>(static_cast<long long>(*stop.palette) - now));
   }
   // The light and the mode step along their cycles to the stop's (a few steps at most).
-  for (std::size_t tries = 0; stop.light && model.state().light != *stop.light &&
-                              tries <= light_presets().size();
+  for (std::size_t tries = 0;
+       stop.light && model.state().light != *stop.light && tries <= light_presets().size();
        ++tries) {
     model.cycle_light(1);
   }

@@ -19,6 +19,7 @@ namespace {
 enum Slot : int {
   kSlotState,  // PAUSED, or the frame rate while it spins
   kSlotRates,
+  kSlotSpeed,  // only where it is not 5, or a digit was just pressed
   kSlotRadius,
   kSlotMode,
   kSlotRamp,
@@ -39,6 +40,7 @@ enum Keep : int {
   kKeepNotice,    // the answer to a key that did something other than change a setting
   kKeepFeatured,  // what the user has just changed: the key's answer
   kKeepRates,
+  kKeepSpeed,
   kKeepRadius,
   kKeepFrameRate,  // in the slot PAUSED takes, so that pausing moves nothing
   kKeepHelp,
@@ -140,14 +142,15 @@ constexpr int kGap = 2;  // columns between slots
 
 // The field a key just changed is kept first; it keeps its place on the line.
 void keep_featured_first(StatusField featured, std::array<Field, kSlotCount>& fields) {
-  const std::array<std::pair<StatusField, Slot>, 7> slot_of = {
+  const std::array<std::pair<StatusField, Slot>, 8> slot_of = {
       {{StatusField::Radius, kSlotRadius},
        {StatusField::Mode, kSlotMode},
        {StatusField::Density, kSlotDensity},
        {StatusField::Projection, kSlotProjection},
        {StatusField::Light, kSlotLight},
        {StatusField::Ramp, kSlotRamp},
-       {StatusField::Colour, kSlotColour}}};
+       {StatusField::Colour, kSlotColour},
+       {StatusField::Speed, kSlotSpeed}}};
   for (const auto& [field, slot] : slot_of) {
     if (field == featured) {
       fields[static_cast<std::size_t>(slot)].keep = kKeepFeatured;
@@ -212,6 +215,11 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
   format(fields[kSlotRates], kKeepRates, kRatesWidth, "x %s y %s z %s",
          rate_text(state.rates.alpha).text.data(), rate_text(state.rates.beta).text.data(),
          rate_text(state.rates.gamma).text.data());
+  if (state.speed == kDefaultSpeed && extras.featured != StatusField::Speed) {
+    blank(fields[kSlotSpeed], kKeepSpeed, 0);  // as the rates say: no room taken
+  } else {
+    format(fields[kSlotSpeed], kKeepSpeed, 0, "speed %d", state.speed);
+  }
   if (state.major_radius <= kMinMajorRadius || state.major_radius >= kMaxMajorRadius) {
     format(fields[kSlotRadius], kKeepRadius, kRadiusWidth, "R %4s",
            state.major_radius <= kMinMajorRadius ? "min" : "max");

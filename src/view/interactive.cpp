@@ -23,6 +23,7 @@
 #include "donut/frame/snapshot.hpp"
 #include "donut/input/keys.hpp"
 #include "donut/scene/model.hpp"
+#include "donut/scene/tour.hpp"
 #include "donut/text/input_error.hpp"
 #include "donut/text/printable.hpp"
 #include "donut/text/unicode_locale.hpp"
@@ -130,8 +131,10 @@ class InteractiveLoop {
         model_.set_rates(wandering_rates(options_.start.rates,
                                          std::chrono::duration<double>(now - start).count()));
       }
-      model_.advance(
-          std::min(std::chrono::duration<double>(now - last).count(), kLongestStepSeconds));
+      const double elapsed =
+          std::min(std::chrono::duration<double>(now - last).count(), kLongestStepSeconds);
+      follow_tour(elapsed);
+      model_.advance(elapsed);
       last = now;
       const bool moving = picture_moves();
       draw(paced, moving);
@@ -158,11 +161,34 @@ class InteractiveLoop {
   // Whether the picture changes as time goes by; when it does not, only input redraws it.
   bool picture_moves() const {
     const AngularRates& rates = model_.rates();
-    // A screensaver's rates wander away from 0 even when they start there.
-    const bool turning =
-        options_.screensaver || std::max({std::abs(rates.alpha), std::abs(rates.beta),
-                                          std::abs(rates.gamma)}) >= kSlowestRate;
+    // A screensaver's rates wander away from 0 even when they start there, and a tour moves on.
+    const bool turning = options_.screensaver || tour_period_ > 0 ||
+                         std::max({std::abs(rates.alpha), std::abs(rates.beta),
+                                   std::abs(rates.gamma)}) >= kSlowestRate;
     return turning && !model_.paused() && !too_small(terminal_.size());
+  }
+
+  // The tour (with -s, or --tour): the stop it is at, `seconds` later, unless paused. The stops
+  // are chosen at the first frame, once the terminal's colours are known.
+  void follow_tour(double seconds) {
+    if (tour_period_ <= 0) {
+      return;
+    }
+    if (tour_.empty()) {
+      // Any palette but "off" tells whether this terminal shows colour at all.
+      const bool colour = terminal_.screen().colours().available(kPaletteOff + 1);
+      tour_ = tour_stops(options_.start, context_.unicode, colour);
+    }
+    if (!model_.paused()) {
+      tour_seconds_ += seconds;
+    }
+    // Nothing here morphs: each setting switches at the transition's midpoint.
+    const std::size_t shown =
+        tour_moment(tour_.size(), static_cast<double>(tour_period_), tour_seconds_).shown();
+    if (shown != tour_shown_) {
+      tour_shown_ = shown;
+      apply_tour_stop(model_, tour_[shown], context_.unicode);
+    }
   }
 
   void draw(bool paced, bool moving) {
@@ -320,6 +346,11 @@ class InteractiveLoop {
   InputBindings bindings_;
   ActionContext context_;  // what every action is told (the drag aside)
   KeyAnswers answers_;     // the featured field and the notice, each for a while
+  // The tour: seconds a stop (0: none), its stops, the one shown and its time so far.
+  const int tour_period_ = options_.tour.value_or(options_.screensaver ? kDefaultTourSeconds : 0);
+  std::vector<TourStop> tour_;
+  std::size_t tour_shown_ = 0;
+  double tour_seconds_ = 0.0;
   bool quit_ = false;
   bool repaint_ = false;  // repaint the whole screen once
   struct {

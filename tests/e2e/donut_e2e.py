@@ -1976,6 +1976,48 @@ def snapshot_answers():
         t.check_restored(0, "q on the too-small screen")
 
 
+@scenario("speed_digits")
+def speed_digits():
+    """The digits set the speed of every rate (issue 19): --speed 3 shows "speed 3", 9 shows
+    "speed 9" with the rates as they were, 5 (the rates as set) shows while featured; a bad
+    --speed is one line naming the option and its range, exit 2."""
+    with Tmux("speeddigits") as t:
+        t.start_wrapped(["--speed", "3"], 100, 30)
+        t.wait_status(lambda s: s["speed"] == "3", harness.PATIENCE, "--speed 3 shown")
+        t.type("9")
+        screen, status = t.wait_status(lambda s: s["speed"] == "9", harness.PATIENCE,
+                                       "9 to show speed 9")
+        check(status["alpha"] == "1.20", "9 changed the rate about x: %r" % status["alpha"],
+              screen)
+        t.type("5")
+        t.wait_status(lambda s: s["speed"] == "5", harness.PATIENCE,
+                      "5 to show speed 5 while featured")
+        t.wait_status(lambda s: s["speed"] is None, harness.PATIENCE,
+                      "speed 5 to leave the line after a while")
+        t.type("q")
+        check(t.exit_code() == 0, "q: exit %d" % t.exit_code())
+    bad = subprocess.run([BINARY, "--speed", "bad"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True, timeout=30)
+    check(bad.returncode == 2 and bad.stdout == "" and bad.stderr.count("\n") == 1
+          and bad.stderr.startswith("donut-tui: ") and "--speed" in bad.stderr,
+          "--speed bad: exit %d, %r" % (bad.returncode, bad.stderr))
+
+
+@scenario("tour")
+def tour():
+    """--tour 2 in the interactive run moves on to the tour's next stop (braille, ice) after
+    2 s and on again after that (issue 19)."""
+    with Tmux("tour") as t:
+        t.start_wrapped(["--tour", "2"], 100, 30)
+        t.wait_status(lambda s: s["mode"] == "text", harness.PATIENCE, "text at the start")
+        t.wait_status(lambda s: s["mode"] == "braille" and s["light"] == "upper-left",
+                      harness.PATIENCE, "the tour's braille stop")
+        t.wait_status(lambda s: s["mode"] == "text" and s["light"] == "above",
+                      harness.PATIENCE, "the tour's next stop")
+        t.type("q")
+        check(t.exit_code() == 0, "q: exit %d" % t.exit_code())
+
+
 @scenario("small_answers")
 def small_answers():
     """Keys that cannot do what they say answer why: ? at 12x5 (85 pages before), m at 40

@@ -89,6 +89,7 @@ STATUS_FIELD_RES = [re.compile(pattern) for pattern in (
     r"(?:^| )light (?P<light>\S+)",
     r"(?:^| )ramp (?P<ramp>\S+)",
     r"(?:^| )colour (?P<colour>\S+)",
+    r"(?:^| )speed (?P<speed>\d)(?= |$)",
     r"^(?P<fps>\d+(?:/\d+)?) fps ",
     r"(?:^| )(?P<mode>text|half|quadrant|sextant|braille)(?= |$)")]
 

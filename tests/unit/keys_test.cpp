@@ -105,6 +105,10 @@ TEST(KeyTable, TheRequiredBindingsExist) {
   EXPECT_EQ(action_for('s'), std::nullopt) << "only the capital saves a file";
   EXPECT_EQ(action_for('k'), std::nullopt);
   EXPECT_EQ(action_for(key::kOther), std::nullopt);
+  EXPECT_EQ(action_for('0'), Action::StopRotation) << "0 keeps its meaning";
+  EXPECT_EQ(action_for('1'), Action::Speed1);
+  EXPECT_EQ(action_for('5'), Action::Speed5);
+  EXPECT_EQ(action_for('9'), Action::Speed9);
   EXPECT_EQ(action_for(Gesture::LeftDrag), Action::TurnByDrag);
   EXPECT_EQ(action_for(Gesture::WheelUp), Action::RadiusBigger);
   EXPECT_EQ(action_for(Gesture::WheelDown), Action::RadiusSmaller);
@@ -133,6 +137,17 @@ bool has_effect(Action action) {
     case Action::GammaRateDown: return b.rates.gamma < a.rates.gamma;
     case Action::GammaRateUp: return b.rates.gamma > a.rates.gamma;
     case Action::StopRotation: return b.rates == AngularRates{};
+    case Action::Speed1:
+    case Action::Speed2:
+    case Action::Speed3:
+    case Action::Speed4:
+    case Action::Speed5:
+    case Action::Speed6:
+    case Action::Speed7:
+    case Action::Speed8:
+    case Action::Speed9:
+      return b.speed == static_cast<int>(action) - static_cast<int>(Action::Speed1) + 1 &&
+             b.rates == a.rates;
     case Action::RadiusSmaller: return b.major_radius < a.major_radius;
     case Action::RadiusBigger: return b.major_radius > a.major_radius;
     case Action::DensityDown:
@@ -220,7 +235,16 @@ TEST(ActionTable, EachActionReactsAsTheLoopNeeds) {
                                                   {NextPalette, StatusField::Colour},
                                                   {PreviousPalette, StatusField::Colour},
                                                   {NextMode, StatusField::Mode},
-                                                  {PreviousMode, StatusField::Mode}};
+                                                  {PreviousMode, StatusField::Mode},
+                                                  {Speed1, StatusField::Speed},
+                                                  {Speed2, StatusField::Speed},
+                                                  {Speed3, StatusField::Speed},
+                                                  {Speed4, StatusField::Speed},
+                                                  {Speed5, StatusField::Speed},
+                                                  {Speed6, StatusField::Speed},
+                                                  {Speed7, StatusField::Speed},
+                                                  {Speed8, StatusField::Speed},
+                                                  {Speed9, StatusField::Speed}};
   for (std::size_t i = 0; i < kActionCount; ++i) {
     const auto action = static_cast<Action>(i);
     const Reaction reaction = press(action).reaction;

@@ -66,6 +66,8 @@ TEST(Options, Defaults) {
   EXPECT_FALSE(options.benchmark_frames);
   EXPECT_TRUE(options.mouse);
   EXPECT_FALSE(options.screensaver);
+  EXPECT_EQ(options.start.speed, 5);
+  EXPECT_FALSE(options.tour);
   EXPECT_TRUE(options.record.empty());
   EXPECT_FALSE(options.printed_config);
 }
@@ -255,8 +257,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--rates", "1,2"}, "3 comma-separated"},
         BadInput{{"--rates", "1,2,3,4"}, "3 comma-separated"},
         BadInput{{"--rates", "a,b,c"}, "expects a number"},
-        BadInput{{"--rates", "11,0,0"}, "out of range"},
-        BadInput{{"--rates=-10.5,0,0"}, "out of range"},
+        BadInput{{"--rates", "11,0,0"}, "out of range"}, BadInput{{"--speed", "bad"}, "--speed"},
+        BadInput{{"--speed", "0"}, "out of range"}, BadInput{{"--speed", "5.5"}, "whole"},
+        BadInput{{"--tour", "1"}, "out of range"}, BadInput{{"--rates=-10.5,0,0"}, "out of range"},
         BadInput{{"--rates", "1,,0"}, "expects a number"},
         BadInput{{"--angles", "0,0,-inf"}, "finite"},
         BadInput{{"--angles", "1e999,0,0"}, "beyond what a double holds"},
@@ -349,6 +352,7 @@ TEST(Options, OneRuleForModesAndTheOptionsThatGoWithThem) {
       {{"--mode", "braille"}, drawing},
       {{"--ambient", "0.2"}, drawing},
       {{"--specular", "0.5"}, drawing},
+      {{"--speed", "7"}, drawing},
       {{"--no-hud"}, drawing},
       {{"--paused"}, drawing},
       {{"--frames", "2"}, {"--dump"}},
@@ -358,6 +362,7 @@ TEST(Options, OneRuleForModesAndTheOptionsThatGoWithThem) {
       {{"--no-mouse"}, {"interactive", "--print-config"}},
       {{"--screensaver"}, {"interactive"}},
       {{"-s"}, {"interactive"}},
+      {{"--tour", "30"}, {"interactive"}},
       {{"--config", config},
        {"interactive", "--dump", "--benchmark", "--list-ramps", "--print-config"}},
   };
@@ -520,6 +525,14 @@ TEST(Options, EchoedValuesCannotBreakTheLine) {
     EXPECT_EQ(early.err.find('\n'), early.err.size() - 1) << early.err;
     EXPECT_EQ(early.err.find('\x1b'), std::string::npos) << early.err;
   }
+}
+
+TEST(Options, SpeedAndTour) {
+  const Options options = parse_ok({"--speed", "9", "--tour", "45", "-s"});
+  EXPECT_EQ(options.start.speed, 9);
+  EXPECT_EQ(options.tour, 45);
+  EXPECT_EQ(parse_ok({"--speed", "1"}).start.speed, 1);
+  EXPECT_EQ(parse_ok({"--tour", "3600"}).tour, 3600);
 }
 
 TEST(Options, RangesReadAsWholeNumbers) {

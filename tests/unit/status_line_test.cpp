@@ -362,6 +362,26 @@ TEST(StatusLine, TheFieldJustChangedIsKeptFirst) {
             std::string::npos);
 }
 
+// The speed: after the rates where it is not 5, and at 5 only while a digit features it (so
+// that the line at the default speed is as it was); a digit's reaction features it.
+TEST(StatusLine, TheSpeedShowsWhereItIsNotFiveOrJustChanged) {
+  for (const Action digit : {Action::Speed1, Action::Speed5, Action::Speed9}) {
+    EXPECT_EQ(featured_by(digit), StatusField::Speed);
+  }
+  const Model usual(DonutState{}, {120, 30, 2.0});
+  const std::string line = status_line(usual, "classic", 119, plain());
+  EXPECT_EQ(line.find("speed"), std::string::npos) << line;
+  EXPECT_NE(status_line(usual, "classic", 119, featuring(StatusField::Speed)).find("speed 5"),
+            std::string::npos);
+  DonutState fast;
+  fast.speed = 9;
+  const Model model(fast, {120, 30, 2.0});
+  EXPECT_EQ(status_line(model, "classic", 49, plain()),
+            "30 fps  x  1.20 y  0.35 z  0.60  speed 9  R 2.00");
+  // Featured, it is kept before the rates on a line with room for little else.
+  EXPECT_EQ(status_line(model, "classic", 20, featuring(StatusField::Speed)), "speed 9");
+}
+
 // COLORTERM=truecolor on a terminal without a direct-colour terminfo entry: the colour field
 // says how many colours it fell back to, and why, and is kept before the fields that matter
 // less, as "no colours here" is.

@@ -53,8 +53,8 @@ TEST(Speed, AtTheDefaultTheAnglesAreBitForBitThoseOfTheRates) {
   model.advance(0.123);
   model.step();
   EXPECT_EQ(model.speed(), kDefaultSpeed);
-  const EulerAngles expected = advanced(advanced(EulerAngles{}, kDefaultRates, 0.123),
-                                        kDefaultRates, 1.0 / kDefaultFps);
+  const EulerAngles expected =
+      advanced(advanced(EulerAngles{}, kDefaultRates, 0.123), kDefaultRates, 1.0 / kDefaultFps);
   EXPECT_EQ(model.angles().alpha, expected.alpha);
   EXPECT_EQ(model.angles().beta, expected.beta);
   EXPECT_EQ(model.angles().gamma, expected.gamma);

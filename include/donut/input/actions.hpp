@@ -22,6 +22,15 @@ enum class Action {
   GammaRateDown,
   GammaRateUp,
   StopRotation,
+  Speed1,  // the digits: the speed (see speed_factor), Speed1 to Speed9 in a row
+  Speed2,
+  Speed3,
+  Speed4,
+  Speed5,
+  Speed6,
+  Speed7,
+  Speed8,
+  Speed9,
   RadiusSmaller,
   RadiusBigger,
   DensityDown,
@@ -52,7 +61,7 @@ inline constexpr std::size_t kActionCount = static_cast<std::size_t>(Action::Sav
 
 // A setting an action changes: the status line keeps its field first for a while, so that the
 // key gets a visible answer even when the line is short.
-enum class StatusField { None, Radius, Mode, Density, Projection, Light, Ramp, Colour };
+enum class StatusField { None, Radius, Mode, Density, Projection, Light, Ramp, Colour, Speed };
 
 inline constexpr double kRateStep = 0.2;                // rad/s per press
 inline constexpr double kRadiusStep = 0.25;             // per press

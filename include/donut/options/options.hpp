@@ -51,6 +51,7 @@ struct Options {
   bool status_line = true;
   bool mouse = true;         // --no-mouse turns it off
   bool screensaver = false;  // -s, --screensaver
+  std::optional<int> tour;  // --tour: seconds a stop; empty: kDefaultTourSeconds with -s, else none
   int frames = 1;
   std::optional<int> benchmark_frames;
   int width = kDefaultDumpSize.width;  // --size, for --dump and --benchmark
