@@ -291,10 +291,10 @@ void add_manner_rows(std::vector<OptionRow>& rows) {
       &Options::tour, {kMinTourSeconds, kMaxTourSeconds},
       {.names = "--tour",
        .value_name = "SECONDS",
-       .summary = "move on to another mode, colour and light every SECONDS",
+       .summary = "a new mode, colour and light every SECONDS",
        .details = "move on through a tour of modes, colours and lights every SECONDS seconds, "
                   "switching halfway through a transition of a second (with -s or without)",
-       .unset = "every " + std::to_string(kDefaultTourSeconds) + " s with -s, else no tour",
+       .unset = std::to_string(kDefaultTourSeconds) + " with -s, else none",
        .runs = kRunInteractive}));
 }
 

@@ -62,7 +62,7 @@ set(DONUT_E2E_SCENARIOS
   paste                  # 22. a bracketed paste is no keys: 2500 S save nothing, q does not quit
   small_answers          # 23. ? too small, m and Tab without UTF-8 say why; 0 says still
   speed_digits           # 24. 1 to 9 set the speed; --speed shows it; --speed bad is one line
-  tour                   # 25. --tour 2 moves on to the tour's next stops
+  tour                   # 25. --tour 3 moves on to the tour's next stops
 )
 
 # A scenario waits for what it expects until a generous deadline (the harness's PATIENCE, 30 s),

@@ -2005,10 +2005,10 @@ def speed_digits():
 
 @scenario("tour")
 def tour():
-    """--tour 2 in the interactive run moves on to the tour's next stop (braille, ice) after
-    2 s and on again after that (issue 19)."""
+    """--tour 3 in the interactive run moves on to the tour's next stop (braille, upper-left)
+    after 3 s and on again after that (issue 19)."""
     with Tmux("tour") as t:
-        t.start_wrapped(["--tour", "2"], 100, 30)
+        t.start_wrapped(["--tour", "3"], 100, 30)
         t.wait_status(lambda s: s["mode"] == "text", harness.PATIENCE, "text at the start")
         t.wait_status(lambda s: s["mode"] == "braille" and s["light"] == "upper-left",
                       harness.PATIENCE, "the tour's braille stop")
