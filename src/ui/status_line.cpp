@@ -19,7 +19,6 @@ namespace {
 enum Slot : int {
   kSlotState,  // PAUSED, or the frame rate while it spins
   kSlotRates,
-  kSlotSpeed,  // only where it is not 5, or a digit was just pressed
   kSlotRadius,
   kSlotMode,
   kSlotRamp,
@@ -28,6 +27,8 @@ enum Slot : int {
   kSlotDensity,
   kSlotColour,
   kSlotSamples,
+  kSlotSpeed,   // only where it is not 5, or a digit was just pressed: after the rest, so that
+                // it moves nothing
   kSlotNotice,  // a message for a while (a snapshot saved): after the rest, so it moves nothing
   kSlotHelp,    // at the right end
   kSlotCount

@@ -602,7 +602,7 @@ std::string fingerprint(const Options& options) {
       << start.toward_light.y << ' ' << start.toward_light.z << ' ' << start.light << ' '
       << (start.ambient ? *start.ambient : -1.0) << ' ' << start.specular << ' '
       << static_cast<int>(start.mode) << ' ' << start.ramp << ' ' << start.palette << ' '
-      << start.paused << " ramp=" << options.ramp << ' ' << options.fps << ' '
+      << start.paused << ' ' << start.speed << " ramp=" << options.ramp << ' ' << options.fps << ' '
       << options.cell_aspect << ' ' << options.status_line << ' ' << options.mouse << ' '
       << options.screensaver << ' ' << options.run << ' ' << options.frames << ' '
       << options.benchmark_frames.value_or(0) << ' ' << options.width << 'x' << options.height
@@ -1028,6 +1028,7 @@ const std::map<std::string, std::vector<std::string>>& non_defaults() {
   static const std::map<std::string, std::vector<std::string>> values = {
       {"--rates", {"0.5,-1,2", "1e-3,0.35,-10"}},
       {"--angles", {"-1,7,0.25", "0.1,0.2,0.30000000000000004"}},
+      {"--speed", {"9", "1", "07"}},
       {"--radius", {"3.25", "1", "9.999999999999998"}},
       {"--density", {"0.5", "0.01"}},
       {"--samples", {"90x315", "4X100000"}},

@@ -180,8 +180,11 @@ TEST(StatusLine, FieldsKeepTheirPlacesAsSettingsChange) {
           for (const auto& [label, column] : was) {
             const auto moved = now.find(label);
             if (moved == now.end()) {
+              // The speed takes no room at 5: a digit that shows it may take the last fields.
+              const bool speed =
+                  binding.action >= Action::Speed1 && binding.action <= Action::Speed9;
               EXPECT_TRUE(label == "PAUSED" || label == "fps" || label == "density " ||
-                          label == "colour ")
+                          label == "colour " || speed)
                   << "'" << command.keys << "' took " << label << " away at " << width << ":\n"
                   << before << "\n"
                   << after;
@@ -362,8 +365,9 @@ TEST(StatusLine, TheFieldJustChangedIsKeptFirst) {
             std::string::npos);
 }
 
-// The speed: after the rates where it is not 5, and at 5 only while a digit features it (so
-// that the line at the default speed is as it was); a digit's reaction features it.
+// The speed: where it is not 5, and at 5 only while a digit features it (so that the line at the
+// default speed is as it was); after the rest, so that it moves nothing; kept after the rates
+// when the line is short. A digit's reaction features it.
 TEST(StatusLine, TheSpeedShowsWhereItIsNotFiveOrJustChanged) {
   for (const Action digit : {Action::Speed1, Action::Speed5, Action::Speed9}) {
     EXPECT_EQ(featured_by(digit), StatusField::Speed);
@@ -376,8 +380,7 @@ TEST(StatusLine, TheSpeedShowsWhereItIsNotFiveOrJustChanged) {
   DonutState fast;
   fast.speed = 9;
   const Model model(fast, {120, 30, 2.0});
-  EXPECT_EQ(status_line(model, "classic", 49, plain()),
-            "30 fps  x  1.20 y  0.35 z  0.60  speed 9  R 2.00");
+  EXPECT_EQ(status_line(model, "classic", 32, plain()), "x  1.20 y  0.35 z  0.60  speed 9");
   // Featured, it is kept before the rates on a line with room for little else.
   EXPECT_EQ(status_line(model, "classic", 20, featuring(StatusField::Speed)), "speed 9");
 }
