@@ -43,7 +43,7 @@ const std::vector<KeyCommand>& key_table() {
         {'X', Action::AlphaRateUp},
         {'Y', Action::BetaRateUp},
         {'Z', Action::GammaRateUp}}},
-      {"0 / 1 ... 9",
+      {"0 / 1 to 9",
        "stop all rotation / speed: 1 slow, 5 as set, 9 fast",
        {{'0', Action::StopRotation},
         {'1', Action::Speed1},
