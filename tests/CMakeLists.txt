@@ -202,6 +202,7 @@ add_executable(donut_unit_tests
   unit/tone_test.cpp
   unit/torus_test.cpp
   unit/tubes_test.cpp
+  unit/tour_test.cpp
   unit/write_all_test.cpp)
 find_package(PNG REQUIRED)  # png_test reads the snapshots' PNGs back
 target_link_libraries(donut_unit_tests PRIVATE donut_core GTest::gtest_main nlohmann_json::nlohmann_json

@@ -29,6 +29,8 @@ enum Slot : int {
   kSlotShadows,
   kSlotSamples,
   kSlotLook,    // the look worn: no slot at all without one, so that dropping it moves nothing
+  kSlotSpeed,   // only where it is not 5, or a digit was just pressed: after the rest, so that
+                // it moves nothing
   kSlotNotice,  // a message for a while (a snapshot saved): after the rest, so it moves nothing
   kSlotHelp,    // at the right end
   kSlotCount
@@ -41,6 +43,7 @@ enum Keep : int {
   kKeepNotice,    // the answer to a key that did something other than change a setting
   kKeepFeatured,  // what the user has just changed: the key's answer
   kKeepRates,
+  kKeepSpeed,
   kKeepRadius,
   kKeepFrameRate,  // in the slot PAUSED takes, so that pausing moves nothing
   kKeepHelp,
@@ -145,16 +148,17 @@ constexpr int kGap = 2;           // columns between slots
 
 // The field a key just changed is kept first; it keeps its place on the line.
 void keep_featured_first(StatusField featured, std::array<Field, kSlotCount>& fields) {
-  constexpr auto slot_of = std::to_array<std::pair<StatusField, Slot>>(
-      {{StatusField::Radius, kSlotRadius},
-       {StatusField::Shape, kSlotRadius},
-       {StatusField::Mode, kSlotMode},
-       {StatusField::Density, kSlotDensity},
-       {StatusField::Projection, kSlotProjection},
-       {StatusField::Light, kSlotLight},
-       {StatusField::Ramp, kSlotRamp},
-       {StatusField::Colour, kSlotColour},
-       {StatusField::Shadows, kSlotShadows}});
+  constexpr auto slot_of =
+      std::to_array<std::pair<StatusField, Slot>>({{StatusField::Radius, kSlotRadius},
+                                                   {StatusField::Shape, kSlotRadius},
+                                                   {StatusField::Mode, kSlotMode},
+                                                   {StatusField::Density, kSlotDensity},
+                                                   {StatusField::Projection, kSlotProjection},
+                                                   {StatusField::Light, kSlotLight},
+                                                   {StatusField::Ramp, kSlotRamp},
+                                                   {StatusField::Colour, kSlotColour},
+                                                   {StatusField::Shadows, kSlotShadows},
+                                                   {StatusField::Speed, kSlotSpeed}});
   for (const auto& [field, slot] : slot_of) {
     if (field == featured) {
       fields[static_cast<std::size_t>(slot)].keep = kKeepFeatured;
@@ -234,6 +238,11 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
   format(fields[kSlotRates], kKeepRates, kRatesWidth, "x %s y %s z %s",
          rate_text(state.rates.alpha).text.data(), rate_text(state.rates.beta).text.data(),
          rate_text(state.rates.gamma).text.data());
+  if (state.speed == kDefaultSpeed && extras.featured != StatusField::Speed) {
+    blank(fields[kSlotSpeed], kKeepSpeed, 0);  // as the rates say: no room taken
+  } else {
+    format(fields[kSlotSpeed], kKeepSpeed, 0, "speed %d", state.speed);
+  }
   if (model.surface().kind != SurfaceKind::Torus) {
     compose_shape_field(model, fields);
   } else if (state.major_radius <= kMinMajorRadius || state.major_radius >= kMaxMajorRadius) {

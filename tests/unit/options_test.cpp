@@ -96,6 +96,8 @@ TEST(Options, Defaults) {
   EXPECT_FALSE(options.benchmark_frames);
   EXPECT_TRUE(options.mouse);
   EXPECT_FALSE(options.screensaver);
+  EXPECT_EQ(options.start.speed, 5);
+  EXPECT_FALSE(options.tour);
   EXPECT_TRUE(options.record.empty());
   EXPECT_FALSE(options.printed_config);
 }
@@ -285,8 +287,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--rates", "1,2"}, "3 comma-separated"},
         BadInput{{"--rates", "1,2,3,4"}, "3 comma-separated"},
         BadInput{{"--rates", "a,b,c"}, "expects a number"},
-        BadInput{{"--rates", "11,0,0"}, "out of range"},
-        BadInput{{"--rates=-10.5,0,0"}, "out of range"},
+        BadInput{{"--rates", "11,0,0"}, "out of range"}, BadInput{{"--speed", "bad"}, "--speed"},
+        BadInput{{"--speed", "0"}, "out of range"}, BadInput{{"--speed", "5.5"}, "whole"},
+        BadInput{{"--tour", "1"}, "out of range"}, BadInput{{"--rates=-10.5,0,0"}, "out of range"},
         BadInput{{"--rates", "1,,0"}, "expects a number"},
         BadInput{{"--angles", "0,0,-inf"}, "finite"},
         BadInput{{"--angles", "1e999,0,0"}, "beyond what a double holds"},
@@ -383,6 +386,7 @@ TEST(Options, OneRuleForModesAndTheOptionsThatGoWithThem) {
       {{"--specular", "0.5"}, drawing},
       {{"--shadows", "off"}, drawing},
       {{"--look", "glacier"}, drawing},
+      {{"--speed", "7"}, drawing},
       {{"--no-hud"}, drawing},
       {{"--paused"}, drawing},
       {{"--frames", "2"}, {"--dump"}},
@@ -393,6 +397,7 @@ TEST(Options, OneRuleForModesAndTheOptionsThatGoWithThem) {
       {{"--no-mouse"}, {"interactive", "--print-config"}},
       {{"--screensaver"}, {"interactive"}},
       {{"-s"}, {"interactive"}},
+      {{"--tour", "30"}, {"interactive"}},
       {{"--config", config},
        {"interactive", "--dump", "--benchmark", "--list-ramps", "--print-config"}},
   };
@@ -557,6 +562,14 @@ TEST(Options, EchoedValuesCannotBreakTheLine) {
   }
 }
 
+TEST(Options, SpeedAndTour) {
+  const Options options = parse_ok({"--speed", "9", "--tour", "45", "-s"});
+  EXPECT_EQ(options.start.speed, 9);
+  EXPECT_EQ(options.tour, 45);
+  EXPECT_EQ(parse_ok({"--speed", "1"}).start.speed, 1);
+  EXPECT_EQ(parse_ok({"--tour", "3600"}).tour, 3600);
+}
+
 TEST(Options, RangesReadAsWholeNumbers) {
   const auto early = std::get<EarlyExit>(parse({"--dump", "--frames", "0"}));
   EXPECT_NE(early.err.find("use 1 to 10000000"), std::string::npos) << early.err;
@@ -655,7 +668,7 @@ std::string fingerprint(const Options& options) {
       << (start.ambient ? *start.ambient : -1.0) << ' ' << start.specular << ' '
       << (start.shadows ? static_cast<int>(*start.shadows) : -1) << ' '
       << static_cast<int>(start.mode) << ' ' << start.ramp << ' ' << start.palette << ' '
-      << start.paused << " ramp=" << options.ramp << ' ' << options.fps << ' '
+      << start.paused << ' ' << start.speed << " ramp=" << options.ramp << ' ' << options.fps << ' '
       << options.cell_aspect << ' ' << options.status_line << ' ' << options.mouse << ' '
       << options.screensaver << ' ' << options.run << ' ' << options.frames << ' '
       << options.benchmark_frames.value_or(0) << ' ' << options.width << 'x' << options.height
@@ -1082,6 +1095,7 @@ const std::map<std::string, std::vector<std::string>>& non_defaults() {
   static const std::map<std::string, std::vector<std::string>> values = {
       {"--rates", {"0.5,-1,2", "1e-3,0.35,-10"}},
       {"--angles", {"-1,7,0.25", "0.1,0.2,0.30000000000000004"}},
+      {"--speed", {"9", "1", "07"}},
       {"--radius", {"3.25", "1", "9.999999999999998"}},
       {"--shape", {"sphere", "superquadric:e1=0.5,e2=1.5"}},
       {"--density", {"0.5", "0.01"}},

@@ -14,6 +14,7 @@
 #include "donut/scene/projection.hpp"
 #include "donut/scene/render_mode.hpp"
 #include "donut/scene/scene.hpp"
+#include "donut/scene/speed.hpp"
 #include "donut/surface/surface_grid.hpp"
 #include "donut/surface/surface_table.hpp"
 #include "donut/surface/torus.hpp"
@@ -58,6 +59,7 @@ struct DonutState {
   std::size_t palette = 0;      // index into colour_palettes(); kPaletteOff (0) is off
   std::optional<bool> shadows;  // self-shadowing; empty: on where a palette is (Model::shadows)
   bool paused = false;
+  int speed = kDefaultSpeed;  // times every rate, see speed_factor(); 1 to 9
   // The surface drawn (its row of surface_table()) and every row's parameters; the torus's R is
   // major_radius above, its row's first value unused.
   std::size_t shape = 0;
@@ -88,7 +90,7 @@ class Model {
  public:
   Model(const DonutState& start, CellGrid screen, int fps = kDefaultFps);
 
-  // Adds rate * seconds to the angle totals, unless paused.
+  // Adds rate * speed_factor(speed) * seconds to the angle totals, unless paused.
   void advance(double seconds);
   // One frame (1 / fps seconds) of rotation, paused or not.
   void step();
@@ -96,6 +98,8 @@ class Model {
   void reset();
 
   void toggle_pause() { state_.paused = !state_.paused; }
+  // Within kMinSpeed to kMaxSpeed; the rates stay as they are.
+  void set_speed(int speed);
   // Moves the rate to the next multiple of |delta| in delta's direction, within +-kMaxRate.
   void change_rate(Axis axis, double delta);
   void stop_rotation();
@@ -140,6 +144,7 @@ class Model {
   const EulerAngles& angles() const { return state_.angles; }
   const AngularRates& rates() const { return state_.rates; }
   bool paused() const { return state_.paused; }
+  int speed() const { return state_.speed; }
   int fps() const { return fps_; }
   CellGrid screen() const { return screen_; }
   // The raster the picture is drawn into: the screen's cells at the mode's pixels.
