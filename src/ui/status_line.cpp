@@ -48,6 +48,8 @@ enum Keep : int {
   kKeepMode,
   kKeepRamp,
   kKeepProjection,
+  kKeepColourBrief,  // the direct-colour note in fewer words, where the whole one would push
+                     // out the fields before it here
   kKeepLight,
   kKeepDensity,
   kKeepColour,
@@ -177,6 +179,16 @@ void compose_state_field(const Model& model, const StatusExtras& extras,
   }
 }
 
+// The colour shown in 256 (or 8) colours for want of a direct-colour terminfo entry: why, or
+// in fewer words (`brief`) the number of colours alone.
+void direct_colour_note(Field& field, const DonutState& state, const StatusExtras& extras,
+                        bool brief) {
+  const std::string_view colour = colour_palettes()[state.palette].name;
+  format(field, brief ? kKeepColourBrief : kKeepColourMissing, 7 + longest_palette_name(),
+         brief ? "colour %.*s (%d)" : "colour %.*s (%d: no direct-colour terminfo)",
+         static_cast<int>(colour.size()), colour.data(), extras.direct_colour_fallback);
+}
+
 // The colour's field, and why it is not what was asked for where it is not.
 void compose_colour_field(const DonutState& state, const StatusExtras& extras,
                           std::array<Field, kSlotCount>& fields) {
@@ -188,9 +200,7 @@ void compose_colour_field(const DonutState& state, const StatusExtras& extras,
     format(fields[kSlotColour], kKeepColourMissing, colour_width, "colour %.*s (no colours here)",
            static_cast<int>(colour.size()), colour.data());
   } else if (extras.direct_colour_fallback > 0) {
-    format(fields[kSlotColour], kKeepColourMissing, colour_width,
-           "colour %.*s (%d: no direct-colour terminfo)", static_cast<int>(colour.size()),
-           colour.data(), extras.direct_colour_fallback);
+    direct_colour_note(fields[kSlotColour], state, extras, false);
   } else if (extras.colour_levels > 0) {
     format(fields[kSlotColour], kKeepColourMissing, colour_width, "colour %.*s (%d levels)",
            static_cast<int>(colour.size()), colour.data(), extras.colour_levels);
@@ -296,6 +306,21 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
     format(fields[kSlotNotice], kKeepNotice, 0, "%.*s",
            static_cast<int>(extras.notice_short.size()), extras.notice_short.data());
     kept = kept_slots(fields, width);
+  }
+  // The direct-colour note in fewer words where the whole one leaves out what they keep.
+  if (extras.direct_colour_fallback > 0 && fields[kSlotColour].keep == kKeepColourMissing) {
+    const Field whole = fields[kSlotColour];
+    direct_colour_note(fields[kSlotColour], model.state(), extras, true);
+    const std::array<bool, kSlotCount> brief = kept_slots(fields, width);
+    bool brief_keeps_more = false;
+    for (std::size_t slot = 0; slot < brief.size(); ++slot) {
+      brief_keeps_more = brief_keeps_more || (brief[slot] && !kept[slot]);
+    }
+    if (brief_keeps_more) {
+      kept = brief;
+    } else {
+      fields[kSlotColour] = whole;
+    }
   }
   line.clear();
   line.text.reserve(static_cast<std::size_t>(std::max(width, 0)));  // once: no line is longer

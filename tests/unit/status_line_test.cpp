@@ -11,6 +11,7 @@
 
 #include "donut/colour/palette.hpp"
 #include "donut/input/keys.hpp"
+#include "donut/scene/render_mode.hpp"
 #include "donut/text/unicode_locale.hpp"
 #include "donut/ui/status_line.hpp"
 
@@ -374,10 +375,10 @@ TEST(StatusLine, SaysWhen24BitColourFellBack) {
   EXPECT_NE(status_line(model, "classic", 200, fell_back)
                 .find("colour amber (256: no direct-colour terminfo)"),
             std::string::npos);
-  // At 100 columns the colour field alone would have given way; the fallback is kept.
+  // At 100 columns the colour field alone would have given way; the fallback is kept (in
+  // fewer words: the whole note would push out the ramp).
   EXPECT_EQ(status_line(model, "classic", 99, plain()).find("colour"), std::string::npos);
-  EXPECT_NE(status_line(model, "classic", 99, fell_back)
-                .find("colour amber (256: no direct-colour terminfo)"),
+  EXPECT_NE(status_line(model, "classic", 99, fell_back).find("colour amber (256)"),
             std::string::npos)
       << status_line(model, "classic", 99, fell_back);
   fell_back.direct_colour_fallback = 8;
@@ -388,6 +389,35 @@ TEST(StatusLine, SaysWhen24BitColourFellBack) {
   const std::string line = status_line(model, "classic", 200, plain());
   EXPECT_NE(line.find("colour amber  "), std::string::npos) << line;
   EXPECT_EQ(line.find("terminfo"), std::string::npos) << line;
+}
+
+// Where the whole note would push out the mode, the ramp and the projection (80 columns), they
+// stay: the note is the number of colours alone, after them, where there is room for it (99
+// columns, above); where even the rates barely fit (40), it takes no field's place.
+TEST(StatusLine, ShortensTheDirectColourNoteWhereTheWholeOneDoesNotFit) {
+  DonutState state;
+  state.palette = find_palette("amber");
+  const Model model(state, {120, 30, 2.0});
+  StatusExtras fell_back = plain();
+  fell_back.direct_colour_fallback = 256;
+  const std::string line = status_line(model, "classic", 80, fell_back);
+  const std::map<std::string, std::size_t> columns = field_columns(line);
+  EXPECT_LE(line.size(), 80U) << line;
+  EXPECT_EQ(line.find("terminfo"), std::string::npos) << line;
+  for (const char* field : {"ramp ", "projection", "? help"}) {
+    EXPECT_TRUE(columns.contains(field)) << field << " left out: " << line;
+  }
+  EXPECT_NE(line.find(std::string(mode_spec(state.mode).name)), std::string::npos) << line;
+  // Each field where it is without the note.
+  const std::map<std::string, std::size_t> without =
+      field_columns(status_line(model, "classic", 80, plain()));
+  for (const auto& [field, column] : without) {
+    EXPECT_TRUE(columns.contains(field) && columns.at(field) == column)
+        << field << " moved: " << line;
+  }
+  const std::string narrow = status_line(model, "classic", 40, fell_back);
+  EXPECT_LE(narrow.size(), 40U) << narrow;
+  EXPECT_EQ(narrow, status_line(model, "classic", 40, plain()));
 }
 
 TEST(StatusLine, ARateBackAtZeroReadsZero) {
