@@ -55,32 +55,73 @@ std::size_t lone_carriage_return(std::string_view text) {
   return 0;
 }
 
-// toml++'s "Error while parsing key-value pair: expected '=', saw '3'" as the rest of one line:
-// what is wrong, and what to do.
+// What toml++ says is wrong, in the project's words: the problem, and what to do. The first
+// whose text toml++'s holds is taken, so the narrower come first.
+struct Rewording {
+  std::string_view says;  // part of toml++'s description
+  std::string_view problem;
+  std::string_view fix;
+};
+constexpr Rewording kRewordings[] = {
+    {"nested value depth", "arrays nested too deep",
+     "no key takes more than one array of numbers: rates = [1, 0.5, 0]"},
+    {"length limit", "a value too long", "no key takes one that long"},
+    {"maximum length", "a value too long", "no key takes one that long"},
+    {"too long", "a number too long", "write it with fewer digits"},
+    {"maximum precision", "a number with too many decimals", "write it with fewer"},
+    {"into existing inline table", "a key added to an inline table ({...}) after it",
+     "write every key = value at the top level"},
+    {"redefine", "a key set twice", "keep one"},
+    {"could not determine value type", "a value of no kind TOML knows",
+     "a text goes in quotes (ramp = \"my ramp\"), a flag is true or false"},
+    {"control character", "a string not ended on its line, or a control character in it",
+     "end a string on its line, and write a control character in it as \\u001B"},
+    {"utf-8", "text that is not UTF-8", "save the file as UTF-8"},
+    {"U+", "a \\u escape that names no character",
+     "name one from U+0000 to U+10FFFF, no surrogate"},
+    {"escape sequence", "an escape no TOML string has",
+     "write a backslash as \\\\, or put the text in 'single quotes'"},
+    {"end-of-file", "the file ends inside a value", "close its quotes or brackets"},
+    {"underscore", "an underscore out of place in a number", "put one only between digits"},
+    {"leading zero", "a number with a leading zero", "write 7, not 07"},
+    {"blank bare key", "a table with an empty name", "write every key = value at the top level"},
+    {"expected '='", "a key without = and a value after it", "write key = value"},
+    {"expected value,", "a key with no value after its =", "write key = value"},
+    {"year", "a date that is not one", "no key takes a date: a text goes in quotes"},
+    {"month", "a date that is not one", "no key takes a date: a text goes in quotes"},
+    {"day", "a date that is not one", "no key takes a date: a text goes in quotes"},
+    {"hour", "a time that is not one", "no key takes a time: a text goes in quotes"},
+    {"minute", "a time that is not one", "no key takes a time: a text goes in quotes"},
+    {"second", "a time that is not one", "no key takes a time: a text goes in quotes"},
+    {"'}'", "an inline table ({...}) not closed as TOML closes one",
+     "write every key = value at the top level"},
+    {"']'", "an array not closed as TOML closes one", "write it as [1, 0.5, 0]"},
+    {"digit", "a number that is not one", "write numbers as 2, 0.5 or -1e3"},
+    {"exponent", "a number that is not one", "write numbers as 2, 0.5 or -1e3"},
+    {"keys, tables", "a line that is not key = value",
+     "a key is letters, digits, - and _, or text in quotes"},
+    {"bare key", "a key that is not one", "a key is letters, digits, - and _, or text in quotes"},
+    {"value-terminator", "more after the value on its line",
+     "one key = value a line; a comment starts with #"},
+    {"comment or whitespace", "more after the value on its line",
+     "one key = value a line; a comment starts with #"},
+};
+
+// toml++'s description ("Error while parsing key-value pair: expected '=', saw '3'") as the rest
+// of one line in the project's words: what is wrong (and what toml++ found there), and what to
+// do. Nothing of toml++'s own wording, which names its parser's workings.
 std::string syntax_problem(const toml::parse_error& error) {
-  std::string description(error.description());
-  if (const auto colon = description.find(": ");
-      description.rfind("Error while parsing ", 0) == 0 && colon != std::string::npos) {
-    description.erase(0, colon + 2);
+  const std::string_view description = error.description();
+  std::string found;
+  if (const std::size_t saw = description.rfind("saw '"); saw != std::string_view::npos) {
+    found = " (found " + std::string(description.substr(saw + 4)) + ")";
   }
-  if (description.rfind("Encountered", 0) == 0) {
-    description.front() = 'e';
-  }
-  // What to do, by what toml++ says is wrong.
-  constexpr std::pair<std::string_view, std::string_view> kFixes[] = {
-      {"redefine", "keep one"},
-      {"could not determine value type",
-       "a text goes in quotes (ramp = \"my ramp\"), a flag is true or false"},
-      {"control characters",
-       "a string ends on its line, and a control character in it is written \\u001B"},
-      {"utf-8", "save the file as UTF-8"},
-  };
-  for (const auto& [says, fix] : kFixes) {
-    if (description.find(says) != std::string::npos) {
-      return description + "; " + std::string(fix);
+  for (const Rewording& rewording : kRewordings) {
+    if (description.find(rewording.says) != std::string_view::npos) {
+      return std::string(rewording.problem) + found + "; " + std::string(rewording.fix);
     }
   }
-  return description +
+  return "a line that TOML cannot read" + found +
          "; the file is TOML: key = value lines, a text in quotes (donut-tui --print-config "
          "writes one)";
 }
@@ -228,6 +269,12 @@ std::vector<ConfigValue> parse_config(std::string_view text, const std::string& 
   std::map<const OptionRow*, std::size_t> first_line;
   for (const Entry& entry : entries) {
     const std::string at = config_location(source, entry.line);
+    if (const toml::table* inline_table = entry.node->as_table();
+        inline_table != nullptr && inline_table->is_inline()) {
+      throw InputError(at + in_quotes(entry.key) +
+                       " is an inline table ({...}), which no key takes; write every key = "
+                       "value at the top level");
+    }
     if (entry.node->is_table()) {
       throw InputError(at +
                        "sections ([...]) and dotted keys are not used; write every key = value "

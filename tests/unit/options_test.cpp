@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -827,8 +828,40 @@ TEST(ConfigFile, ANulInAValueIsShownNotCutShort) {
   const auto parsed = parse_in(config.environment, {});
   ASSERT_TRUE(std::holds_alternative<EarlyExit>(parsed));
   const std::string& err = std::get<EarlyExit>(parsed).err;
-  EXPECT_NE(err.find("line 1: expected digit, saw '\\u0000'"), std::string::npos) << err;
+  EXPECT_NE(err.find("line 1: a number that is not one (found '\\u0000')"), std::string::npos)
+      << err;
   EXPECT_EQ(err.find('\0'), std::string::npos);
+}
+
+// toml++'s own wording names its parser's workings: every message is the project's, and an
+// inline table is called one, not a section.
+TEST(ConfigFile, SyntaxErrorsAreSaidInTheProjectsWords) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"rates = " + std::string(300, '['), "line 1: arrays nested too deep; "},
+      {"mode = { name = \"half\" }\n", "line 1: 'mode' is an inline table ({...})"},
+      {"radius 3\n", "line 1: a key without = and a value after it (found '3'); write key = value"},
+      {"a = 1\na = 2\n", "line 2: a key set twice; keep one"},
+      {"rates = [1,\n0, 0\n", "line 2: the file ends inside a value; close its quotes"},
+      {"fps = 1__0\n", "line 1: an underscore out of place in a number"},
+      {"fps = 07\n", "line 1: a number with a leading zero"},
+      {"mode = \"\\q\"\n", "line 1: an escape no TOML string has"},
+      {"fps = 3 4\n", "line 1: more after the value on its line"},
+      {"= 3\n", "line 1: a line that is not key = value"},
+  };
+  for (const auto& [content, says] : cases) {
+    try {
+      parse_config(content, "F");
+      ADD_FAILURE() << "accepted: " << content;
+    } catch (const InputError& error) {
+      const std::string message = error.what();
+      EXPECT_EQ(message.rfind("config file 'F', ", 0), 0U) << message;
+      EXPECT_NE(message.find(says), std::string::npos) << message;
+      for (const char* jargon : {"section", "Error while", "exceeded", "key-value pair",
+                                 "value-terminator", "encountered"}) {
+        EXPECT_EQ(message.find(jargon), std::string::npos) << jargon << " in " << message;
+      }
+    }
+  }
 }
 
 TEST(Options, DumpColoursAre24BitWhenColortermSaysSo) {
@@ -886,9 +919,7 @@ TEST_P(BadConfigFiles, AreRefusedNamingTheFileAndTheLine) {
   }
 }
 
-// What the messages about a file that is not TOML say to do.
-const std::string kTomlHint =
-    "; the file is TOML: key = value lines, a text in quotes (donut-tui --print-config writes one)";
+// What the messages about a value TOML cannot read say to do.
 const std::string kValueHint =
     "; a text goes in quotes (ramp = \"my ramp\"), a flag is true or false";
 
@@ -900,10 +931,13 @@ INSTANTIATE_TEST_SUITE_P(
                   "lists the keys)"},
         BadConfig{"frobnicate = 1\n",
                   "line 1: unknown key 'frobnicate' (donut-tui --print-config lists the keys)"},
-        BadConfig{"\n\nradius 3\n", "line 3: expected '=', saw '3'" + kTomlHint},
-        BadConfig{"paused\n", "line 1: expected '=', saw '\\n'" + kTomlHint},
+        BadConfig{"\n\nradius 3\n",
+                  "line 3: a key without = and a value after it (found '3'); write key = value"},
+        BadConfig{"paused\n",
+                  "line 1: a key without = and a value after it (found '\\n'); write key = value"},
         BadConfig{"= 3\n",
-                  "line 1: expected keys, tables, whitespace or comments, saw '='" + kTomlHint},
+                  "line 1: a line that is not key = value (found '='); a key is letters, digits, - "
+                  "and _, or text in quotes"},
         BadConfig{"--radius = 3\n",
                   "line 1: unknown key '--radius'; keys are option names without the dashes: "
                   "radius"},
@@ -944,11 +978,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{
             "color = \"plaid\"\n",
             "line 1: colour 'plaid' is unknown; use one of off, gray, amber, ice, fire, green"},
-        BadConfig{"paused = yes\n", "line 1: could not determine value type" + kValueHint},
+        BadConfig{"paused = yes\n", "line 1: a value of no kind TOML knows" + kValueHint},
         BadConfig{"light = [0, 0, 0]\n",
                   "line 1: light 0,0,0 has no direction; give a non-zero X,Y,Z"},
-        BadConfig{"radius = 3\n\nradius = 4\n",
-                  "line 3: cannot redefine existing integer 'radius'; keep one"},
+        BadConfig{"radius = 3\n\nradius = 4\n", "line 3: a key set twice; keep one"},
         BadConfig{"colour = \"ice\"\ncolor = \"gray\"\n",
                   "line 2: 'color' is set twice (first on line 1); keep one"},
         BadConfig{"dump = true\n",
@@ -962,11 +995,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"screensaver = true\n",
                   "line 1: 'screensaver' cannot be set in a config file; give --screensaver on "
                   "the command line"},
-        BadConfig{"radius =\n", "line 1: expected value, saw '\\n'" + kTomlHint},
-        BadConfig{"radius = # nothing\n", "line 1: expected value, saw '#'" + kTomlHint},
+        BadConfig{"radius =\n",
+                  "line 1: a key with no value after its = (found '\\n'); write key = value"},
+        BadConfig{"radius = # nothing\n",
+                  "line 1: a key with no value after its = (found '#'); write key = value"},
         BadConfig{"rates = []\n",
                   "line 1: rates expects 3 comma-separated numbers like 1,0.5,0, got ''"},
-        BadConfig{"ramp = my ramp\n", "line 1: could not determine value type" + kValueHint},
+        BadConfig{"ramp = my ramp\n", "line 1: a value of no kind TOML knows" + kValueHint},
         BadConfig{"samples = \"90x90\"\ndensity = 2\n",
                   "line 1: samples sets the counts exactly; leave out density"}));
 
