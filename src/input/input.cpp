@@ -158,6 +158,14 @@ std::optional<InputEvent> InputDecoder::take() {
   return event;
 }
 
+void InputDecoder::feed(unsigned char byte, Clock::time_point at) {
+  now_ = at;
+  if (state_ == State::Paste && at - paste_began_ >= kLongestUnterminatedPaste) {
+    reset();  // its end marker lost, and the input never quiet for long: keys count again
+  }
+  feed(byte);
+}
+
 InputDecoder::Pending InputDecoder::pending() const {
   switch (state_) {
     case State::Ground: return Pending::Nothing;
@@ -357,6 +365,7 @@ void InputDecoder::complete_csi() {
   if (sequence == kPasteStart) {
     state_ = State::Paste;
     paste_end_matched_ = 0;
+    paste_began_ = now_;
     return;
   }
   const std::string_view body = sequence.substr(2, sequence.size() - 3);

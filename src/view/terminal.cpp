@@ -546,7 +546,7 @@ std::optional<InputEvent> TerminalSession::read_event() {
         decoder_.expire();
       }
       last_byte_ = now;
-      decoder_.feed(static_cast<unsigned char>(code));
+      decoder_.feed(static_cast<unsigned char>(code), now);
     }
   }
 }

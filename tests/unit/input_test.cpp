@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -352,6 +353,30 @@ TEST(InputDecoder, APasteWhoseEndNeverComesEndsWhenTheInputGoesQuiet) {
   EXPECT_EQ(decoder.pending(), InputDecoder::Pending::Nothing);
   EXPECT_EQ(decode(decoder, "q\x1b[201~"), keys({'q', key::kOther}))
       << "keys count again; a stray end marker is a key no binding has";
+}
+
+TEST(InputDecoder, APasteWhoseEndNeverComesEndsAfterTheLongestPasteHoweverSteadyTheInput) {
+  // Keys typed every second never let the input go quiet for the 2 s that end a paste.
+  InputDecoder decoder;
+  const InputDecoder::Clock::time_point start{};
+  const auto at = [start](int seconds) { return start + std::chrono::seconds(seconds); };
+  for (const char byte : std::string_view("\x1b[200~")) {
+    decoder.feed(static_cast<unsigned char>(byte), at(0));
+  }
+  int second = 1;
+  for (; std::chrono::seconds(second) < InputDecoder::kLongestUnterminatedPaste; ++second) {
+    decoder.feed('q', at(second));
+    EXPECT_EQ(decoder.take(), std::nullopt) << "still the paste at " << second << " s";
+  }
+  decoder.feed('q', at(second));
+  EXPECT_EQ(decoder.take(), InputEvent{KeyPress{'q'}}) << "the paste is over at " << second << " s";
+  EXPECT_EQ(decoder.pending(), InputDecoder::Pending::Nothing);
+  // A paste that does end, however long it takes, is still no keys, and the next starts anew.
+  for (const char byte : std::string_view("\x1b[200~S\x1b[201~\x1b[200~")) {
+    decoder.feed(static_cast<unsigned char>(byte), at(100));
+  }
+  decoder.feed('q', at(105));
+  EXPECT_EQ(decoder.take(), std::nullopt) << "a new paste, 5 s old";
 }
 
 TEST(InputDecoder, ANewEscapeBreaksASequenceOff) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -78,7 +79,15 @@ class InputDecoder {
   // utf8: the terminal sends UTF-8 (the locale's character set); else one byte is one character.
   explicit InputDecoder(std::vector<TerminalKey> terminal_keys = {}, bool utf8 = true);
 
+  using Clock = std::chrono::steady_clock;
+  // The longest a paste whose end marker never comes swallows input, however steadily it comes
+  // (keys typed every second would never let it go quiet): from its start marker on.
+  static constexpr Clock::duration kLongestUnterminatedPaste = std::chrono::seconds(10);
+
   void feed(unsigned char byte);
+  // The same, with the time the byte came: a paste begun kLongestUnterminatedPaste or more
+  // before it is over, and this byte is read as it is.
+  void feed(unsigned char byte, Clock::time_point at);
   // The next event completed by the bytes fed so far, oldest first.
   std::optional<InputEvent> take();
 
@@ -144,6 +153,8 @@ class InputDecoder {
   int continuation_bytes_ = 0;
   State stalled_from_ = State::Ground;  // the stalled sequence's state, to pick up where it was
   std::size_t paste_end_matched_ = 0;   // bytes of the paste's end marker seen so far
+  Clock::time_point now_{};             // the time of the byte fed last (feed with a time)
+  Clock::time_point paste_began_{};     // when the paste's start marker came
   std::array<InputEvent, 4> queue_{};
   std::size_t queue_start_ = 0;
   std::size_t queued_ = 0;
