@@ -42,18 +42,32 @@ volatile sig_atomic_t g_termination = 0;
 volatile sig_atomic_t g_suspend = 0;
 volatile sig_atomic_t g_continued = 0;
 
+// What the terminal is sent on a crash, and the recording's last event after its time: in two
+// copies, so that they can change while the handler is armed (a resize changes the scroll
+// region to reset). The one not in use is rewritten, then made the one in use in one store.
+struct CrashRestore {
+  std::string bytes;
+  std::string recording_tail;
+};
+std::array<CrashRestore, 2> g_restore;
+volatile sig_atomic_t g_restore_in_use = 0;
 // Filled before the crash handler is armed, read only by it; as long as the strings are.
-std::string g_restore_bytes;
 termios g_restore_modes{};
 int g_restore_fd = STDOUT_FILENO;
 std::array<int, 2> g_restore_flags = {-1, -1};  // standard input's, the terminal's output's
 // The recording's last event: the restore bytes, at the time of the crash.
 volatile sig_atomic_t g_recording_fd = -1;
 std::int64_t g_recording_start = 0;  // CLOCK_MONOTONIC, in nanoseconds
-std::string g_recording_tail;        // the event after its time
 // A --record file's replacement not yet renamed into place, removed: empty when none.
 std::string g_unlinked;
 volatile sig_atomic_t g_restore_armed = 0;
+
+void fill_crash_restore(CrashRestore& restore, const std::string& sequence) {
+  restore.bytes = sequence;
+  std::string unfinished;  // none: the restore bytes end no sequence half-way
+  restore.recording_tail =
+      AsciicastWriter::output_event_tail(without_input_modes(sequence, unfinished));
+}
 
 // The recording's last line: "[", the time since its start, and the restore bytes' event.
 void record_restore() {
@@ -65,7 +79,7 @@ void record_restore() {
       1 + format_event_time(since - g_recording_start,
                             std::span<char, kEventTimeSize>(line.data() + 1, kEventTimeSize));
   write_all(g_recording_fd, std::string_view(line.data(), length));
-  write_all(g_recording_fd, g_recording_tail);
+  write_all(g_recording_fd, g_restore[g_restore_in_use].recording_tail);
 }
 
 // Handlers with C language linkage, as sigaction expects; static, for this file alone.
@@ -87,7 +101,7 @@ static void on_continue(int /*signal*/) {
 
 static void on_crash(int signal) {
   if (g_restore_armed != 0) {
-    write_all(g_restore_fd, g_restore_bytes);
+    write_all(g_restore_fd, g_restore[g_restore_in_use].bytes);
     if (g_recording_fd >= 0) {
       record_restore();
     }
@@ -234,11 +248,18 @@ void SignalHandlers::set_crash_restore(const std::string& sequence, const termio
                                        int terminal_fd) {
   g_restore_armed = 0;
   std::atomic_signal_fence(std::memory_order_seq_cst);
-  g_restore_bytes = sequence;
+  fill_crash_restore(g_restore[g_restore_in_use], sequence);
   g_restore_modes = modes;
   g_restore_fd = terminal_fd;
   std::atomic_signal_fence(std::memory_order_seq_cst);  // all in place before the handler may look
   g_restore_armed = 1;
+}
+
+void SignalHandlers::update_crash_restore(const std::string& sequence) {
+  const sig_atomic_t spare = 1 - g_restore_in_use;
+  fill_crash_restore(g_restore[static_cast<std::size_t>(spare)], sequence);
+  std::atomic_signal_fence(std::memory_order_seq_cst);  // all in place before the handler may look
+  g_restore_in_use = spare;
 }
 
 void SignalHandlers::set_crash_descriptor_flags(int input_flags, int output_flags) {
@@ -267,9 +288,6 @@ void SignalHandlers::set_crash_recording(int fd, std::chrono::steady_clock::time
   // steady_clock is CLOCK_MONOTONIC, which is what the handler can ask for.
   g_recording_start =
       std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count();
-  std::string unfinished;  // none: the restore bytes end no sequence half-way
-  g_recording_tail =
-      AsciicastWriter::output_event_tail(without_input_modes(g_restore_bytes, unfinished));
   std::atomic_signal_fence(std::memory_order_seq_cst);
   g_recording_fd = fd;
 }

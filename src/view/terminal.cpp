@@ -356,15 +356,7 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
       recorded_size_ = size();
       tee_->start(recorded_size_);
     }
-    // What the crash handler writes: leave the alternate screen, normal cursor and attributes, no
-    // mouse reports, no bracketed paste, the scroll region over the whole screen (for the size at
-    // the start).
-    SignalHandlers::set_crash_restore(
-        without_padding(terminfo_string("sgr0") + terminfo_string("op") +
-                        terminfo_string("cnorm")) +
-            std::string(mouse_ ? kMouseOff : "") + std::string(kPasteOff) + scroll_region_reset() +
-            without_padding(terminfo_string("rmkx") + terminfo_string("rmcup")),
-        modes, terminal_fd());
+    SignalHandlers::set_crash_restore(crash_restore_sequence(), modes, terminal_fd());
     SignalHandlers::set_crash_descriptor_flags(blocking_.input_flags(), blocking_.output_flags());
     if (recording_ != nullptr) {
       // A crash before the first frame leaves the old file: not the new one beside it too.
@@ -437,15 +429,27 @@ void TerminalSession::follow_terminal_size() {
   if (!reported) {
     return;
   }
+  const bool resized = *reported != claimed_;
   claimed_ = *reported;
   const TerminalSize drawn = drawn_size(claimed_);
-  if (drawn == size()) {
-    return;
+  if (drawn != size()) {
+    tell_curses_size(drawn);
+    if (resizeterm(drawn.rows, drawn.columns) == ERR) {
+      throw SystemError(out_of_memory("resizing the screen", drawn));
+    }
   }
-  tell_curses_size(drawn);
-  if (resizeterm(drawn.rows, drawn.columns) == ERR) {
-    throw SystemError(out_of_memory("resizing the screen", drawn));
+  if (resized) {
+    SignalHandlers::update_crash_restore(crash_restore_sequence());  // the scroll region's
   }
+}
+
+std::string TerminalSession::crash_restore_sequence() const {
+  // Leave the alternate screen, normal cursor and attributes, no mouse reports, no bracketed
+  // paste, the scroll region over the whole screen (where the screen drawn is not all of it).
+  return without_padding(terminfo_string("sgr0") + terminfo_string("op") +
+                         terminfo_string("cnorm")) +
+         std::string(mouse_ ? kMouseOff : "") + std::string(kPasteOff) + scroll_region_reset() +
+         without_padding(terminfo_string("rmkx") + terminfo_string("rmcup"));
 }
 
 std::string TerminalSession::scroll_region_reset() const {

@@ -354,6 +354,37 @@ def case_crash_scroll_region(binary):
     check(not problems, "\n  ".join(problems))
 
 
+def case_crash_after_resize(binary):
+    """The crash restore follows the size: started at 80x24 (no scroll region to reset),
+    resized to 3000x3000 (drawn in part of it), then killed by SIGSEGV, the restore sets the
+    scroll region back over all 3000 rows; resized back to 100x30 first, it sets none."""
+    problems = []
+    for sizes, rows in ((((3000, 3000),), 3000), (((3000, 3000), (30, 100)), None)):
+        with PtyRun(binary, ["--paused"], (24, 80), env=base_env()) as run:
+            run.wait_frame("first frame")
+            for size in sizes:
+                run.settle()
+                mark = len(run.out)
+                run.resize(*size)
+                run.wait_frame("frame after a resize to %dx%d" % (size[1], size[0]), since=mark)
+            run.settle()
+            mark = len(run.out)
+            run.child.send_signal(signal.SIGSEGV)
+            rc = run.finish()
+            found = [] if rc == -signal.SIGSEGV else ["exit status %d, want -SIGSEGV" % rc]
+            set_after = SCROLL_REGION.search(run.out, mark)
+            if rows is not None and not set_after:
+                found.append("the restore sets no scroll region: %r" % run.out[mark:])
+            if rows is None and set_after:
+                found.append("the restore sets a scroll region: %r" % run.out[mark:])
+            if rows is not None:
+                found += scroll_region_problems(run.out, rows)
+            found += run.restore_problems()
+            what = " then ".join("%dx%d" % (size[1], size[0]) for size in sizes)
+            problems += ["%s: %s" % (what, problem) for problem in found]
+    check(not problems, "\n  ".join(problems))
+
+
 def case_alternate_screen_once(binary):
     """Start-up enters the alternate screen once, before the first frame, never leaving it in
     between (it did 1049h, 1049l, 1049h: a flash in some terminals); q leaves it once."""
@@ -393,6 +424,7 @@ CASES = {
     "memory_limit_resize": case_memory_limit_resize,
     "no_size_scroll_region": case_no_size_scroll_region,
     "crash_scroll_region": case_crash_scroll_region,
+    "crash_after_resize": case_crash_after_resize,
     "alternate_screen_once": case_alternate_screen_once,
 }
 

@@ -47,6 +47,9 @@ class SignalHandlers {
   // What the crash handler restores: bytes for the terminal (written to `terminal_fd`) and the
   // tty modes from before.
   static void set_crash_restore(const std::string& sequence, const termios& modes, int terminal_fd);
+  // Where the terminal changed (a resize): the bytes the crash handler writes from now on, and
+  // the recording's last event. Safe while armed: the handler sees the old ones or the new.
+  static void update_crash_restore(const std::string& sequence);
   // And the descriptor flags standard input and the terminal's output had (O_NONBLOCK, say),
   // -1 for none.
   static void set_crash_descriptor_flags(int input_flags, int output_flags);

@@ -118,6 +118,8 @@ class TerminalSession {
   void restore_scroll_region();
   // Its bytes, empty where curses was told the terminal's rows.
   std::string scroll_region_reset() const;
+  // What the crash handler sends the terminal, for its state now.
+  std::string crash_restore_sequence() const;
   // Hands what curses wrote to the terminal (and the recording); without one, curses has.
   void send_output();
   // Back to the terminal as it was: normal screen and cursor, no mouse reports or bracketed
