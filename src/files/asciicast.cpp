@@ -145,6 +145,14 @@ void AsciicastWriter::resize(Clock::time_point at, int width, int height) {
   event(at, "r", std::to_string(width) + "x" + std::to_string(height));
 }
 
+void AsciicastWriter::finish(Clock::time_point at, std::string_view restore) {
+  if (!file_.out_of_room()) {
+    return;
+  }
+  std::string unfinished;  // none: the restore bytes end no sequence half-way
+  file_.write_last(event_line(at, "o", without_input_modes(restore, unfinished)));
+}
+
 std::string AsciicastWriter::output_event_tail(std::string_view bytes) {
   return event_tail("o", bytes);
 }
@@ -154,7 +162,8 @@ std::string AsciicastWriter::event_tail(std::string_view code, std::string_view 
   return line.substr(line.find(','));
 }
 
-void AsciicastWriter::event(Clock::time_point at, std::string_view code, const std::string& data) {
+std::string AsciicastWriter::event_line(Clock::time_point at, std::string_view code,
+                                        const std::string& data) const {
   // The time as the crash handler writes it (to the microsecond, as asciinema writes them).
   std::array<char, kEventTimeSize> time{};
   const std::size_t length = format_event_time(
@@ -162,7 +171,11 @@ void AsciicastWriter::event(Clock::time_point at, std::string_view code, const s
   std::string line = "[";
   line.append(time.data(), length);
   line += event_tail(code, data);
-  file_.write(line);
+  return line;
+}
+
+void AsciicastWriter::event(Clock::time_point at, std::string_view code, const std::string& data) {
+  file_.write(event_line(at, code, data));
   file_.flush();
 }
 

@@ -2,9 +2,11 @@
 #include "donut/files/output_file.hpp"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -150,6 +152,12 @@ void OutputFile::flush() {
   if (!fd_.valid() || error_ != 0 || (!committed_ && replacement_.empty())) {
     return;
   }
+  if (room_limit_ >= 0 && kept_ + static_cast<off_t>(pending_.size()) > room_limit_) {
+    note_error(EFBIG);  // as the limit would have it, with room left for write_last()
+    out_of_room_ = true;
+    pending_.clear();
+    return;
+  }
   if (const int error = write_all(fd_.get(), pending_); error != 0) {
     note_error(error);
     // Back to the end of the last flush, so the file ends with a whole line (a recording
@@ -200,6 +208,27 @@ std::string OutputFile::close(std::string_view lost) {
     return {};
   }
   return option_ + " " + in_quotes(path_) + ": " + std::string(lost) + ": " + std::strerror(error_);
+}
+
+void OutputFile::keep_room(off_t bytes) {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    room_limit_ = std::max<off_t>(0, static_cast<off_t>(limit.rlim_cur) - bytes);
+  }
+}
+
+void OutputFile::write_last(std::string_view text) {
+  if (!out_of_room_) {
+    write(text);
+    flush();
+    return;
+  }
+  out_of_room_ = false;  // once
+  if (write_all(fd_.get(), text) == 0) {
+    kept_ += static_cast<off_t>(text.size());
+  } else {
+    static_cast<void>(::ftruncate(fd_.get(), kept_));
+  }
 }
 
 void OutputFile::note_error(int error) {

@@ -30,6 +30,9 @@ SystemError system_error(const std::string& what, int error) {
 
 // The smallest file size limit a recording starts under: its header and first frames.
 constexpr rlim_t kRoomForFrames = rlim_t{64} << 10;
+// What the recording keeps of the file size limit for its last event, the terminal's restore
+// (a few hundred bytes), or the crash handler's.
+constexpr off_t kRoomForRestore = 4096;
 // What the pipe is asked to hold (the system may give less), so that a frame's bytes are
 // mostly taken in one read.
 constexpr int kPipeSize = 1 << 20;
@@ -140,6 +143,7 @@ bool RecordingTee::take_available() {
 }
 
 void RecordingTee::start(TerminalSize size) {
+  recording_.keep_room(kRoomForRestore);
   const char* term = std::getenv("TERM");
   writer_.emplace(
       recording_,
@@ -176,6 +180,13 @@ void RecordingTee::send() {
     recording_.note_error(EIO);
   }
   bytes_.clear();
+}
+
+void RecordingTee::send_last(std::string_view restore) {
+  send();
+  if (writer_) {
+    writer_->finish(Clock::now(), restore);
+  }
 }
 
 void RecordingTee::resized(TerminalSize size) {

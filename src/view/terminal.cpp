@@ -397,6 +397,8 @@ void TerminalSession::leave_full_screen() {
   if (curses_ == nullptr) {
     return;  // left already
   }
+  // What the recording ends with where the file size limit stopped it: asked while curses can.
+  const std::string restore = tee_ ? crash_restore_sequence() : std::string();
   curs_set(1);
   switch_input_modes(false);
   restore_scroll_region();
@@ -404,7 +406,7 @@ void TerminalSession::leave_full_screen() {
   delscreen(curses_);
   curses_ = nullptr;
   if (tee_) {
-    tee_->send();  // the last bytes out
+    tee_->send_last(restore);  // the last bytes out
     note_write_error(tee_->write_error());
   }
   // Only once endwin()'s bytes are on the terminal (under --record they wait in the pipe until

@@ -307,7 +307,19 @@ def case_file_limit_screen(binary):
             errors = run.stderr()
         check(rc == 1 and "the recording was not all written: File too large" in errors,
               "want exit status 1 and the recording's loss said, got %d: %r" % (rc, errors))
-        print("the screen is whole under the limit; %s" % errors.strip())
+        # Cut short, the recording still ends with the terminal's restore, and is asciicast:
+        # each line JSON, the header and then events.
+        with open(cast, "rb") as handle:
+            lines = handle.read().split(b"\n")
+        check(lines[-1] == b"", "the recording does not end with a whole line: %r" % lines[-1][-80:])
+        parsed = [json.loads(line) for line in lines[:-1]]
+        check(isinstance(parsed[0], dict) and all(isinstance(e, list) for e in parsed[1:]),
+              "not asciicast: %r" % lines[:2])
+        last = parsed[-1]
+        check(last[1] == "o" and "\x1b[?1049l" in last[2],
+              "the recording's last event is no restore: %r" % (last,))
+        print("the screen is whole under the limit; %s; the recording ends with %r"
+              % (errors.strip(), last[2][-40:]))
 
 
 def case_recording_modes(binary):

@@ -50,6 +50,11 @@ class AsciicastWriter {
   // UTF-8 (another locale's) become U+FFFD, as asciinema's own recorder has them.
   void output(Clock::time_point at, std::string_view bytes);
   void resize(Clock::time_point at, int width, int height);
+  // The recording's end where the file size limit stopped it (the file's out_of_room()): an "o"
+  // event of `restore`, the bytes that put the terminal back, in the room the file kept, so
+  // that a replay leaves the viewer's terminal as it was. Nothing where the file was not stopped
+  // (the last output had them).
+  void finish(Clock::time_point at, std::string_view restore);
 
   Clock::time_point start() const { return start_; }
   // An "o" event of `bytes` but its start ("[" and the time): what a line written where
@@ -58,6 +63,8 @@ class AsciicastWriter {
 
  private:
   void event(Clock::time_point at, std::string_view code, const std::string& data);
+  std::string event_line(Clock::time_point at, std::string_view code,
+                         const std::string& data) const;
   // An event's line after its start ("[" and the time).
   static std::string event_tail(std::string_view code, std::string_view data);
 

@@ -56,6 +56,15 @@ class OutputFile {
   // Keeps `error` (an errno) as the first, unless one came before: nothing more is written, and
   // close() reports it.
   void note_error(int error);
+  // Keeps `bytes` of the file size limit (ulimit -f), if there is one, for write_last(): a flush
+  // that would leave less is refused as the limit would refuse it (EFBIG, nothing of it
+  // written), so the file ends with the last whole text flushed.
+  void keep_room(off_t bytes);
+  // Whether a flush was refused for the room kept.
+  bool out_of_room() const { return out_of_room_; }
+  // `text` written now, into the room kept where a flush was refused for it (a recording's
+  // last event): once, and it must fit.
+  void write_last(std::string_view text);
   // ReplacedAtCommit: the new file's path until commit() renames it, empty when none (for a
   // crash handler to remove).
   const std::string& replacement_path() const { return replacement_; }
@@ -74,8 +83,10 @@ class OutputFile {
   std::string replacement_;  // the new file's path until it is renamed, empty when none
   std::string target_;       // the file it replaces: path_, or the file a symbolic link names
   std::string pending_;
-  int error_ = 0;   // errno of the first write that failed
-  off_t kept_ = 0;  // bytes written by the flushes that succeeded
+  int error_ = 0;             // errno of the first write that failed
+  off_t kept_ = 0;            // bytes written by the flushes that succeeded
+  off_t room_limit_ = -1;     // the most the flushes may fill (keep_room), -1: no limit
+  bool out_of_room_ = false;  // a flush was refused for it
 };
 
 }  // namespace donut

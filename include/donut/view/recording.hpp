@@ -43,6 +43,9 @@ class RecordingTee {
   void start(TerminalSize size);
   // Sends what curses has written since the last call to the terminal, then to the recording.
   void send();
+  // The last bytes out, then, where the file size limit stopped the recording, `restore` as its
+  // last event (see AsciicastWriter::finish).
+  void send_last(std::string_view restore);
   // The terminal changed size (after what was sent before it).
   void resized(TerminalSize size);
   // The terminal itself, for bytes that must not wait (the crash handler's).
