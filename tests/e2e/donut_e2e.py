@@ -856,7 +856,7 @@ def direct_colour_missing():
             f.write(NO_DIRECT_TERMINFO)
         subprocess.run(["tic", "-x", "-o", terminfo, source], check=True)
         with Tmux("direct_colour_missing") as t:
-            t.start_wrapped(["--paused", "--colour", "ice"], 140, 30,
+            t.start_wrapped(["--paused", "--colour", "ice"], 200, 30,
                             prefix=["TERMINFO=" + terminfo, "TERMINFO_DIRS=" + terminfo,
                                     "TERM=donut-nodirect-256color", "COLORTERM=truecolor"])
             screen = t.wait_screen(
