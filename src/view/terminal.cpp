@@ -304,16 +304,6 @@ void check_terminal_usable() {
 
 namespace {
 
-// What the crash handler writes: leave the alternate screen, normal cursor and attributes, no
-// mouse reports (when `mouse`), no bracketed paste, the scroll region over the whole screen
-// (`scroll_region_reset`, for the size at the start).
-std::string crash_restore(bool mouse, const std::string& scroll_region_reset) {
-  return without_padding(terminfo_string("sgr0") + terminfo_string("op") +
-                         terminfo_string("cnorm")) +
-         std::string(mouse ? kMouseOff : "") + std::string(kPasteOff) + scroll_region_reset +
-         without_padding(terminfo_string("rmkx") + terminfo_string("rmcup"));
-}
-
 // The input as it comes, byte by byte and without waiting; no cursor to keep.
 void set_input_and_output_modes() {
   cbreak();
@@ -368,9 +358,8 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
       recorded_size_ = size();
       tee_->start(recorded_size_);
     }
-    // What the crash handler writes (see crash_restore).
-    SignalHandlers::set_crash_restore(crash_restore(mouse_, scroll_region_reset()), modes,
-                                      terminal_fd());
+    // What the crash handler writes (see crash_restore_sequence).
+    SignalHandlers::set_crash_restore(crash_restore_sequence(), modes, terminal_fd());
     SignalHandlers::set_crash_descriptor_flags(blocking_.input_flags(), blocking_.output_flags());
     if (recording_ != nullptr) {
       // A crash before the first frame leaves the old file: not the new one beside it too.
@@ -421,6 +410,8 @@ void TerminalSession::leave_full_screen() {
   if (curses_ == nullptr) {
     return;  // left already
   }
+  // What the recording ends with where the file size limit stopped it: asked while curses can.
+  const std::string restore = tee_ ? crash_restore_sequence() : std::string();
   curs_set(1);
   switch_input_modes(false);
   restore_scroll_region();
@@ -428,7 +419,7 @@ void TerminalSession::leave_full_screen() {
   delscreen(curses_);
   curses_ = nullptr;
   if (tee_) {
-    tee_->send();  // the last bytes out
+    tee_->send_last(restore);  // the last bytes out
     note_write_error(tee_->write_error());
   }
   // Only once endwin()'s bytes are on the terminal (under --record they wait in the pipe until
@@ -453,15 +444,27 @@ void TerminalSession::follow_terminal_size() {
   if (!reported) {
     return;
   }
+  const bool resized = *reported != claimed_;
   claimed_ = *reported;
   const TerminalSize drawn = drawn_size(claimed_);
-  if (drawn == size()) {
-    return;
+  if (drawn != size()) {
+    tell_curses_size(drawn);
+    if (resizeterm(drawn.rows, drawn.columns) == ERR) {
+      throw SystemError(out_of_memory("resizing the screen", drawn));
+    }
   }
-  tell_curses_size(drawn);
-  if (resizeterm(drawn.rows, drawn.columns) == ERR) {
-    throw SystemError(out_of_memory("resizing the screen", drawn));
+  if (resized) {
+    SignalHandlers::update_crash_restore(crash_restore_sequence());  // the scroll region's
   }
+}
+
+std::string TerminalSession::crash_restore_sequence() const {
+  // Leave the alternate screen, normal cursor and attributes, no mouse reports, no bracketed
+  // paste, the scroll region over the whole screen (where the screen drawn is not all of it).
+  return without_padding(terminfo_string("sgr0") + terminfo_string("op") +
+                         terminfo_string("cnorm")) +
+         std::string(mouse_ ? kMouseOff : "") + std::string(kPasteOff) + scroll_region_reset() +
+         without_padding(terminfo_string("rmkx") + terminfo_string("rmcup"));
 }
 
 std::string TerminalSession::scroll_region_reset() const {
@@ -562,7 +565,7 @@ std::optional<InputEvent> TerminalSession::read_event() {
         decoder_.expire();
       }
       last_byte_ = now;
-      decoder_.feed(static_cast<unsigned char>(code));
+      decoder_.feed(static_cast<unsigned char>(code), now);
     }
   }
 }
