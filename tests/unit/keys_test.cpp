@@ -237,7 +237,6 @@ TEST(ActionTable, EachActionReactsAsTheLoopNeeds) {
                                                   {NextMode, StatusField::Mode},
                                                   {NextShape, StatusField::Shape},
                                                   {PreviousShape, StatusField::Shape},
-                                                  {PreviousMode, StatusField::Mode}};
                                                   {PreviousMode, StatusField::Mode},
                                                   {Speed1, StatusField::Speed},
                                                   {Speed2, StatusField::Speed},
