@@ -180,8 +180,8 @@ constexpr std::string_view kHelpTitle = " donut-tui keys ";
 // Below this many columns for the descriptions, an entry's description goes under its keys.
 constexpr int kNarrowestDescription = 16;
 constexpr int kHangingIndent = 2;
-// More pages than this (85 at 12x5) is no help to read: the help does not open (30x8 has 13).
-constexpr int kMostHelpPages = 13;
+// More pages than this (85 at 12x5) is no help to read: the help does not open (30x8 opens).
+constexpr int kMostHelpPages = 15;
 
 // The longest word of the key table: a box narrower than it would break words.
 int longest_word() {

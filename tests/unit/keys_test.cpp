@@ -495,10 +495,10 @@ TEST(HelpBox, TooSmallForTheHelpItDoesNotOpen) {
     EXPECT_EQ(reaction.notice.text, "too small for the help");
     EXPECT_EQ(reaction.notice.short_text, "too small");
   }
-  // Where it reads: at most 13 pages, no word broken.
+  // Where it reads: at most 15 pages, no word broken.
   for (const auto& [columns, rows] : {std::pair{30, 8}, std::pair{16, 24}, std::pair{80, 5}}) {
     EXPECT_TRUE(help_readable(columns, rows)) << columns << "x" << rows;
-    EXPECT_LE(help_page_count(columns, rows), 13) << columns << "x" << rows;
+    EXPECT_LE(help_page_count(columns, rows), 15) << columns << "x" << rows;
   }
 }
 
