@@ -63,8 +63,8 @@ void write_binary_stl(const std::string& path, const donut::MeshSource& source) 
   out.write(reinterpret_cast<const char*>(&count), 4);
   for (const donut::TriangleIndices& t : source.triangles) {
     std::array<float, 12> record{};  // the normal left zero, as many exporters do
-    for (int k = 0; k < 3; ++k) {
-      const donut::Vec3f p = source.positions[t[static_cast<std::size_t>(k)]];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const donut::Vec3f p = source.positions[t[k]];
       record[3 + 3 * k] = p.x;
       record[4 + 3 * k] = p.y;
       record[5 + 3 * k] = p.z;

@@ -29,9 +29,9 @@ class Pattern {
   Pattern() {
     for (int dy = -kReach; dy <= kReach; ++dy) {
       for (int dx = -kReach; dx <= kReach; ++dx) {
-        kernel_[static_cast<std::size_t>((dy + kReach) * kSide + dx + kReach)] =
-            static_cast<std::int32_t>(
-                std::lround(65536.0 * std::exp(-(dx * dx + dy * dy) / (2 * kSigma * kSigma))));
+        const int at = (dy + kReach) * kSide + dx + kReach;
+        kernel_[static_cast<std::size_t>(at)] = static_cast<std::int32_t>(
+            std::lround(65536.0 * std::exp(-(dx * dx + dy * dy) / (2 * kSigma * kSigma))));
       }
     }
   }
@@ -59,8 +59,9 @@ class Pattern {
       const int row = (y + dy + kSize) % kSize;
       for (int dx = -kReach; dx <= kReach; ++dx) {
         const int column = (x + dx + kSize) % kSize;
-        energy_[static_cast<std::size_t>(row * kSize + column)] +=
-            sign * kernel_[static_cast<std::size_t>((dy + kReach) * kSide + dx + kReach)];
+        const int at = row * kSize + column;
+        const int from = (dy + kReach) * kSide + dx + kReach;
+        energy_[static_cast<std::size_t>(at)] += sign * kernel_[static_cast<std::size_t>(from)];
       }
     }
   }

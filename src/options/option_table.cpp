@@ -211,13 +211,21 @@ void read_shape(const OptionRow& row, const std::string& text, const std::string
       for (std::size_t i = 0; i < spec.parameter_count; ++i) {
         keys += (keys.empty() ? "" : ", ") + std::string(spec.parameters[i].key);
       }
-      throw InputError(
-          label + " " + in_quotes(pair) + ": " + std::string(spec.name) +
-          (keys.empty() ? " takes no parameters" : " takes KEY=VALUE with KEY one of " + keys));
+      std::string message = label + " " + in_quotes(pair) + ": " + std::string(spec.name);
+      if (keys.empty()) {
+        message += " takes no parameters";
+      } else {
+        message += " takes KEY=VALUE with KEY one of ";
+        message += keys;
+      }
+      throw InputError(message);
     }
     const SurfaceParameter& parameter = spec.parameters[k];
     const OptionRow bounded{.bounds = Bounds{parameter.low, parameter.high}};
-    const double value = bounded.number(pair.substr(equals + 1), label + " " + key);
+    std::string what = label;
+    what += ' ';
+    what += key;
+    const double value = bounded.number(pair.substr(equals + 1), what);
     if (spec.kind == SurfaceKind::Torus && k == 0) {
       start.major_radius = value;  // the torus's R is --radius's
     } else {

@@ -79,7 +79,7 @@ void record_restore() {
       1 + format_event_time(since - g_recording_start,
                             std::span<char, kEventTimeSize>(line.data() + 1, kEventTimeSize));
   write_all(g_recording_fd, std::string_view(line.data(), length));
-  write_all(g_recording_fd, g_restore[g_restore_in_use].recording_tail);
+  write_all(g_recording_fd, g_restore[static_cast<std::size_t>(g_restore_in_use)].recording_tail);
 }
 
 // Handlers with C language linkage, as sigaction expects; static, for this file alone.
@@ -101,7 +101,7 @@ static void on_continue(int /*signal*/) {
 
 static void on_crash(int signal) {
   if (g_restore_armed != 0) {
-    write_all(g_restore_fd, g_restore[g_restore_in_use].bytes);
+    write_all(g_restore_fd, g_restore[static_cast<std::size_t>(g_restore_in_use)].bytes);
     if (g_recording_fd >= 0) {
       record_restore();
     }
@@ -248,7 +248,7 @@ void SignalHandlers::set_crash_restore(const std::string& sequence, const termio
                                        int terminal_fd) {
   g_restore_armed = 0;
   std::atomic_signal_fence(std::memory_order_seq_cst);
-  fill_crash_restore(g_restore[g_restore_in_use], sequence);
+  fill_crash_restore(g_restore[static_cast<std::size_t>(g_restore_in_use)], sequence);
   g_restore_modes = modes;
   g_restore_fd = terminal_fd;
   std::atomic_signal_fence(std::memory_order_seq_cst);  // all in place before the handler may look

@@ -110,7 +110,8 @@ Agreement compare(const Mesh& mesh, Projection projection, RasterGeometry geomet
             std::abs(depth - ray->depth) > 1e-3 * (1.0 + std::abs(ray->depth)) ? 1 : 0;
         const double expected = dot(ray->normal, light);
         result.wrong_light +=
-            flat && !at_edge(x, y, true) && std::abs(raster.illumination(x, y) - expected) > 2e-3
+            flat && !at_edge(x, y, true) &&
+                    std::abs(static_cast<double>(raster.illumination(x, y)) - expected) > 2e-3
                 ? 1
                 : 0;
       }

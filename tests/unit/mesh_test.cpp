@@ -78,7 +78,7 @@ TEST(Mesh, SmoothNormalsWhereTheSourceHasNone) {
   for (std::uint32_t x : {0U, 1U}) {
     for (std::uint32_t y : {2U, 3U}) {
       for (std::uint32_t z : {4U, 5U}) {
-        const bool outward = (x == 0) == (y == 2) == (z == 4);
+        const bool outward = ((x == 0) == (y == 2)) == (z == 4);
         source.triangles.push_back(outward ? TriangleIndices{x, y, z} : TriangleIndices{x, z, y});
       }
     }
@@ -148,7 +148,9 @@ TEST(Mesh, TrianglesOfZeroAreaAreSkipped) {
 
 TEST(Mesh, VerticesNoTriangleUsesAreDropped) {
   MeshSource source = cube();
-  source.positions.insert(source.positions.begin(), Vec3f{1e6F, 0.0F, 0.0F});
+  std::vector<Vec3f> positions = {Vec3f{1e6F, 0.0F, 0.0F}};  // first, so every index moves
+  positions.insert(positions.end(), source.positions.begin(), source.positions.end());
+  source.positions = std::move(positions);
   for (TriangleIndices& t : source.triangles) {
     for (std::uint32_t& corner : t) {
       ++corner;

@@ -44,10 +44,10 @@ Model surface_model(std::size_t shape, CellGrid cells, RenderMode mode, Projecti
 
 // The exact picture of the model's surface: the sphere or a superquadric (the grid surfaces here).
 struct ModelSurfaceCast {
-  explicit ModelSurfaceCast(const Model& model)
-      : model(model),
-        values(model.surface_values()),
-        sphere(model.surface().name == "sphere"),
+  explicit ModelSurfaceCast(const Model& drawn)
+      : model(drawn),
+        values(drawn.surface_values()),
+        sphere(drawn.surface().name == "sphere"),
         radius(sphere ? 1.0 : superquadric_extent({values[0], values[1]}).bounding_radius) {}
 
   std::optional<RayHit> operator()(const Ray& ray) const {

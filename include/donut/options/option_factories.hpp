@@ -221,6 +221,7 @@ inline OptionRow selecting(Run run, OptionRow row) {
 template <class Table, class Name>
 std::vector<std::string> names_of(const Table& table, Name name) {
   std::vector<std::string> names;
+  names.reserve(std::size(table));
   for (const auto& entry : table) {
     names.emplace_back(entry.*name);
   }

@@ -45,7 +45,7 @@ double silhouette_radius(double major_radius, Projection projection);
 // The same for any surface within a sphere of `radius` about the origin (the torus's is R + 1):
 // the camera kCameraDistanceFactor radii away, the silhouette that of the sphere.
 double camera_distance_for_sphere(double radius);
-double silhouette_radius_of_sphere(double radius, Projection projection);
+double silhouette_radius_of_sphere(double rho, Projection projection);
 
 struct ProjectedPoint {
   double x;      // raster columns, growing right
@@ -81,6 +81,6 @@ struct ScreenMapping {
 // Centres the donut and scales it as large as it can be while its silhouette keeps the margin.
 ScreenMapping fit_to_raster(double major_radius, Projection projection, RasterGeometry geometry);
 // The same for any surface within a sphere of `radius` about the origin.
-ScreenMapping fit_sphere_to_raster(double radius, Projection projection, RasterGeometry geometry);
+ScreenMapping fit_sphere_to_raster(double rho, Projection projection, RasterGeometry geometry);
 
 }  // namespace donut
