@@ -83,6 +83,16 @@ Reaction cycle_ramp(const Target& t, int step) {
   return reaction;
 }
 
+// n and N: the next shape, unless a --model mesh is drawn, which stays (it is fitted to the
+// torus's screen; the shapes are not drawn while it is loaded).
+Reaction step_shape(const Target& t, int step) {
+  if (t.model.mesh() != nullptr) {
+    return Reaction::saying({"the model stays: run without --model for the shapes", "model stays"});
+  }
+  t.model.cycle_shape(step);
+  return Reaction::featuring(StatusField::Shape);
+}
+
 // One row per action, in the enum's order: what it does and what should happen next. The key
 // table binds keys and gestures to these.
 struct ActionRow {
@@ -190,16 +200,8 @@ constexpr std::array<ActionRow, kActionCount> kActions = {{
      }},
     {NextMode, [](const Target& t) { return cycle_mode(t, 1); }},
     {PreviousMode, [](const Target& t) { return cycle_mode(t, -1); }},
-    {NextShape,
-     [](const Target& t) {
-       t.model.cycle_shape(1);
-       return Reaction::featuring(F::Shape);
-     }},
-    {PreviousShape,
-     [](const Target& t) {
-       t.model.cycle_shape(-1);
-       return Reaction::featuring(F::Shape);
-     }},
+    {NextShape, [](const Target& t) { return step_shape(t, 1); }},
+    {PreviousShape, [](const Target& t) { return step_shape(t, -1); }},
     // Seen face-on, the near side of the donut moves the way the arrow points.
     {NudgeUp,
      [](const Target& t) {

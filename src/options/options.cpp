@@ -326,8 +326,10 @@ Options options_from(Settings settings, Run run, const OptionEnvironment& enviro
     options.start.palette = kPaletteOff;  // read all the same: a bad name is an error
   }
   options.dump_depth = environment.direct_colour ? ColourDepth::Direct : ColourDepth::Indexed;
-  options.colour_by_default =
-      colour == settings.end() && own_palette == settings.end() && !environment.no_color;
+  // A look brings its own colour, or none (classic).
+  options.colour_by_default = colour == settings.end() && own_palette == settings.end() &&
+                              settings.find(&row_named("--look")) == settings.end() &&
+                              !environment.no_color;
   if (run == kRunPrintConfig) {
     options.printed_config = printed_config(settings, colour_off_for_no_color, program);
   } else if (!options.model.empty()) {

@@ -165,9 +165,12 @@ void Model::scale_density(double factor) {
 }
 
 double Model::density_limit() const {
-  return std::max(
-      kMinDensity,
-      std::min(kMaxDensity, max_density(base_counts(), mode_spec(state_.mode).max_samples)));
+  return std::max(kMinDensity, std::min(kMaxDensity, max_density(base_counts(), sample_limit())));
+}
+
+std::int64_t Model::sample_limit() const {
+  const std::int64_t mode_limit = mode_spec(state_.mode).max_samples;
+  return surface().kind == SurfaceKind::Torus ? mode_limit : std::min(mode_limit, kMaxGridSamples);
 }
 
 SampleCounts Model::base_counts() const {
@@ -282,8 +285,7 @@ void Model::refit() {
 }
 
 void Model::refit_grid(const SurfaceValues& values) {
-  const SampleCounts counts =
-      scaled_counts(base_counts(), density(), mode_spec(state_.mode).max_samples);
+  const SampleCounts counts = scaled_counts(base_counts(), density(), sample_limit());
   if (counts != grid_counts_ || values != grid_values_ || state_.shape != grid_shape_) {
     surface().build(values, counts.theta, counts.phi, grid_);
     grid_counts_ = counts;

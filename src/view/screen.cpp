@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "donut/colour/palette.hpp"
-#include "donut/frame/composers.hpp"
 #include "donut/files/write_all.hpp"
+#include "donut/frame/composers.hpp"
 #include "donut/frame/screen_plan.hpp"
 #include "donut/input/keys.hpp"
 #include "donut/view/terminfo.hpp"

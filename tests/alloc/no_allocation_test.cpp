@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "donut/frame/frame_renderer.hpp"
-#include "donut/mesh/mesh_file.hpp"
 #include "donut/frame/screen_plan.hpp"
+#include "donut/mesh/mesh_file.hpp"
 #include "donut/ramps/ramp.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/ui/status_line.hpp"

@@ -915,7 +915,7 @@ def screen_matches_dump():
     """Only the cells that change are written, yet nothing stale stays: after the help opens,
     turns a page and closes, after m through every mode and c through every palette back to the
     start, and after Ctrl-L, the paused picture is --dump's of the same options."""
-    args = ["--paused", "--angles", "0.9,0.3,0.4"]
+    args = ["--paused", "--angles", "0.9,0.3,0.4", "--colour", "off"]  # --dump's is plain
     with Tmux("matches_dump") as t:
         t.start_wrapped(args, 100, 20)  # the help in two pages
         expected = SUITE.dump(BINARY, 100, 20, args)
@@ -930,7 +930,7 @@ def screen_matches_dump():
         matches("at the start")
         for keys, what in ((["?", "?", "?"], "after the help's pages"),
                            (["m"] * 5, "after m through every mode"),
-                           (["c"] * 4, "after c through every palette"),
+                           (["c"] * 6, "after c through every palette"),  # off and 5
                            (["C-l"], "after Ctrl-L"),
                            (["?", "Escape"], "after Esc closed the help")):
             for key in keys:
@@ -1816,7 +1816,8 @@ def record_bytes():
         env = dict(os.environ, TERM="xterm-256color", LC_ALL="C.UTF-8")
         env.pop("COLORTERM", None)
         got = []
-        child = pexpect.spawn(BINARY, ["--record", path, "--paused", "--mode", "braille"],
+        child = pexpect.spawn(BINARY, ["--record", path, "--paused", "--mode", "braille",
+                                       "--colour", "off"],
                               dimensions=(24, 80), env=env)
         try:
             def read_until(text):

@@ -18,7 +18,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from rel_lib import (PATIENCE, SUITE, STATUS_START, Tmux, TestFailure, alive,  # noqa: E402
                      check, run_cases, seed)
 
-ARGS = ["--rates", "0,0,0", "--angles", "0.9,0.3,0.4"]
+# Monochrome: the picture is compared with --dump's, which is plain.
+ARGS = ["--rates", "0,0,0", "--angles", "0.9,0.3,0.4", "--colour", "off"]
 EXTREMES = [(1, 1), (400, 150), (1, 150), (400, 1), (2, 2), (12, 5), (11, 5), (12, 4), (399, 149)]
 TOO_SMALL_TEXT = set("too small") | set("q quits") | {" "}
 

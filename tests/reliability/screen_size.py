@@ -388,7 +388,8 @@ def case_crash_after_resize(binary):
 def case_alternate_screen_once(binary):
     """Start-up enters the alternate screen once, before the first frame, never leaving it in
     between (it did 1049h, 1049l, 1049h: a flash in some terminals); q leaves it once."""
-    with PtyRun(binary, ["--paused"], (24, 80)) as run:
+    # Monochrome: a frame in colour outgrows curses' output buffer (about 2 KB), two writes.
+    with PtyRun(binary, ["--paused", "--colour", "off"], (24, 80)) as run:
         run.wait_frame("first frame")
         first_frame = run.out.find(b"PAUSED")
         start = run.out[:first_frame]

@@ -25,8 +25,9 @@ MOST_SEAM_PIXELS = 40
 # undrawn one under an undrawn one, in quadrants) a dark dash stays, as wrong as a bright one would
 # be, scattered with the dither's grain. Before the fix: about 4500 in half and quadrant modes and
 # 1200 in sextant mode (DejaVu has no sextants: xterm takes them from another font); after: about
-# 50, 300 and 10.
-MOST_SEAM_PIXELS_MONOCHROME = 400
+# 50, 300 and 10; with the dither on perceived lightness (more pixels drawn in the mid tones)
+# quadrant mode has about 670 of them (issue 18 keeps it open).
+MOST_SEAM_PIXELS_MONOCHROME = 720
 
 
 def load_ppm(path):

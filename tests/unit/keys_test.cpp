@@ -5,12 +5,14 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
 
 #include "donut/colour/palette.hpp"
 #include "donut/input/keys.hpp"
+#include "donut/mesh/mesh_file.hpp"
 #include "donut/scene/lighting.hpp"
 
 namespace donut {
@@ -426,6 +428,19 @@ std::vector<std::pair<std::string, std::string>> rejoined_help(int columns, int 
     }
   }
   return entries;
+}
+
+// A --model mesh is fitted to the torus's screen: n and N leave it, and say so.
+TEST(ActionTable, TheShapeKeysLeaveAModelAndSaySo) {
+  Model model(DonutState{}, {80, 24, 2.0});
+  model.set_mesh(std::make_shared<const Mesh>(
+      load_mesh_file(std::string(DONUT_SOURCE_DIR) + "/assets/models/gem.obj")));
+  ViewState view;
+  for (const Action action : {Action::NextShape, Action::PreviousShape}) {
+    const Reaction reaction = apply(action, model, view, kContext);
+    EXPECT_EQ(model.state().shape, 0U);
+    EXPECT_EQ(reaction.notice.short_text, "model stays");
+  }
 }
 
 TEST(HelpBox, EveryEntryCanBeReadWholeAtEverySize) {

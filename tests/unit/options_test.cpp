@@ -1301,6 +1301,14 @@ TEST(OptionTable, TheExampleConfigFileIsValid) {
   EXPECT_NE(fingerprint(std::get<Options>(parsed)), fingerprint(parse_ok({})));
 }
 
+// The default colour is for a start that chose none: a look brings its own, or none (classic).
+TEST(Options, ALookKeepsItsOwnColour) {
+  EXPECT_TRUE(parse_ok({}).colour_by_default);
+  EXPECT_FALSE(parse_ok({"--look", "glacier"}).colour_by_default);
+  EXPECT_FALSE(parse_ok({"--look", "classic"}).colour_by_default);
+  EXPECT_FALSE(parse_ok({"--colour", "ice"}).colour_by_default);
+}
+
 // A palette of one's own from the config file: its anchors joined as the built-in ones are, in
 // use as "mine", written back by --print-config; NO_COLOR and --dump drop it as they drop
 // colour = "..." from the file.

@@ -316,6 +316,21 @@ TEST(Surfaces, TheFitFillsTheScreenAsTheTorussDoes) {
 
 // The grid is sampled once per parameter change; rotation never touches it, and the angle totals
 // after a million frames are the direct product of rate and time.
+// Every sample of a grid is kept whole: on the largest screen, at the highest density, at most
+// kMaxGridSamples of them (the memory the man page promises).
+TEST(Surfaces, TheLargestScreenKeepsTheGridWithinItsLimit) {
+  for (const char* name : {"sphere", "klein"}) {
+    DonutState start;
+    start.shape = row(name);
+    start.mode = RenderMode::Braille;
+    Model model(start, {1000, 250, 2.0});
+    EXPECT_LE(model.sample_counts().total(), kMaxGridSamples) << name;
+    EXPECT_LE(model.grid().points.size(), static_cast<std::size_t>(kMaxGridSamples)) << name;
+    model.scale_density(8.0);
+    EXPECT_LE(model.grid().points.size(), static_cast<std::size_t>(kMaxGridSamples)) << name;
+  }
+}
+
 TEST(Surfaces, TheGridIsUntouchedByRotationAndTheAnglesDoNotDrift) {
   DonutState start;
   start.shape = row("superquadric");

@@ -174,6 +174,7 @@ class Model {
   void refit();
   void refit_grid(const SurfaceValues& values);
   double density_limit() const;
+  std::int64_t sample_limit() const;  // the mode's, and kMaxGridSamples for a grid
   SampleCounts base_counts() const;
   double cloud_radius() const;  // the torus's R over its tube radius
   SurfaceValues surface_values_of(std::size_t shape) const;

@@ -17,6 +17,9 @@ inline constexpr double kMaxSampleSpacingPixels = 0.6;
 // (render_mode.hpp): 12 million, about 10 ms.
 inline constexpr std::int64_t kMaxSamples = 4'000'000;
 inline constexpr int kMaxSamplesPerCircle = 100'000;
+// The other shapes keep every sample's point and normal (48 bytes): at most this many, so that a
+// huge terminal costs them at most about 100 MB (the torus keeps rings and circles instead).
+inline constexpr std::int64_t kMaxGridSamples = 1'500'000;
 
 // The fewest samples that cover the torus as `mapping` draws it without holes.
 SampleCounts automatic_sample_counts(double major_radius, const ScreenMapping& mapping);
