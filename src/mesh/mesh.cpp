@@ -17,7 +17,7 @@ namespace {
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
 Vec3d to_double(Vec3f v) {
-  return {v.x, v.y, v.z};
+  return {static_cast<double>(v.x), static_cast<double>(v.y), static_cast<double>(v.z)};
 }
 
 bool finite(Vec3f v) {

@@ -105,7 +105,7 @@ Agreement compare(const Mesh& mesh, Projection projection, RasterGeometry geomet
       if (raster.covered(x, y) != ray.has_value()) {
         ++result.wrong_coverage;
       } else if (ray) {
-        const double depth = raster.depth(x, y);
+        const double depth = static_cast<double>(raster.depth(x, y));
         result.wrong_depth +=
             std::abs(depth - ray->depth) > 1e-3 * (1.0 + std::abs(ray->depth)) ? 1 : 0;
         const double expected = dot(ray->normal, light);

@@ -52,7 +52,7 @@ double signed_volume(const Mesh& mesh) {
   for (const TriangleIndices& t : mesh.triangles) {
     const auto at = [&](std::uint32_t i) {
       const Vec3f v = mesh.vertices[i];
-      return Vec3d{v.x, v.y, v.z};
+      return Vec3d{static_cast<double>(v.x), static_cast<double>(v.y), static_cast<double>(v.z)};
     };
     volume += dot(at(t[0]), cross(at(t[1]), at(t[2]))) / 6.0;
   }
@@ -65,7 +65,7 @@ TEST(Mesh, CentredOnItsCentroidInTheUnitSphere) {
   Vec3d sum{};
   for (const Vec3f v : mesh.vertices) {
     farthest = std::max(farthest, static_cast<double>(length(v)));
-    sum = sum + Vec3d{v.x, v.y, v.z};
+    sum = sum + Vec3d{static_cast<double>(v.x), static_cast<double>(v.y), static_cast<double>(v.z)};
   }
   EXPECT_NEAR(farthest, 1.0, 1e-6);
   EXPECT_NEAR(length(sum), 0.0, 1e-5);

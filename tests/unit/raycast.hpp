@@ -128,7 +128,8 @@ inline std::optional<RayHit> cast(const Ray& ray, const Mat3& turn, double scale
                                   const ScreenMapping& mapping) {
   const auto place = [&](std::uint32_t corner) {
     const Vec3f v = mesh.vertices[corner];
-    return turn * (scale * Vec3d{v.x, v.y, v.z});
+    return turn * (scale * Vec3d{static_cast<double>(v.x), static_cast<double>(v.y),
+                                 static_cast<double>(v.z)});
   };
   std::optional<RayHit> nearest;
   double nearest_t = 1e300;
