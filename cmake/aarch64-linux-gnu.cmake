@@ -10,6 +10,10 @@ set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
 # Where find_library and find_package look under /usr: lib/aarch64-linux-gnu, never the host's
 # lib/x86_64-linux-gnu.
 set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
+# GCC fuses a * b + c into one rounding on arm64 (FMA) by default, x86-64 does not: so the
+# triangle rasterizer's edge tests round as on x86, and a pixel on an edge shared by two
+# triangles is drawn by exactly one of them on both (MeshRender tests saw cracks without it).
+set(CMAKE_CXX_FLAGS_INIT "-ffp-contract=off")
 
 find_program(DONUT_QEMU_AARCH64 qemu-aarch64)
 if(DONUT_QEMU_AARCH64)
