@@ -1,6 +1,8 @@
 # options: the option table, the command line (CLI11), the config file (toml++).
 donut_layer(options DEPENDS input ramps ui SOURCES
   config_file.cpp
+  option_details.cpp
+  option_readers.cpp
   option_table.cpp
   options.cpp)
 target_include_directories(donut_options PRIVATE "${DONUT_GENERATED_DIR}")  # version.hpp

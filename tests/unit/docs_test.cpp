@@ -2,10 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
+#include <string_view>
 
 #include "donut/input/keys.hpp"
+#include "donut/options/option_details.hpp"
 #include "donut/options/option_table.hpp"
 #include "donut/scene/render_mode.hpp"
 
@@ -63,6 +66,20 @@ TEST(ManPage, ListsEveryOptionWithItsValuesAndDefault) {
     if (row.config_key) {
       EXPECT_NE(body.find(" Config key: " + row.key() + "."), std::string::npos) << body;
     }
+  }
+}
+
+// The man page's sentences stand in a table of their own, by long name: each is its option's,
+// once, and says more than the summary (which the man page shows where there is none).
+TEST(ManPage, EachSentenceOfTheDetailsTableIsItsOptions) {
+  std::set<std::string_view> seen;
+  for (const OptionDetails& entry : option_details()) {
+    EXPECT_TRUE(seen.insert(entry.name).second) << entry.name << " twice";
+    const OptionRow* row = find_option(entry.name);
+    ASSERT_NE(row, nullptr) << entry.name << " is no option";
+    EXPECT_EQ(row->long_name(), entry.name) << "not by its long name";
+    EXPECT_EQ(row->details, entry.text) << entry.name;
+    EXPECT_NE(row->summary, entry.text) << entry.name << ": the summary says it already";
   }
 }
 
