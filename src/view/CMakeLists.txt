@@ -7,5 +7,6 @@ donut_layer(view DEPENDS options ui frame SOURCES
   screen.cpp
   signals.cpp
   terminal.cpp
+  terminal_environment.cpp
   terminfo.cpp)
 target_link_libraries(donut_view PRIVATE donut_ncursesw Threads::Threads)

@@ -12,40 +12,13 @@
 #include "donut/options/terminal_size.hpp"
 #include "donut/view/screen.hpp"
 #include "donut/view/signals.hpp"
+#include "donut/view/terminal_environment.hpp"
 
 struct screen;
 
 namespace donut::view {
 
 class RecordingTee;
-
-// Refuses, with an InputError saying what to do, when stdin/stdout are not terminals, TERM
-// cannot drive a full-screen program or ESCDELAY is not a number of milliseconds. Runs before
-// anything touches the terminal or creates a file.
-void check_terminal_usable();
-
-// Standard input and the terminal's output in blocking mode: another program may have left the
-// terminal O_NONBLOCK (its open file, flags and all, is shared), and curses' writes would then
-// fail. take() notes the flags as they are (unless it holds them already: a stop from outside
-// never gave them back) and clears O_NONBLOCK; put_back() restores them, once. Constructed, it
-// takes standard output's; destroyed, it puts them back.
-class BlockingTerminal {
- public:
-  BlockingTerminal();
-  BlockingTerminal(const BlockingTerminal&) = delete;
-  BlockingTerminal& operator=(const BlockingTerminal&) = delete;
-  ~BlockingTerminal();
-
-  void take(int output_fd);
-  void put_back(int output_fd);
-  int input_flags() const { return input_flags_; }
-  int output_flags() const { return output_flags_; }
-
- private:
-  int input_flags_ = -1;  // -1: not known, left alone
-  int output_flags_ = -1;
-  bool taken_ = false;  // between take() and put_back()
-};
 
 // One curses session, RAII: the constructor enters full-screen mode, the destructor (on every
 // path, exceptions included) leaves the terminal as it found it. With `mouse`, and where the
