@@ -169,7 +169,7 @@ Vec3d knot_velocity(const KnotParams& params, double t) {
 // The first pass carries the frame once around to find how far it fails to close; the second
 // turns ring i back by that angle times i / u_count, so the last ring meets the first.
 template <typename Visit>
-void walk_knot(const KnotParams& params, int u_count, Visit&& visit) {
+void walk_rings(const KnotParams& params, int u_count, Visit&& visit) {
   const auto speed = [&params](double t) { return length(knot_velocity(params, t)); };
   const double step = line_length(speed) / u_count;
   const Frame start = first_frame(normalized(knot_velocity(params, 0.0)));
@@ -219,7 +219,7 @@ Vec3d helix_tangent(const SpringParams& params, const Helix& helix, double t) {
 // Calls visit(i, ring) for the spring's u_count rings in order: a quarter circle of meridian
 // (the hemisphere) at each end and the helix between, all at one spacing along the axis line.
 template <typename Visit>
-void walk_spring(const SpringParams& params, int u_count, Visit&& visit) {
+void walk_rings(const SpringParams& params, int u_count, Visit&& visit) {
   const Helix helix = helix_of(params);
   const double cap = kPi / 2 * params.tube_radius;
   const double body = helix.speed * helix.end;
@@ -237,6 +237,23 @@ void walk_spring(const SpringParams& params, int u_count, Visit&& visit) {
     }
     visit(i, ring);
   }
+}
+
+// The grid of a tube (a knot's or a spring's): ring i is row i, v_count samples around it.
+template <typename Params>
+SurfaceGrid tube_grid(const Params& params, int u_count, int v_count, int u_min) {
+  SurfaceGrid grid = empty_grid(u_count, v_count, u_min, 3);
+  walk_rings(params, u_count, [&grid](int i, const Ring& ring) { fill_ring(grid, i, ring); });
+  return grid;
+}
+
+// The longest line of constant phi along a tube, measured on kMeasureRings rings; `closed`: the
+// last ring joins the first.
+template <typename Params>
+double longest_tube_line(const Params& params, bool closed) {
+  LineMeter meter;
+  walk_rings(params, kMeasureRings, [&meter](int, const Ring& ring) { meter.add(ring); });
+  return meter.longest(closed);
 }
 
 // --- the Moebius strip and the Klein bottle: radial e_r = (cos u, sin u, 0), e_u = e_z x e_r ---
@@ -342,30 +359,22 @@ Vec3d knot_curve_point(const KnotParams& params, double t) {
 }
 
 SurfaceGrid knot_grid(const KnotParams& params, int u_count, int v_count) {
-  SurfaceGrid grid = empty_grid(u_count, v_count, 3, 3);
-  walk_knot(params, u_count, [&grid](int i, const Ring& ring) { fill_ring(grid, i, ring); });
-  return grid;
+  return tube_grid(params, u_count, v_count, 3);
 }
 
 SurfaceExtent knot_extent(const KnotParams& params) {
-  LineMeter meter;
-  walk_knot(params, kMeasureRings, [&meter](int, const Ring& ring) { meter.add(ring); });
-  return {kKnotCoreRadius + kKnotWindRadius + params.tube_radius, meter.longest(true),
+  return {kKnotCoreRadius + kKnotWindRadius + params.tube_radius, longest_tube_line(params, true),
           kTwoPi * params.tube_radius};
 }
 
 SurfaceGrid spring_grid(const SpringParams& params, int u_count, int v_count) {
-  SurfaceGrid grid = empty_grid(u_count, v_count, 2, 3);
-  walk_spring(params, u_count, [&grid](int i, const Ring& ring) { fill_ring(grid, i, ring); });
-  return grid;
+  return tube_grid(params, u_count, v_count, 2);
 }
 
 SurfaceExtent spring_extent(const SpringParams& params) {
-  LineMeter meter;
-  walk_spring(params, kMeasureRings, [&meter](int, const Ring& ring) { meter.add(ring); });
   const double half_height = params.pitch * params.turns / 2;
-  return {std::hypot(params.coil_radius, half_height) + params.tube_radius, meter.longest(false),
-          kTwoPi * params.tube_radius};
+  return {std::hypot(params.coil_radius, half_height) + params.tube_radius,
+          longest_tube_line(params, false), kTwoPi * params.tube_radius};
 }
 
 Vec3d mobius_point(const MobiusParams& /*params: the width bounds s*/, double u, double s) {
