@@ -100,6 +100,18 @@ void count_samples(benchmark::State& state, const Model& model) {
   state.counters["phi"] = model.sample_counts().phi;
 }
 
+// The frames `renderer` draws of `model` (render(model, ramp, more...)), spun on between them.
+template <typename Renderer, typename... More>
+void time_frames(benchmark::State& state, Model& model, Renderer& renderer, More... more) {
+  Spin spin(model);
+  for (auto _ : state) {
+    spin.next();
+    benchmark::DoNotOptimize(renderer.render(model, classic_ramp(), more...).row(0));
+    benchmark::ClobberMemory();
+  }
+  count_samples(state, model);
+}
+
 // One pass of the rasterizer per iteration, chosen at compile time so the call is direct:
 // transform = T per ring, the visible arc, the projection pass (Rasterizer::transform_only);
 // rasterize = the same plus the depth test (Rasterizer::draw).
@@ -149,28 +161,16 @@ void glyphs_stage(benchmark::State& state, const Setup& setup) {
 void whole_frame(benchmark::State& state, int width, int height,
                  std::optional<SampleCounts> samples, RenderMode mode) {
   Model model = make_model(width, height, samples, mode);
-  Spin spin(model);
   FrameRenderer renderer;
-  for (auto _ : state) {
-    spin.next();
-    benchmark::DoNotOptimize(renderer.render(model, classic_ramp()).row(0));
-    benchmark::ClobberMemory();
-  }
-  count_samples(state, model);
+  time_frames(state, model, renderer);
 }
 
 // baseline = the same frame by donut.c's method (baseline_renderer.hpp), with or without the
 // per-sample back-face test.
 void baseline_frame(benchmark::State& state, const Setup& setup, BackFaces back_faces) {
   Model model = make_model(setup);
-  Spin spin(model);
   BaselineRenderer renderer(back_faces);
-  for (auto _ : state) {
-    spin.next();
-    benchmark::DoNotOptimize(renderer.render(model, classic_ramp()).row(0));
-    benchmark::ClobberMemory();
-  }
-  count_samples(state, model);
+  time_frames(state, model, renderer);
 }
 
 // A whole frame in each render mode at the automatic density, monochrome.
@@ -186,14 +186,8 @@ void surface_frame(benchmark::State& state, std::size_t shape, RenderMode mode, 
   start.shape = shape;
   start.mode = mode;
   Model model(start, {width, height, 2.0}, kFps);
-  Spin spin(model);
   FrameRenderer renderer;
-  for (auto _ : state) {
-    spin.next();
-    benchmark::DoNotOptimize(renderer.render(model, classic_ramp()).row(0));
-    benchmark::ClobberMemory();
-  }
-  count_samples(state, model);
+  time_frames(state, model, renderer);
 }
 
 // A whole frame in colour under a low light from the side ("right"), with the self-shadowing on
@@ -206,14 +200,8 @@ void shadow_frame(benchmark::State& state, RenderMode mode, int width, int heigh
   start.toward_light = light_presets()[3].toward;
   start.shadows = shadows;
   Model model(start, {width, height, 2.0}, kFps);
-  Spin spin(model);
   FrameRenderer renderer;
-  for (auto _ : state) {
-    spin.next();
-    benchmark::DoNotOptimize(renderer.render(model, classic_ramp(), true).row(0));
-    benchmark::ClobberMemory();
-  }
-  count_samples(state, model);
+  time_frames(state, model, renderer, true);  // in colour
 }
 
 // donut.c's frames (donut_c.h): one frame drawn and the angles stepped per iteration, started
