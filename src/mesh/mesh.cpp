@@ -42,18 +42,24 @@ std::uint64_t place_hash(Vec3f v) {
   return mixed(bits(v.x) | (std::uint64_t{bits(v.y)} << 32U)) ^ mixed(bits(v.z) + 0x9E3779B9ULL);
 }
 
+// The slot of `p` in `table` (a power of two long), where it is or would go.
+std::size_t slot_of(Vec3f p, const std::vector<std::uint32_t>& table,
+                    const std::vector<Vec3f>& positions) {
+  const std::size_t mask = table.size() - 1;
+  std::size_t slot = place_hash(p) & mask;
+  while (table[slot] != kNone && !(positions[table[slot]] == p)) {
+    slot = (slot + 1) & mask;
+  }
+  return slot;
+}
+
 // For each position, the first position at the same place: shared corners found however the
 // file wrote them (STL and the importer's OBJ repeat a vertex for every triangle it is in).
 std::vector<std::uint32_t> first_at_same_place(const std::vector<Vec3f>& positions) {
-  const std::size_t mask = table_size(positions.size()) - 1;
-  std::vector<std::uint32_t> table(mask + 1, kNone);
+  std::vector<std::uint32_t> table(table_size(positions.size()), kNone);
   std::vector<std::uint32_t> first(positions.size());
   for (std::size_t i = 0; i < positions.size(); ++i) {
-    const Vec3f p = positions[i];
-    std::size_t slot = place_hash(p) & mask;
-    while (table[slot] != kNone && !(positions[table[slot]] == p)) {
-      slot = (slot + 1) & mask;
-    }
+    const std::size_t slot = slot_of(positions[i], table, positions);
     if (table[slot] == kNone) {
       table[slot] = static_cast<std::uint32_t>(i);
     }
@@ -278,6 +284,25 @@ std::vector<Vec3f> unit_normals(MeshSource& source, bool closed) {
 }
 
 }  // namespace
+
+std::uint32_t PlaceJoiner::join(Vec3f p) {
+  if (2 * positions_.size() + 2 > table_.size()) {
+    grow();
+  }
+  const std::size_t slot = slot_of(p, table_, positions_);
+  if (table_[slot] == kNone) {
+    table_[slot] = static_cast<std::uint32_t>(positions_.size());
+    positions_.push_back(p);
+  }
+  return table_[slot];
+}
+
+void PlaceJoiner::grow() {
+  table_.assign(std::max<std::size_t>(1024, 2 * table_.size()), kNone);
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    table_[slot_of(positions_[i], table_, positions_)] = static_cast<std::uint32_t>(i);
+  }
+}
 
 Mesh build_mesh(MeshSource&& source, std::string_view name) {
   keep_proper_triangles(source, name);

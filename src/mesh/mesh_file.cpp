@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "donut/mesh/mesh_file.hpp"
 
+#include <assimp/cfileio.h>
 #include <assimp/cimport.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -74,7 +76,6 @@ constexpr unsigned kImportSteps = aiProcess_Triangulate | aiProcess_SortByPType;
 // library and the C++ runtime it brings would cost every start of the program, model or not.
 struct Importer {
   decltype(&aiImportFileExWithProperties) read_file;
-  decltype(&aiImportFileFromMemoryWithProperties) read_memory;
   decltype(&aiReleaseImport) release;
   decltype(&aiGetErrorString) error;
   decltype(&aiCreatePropertyStore) create_properties;
@@ -94,7 +95,6 @@ std::optional<Importer> load_importer() {
   };
   Importer importer{};
   if (find(importer.read_file, "aiImportFileExWithProperties") &&
-      find(importer.read_memory, "aiImportFileFromMemoryWithProperties") &&
       find(importer.release, "aiReleaseImport") && find(importer.error, "aiGetErrorString") &&
       find(importer.create_properties, "aiCreatePropertyStore") &&
       find(importer.set_integer, "aiSetImportPropertyInteger") &&
@@ -111,6 +111,109 @@ const Importer& importer(const std::string& at) {
                           ", which did not load (Debian: apt-get install libassimp5)");
   }
   return *loaded;
+}
+
+// The files the importer opens for one model: the model itself (a file, or bytes in memory) and
+// the files it refers to (a glTF's buffers, an OBJ's materials), which must lie in the model's
+// folder or below it, for a model must not make the program read what it names elsewhere; a
+// model in memory may refer to none. The first reference refused is kept for the message.
+struct ModelFiles {
+  std::string model;                 // the name the importer is given for the model
+  std::span<const std::byte> bytes;  // the model's, when it is read from memory
+  std::filesystem::path folder;      // where references may lie, resolved; empty for nowhere
+  std::string refused;
+  aiFileIO io{};
+};
+
+std::FILE* stream_of(aiFile* file) {
+  return reinterpret_cast<std::FILE*>(file->UserData);
+}
+
+std::size_t stream_size(aiFile* file) {
+  std::FILE* stream = stream_of(file);
+  const long at = std::ftell(stream);
+  std::fseek(stream, 0, SEEK_END);
+  const long size = std::ftell(stream);
+  std::fseek(stream, at, SEEK_SET);
+  return size > 0 ? static_cast<std::size_t>(size) : 0;
+}
+
+// The importer's handle on an open stream, for reading only; none for no stream.
+aiFile* file_of(std::FILE* stream) {
+  if (stream == nullptr) {
+    return nullptr;
+  }
+  return new aiFile{[](aiFile* file, char* buffer, std::size_t size, std::size_t count) {
+                      return std::fread(buffer, size, count, stream_of(file));
+                    },
+                    [](aiFile*, const char*, std::size_t, std::size_t) { return std::size_t{0}; },
+                    [](aiFile* file) {
+                      const long at = std::ftell(stream_of(file));
+                      return at > 0 ? static_cast<std::size_t>(at) : 0;
+                    },
+                    stream_size,
+                    [](aiFile* file, std::size_t offset, aiOrigin origin) {
+                      const int from = origin == aiOrigin_SET   ? SEEK_SET
+                                       : origin == aiOrigin_CUR ? SEEK_CUR
+                                                                : SEEK_END;
+                      return std::fseek(stream_of(file), static_cast<long>(offset), from) == 0
+                                 ? aiReturn_SUCCESS
+                                 : aiReturn_FAILURE;
+                    },
+                    [](aiFile*) {},
+                    reinterpret_cast<char*>(stream)};
+}
+
+bool lies_in(const std::filesystem::path& folder, const char* name) {
+  std::error_code error;
+  const std::filesystem::path place =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(name, error), error);
+  if (folder.empty() || error) {
+    return false;
+  }
+  const auto [in_folder, in_place] =
+      std::mismatch(folder.begin(), folder.end(), place.begin(), place.end());
+  return in_folder == folder.end() && in_place != place.end();
+}
+
+aiFile* open_file(aiFileIO* io, const char* name, const char* mode) {
+  ModelFiles& files = *reinterpret_cast<ModelFiles*>(io->UserData);
+  if (std::string_view(mode).find_first_of("wa+") != std::string_view::npos) {
+    return nullptr;
+  }
+  if (name == files.model) {
+    return file_of(files.bytes.empty() ? std::fopen(name, "rb")
+                                       : ::fmemopen(const_cast<std::byte*>(files.bytes.data()),
+                                                    files.bytes.size(), "rb"));
+  }
+  if (!lies_in(files.folder, name)) {
+    if (files.refused.empty()) {
+      files.refused = name;
+    }
+    return nullptr;
+  }
+  return file_of(std::fopen(name, "rb"));
+}
+
+void close_file(aiFileIO*, aiFile* file) {
+  if (file != nullptr) {
+    std::fclose(stream_of(file));
+    delete file;
+  }
+}
+
+// Why the model is refused for what it refers to, the reference as the model wrote it where it
+// can be told.
+std::string refusal(const ModelFiles& files) {
+  if (files.folder.empty()) {
+    return "refers to another file, " + in_quotes(files.refused) +
+           ", and a model read from memory can refer to none";
+  }
+  const std::string beside = std::filesystem::path(files.model).parent_path().string() + "/";
+  const std::string reference =
+      files.refused.starts_with(beside) ? files.refused.substr(beside.size()) : files.refused;
+  return "refers to " + in_quotes(reference) +
+         ", which is outside the model's folder; only files in it or below it are read";
 }
 
 struct Instance {
@@ -166,6 +269,62 @@ void append(const Instance& instance, MeshSource& source) {
   }
 }
 
+// Adds one placed mesh's triangles, its corners joined by place (their positions added as new
+// places come).
+void append_joined(const Instance& instance, MeshSource& source, PlaceJoiner& joiner,
+                   const std::string& at) {
+  const aiMesh& mesh = *instance.mesh;
+  const bool moved = !instance.transform.IsIdentity();
+  std::vector<std::uint32_t> number(mesh.mNumVertices);
+  for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+    const aiVector3D p = moved ? instance.transform * mesh.mVertices[i] : mesh.mVertices[i];
+    number[i] = joiner.join({p.x, p.y, p.z});
+  }
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+    const aiFace& face = mesh.mFaces[f];
+    if (face.mNumIndices != 3) {
+      continue;
+    }
+    TriangleIndices& t = source.triangles.emplace_back();
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (face.mIndices[k] >= mesh.mNumVertices) {
+        throw InputError(at + "a triangle names vertex " + std::to_string(face.mIndices[k] + 1ULL) +
+                         " of " + std::to_string(mesh.mNumVertices) + "; the file is broken");
+      }
+      t[k] = number[face.mIndices[k]];
+    }
+  }
+}
+
+// Whether a mesh gives normals: some that are not zero (STL writers often leave them zero).
+bool gives_normals(const aiMesh& mesh) {
+  return mesh.mNormals != nullptr &&
+         std::any_of(mesh.mNormals, mesh.mNormals + mesh.mNumVertices,
+                     [](const aiVector3D& n) { return n.x != 0.0F || n.y != 0.0F || n.z != 0.0F; });
+}
+
+// The placed meshes' geometry, their corners joined by place when none of them gives normals (for
+// smooth ones): then only one copy of each place is ever made.
+MeshSource copied(const std::vector<Instance>& instances, std::uintmax_t vertices,
+                  std::uintmax_t triangles, const std::string& at) {
+  MeshSource source;
+  source.triangles.reserve(triangles);
+  if (std::none_of(instances.begin(), instances.end(),
+                   [](const Instance& instance) { return gives_normals(*instance.mesh); })) {
+    PlaceJoiner joiner(source.positions);
+    for (const Instance& instance : instances) {
+      append_joined(instance, source, joiner, at);
+    }
+    return source;
+  }
+  source.positions.reserve(vertices);
+  source.normals.reserve(vertices);
+  for (const Instance& instance : instances) {
+    append(instance, source);
+  }
+  return source;
+}
+
 using Scene = std::unique_ptr<const aiScene, void (*)(const aiScene*)>;
 
 Mesh mesh_of(Scene scene, const Importer& importer, const std::string& at, std::string_view name) {
@@ -181,7 +340,6 @@ Mesh mesh_of(Scene scene, const Importer& importer, const std::string& at, std::
   if (triangles > kMaxModelTriangles) {
     throw InputError(at + triangles_over_limit(triangles));
   }
-  MeshSource source;
   std::uintmax_t vertices = 0;
   for (const Instance& instance : instances) {
     vertices += instance.mesh->mNumVertices;
@@ -190,17 +348,7 @@ Mesh mesh_of(Scene scene, const Importer& importer, const std::string& at, std::
     throw InputError(at + std::to_string(vertices) + " vertices, more than the limit of " +
                      std::to_string(3 * kMaxModelTriangles) + "; simplify the model first");
   }
-  source.positions.reserve(vertices);
-  source.normals.reserve(vertices);
-  source.triangles.reserve(triangles);
-  bool normals = false;
-  for (const Instance& instance : instances) {
-    append(instance, source);
-    normals = normals || instance.mesh->mNormals != nullptr;
-  }
-  if (!normals) {
-    source.normals = {};  // none at all: smooth ones, across the corners the meshes share
-  }
+  MeshSource source = copied(instances, vertices, triangles, at);
   scene.reset();  // before building: not both in memory at once
   if (source.triangles.empty()) {
     throw InputError(at + "holds no triangles; is it a model of lines or points?");
@@ -208,17 +356,21 @@ Mesh mesh_of(Scene scene, const Importer& importer, const std::string& at, std::
   return build_mesh(std::move(source), name);
 }
 
-// Runs `read` (which imports, given the importer and its settings), turning what goes wrong into
-// InputError.
-template <typename Read>
-Mesh imported(const std::string& at, std::string_view name, Read read) {
+// Imports the model through `files`, turning what goes wrong into InputError.
+Mesh imported(ModelFiles& files, const std::string& at, std::string_view name) {
   const Importer& library = importer(at);
   const std::unique_ptr<aiPropertyStore, void (*)(aiPropertyStore*)> properties(
       library.create_properties(), library.release_properties);
   library.set_integer(properties.get(), AI_CONFIG_PP_SBP_REMOVE,
                       aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  files.io = {open_file, close_file, reinterpret_cast<char*>(&files)};
   try {
-    return mesh_of(Scene(read(library, properties.get()), library.release), library, at, name);
+    Scene scene(library.read_file(files.model.c_str(), kImportSteps, &files.io, properties.get()),
+                library.release);
+    if (!files.refused.empty()) {
+      throw InputError(at + refusal(files));
+    }
+    return mesh_of(std::move(scene), library, at, name);
   } catch (const std::bad_alloc&) {
     throw InputError(at + "not enough memory to read it");
   }
@@ -238,12 +390,10 @@ Mesh load_mesh_bytes(std::span<const std::byte> bytes, std::string_view name) {
                                             std::min(bytes.size(), kHeadBytes)),
                            bytes.size(), at);
   const std::size_t dot = name.rfind('.');
-  const std::string hint(dot == std::string_view::npos ? "" : name.substr(dot + 1));
-  return imported(at, name, [&](const Importer& library, const aiPropertyStore* properties) {
-    return library.read_memory(reinterpret_cast<const char*>(bytes.data()),
-                               static_cast<unsigned>(bytes.size()), kImportSteps, hint.c_str(),
-                               properties);
-  });
+  ModelFiles files;
+  files.model = dot == std::string_view::npos ? "model" : "model" + std::string(name.substr(dot));
+  files.bytes = bytes;
+  return imported(files, at, name);
 }
 
 Mesh load_mesh_file(const std::string& path) {
@@ -276,9 +426,11 @@ Mesh load_mesh_file(const std::string& path) {
   }
   check_declared_triangles(std::string_view(head.data(), static_cast<std::size_t>(file.gcount())),
                            size, at);
-  return imported(at, name, [&](const Importer& library, const aiPropertyStore* properties) {
-    return library.read_file(path.c_str(), kImportSteps, nullptr, properties);
-  });
+  ModelFiles files;
+  files.model = path;
+  files.folder = std::filesystem::weakly_canonical(
+      std::filesystem::absolute(path, error).parent_path(), error);
+  return imported(files, at, name);
 }
 
 }  // namespace donut

@@ -3,9 +3,12 @@
 // good ones and bad ones.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -268,6 +271,41 @@ std::string binary_stl(const std::vector<std::array<float, 9>>& triangles, std::
   return bytes;
 }
 
+TEST(Mesh, AJoinerNumbersPlacesInTheOrderTheyCome) {
+  std::vector<Vec3f> places;
+  PlaceJoiner joiner(places);
+  EXPECT_EQ(joiner.join({1, 2, 3}), 0U);
+  EXPECT_EQ(joiner.join({0, 0, 0}), 1U);
+  EXPECT_EQ(joiner.join({-0.0F, 0, 0}), 1U);  // the same place as +0
+  EXPECT_EQ(joiner.join({1, 2, 3}), 0U);
+  for (int i = 0; i < 5000; ++i) {  // past a few growths of the table
+    EXPECT_EQ(joiner.join({static_cast<float>(i), 0.5F, 0}), 2U + static_cast<unsigned>(i));
+  }
+  EXPECT_EQ(joiner.join({4321, 0.5F, 0}), 2U + 4321U);
+  EXPECT_EQ(places.size(), 5002U);
+}
+
+TEST(MeshFile, AnStlWhoseNormalsAreZeroGetsSmoothOnes) {
+  // A tetrahedron, each face with its own three corners and a normal of zero, as many STL
+  // writers leave it: no normals, so the corners are joined for smooth ones.
+  const std::array<float, 3> o{0, 0, 0}, x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
+  const auto face = [](std::array<float, 3> a, std::array<float, 3> b, std::array<float, 3> c) {
+    return std::array<float, 9>{a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]};
+  };
+  TempDir dir;
+  const Mesh mesh = load_mesh_file(
+      dir.write("zero.stl",
+                binary_stl({face(o, y, x), face(o, x, z), face(o, z, y), face(x, y, z)}, 4))
+          .string());
+  EXPECT_EQ(mesh.vertices.size(), 4U);
+  EXPECT_EQ(mesh.triangles.size(), 4U);
+  EXPECT_TRUE(mesh.closed);
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    // One normal a corner, pointing out of the solid.
+    EXPECT_GT(dot(mesh.normals[i], mesh.vertices[i]), 0.0F);
+  }
+}
+
 TEST(MeshFile, BadFilesSayWhatIsWrong) {
   TempDir dir;
   const auto error = [&](const std::string& name, const std::string& content) {
@@ -297,6 +335,58 @@ TEST(MeshFile, BadFilesSayWhatIsWrong) {
                 "flat.stl': no triangle with any area in it; is it a mesh of lines or points?");
   const float nan = std::nanf("");
   EXPECT_NE(error("nan.stl", binary_stl({{0, 0, 0, nan, 0, 0, 0, 1, 0}}, 1)).find("not a finite"),
+            std::string::npos);
+}
+
+// A glTF of the tetrahedron whose buffer is the file `uri`, and that buffer's bytes.
+std::string gltf_with_buffer(const std::string& uri) {
+  return R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"scene":0,"nodes":[{"mesh":0}],)"
+         R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+         R"("buffers":[{"byteLength":72,"uri":")" +
+         uri +
+         R"("}],"bufferViews":[{"buffer":0,"byteLength":48},{"buffer":0,"byteOffset":48,)"
+         R"("byteLength":24}],"accessors":[{"bufferView":0,"componentType":5126,"count":4,)"
+         R"("type":"VEC3","min":[0,0,0],"max":[1,1,1]},{"bufferView":1,"componentType":5123,)"
+         R"("count":12,"type":"SCALAR"}]})";
+}
+
+std::string tetrahedron_buffer() {
+  const std::array<float, 12> corners{0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const std::array<std::uint16_t, 12> indices{0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+  return std::string(reinterpret_cast<const char*>(corners.data()), sizeof corners) +
+         std::string(reinterpret_cast<const char*>(indices.data()), sizeof indices);
+}
+
+TEST(MeshFile, OnlyFilesInTheModelsFolderAreRead) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "models" / "parts");
+  dir.write("secret.bin", tetrahedron_buffer());
+  dir.write("models/parts/tetra.bin", tetrahedron_buffer());
+  // Beside the model or below it: read.
+  const auto good = dir.write("models/good.gltf", gltf_with_buffer("parts/tetra.bin"));
+  EXPECT_EQ(load_mesh_file(good.string()).triangles.size(), 4U);
+  // Above it, by a relative or an absolute path: refused, the reference named.
+  const auto up = dir.write("models/up.gltf", gltf_with_buffer("../secret.bin"));
+  EXPECT_EQ(error_of([&] { load_mesh_file(up.string()); }),
+            "model file '" + up.string() +
+                "': refers to '../secret.bin', which is outside the model's folder; only files "
+                "in it or below it are read");
+  const std::string secret = (dir.path() / "secret.bin").string();
+  const auto absolute = dir.write("models/absolute.gltf", gltf_with_buffer(secret));
+  const std::string refused = error_of([&] { load_mesh_file(absolute.string()); });
+  EXPECT_NE(refused.find("secret.bin"), std::string::npos) << refused;  // taken as in the folder
+  // Through a link in the folder to a file outside it: refused as well.
+  std::filesystem::create_symlink(dir.path() / "secret.bin", dir.path() / "models" / "link.bin");
+  const auto linked = dir.write("models/linked.gltf", gltf_with_buffer("link.bin"));
+  EXPECT_EQ(error_of([&] { load_mesh_file(linked.string()); }),
+            "model file '" + linked.string() +
+                "': refers to 'link.bin', which is outside the model's folder; only files in it "
+                "or below it are read");
+  // Bytes in memory refer to nothing.
+  const std::string text = gltf_with_buffer(secret);
+  EXPECT_NE(error_of([&] {
+              load_mesh_bytes(std::as_bytes(std::span(text.data(), text.size())), "bytes.gltf");
+            }).find("bytes.gltf: refers to another file, '"),
             std::string::npos);
 }
 

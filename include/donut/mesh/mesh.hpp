@@ -32,6 +32,22 @@ struct MeshSource {
   std::vector<TriangleIndices> triangles;
 };
 
+// Numbers positions by place as they come, appending each new place to `positions` (empty at
+// first): the corners
+// a file repeats for every triangle it is in (STL, the importer's OBJ) joined while they are
+// copied, so that they are never all held at once. Its table grows with the places, not the
+// corners.
+class PlaceJoiner {
+ public:
+  explicit PlaceJoiner(std::vector<Vec3f>& positions) : positions_(positions) {}
+  std::uint32_t join(Vec3f p);  // the number of p's place (a coordinate NaN is a place of its own)
+
+ private:
+  void grow();
+  std::vector<Vec3f>& positions_;
+  std::vector<std::uint32_t> table_;  // numbers of places, by their hash; empty slots all ones
+};
+
 // Builds the mesh from `source`, whose storage it takes. Triangles of zero area are skipped;
 // normals the source lacks are computed, smooth across shared vertices (area-weighted). Throws
 // InputError naming `name` for coordinates that are not finite numbers, an index past the
