@@ -69,13 +69,15 @@ void check_declared_triangles(std::string_view head, std::uintmax_t size, const 
 }
 
 // Points and lines are dropped, polygons cut into triangles; no other post-processing, whose
-// vertex joining would cost more than the reading (build_mesh joins corners itself).
+// vertex joining would cost more than the reading (build_mesh joins corners itself). The steps
+// run after the faces are checked (checked_faces).
 constexpr unsigned kImportSteps = aiProcess_Triangulate | aiProcess_SortByPType;
 
 // The importer's C interface, loaded the first time a model is read rather than linked: the
 // library and the C++ runtime it brings would cost every start of the program, model or not.
 struct Importer {
   decltype(&aiImportFileExWithProperties) read_file;
+  decltype(&aiApplyPostProcessing) process;
   decltype(&aiReleaseImport) release;
   decltype(&aiGetErrorString) error;
   decltype(&aiCreatePropertyStore) create_properties;
@@ -95,6 +97,7 @@ std::optional<Importer> load_importer() {
   };
   Importer importer{};
   if (find(importer.read_file, "aiImportFileExWithProperties") &&
+      find(importer.process, "aiApplyPostProcessing") &&
       find(importer.release, "aiReleaseImport") && find(importer.error, "aiGetErrorString") &&
       find(importer.create_properties, "aiCreatePropertyStore") &&
       find(importer.set_integer, "aiSetImportPropertyInteger") &&
@@ -216,6 +219,41 @@ std::string refusal(const ModelFiles& files) {
          ", which is outside the model's folder; only files in it or below it are read";
 }
 
+// What the importer's steps need of the faces, checked before they run (a face of no corners,
+// or a mesh marked as holding polygons that holds none, makes its triangulation abort the
+// program), and that some face has three corners or more: one line for a file that has none.
+void check_faces(const aiScene& scene, const std::string& at) {
+  bool some_face = false, some_triangle = false;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    if (scene.mMeshes[m] == nullptr) {
+      continue;
+    }
+    const aiMesh& mesh = *scene.mMeshes[m];
+    bool polygon = false, other = false;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices == 0 || face.mIndices == nullptr) {
+        throw InputError(at + "a face with no corners; the file is broken");
+      }
+      polygon = polygon || face.mNumIndices > 3;
+      other = other || face.mNumIndices != 3;
+      some_triangle = some_triangle || face.mNumIndices >= 3;
+    }
+    const bool cut =
+        mesh.mPrimitiveTypes == 0 ? other : (mesh.mPrimitiveTypes & aiPrimitiveType_POLYGON) != 0;
+    if (cut && !polygon) {
+      throw InputError(at + "a mesh's faces are not what it says they are; the file is broken");
+    }
+    some_face = some_face || mesh.mNumFaces > 0;
+  }
+  if (!some_triangle) {
+    throw InputError(at +
+                     (some_face ? "has no triangles (only lines/points)"
+                                : "has no triangles (no faces at all)") +
+                     "; a model needs faces to be drawn");
+  }
+}
+
 struct Instance {
   const aiMesh* mesh;
   aiMatrix4x4 transform;
@@ -329,8 +367,11 @@ using Scene = std::unique_ptr<const aiScene, void (*)(const aiScene*)>;
 
 Mesh mesh_of(Scene scene, const Importer& importer, const std::string& at, std::string_view name) {
   if (scene == nullptr) {
-    throw InputError(at + "not a model the importer can read (" + printable(importer.error()) +
-                     ")");
+    const std::string reason = importer.error();
+    if (reason.starts_with("No suitable reader found")) {
+      throw InputError(at + "not in a format the importer knows; OBJ, STL, PLY and glTF are some");
+    }
+    throw InputError(at + "not a model the importer can read (" + printable(reason) + ")");
   }
   std::vector<Instance> instances;
   std::uintmax_t triangles = 0;
@@ -351,7 +392,9 @@ Mesh mesh_of(Scene scene, const Importer& importer, const std::string& at, std::
   MeshSource source = copied(instances, vertices, triangles, at);
   scene.reset();  // before building: not both in memory at once
   if (source.triangles.empty()) {
-    throw InputError(at + "holds no triangles; is it a model of lines or points?");
+    throw InputError(at +
+                     "has no triangles (none placed in its scene); a model needs faces "
+                     "to be drawn");
   }
   return build_mesh(std::move(source), name);
 }
@@ -365,10 +408,14 @@ Mesh imported(ModelFiles& files, const std::string& at, std::string_view name) {
                       aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   files.io = {open_file, close_file, reinterpret_cast<char*>(&files)};
   try {
-    Scene scene(library.read_file(files.model.c_str(), kImportSteps, &files.io, properties.get()),
+    Scene scene(library.read_file(files.model.c_str(), 0, &files.io, properties.get()),
                 library.release);
     if (!files.refused.empty()) {
       throw InputError(at + refusal(files));
+    }
+    if (scene != nullptr) {
+      check_faces(*scene, at);
+      scene.reset(library.process(scene.release(), kImportSteps));  // released if it fails
     }
     return mesh_of(std::move(scene), library, at, name);
   } catch (const std::bad_alloc&) {

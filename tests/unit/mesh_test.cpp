@@ -318,14 +318,33 @@ TEST(MeshFile, BadFilesSayWhatIsWrong) {
   EXPECT_EQ(error("x.obj", ""), at + ".obj': is empty");
   EXPECT_EQ(error_of([&] { load_mesh_file(dir.path().string()); }),
             "model file '" + dir.path().string() + "': is a directory, not a model file");
-  // Bytes that are no model: the importer's reason, in one line.
+  // Bytes that are no model: in one line, ours or the importer's reason.
   std::string junk;
   for (int i = 0; i < 3000; ++i) {
     junk.push_back(static_cast<char>((i * 7919 + 13) % 251));
   }
-  const std::string refused = error("x.bin", junk);
-  EXPECT_EQ(refused.rfind(at + ".bin': not a model the importer can read (", 0), 0U) << refused;
+  EXPECT_EQ(error("x.bin", junk),
+            at + ".bin': not in a format the importer knows; OBJ, STL, PLY and glTF are some");
+  const std::string refused = error("x.obj", "garbage");
+  EXPECT_EQ(refused.rfind(at + ".obj': not a model the importer can read (", 0), 0U) << refused;
   EXPECT_EQ(refused.find('\n'), std::string::npos);
+  // Lines or points and no faces, or no faces at all.
+  const std::string corners = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  EXPECT_EQ(error("x.obj", corners + "l 1 2\nl 2 3\n"),
+            at + ".obj': has no triangles (only lines/points); a model needs faces to be drawn");
+  EXPECT_EQ(error("x.obj", corners + "p 1\np 2\n"),
+            at + ".obj': has no triangles (only lines/points); a model needs faces to be drawn");
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\n";
+  EXPECT_EQ(error("x.ply", ply + "end_header\n0 0 0\n1 0 0\n0 1 0\n"),
+            at + ".ply': has no triangles (no faces at all); a model needs faces to be drawn");
+  // Cut short where its faces were to be (the importer's triangulation aborted on these).
+  EXPECT_EQ(error("x.ply", ply + "element face 1\nproperty list uchar int vertex_indices\n"
+                                 "end_header\n0 0 0\n1 0 0\n0 1 0\n"),
+            at + ".ply': a face with no corners; the file is broken");
+  EXPECT_EQ(error("x.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"),
+            at + ".off': a face with no corners; the file is broken");
   // A binary STL cut short, one whose triangles have no area, one with NaN in it.
   const std::array<float, 9> good{0, 0, 0, 1, 0, 0, 0, 1, 0};
   const std::string whole = binary_stl({good, good, good}, 3);
