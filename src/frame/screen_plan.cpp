@@ -23,6 +23,40 @@ Span span_to_write(const CellFrame& next, const CellFrame* shown, int row) {
   return span;
 }
 
+namespace {
+
+// What the terminal shows for a palette colour at this depth, as 0xRRGGBB.
+int shown_rgb(const PaletteColour& colour, ColourDepth depth) {
+  switch (depth) {
+    case ColourDepth::Eight:
+      return eight_colour_rgb({static_cast<short>(colour.value), colour.intensity});
+    case ColourDepth::Indexed: return xterm_rgb(static_cast<short>(colour.value));
+    case ColourDepth::Direct: break;
+  }
+  return colour.value;
+}
+
+// Each shade's own colour (0 to 255): between the colours of the levels about it, in OKLab, as
+// far along as the shade is between the middles of their shades; a level's middle shade is the
+// level's colour.
+std::vector<OkLab> shade_colours(const std::vector<OkLab>& levels) {
+  std::vector<OkLab> colours;
+  const double count = static_cast<double>(levels.size());
+  for (int shade = 0; shade < 256; ++shade) {
+    const double at = std::clamp((shade + 0.5) * count / 256.0 - 0.5, 0.0, count - 1.0);
+    const std::size_t below = static_cast<std::size_t>(at);
+    const std::size_t above = std::min(below + 1, levels.size() - 1);
+    const double t = at - static_cast<double>(below);
+    const OkLab& from = levels[below];
+    const OkLab& to = levels[above];
+    colours.push_back({from.lightness + (to.lightness - from.lightness) * t,
+                       from.a + (to.a - from.a) * t, from.b + (to.b - from.b) * t});
+  }
+  return colours;
+}
+
+}  // namespace
+
 std::size_t levels_that_fit(int budget, bool backgrounds) {
   std::size_t levels = 0;
   while (static_cast<long>(levels + 1) * static_cast<long>(backgrounds ? levels + 2 : 1) <=
@@ -69,6 +103,10 @@ ColourPlan plan_colours(std::size_t palette, bool backgrounds, const ColourTermi
     return plan;
   }
   plan.levels = evenly_picked(all, levels);
+  for (const PaletteColour& level : plan.levels) {
+    plan.seen.push_back(oklab_of(shown_rgb(level, terminal.depth)));
+  }
+  plan.shades = shade_colours(plan.seen);
   const std::size_t slots = plan.backgrounds ? levels + 1 : 1;
   for (std::size_t level = 0; level < levels; ++level) {
     for (std::size_t slot = 0; slot < slots; ++slot) {
@@ -98,6 +136,172 @@ CellStyle ColourPlan::style_of(const Cell& cell) const {
           ? 0
           : 1 + palette_level(static_cast<std::uint8_t>(cell.background), count);
   return {static_cast<int>(1 + level * slots + slot), levels[level].intensity, false};
+}
+
+bool looks_alike(const Cell& cell, const Cell& shown, const ColourPlan& plan, double threshold) {
+  if (cell.glyph != shown.glyph) {
+    return false;
+  }
+  const CellStyle style = plan.style_of(cell);
+  const CellStyle shown_style = plan.style_of(shown);
+  if (plan.shades.size() != 256 || style.pair == 0 || shown_style.pair == 0) {
+    return cell == shown ||
+           (style.pair == 0 && shown_style.pair == 0 && cell.foreground == shown.foreground &&
+            cell.background == shown.background);
+  }
+  if (style.reverse != shown_style.reverse || style.intensity != shown_style.intensity) {
+    return false;
+  }
+  const std::size_t count = plan.levels.size();
+  // The shade's own level, as ever, or another whose colour is as near the shade's own.
+  const auto near = [&](std::int16_t shade, std::int16_t shown_shade) {
+    const std::size_t level = palette_level(static_cast<std::uint8_t>(shade), count);
+    const std::size_t shown_level = palette_level(static_cast<std::uint8_t>(shown_shade), count);
+    return level == shown_level || oklab_distance(plan.shades[static_cast<std::uint8_t>(shade)],
+                                                  plan.seen[shown_level]) <= threshold;
+  };
+  if (cell.foreground == kNoShade) {  // reverse video: the background's level alone
+    return near(cell.background, shown.background);
+  }
+  const bool background = plan.backgrounds && cell.background != kNoShade;
+  const bool shown_background = plan.backgrounds && shown.background != kNoShade;
+  return near(cell.foreground, shown.foreground) && background == shown_background &&
+         (!background || near(cell.background, shown.background));
+}
+
+namespace {
+
+// Levels from `low` to `high`.
+struct Levels {
+  std::size_t low = 0;
+  std::size_t high = 0;
+};
+
+// The levels that may draw `shade`: its own, and those next to it of the same dim or bold whose
+// colour is within `threshold` of the shade's own.
+Levels levels_for(std::int16_t shade, const ColourPlan& plan, double threshold) {
+  const auto at = static_cast<std::uint8_t>(shade);
+  const std::size_t own = palette_level(at, plan.levels.size());
+  const auto fits = [&](std::size_t level) {
+    return plan.levels[level].intensity == plan.levels[own].intensity &&
+           oklab_distance(plan.shades[at], plan.seen[level]) <= threshold;
+  };
+  Levels levels{own, own};
+  while (levels.low > 0 && fits(levels.low - 1)) {
+    --levels.low;
+  }
+  while (levels.high + 1 < plan.levels.size() && fits(levels.high + 1)) {
+    ++levels.high;
+  }
+  return levels;
+}
+
+// Narrows `run` to the levels it shares with `levels`; false (and `run` as it was) when none.
+bool narrow(Levels& run, const Levels& levels) {
+  const Levels both{std::max(run.low, levels.low), std::min(run.high, levels.high)};
+  if (both.low > both.high) {
+    return false;
+  }
+  run = both;
+  return true;
+}
+
+// The middle shade of `level`.
+std::int16_t shade_of(const Levels& levels, std::size_t count) {
+  const std::size_t level = (levels.low + levels.high) / 2;
+  return static_cast<std::int16_t>((2 * level + 1) * 128 / count);
+}
+
+// Cells written one after the other in one pair: the pair's colour (the foreground's level,
+// or the background's in reverse video) and its background's, each as the levels every cell
+// of the run takes.
+struct ColourRun {
+  int start = 0;
+  bool open = false;
+  bool reverse = false;
+  bool background = false;  // the pair has a background level
+  Levels colour;
+  Levels behind;
+};
+
+// The cells of the run from its start to `end` that are written (those not as shown) take
+// its levels.
+void close_run(ColourRun& run, Cell* cells, const Cell* before, int end, std::size_t count) {
+  if (!run.open) {
+    return;
+  }
+  run.open = false;
+  for (int x = run.start; x < end; ++x) {
+    if (before != nullptr && cells[x] == before[x]) {
+      continue;  // left as shown: curses does not write it
+    }
+    if (run.reverse) {
+      cells[x].background = shade_of(run.colour, count);
+      continue;
+    }
+    cells[x].foreground = shade_of(run.colour, count);
+    if (run.background) {
+      cells[x].background = shade_of(run.behind, count);
+    }
+  }
+}
+
+void settle_row(Cell* cells, const Cell* before, int width, const ColourPlan& plan,
+                double threshold) {
+  const std::size_t count = plan.levels.size();
+  ColourRun run;
+  for (int x = 0; x < width; ++x) {
+    const Cell exact = cells[x];
+    const bool kept = before != nullptr && looks_alike(exact, before[x], plan, threshold);
+    if (kept) {
+      cells[x] = before[x];
+    }
+    const CellStyle style = plan.style_of(cells[x]);
+    if (style.pair == 0 || plan.shades.size() != 256 || exact.background == kReversed) {
+      if (!kept) {
+        close_run(run, cells, before, x, count);
+      }
+      continue;
+    }
+    ColourRun cell;
+    cell.start = x;
+    cell.open = true;
+    cell.reverse = style.reverse;
+    cell.background = !style.reverse && plan.backgrounds && cells[x].background != kNoShade;
+    // A cell kept as shown is not written unless curses writes it over rather than move past
+    // it: then in its pair, which the run takes where it can.
+    const double own = kept ? -1.0 : threshold;
+    cell.colour = levels_for(style.reverse ? cells[x].background : cells[x].foreground, plan, own);
+    if (cell.background) {
+      cell.behind = levels_for(cells[x].background, plan, own);
+    }
+    ColourRun joined = run;
+    if (run.open && run.reverse == cell.reverse && run.background == cell.background &&
+        narrow(joined.colour, cell.colour) &&
+        (!cell.background || narrow(joined.behind, cell.behind))) {
+      run = joined;
+      continue;
+    }
+    if (!kept) {
+      close_run(run, cells, before, x, count);
+      run = cell;
+    }
+  }
+  close_run(run, cells, before, width, count);
+}
+
+}  // namespace
+
+void settle_frame(CellFrame& next, const CellFrame* shown, const ColourPlan& plan,
+                  double threshold) {
+  const bool known =
+      shown != nullptr && shown->width() == next.width() && shown->height() == next.height();
+  if (next.width() == 0) {
+    return;
+  }
+  for (int row = 0; row < next.height(); ++row) {
+    settle_row(&next.at(0, row), known ? shown->row(row) : nullptr, next.width(), plan, threshold);
+  }
 }
 
 }  // namespace donut

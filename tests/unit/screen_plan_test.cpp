@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdio>
 #include <map>
 #include <random>
 #include <string>
@@ -204,6 +206,159 @@ INSTANTIATE_TEST_SUITE_P(Frames, EveryModeAndDepth, ::testing::ValuesIn(every_mo
                            return std::string(mode_spec(c.param.mode).name) + "_" +
                                   c.param.depth.name;
                          });
+
+// What curses sends for a frame written over what the terminal shows, counted the way it sends
+// 24-bit colour: each cell that differs from what the terminal holds, its glyph (3 bytes of UTF-8
+// for the block and braille glyphs); a colour change, both colours of the new pair (38:2::R:G:B
+// and 48:2::R:G:B, 40 bytes); a jump over cells it leaves alone, a cursor move (8 bytes).
+struct Sent {
+  long bytes = 0;
+  long colour_changes = 0;
+  long cells = 0;
+};
+
+void count_sent(const CellFrame& next, const CellFrame* shown, const ColourPlan& plan, Sent& sent) {
+  for (int row = 0; row < next.height(); ++row) {
+    int pair = -1;
+    bool jumped = true;
+    for (int x = 0; x < next.width(); ++x) {
+      const Cell& cell = next.at(x, row);
+      if (shown != nullptr && plan.style_of(cell) == plan.style_of(shown->at(x, row)) &&
+          cell.glyph == shown->at(x, row).glyph) {
+        jumped = true;  // the same cell: curses leaves it
+        continue;
+      }
+      const int now = plan.style_of(cell).pair;
+      sent.bytes += (jumped ? 8 : 0) + (now != pair ? 40 : 0) + 3;
+      sent.colour_changes += now != pair ? 1 : 0;
+      sent.cells += 1;
+      pair = now;
+      jumped = false;
+    }
+  }
+}
+
+// The colour numbers a plan's pairs use, as the terminal shows them, in OKLab; -1 (the
+// terminal's own) stays out.
+std::map<int, OkLab> seen_colours(const ColourPlan& plan, const ColourTerminal& terminal) {
+  std::map<int, OkLab> seen;
+  for (std::size_t level = 0; level < plan.levels.size(); ++level) {
+    seen[terminal_colour(plan.levels[level], terminal.depth)] = plan.seen[level];
+  }
+  return seen;
+}
+
+// A shade's own colour: between those of the two levels about it, as far along as the shade is
+// between their middle shades.
+OkLab exact_colour(const ColourPlan& plan, std::int16_t shade) {
+  const double levels = static_cast<double>(plan.seen.size());
+  const double at = std::clamp((shade + 0.5) / 256.0 * levels - 0.5, 0.0, levels - 1.0);
+  const auto below = static_cast<std::size_t>(at);
+  const OkLab& from = plan.seen[below];
+  const OkLab& to = plan.seen[std::min(below + 1, plan.seen.size() - 1)];
+  const double t = at - static_cast<double>(below);
+  return {from.lightness + t * (to.lightness - from.lightness), from.a + t * (to.a - from.a),
+          from.b + t * (to.b - from.b)};
+}
+
+// Each cell shows its glyph and its dim or bold exactly, and each of its colours either as its
+// level (as expect_shades_shown has it) or within `threshold` of its shade's own colour.
+void expect_shades_near(const VirtualTerminal& terminal, const CellFrame& frame,
+                        const ColourPlan& plan, const ColourTerminal& colours, double threshold) {
+  VirtualTerminal exact(frame.width(), frame.height(), plan);
+  for (int row = 0; row < frame.height(); ++row) {
+    exact.write(frame, row, {0, frame.width()});
+  }
+  const std::map<int, OkLab> seen = seen_colours(plan, colours);
+  const auto near = [&](int shown, int wanted, std::int16_t shade) {
+    return shown == wanted ||
+           (shade >= 0 && seen.contains(shown) &&
+            oklab_distance(seen.at(shown), exact_colour(plan, shade)) <= threshold);
+  };
+  for (int y = 0; y < frame.height(); ++y) {
+    for (int x = 0; x < frame.width(); ++x) {
+      const Cell& cell = frame.at(x, y);
+      const Shown& shown = terminal.at(x, y);
+      const Shown& wanted = exact.at(x, y);
+      ASSERT_EQ(shown.glyph, wanted.glyph) << "cell " << x << "," << y;
+      ASSERT_EQ(shown.intensity, wanted.intensity) << "cell " << x << "," << y;
+      const bool reversed = cell.foreground == kNoShade;
+      ASSERT_TRUE(near(shown.foreground, wanted.foreground, reversed ? -1 : cell.foreground))
+          << "cell " << x << "," << y;
+      ASSERT_TRUE(near(shown.background, wanted.background,
+                       reversed || plan.backgrounds ? cell.background : -1))
+          << "cell " << x << "," << y;
+    }
+  }
+}
+
+// Frames of the default spin at 30 fps, settled over what the terminal shows and written as
+// spans: what shows stays within the threshold of each frame; returns what curses would send.
+Sent settled_frames(RenderMode mode, std::size_t palette, const Depth& depth, CellGrid size,
+                    int frames, double threshold) {
+  const ColourPlan plan = plan_colours(palette, true, depth.terminal);
+  EXPECT_GE(plan.levels.size(), 2U);
+  DonutState start;
+  start.mode = mode;
+  Model model(start, size);
+  const LuminanceRamp ramp = classic_ramp();
+  FrameRenderer renderer;
+  CellFrame shown;
+  VirtualTerminal terminal(size.columns, size.rows, plan);
+  Sent sent;
+  for (int index = 0; index < frames; ++index) {
+    model.advance(1.0 / kDefaultFps);
+    const CellFrame& exact = renderer.render(model, ramp, true, plan.backgrounds);
+    CellFrame next = exact;
+    const CellFrame* before = index == 0 ? nullptr : &shown;
+    if (threshold > 0.0) {
+      settle_frame(next, before, plan, threshold);
+    }
+    count_sent(next, before, plan, sent);
+    for (int row = 0; row < next.height(); ++row) {
+      terminal.write(next, row, span_to_write(next, before, row));
+    }
+    expect_shades_near(terminal, exact, plan, depth.terminal, threshold);
+    if (::testing::Test::HasFailure()) {
+      return sent;
+    }
+    shown = next;
+  }
+  return sent;
+}
+
+// Over three seconds of the default spin, every palette in 256 and in 24-bit colour: what shows
+// stays within the threshold of each frame (settled_frames checks every frame), and less is sent:
+// in 24-bit colour, whose levels are about the threshold apart, at most 0.8 of it (0.57 to 0.77
+// when this was written).
+TEST(SettleFrame, WhatShowsStaysWithinTheThresholdAndLessIsSent) {
+  for (const RenderMode mode : {RenderMode::Half, RenderMode::Quadrant, RenderMode::Text}) {
+    for (std::size_t palette = 1; palette < colour_palettes().size(); ++palette) {
+      for (const Depth& depth : {kDepths[1], kDepths[3]}) {
+        SCOPED_TRACE(std::string(mode_spec(mode).name) + " " +
+                     std::string(colour_palettes()[palette].name) + " " + depth.name);
+        const Sent exact = settled_frames(mode, palette, depth, {100, 30, 2.0}, 90, 0.0);
+        const Sent settled =
+            settled_frames(mode, palette, depth, {100, 30, 2.0}, 90, kUnseenColourDifference);
+        EXPECT_LE(settled.bytes, exact.bytes);
+        EXPECT_LT(settled.colour_changes, exact.colour_changes);
+        if (depth.terminal.depth == ColourDepth::Direct) {
+          EXPECT_LE(static_cast<double>(settled.bytes), 0.8 * static_cast<double>(exact.bytes));
+        }
+      }
+    }
+  }
+}
+
+// One frame of 24-bit half blocks at 200x60 over the one before it, counted as curses sends it.
+TEST(SettleFrame, AFrameIn24BitHalfBlocksAt200x60SendsLess) {
+  const Sent exact = settled_frames(RenderMode::Half, 2, kDepths[3], {200, 60, 2.0}, 2, 0.0);
+  const Sent settled =
+      settled_frames(RenderMode::Half, 2, kDepths[3], {200, 60, 2.0}, 2, kUnseenColourDifference);
+  std::printf("two frames at 200x60: %ld bytes, settled %ld (%.2fx)\n", exact.bytes, settled.bytes,
+              static_cast<double>(settled.bytes) / static_cast<double>(exact.bytes));
+  EXPECT_LE(static_cast<double>(settled.bytes), 0.75 * static_cast<double>(exact.bytes));
+}
 
 TEST(SpanToWrite, WholeRowsWithoutAFrameOfTheSameSizeAndOnTheStatusRow) {
   CellFrame next;

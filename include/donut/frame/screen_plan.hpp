@@ -69,6 +69,8 @@ struct ColourPlan {
   std::size_t wanted_levels = 0;      // the levels the palette has at this depth
   std::vector<PaletteColour> levels;  // the levels in use, dimmest first (none: plain)
   std::vector<ColourPair> pairs;      // to set up, in order
+  std::vector<OkLab> seen;            // each level as the terminal shows it, in OKLab
+  std::vector<OkLab> shades;          // each shade's own colour, between the levels' (256)
 
   // The pair and attributes that draw `cell` (its shades through the levels in use).
   CellStyle style_of(const Cell& cell) const;
@@ -81,5 +83,24 @@ ColourPlan plan_colours(std::size_t palette, bool backgrounds, const ColourTermi
 
 // Whether pairs with background levels are used on this terminal when the mode wants them.
 bool shows_backgrounds(bool wanted, const ColourTerminal& terminal);
+
+// The largest difference between two colours (deltaE in OKLab) that the eye does not see: 0.02,
+// the just noticeable difference CSS Color 4's gamut mapping takes for deltaE OK. A palette's
+// 24-bit levels are about that far apart (0.017 to 0.026), so a shade between two levels is
+// often within it of both.
+inline constexpr double kUnseenColourDifference = 0.02;
+
+// Whether `shown` draws `cell` as it should: the same glyph drawn the same way (pair or none,
+// reverse video, dim or bold), each of its colours the level of `cell`'s shade or one within
+// `threshold` of the shade's own colour (ColourPlan::shades).
+bool looks_alike(const Cell& cell, const Cell& shown, const ColourPlan& plan, double threshold);
+
+// `next` turned into what to write over `shown` (nullptr: nothing known, as span_to_write) with
+// no difference that shows: a cell that already shows as it should keeps what is shown, and is
+// not written; a cell that is written takes the shades of the cell before it in its row where
+// that looks alike, so that curses need not change colours between them. Every cell shows its
+// shades' levels or colours within `threshold` of the shades' own, frame after frame.
+void settle_frame(CellFrame& next, const CellFrame* shown, const ColourPlan& plan,
+                  double threshold = kUnseenColourDifference);
 
 }  // namespace donut

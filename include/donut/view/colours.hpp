@@ -43,6 +43,8 @@ class TerminalColours {
     int pair = 0;
   };
   Style style_of(const Cell& cell) const;
+  // The plan of the pairs in use.
+  const ColourPlan& plan() const { return plan_; }
 
  private:
   void set_up_pairs(bool backgrounds);
