@@ -2,6 +2,9 @@
 #include "donut/view/screen.hpp"
 
 #include <curses.h>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,9 +12,11 @@
 #include <cwchar>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "donut/colour/palette.hpp"
+#include "donut/files/unique_fd.hpp"
 #include "donut/files/write_all.hpp"
 #include "donut/frame/composers.hpp"
 #include "donut/frame/screen_plan.hpp"
@@ -65,20 +70,41 @@ void put_status_line(int row, const StatusLine& status) {
   put_text(row, emphasised, status.text.c_str() + emphasised, length - emphasised);
 }
 
+// The memory file a frame is written into before it goes out whole (see Screen::update), or
+// none: where memfd_create fails, or where a file size limit (ulimit -f) is set, which a large
+// frame could reach (SIGXFSZ).
+UniqueFd frame_capture() {
+  if (rlimit limit{}; ::getrlimit(RLIMIT_FSIZE, &limit) != 0 || limit.rlim_cur != RLIM_INFINITY) {
+    return UniqueFd();
+  }
+  return UniqueFd(::memfd_create("donut-tui frame", MFD_CLOEXEC));
+}
+
 }  // namespace
 
 struct Screen::Scratch {
   std::vector<cchar_t> row;       // cells of a row of the picture, handed to curses at once
   std::vector<chtype> ascii_row;  // the same for ASCII glyphs
   std::vector<HelpLine> help;     // the help page shown
+  CellFrame settled;              // the frame as written (see settle_frame)
+  UniqueFd capture;               // where curses writes a frame (see update), or none
+  std::string bytes;              // a frame's bytes, on their way out
 };
 
 Screen::Screen() : scratch_(std::make_unique<Scratch>()) {}
 
 void Screen::start() {
   colours_.start();
-  synchronized_ = !terminfo_string("Sync").empty();
+  if (!scratch_->capture.valid()) {
+    scratch_->capture = frame_capture();
+  }
+  synchronized_ = answered_synchronized_ || !terminfo_string("Sync").empty();
   rewrite_all();
+}
+
+void Screen::take_synchronized_updates(bool taken) {
+  answered_synchronized_ = taken;
+  synchronized_ = taken || !terminfo_string("Sync").empty();
 }
 Screen::~Screen() = default;
 
@@ -182,10 +208,15 @@ int Screen::draw(const CellFrame& frame, const StatusLine& status_line, const Vi
   if (!same && (frame.width() != COLS || frame.height() != LINES)) {
     erase();
   }
-  for (int row = 0; row < frame.height(); ++row) {
-    const Span span = span_to_write(frame, same ? &shown_.frame : nullptr, row);
+  // What is written: the frame as it may show without a difference the eye sees (settle_frame),
+  // which is then what the screen shows.
+  CellFrame& settled = scratch_->settled;
+  settled = frame;  // the same size as before in steady state: no allocation
+  settle_frame(settled, same ? &shown_.frame : nullptr, colours_.plan());
+  for (int row = 0; row < settled.height(); ++row) {
+    const Span span = span_to_write(settled, same ? &shown_.frame : nullptr, row);
     if (span.first < span.end) {
-      put_cells(frame, row, span.first, span.end);
+      put_cells(settled, row, span.first, span.end);
     }
   }
   // On the terminal's bottom row, which is the frame's unless the terminal is taller than the
@@ -201,15 +232,8 @@ int Screen::draw(const CellFrame& frame, const StatusLine& status_line, const Vi
     draw_help_box(frame.width(), frame.height(), view.help_page);
   }
   wnoutrefresh(stdscr);
-  // Straight to standard output around curses' update, whose buffer is empty before it and
-  // flushed at its end (as the session's mode switches are written).
-  int error = synchronized_ ? write_all(STDOUT_FILENO, "\x1b[?2026h") : 0;
-  doupdate();
-  if (synchronized_) {
-    const int end_error = write_all(STDOUT_FILENO, "\x1b[?2026l");
-    error = error != 0 ? error : end_error;
-  }
-  shown_.frame = frame;  // the same size as before in steady state: no allocation
+  const int error = update();
+  std::swap(shown_.frame, settled);
   shown_.colours = colours_.generation();
   shown_.help = view.help;
   shown_.help_page = view.help_page;
@@ -217,6 +241,51 @@ int Screen::draw(const CellFrame& frame, const StatusLine& status_line, const Vi
   shown_.rows = LINES;
   shown_.valid = true;
   return error;
+}
+
+// curses writes an update in pieces of its output buffer, sized for the screen curses started
+// on (about 2 KB at 80x24), each a write() of its own: a frame in colour took several, and a
+// terminal may show the first before the rest comes, a torn frame. So its update goes into a
+// memory file meanwhile (standard output's place for that long; curses writes to that
+// descriptor), and then out in one write(), between the markers of a synchronized update where
+// the terminal takes them. Where there is no memory file (or the file size limit could stop
+// one), curses writes as it does, and the markers around it. Returns 0 or the errno that
+// stopped a write.
+int Screen::update() {
+  std::string& bytes = scratch_->bytes;
+  bytes.clear();
+  if (synchronized_) {
+    bytes += "\x1b[?2026h";
+  }
+  const UniqueFd output(scratch_->capture.valid() ? ::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3)
+                                                  : -1);
+  const int capture = scratch_->capture.get();
+  if (!output.valid() || ::dup2(capture, STDOUT_FILENO) < 0) {
+    // Straight to standard output around curses' update, whose buffer is empty before it and
+    // flushed at its end (as the session's mode switches are written).
+    int error = bytes.empty() ? 0 : write_all(STDOUT_FILENO, bytes);
+    doupdate();
+    if (synchronized_) {
+      const int end_error = write_all(STDOUT_FILENO, "\x1b[?2026l");
+      error = error != 0 ? error : end_error;
+    }
+    return error;
+  }
+  doupdate();
+  const off_t length = ::lseek(capture, 0, SEEK_CUR);
+  ::dup2(output.get(), STDOUT_FILENO);
+  const std::size_t start = bytes.size();
+  bytes.resize(start + static_cast<std::size_t>(std::max<off_t>(length, 0)));
+  const ssize_t got = ::pread(capture, bytes.data() + start, bytes.size() - start, 0);
+  bytes.resize(start + static_cast<std::size_t>(std::max<ssize_t>(got, 0)));
+  ::lseek(capture, 0, SEEK_SET);
+  if (synchronized_) {
+    bytes += "\x1b[?2026l";
+  }
+  // As with curses' own writes, only the markers' failure is told (a terminal gone away is a
+  // hangup, seen as such).
+  const int error = write_all(STDOUT_FILENO, bytes);
+  return synchronized_ ? error : 0;
 }
 
 void Screen::draw_too_small(TerminalSize size, std::string_view notice,
