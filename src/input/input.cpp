@@ -2,6 +2,7 @@
 #include "donut/input/input.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <utility>
 
 #include "donut/text/utf8.hpp"
@@ -56,6 +57,28 @@ MouseReport mouse_report(int code, int column, int row, bool released) {
 }
 
 // "b;x;y" of an SGR report, each a whole number; x and y count from 1.
+// DECRPM's body, "?2026;2$": the mode and its setting; none for anything else.
+std::optional<ModeReport> mode_report(std::string_view body) {
+  if (!body.starts_with('?') || !body.ends_with('$')) {
+    return std::nullopt;
+  }
+  const std::string_view numbers = body.substr(1, body.size() - 2);
+  const std::size_t separator = numbers.find(';');
+  if (separator == std::string_view::npos) {
+    return std::nullopt;
+  }
+  ModeReport report;
+  const auto read = [](std::string_view text, int& number) {
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), number);
+    return !text.empty() && error == std::errc() && end == text.data() + text.size();
+  };
+  if (!read(numbers.substr(0, separator), report.mode) ||
+      !read(numbers.substr(separator + 1), report.setting)) {
+    return std::nullopt;
+  }
+  return report;
+}
+
 std::optional<std::array<int, 3>> sgr_numbers(std::string_view text) {
   std::array<int, 3> numbers{};
   std::size_t index = 0;
@@ -392,6 +415,12 @@ void InputDecoder::complete_csi() {
   if (body == "11" && final == '~') {
     emit(KeyPress{key::kF1});  // rxvt's F1
     return;
+  }
+  if (final == 'y') {
+    if (const auto report = mode_report(body)) {
+      emit(*report);
+      return;
+    }
   }
   // Replies and reports carry a private marker (< = > ?) or an intermediate byte; keys end in
   // one of these finals (cursor, Home, End, F1 to F4, Shift-Tab, ~ for the rest, u for kitty's).

@@ -71,6 +71,11 @@ constexpr std::string_view kMouseOff = "\033[?1006l\033[?1003l\033[?1002l\033[?1
 // text, which the decoder ignores, so that a paste is no keystrokes.
 constexpr std::string_view kPasteOn = "\033[?2004h";
 constexpr std::string_view kPasteOff = "\033[?2004l";
+// DECRQM for synchronized updates (DEC private mode 2026): a terminal that has them answers
+// CSI ? 2026 ; 1 (or 2) $ y, which the decoder reads as a ModeReport; one that does not, nothing
+// or 0 or 4. Nothing waits for the answer: until it comes, terminfo's Sync alone decides.
+constexpr int kSynchronizedUpdates = 2026;
+constexpr std::string_view kAskSynchronizedUpdates = "\033[?2026$p";
 // A paste whose end marker never comes is over when the input has been quiet this long.
 constexpr auto kUnterminatedPasteWait = std::chrono::seconds(2);
 
@@ -371,6 +376,7 @@ TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile
     curs_set(0);
     switch_input_modes(true);
     screen_.start();
+    ask_for_synchronized_updates();
     send_output();
   } catch (...) {
     leave_full_screen();
@@ -537,6 +543,13 @@ std::optional<InputEvent> TerminalSession::read_event() {
   follow_terminal_size();
   for (;;) {
     if (auto event = decoder_.take()) {
+      // The answer to start-up's question (see ask_for_synchronized_updates), not for the loop.
+      if (const auto* report = std::get_if<ModeReport>(&*event)) {
+        if (report->mode == kSynchronizedUpdates) {
+          screen_.take_synchronized_updates(report->setting == 1 || report->setting == 2);
+        }
+        continue;
+      }
       return event;
     }
     errno = 0;
@@ -581,6 +594,10 @@ std::optional<TerminalSession::Clock::time_point> TerminalSession::pending_input
       return last_byte_ + std::max<Clock::duration>(escape_delay_, kUnterminatedPasteWait);
   }
   return std::nullopt;
+}
+
+void TerminalSession::ask_for_synchronized_updates() {
+  note_write_error(write_to_output(kAskSynchronizedUpdates));
 }
 
 void TerminalSession::switch_input_modes(bool on) {

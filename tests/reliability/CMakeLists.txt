@@ -81,7 +81,8 @@ set_tests_properties(reliability.resize.burst reliability.resize.paced
 # a resize, the scroll region, the alternate screen entered once.
 donut_reliability_tests(size screen_size.py
   huge_start huge_resize memory_limit_start memory_limit_resize no_size_scroll_region
-  crash_scroll_region crash_after_resize alternate_screen_once)
+  crash_scroll_region crash_after_resize alternate_screen_once colour_frame_one_write
+  sync_when_asked)
 
 # 3b. The first key pressed, before curses has put the terminal in keypad transmit mode.
 donut_reliability_tests(first_key first_keys.py

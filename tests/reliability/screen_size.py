@@ -52,13 +52,6 @@ def status_kib(pid, field):
     return int(match.group(1)) if match else None
 
 
-def write_calls(pid):
-    """How many write() calls pid has made (syscw in /proc/PID/io)."""
-    match = re.search(r"^syscw:\s+(\d+)", read_file("/proc/%d/io" % pid) or "", re.M)
-    check(match, "no syscw in /proc/%d/io" % pid)
-    return int(match.group(1))
-
-
 STEPS = 5
 
 PPOLL = {"x86_64": 271, "aarch64": 73}.get(os.uname().machine)
@@ -388,7 +381,6 @@ def case_crash_after_resize(binary):
 def case_alternate_screen_once(binary):
     """Start-up enters the alternate screen once, before the first frame, never leaving it in
     between (it did 1049h, 1049l, 1049h: a flash in some terminals); q leaves it once."""
-    # Monochrome: a frame in colour outgrows curses' output buffer (about 2 KB), two writes.
     with PtyRun(binary, ["--paused", "--colour", "off"], (24, 80)) as run:
         run.wait_frame("first frame")
         first_frame = run.out.find(b"PAUSED")
@@ -399,23 +391,104 @@ def case_alternate_screen_once(binary):
                             % (start.count(ENTER_ALTERNATE), start.count(LEAVE_ALTERNATE),
                                start[:200]))
         # Each frame still goes out in one write() (curses flushes after every cursor move
-        # until its first endwin(), which start-up still makes, unseen): "." steps one frame, and
-        # the next step comes once its bytes have, so extra writes add up.
-        run.settle()
-        writes = write_calls(run.child.pid)
-        for step in range(STEPS):
-            mark = len(run.out)
-            run.type(b".")  # the picture moves: only what changed is sent
-            run.wait_for(lambda out: len(out) > mark, 30, "frame after step %d" % (step + 1))
-            run.settle()
-        writes = write_calls(run.child.pid) - writes
-        if writes != STEPS:
-            problems.append("%d write() calls for %d frames" % (writes, STEPS))
+        # until its first endwin(), which start-up still makes, unseen): "." steps one frame
+        # (the picture moves: only what changed is sent).
+        problems += steps_in_one_write(run)[0]
         problems += quit_problems(run)
         if run.out.count(ENTER_ALTERNATE) != 1 or run.out.count(LEAVE_ALTERNATE) != 1:
             problems.append("in all: %d times 1049h, %d times 1049l"
                             % (run.out.count(ENTER_ALTERNATE), run.out.count(LEAVE_ALTERNATE)))
         check(not problems, "\n  ".join(problems))
+
+
+WRITE = {"x86_64": 1, "aarch64": 64}.get(os.uname().machine)
+
+
+def blocked_write(pid):
+    """(descriptor, byte count) of the write() pid waits in (/proc/PID/syscall), or None."""
+    call = (read_file("/proc/%d/syscall" % pid) or "").split()
+    if WRITE is None or len(call) < 4 or not call[0].isdigit() or int(call[0]) != WRITE:
+        return None
+    return int(call[1], 16), int(call[3], 16)
+
+
+def steps_in_one_write(run, steps=STEPS):
+    """Steps the paused picture `steps` frames ("." each) with the terminal's output stopped
+    (TCOOFF) until donut-tui waits in a write() to it: that write's byte count must be all the
+    frame sends, so that the terminal gets each frame in one piece. Returns the problems and
+    what the frames sent."""
+    check(WRITE is not None, "no write() number for %s" % os.uname().machine)
+    problems = []
+    run.settle()
+    start = len(run.out)
+    for step in range(steps):
+        mark = len(run.out)
+        termios.tcflow(run.slave, termios.TCOOFF)
+        try:
+            run.type(b".")
+            deadline = time.monotonic() + 30 * SCALE
+            while (blocked := blocked_write(run.child.pid)) is None:
+                if run.child.poll() is not None or time.monotonic() > deadline:
+                    raise TestFailure("step %d: never waited in write()" % (step + 1))
+                time.sleep(0.005)
+        finally:
+            termios.tcflow(run.slave, termios.TCOON)
+        run.settle()
+        sent = len(run.out) - mark
+        if blocked != (1, sent):
+            problems.append("step %d: a write() of %d bytes to descriptor %d, of the frame's %d"
+                            % (step + 1, blocked[1], blocked[0], sent))
+    return problems, run.out[start:]
+
+
+def case_colour_frame_one_write(binary):
+    """A frame in 24-bit colour at 200x60, tens of KB, larger than curses' output buffer (about
+    a screen's cells), still leaves in one write(): the terminal never sees half of it."""
+    env = base_env(COLORTERM="truecolor")
+    args = ["--paused", "--mode", "half", "--colour", "amber", "--no-hud"]
+    with PtyRun(binary, args, (60, 200), env=env) as run:
+        run.wait_for(lambda out: out.count(b"\x1b[38") > 100, 30, "first frame")
+        problems, sent = steps_in_one_write(run)
+        if len(sent) < STEPS * (202 * 62):
+            problems.append("the frames (%d bytes in all) fit curses' buffer: no test" % len(sent))
+        problems += quit_problems(run)
+        check(not problems, "\n  ".join(problems))
+        print("%d frames, %d bytes, each in one write()" % (STEPS, len(sent)))
+
+
+ASK_SYNC = b"\x1b[?2026$p"
+SYNC_ON, SYNC_OFF = b"\x1b[?2026h", b"\x1b[?2026l"
+
+
+def case_sync_when_asked(binary):
+    """Start-up asks the terminal (DECRQM) whether it takes synchronized updates: a terminal
+    that answers 2 (or 1) gets each frame between 2026h and 2026l, in the same write(); the
+    answer reads as no key (? would open the help, digits set the speed). One that never
+    answers gets plain frames and waits for nothing."""
+    env = base_env(COLORTERM="truecolor")  # xterm-256color: no Sync in terminfo
+    args = ["--paused", "--mode", "half", "--colour", "amber"]
+    problems = []
+    for answer in (b"\x1b[?2026;2$y", b"\x1b[?2026;1$y", None, b"\x1b[?2026;0$y"):
+        with PtyRun(binary, args, (30, 100), env=env) as run:
+            run.wait_frame("first frame")
+            if ASK_SYNC not in run.out[:run.out.find(b"PAUSED")]:
+                problems.append("no DECRQM for mode 2026 before the first frame")
+            if answer is not None:
+                run.type(answer)
+            one_write, sent = steps_in_one_write(run)
+            synchronized = answer is not None and answer[8:9] in b"12"
+            what = repr(answer)
+            if synchronized and not (sent.startswith(SYNC_ON) and sent.endswith(SYNC_OFF)
+                                     and sent.count(SYNC_ON) == STEPS):
+                problems.append("%s: the frames are not between 2026h and 2026l: %r ... %r"
+                                % (what, sent[:20], sent[-20:]))
+            if not synchronized and SYNC_ON in run.out:
+                problems.append("%s: synchronized updates without an answer of 1 or 2" % what)
+            problems += ["%s: %s" % (what, p) for p in one_write]
+            if b"donut-tui keys" in run.out:
+                problems.append("%s: the answer was read as keys" % what)
+            problems += ["%s: %s" % (what, p) for p in quit_problems(run)]
+    check(not problems, "\n  ".join(problems))
 
 
 CASES = {
@@ -427,6 +500,8 @@ CASES = {
     "crash_scroll_region": case_crash_scroll_region,
     "crash_after_resize": case_crash_after_resize,
     "alternate_screen_once": case_alternate_screen_once,
+    "colour_frame_one_write": case_colour_frame_one_write,
+    "sync_when_asked": case_sync_when_asked,
 }
 
 if __name__ == "__main__":

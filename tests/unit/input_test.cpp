@@ -22,6 +22,9 @@ static std::ostream& operator<<(std::ostream& out, const MouseReport& report) {
 static std::ostream& operator<<(std::ostream& out, const Resize&) {
   return out << "resize";
 }
+static std::ostream& operator<<(std::ostream& out, const ModeReport& report) {
+  return out << "mode " << report.mode << " setting " << report.setting;
+}
 
 namespace {
 
@@ -185,14 +188,27 @@ TEST(InputDecoder, RepliesAndReportsAreNeverKeys) {
     InputDecoder decoder;
     const Events events = decode(decoder, "a" + reply + "b");
     Events want = keys({'a'});
-    // Mouse reports are events of their own, never keys.
+    // Mouse and mode reports are events of their own, never keys.
     for (const InputEvent& event : decode(reply)) {
-      EXPECT_TRUE(std::holds_alternative<MouseReport>(event)) << reply;
+      EXPECT_TRUE(std::holds_alternative<MouseReport>(event) ||
+                  std::holds_alternative<ModeReport>(event))
+          << reply;
       want.push_back(event);
     }
     want.emplace_back(KeyPress{'b'});
     EXPECT_EQ(events, want) << "around " << reply.substr(0, 60);
     EXPECT_EQ(decoder.pending(), InputDecoder::Pending::Nothing);
+  }
+}
+
+TEST(InputDecoder, AModeReportSaysTheModeAndItsSetting) {
+  EXPECT_EQ(decode("q\x1b[?2026;2$yq"),
+            (Events{KeyPress{'q'}, ModeReport{2026, 2}, KeyPress{'q'}}));
+  EXPECT_EQ(decode("\x1b[?2026;0$y"), (Events{ModeReport{2026, 0}}));
+  // Not DECRPM: the ANSI mode form, no setting, no number; swallowed all the same.
+  for (const std::string_view other :
+       {"\x1b[2026;1$y", "\x1b[?2026$y", "\x1b[?;1$y", "\x1b[?1;$y"}) {
+    EXPECT_EQ(decode(other), Events{}) << other;
   }
 }
 

@@ -50,8 +50,18 @@ struct Resize {
   friend constexpr bool operator==(const Resize&, const Resize&) = default;
 };
 
+// The terminal's reply to a DECRQM query (CSI ? mode $ p), DECRPM's CSI ? mode ; setting $ y:
+// whether it has the DEC private mode `mode` (setting 1 set, 2 reset, 3 and 4 set and reset for
+// good, 0 not known).
+struct ModeReport {
+  int mode = 0;
+  int setting = 0;
+
+  friend constexpr bool operator==(const ModeReport&, const ModeReport&) = default;
+};
+
 // What the terminal sends, as the program reads it.
-using InputEvent = std::variant<KeyPress, MouseReport, Resize>;
+using InputEvent = std::variant<KeyPress, MouseReport, Resize, ModeReport>;
 
 // A key the terminal sends as a sequence of its own (terminfo's kcuu1, kf1, ...).
 struct TerminalKey {
@@ -63,7 +73,8 @@ struct TerminalKey {
 // cursor keys, Shift-Tab and F1 in every form terminals send them (and as `terminal_keys` name
 // them), mouse reports (X10 ESC [ M b x y and SGR ESC [ < b ; x ; y M/m), and everything else a
 // terminal sends unasked or in reply (other CSI and SS3 sequences, OSC, DCS, APC, PM and SOS
-// strings) is swallowed whole, so none of its bytes reads as a key. A key no binding has (Alt+x,
+// strings) is swallowed whole, so none of its bytes reads as a key; of the replies, a DEC private
+// mode report (DECRPM) comes out as a ModeReport. A key no binding has (Alt+x,
 // F5) comes out as key::kOther. A bracketed paste (ESC [ 200 ~ to ESC [ 201 ~) is ignored whole:
 // pasted text is no keystrokes. A CSI, SS3 or X10 mouse sequence dropped because the input went
 // quiet before its end is remembered (stalled): when the input resumes with bytes that continue

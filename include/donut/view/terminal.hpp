@@ -109,6 +109,9 @@ class TerminalSession {
   // When what the decoder holds unfinished is settled: a lone Esc after the escape delay. None
   // for a stalled sequence: only the next byte would continue it, and it is forgotten then.
   std::optional<Clock::time_point> pending_input_deadline() const;
+  // Asks the terminal whether it takes synchronized updates (DECRQM); read_event() takes the
+  // answer to the screen, whenever it comes, and never hands it on.
+  void ask_for_synchronized_updates();
   // Mouse reports (where the session has them) and bracketed paste, on or off.
   void switch_input_modes(bool on);
   // The terminal curses draws on (standard output, or what it was before a recording's tee).
