@@ -138,9 +138,39 @@ CellStyle ColourPlan::style_of(const Cell& cell) const {
   return {static_cast<int>(1 + level * slots + slot), levels[level].intensity, false};
 }
 
+namespace {
+
+// The shade a space in colour shows (its background: reversed, the shade behind it), or
+// kNoShade for the terminal's own; kReversed where it is not a space in colour.
+std::int16_t space_shade(const Cell& cell, const ColourPlan& plan) {
+  if (cell.glyph != U' ' || cell.background == kReversed || plan.style_of(cell).pair == 0) {
+    return kReversed;
+  }
+  if (cell.foreground == kNoShade) {
+    return cell.background;
+  }
+  return plan.backgrounds ? cell.background : kNoShade;
+}
+
+}  // namespace
+
 bool looks_alike(const Cell& cell, const Cell& shown, const ColourPlan& plan, double threshold) {
   if (cell.glyph != shown.glyph) {
     return false;
+  }
+  // A space shows its background alone, however it is drawn (reverse video or a pair with it).
+  if (const std::int16_t behind = space_shade(cell, plan);
+      behind >= 0 && plan.shades.size() == 256) {
+    const std::int16_t shown_behind = space_shade(shown, plan);
+    if (shown_behind < 0) {
+      return false;
+    }
+    const auto at = static_cast<std::uint8_t>(behind);
+    const std::size_t level = palette_level(at, plan.levels.size());
+    const std::size_t shown_level =
+        palette_level(static_cast<std::uint8_t>(shown_behind), plan.levels.size());
+    return level == shown_level ||
+           oklab_distance(plan.shades[at], plan.seen[shown_level]) <= threshold;
   }
   const CellStyle style = plan.style_of(cell);
   const CellStyle shown_style = plan.style_of(shown);
@@ -266,12 +296,17 @@ void settle_row(Cell* cells, const Cell* before, int width, const ColourPlan& pl
     ColourRun cell;
     cell.start = x;
     cell.open = true;
-    cell.reverse = style.reverse;
-    cell.background = !style.reverse && plan.backgrounds && cells[x].background != kNoShade;
+    // A space on a shade shows no foreground: any pair with that background draws it.
+    const bool space = !kept && plan.backgrounds && space_shade(exact, plan) >= 0;
+    cell.reverse = style.reverse && !space;
+    cell.background =
+        space || (!style.reverse && plan.backgrounds && cells[x].background != kNoShade);
     // A cell kept as shown is not written unless curses writes it over rather than move past
     // it: then in its pair, which the run takes where it can.
     const double own = kept ? -1.0 : threshold;
-    cell.colour = levels_for(style.reverse ? cells[x].background : cells[x].foreground, plan, own);
+    cell.colour =
+        space ? Levels{0, count - 1}
+              : levels_for(style.reverse ? cells[x].background : cells[x].foreground, plan, own);
     if (cell.background) {
       cell.behind = levels_for(cells[x].background, plan, own);
     }

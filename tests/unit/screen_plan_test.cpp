@@ -262,7 +262,8 @@ OkLab exact_colour(const ColourPlan& plan, std::int16_t shade) {
 }
 
 // Each cell shows its glyph and its dim or bold exactly, and each of its colours either as its
-// level (as expect_shades_shown has it) or within `threshold` of its shade's own colour.
+// level (as expect_shades_shown has it) or within `threshold` of its shade's own colour; a space,
+// its background.
 void expect_shades_near(const VirtualTerminal& terminal, const CellFrame& frame,
                         const ColourPlan& plan, const ColourTerminal& colours, double threshold) {
   VirtualTerminal exact(frame.width(), frame.height(), plan);
@@ -281,10 +282,13 @@ void expect_shades_near(const VirtualTerminal& terminal, const CellFrame& frame,
       const Shown& shown = terminal.at(x, y);
       const Shown& wanted = exact.at(x, y);
       ASSERT_EQ(shown.glyph, wanted.glyph) << "cell " << x << "," << y;
-      ASSERT_EQ(shown.intensity, wanted.intensity) << "cell " << x << "," << y;
       const bool reversed = cell.foreground == kNoShade;
-      ASSERT_TRUE(near(shown.foreground, wanted.foreground, reversed ? -1 : cell.foreground))
-          << "cell " << x << "," << y;
+      // A space shows no foreground, nor its dim or bold: its background alone.
+      if (cell.glyph != U' ') {
+        ASSERT_EQ(shown.intensity, wanted.intensity) << "cell " << x << "," << y;
+        ASSERT_TRUE(near(shown.foreground, wanted.foreground, reversed ? -1 : cell.foreground))
+            << "cell " << x << "," << y;
+      }
       ASSERT_TRUE(near(shown.background, wanted.background,
                        reversed || plan.backgrounds ? cell.background : -1))
           << "cell " << x << "," << y;
