@@ -201,6 +201,7 @@ add_executable(donut_unit_tests
   unit/terminal_size_test.cpp
   unit/tone_test.cpp
   unit/torus_test.cpp
+  unit/tube_pixels_test.cpp
   unit/tubes_test.cpp
   unit/tour_test.cpp
   unit/write_all_test.cpp)

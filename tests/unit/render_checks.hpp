@@ -137,6 +137,28 @@ RayCastComparison compare_raster_with_rays(const Raster& raster, const ScreenMap
   return result;
 }
 
+// Drawn pixels that no ray through them or their eight neighbours meets (4 x 4 rays a pixel):
+// the surface is drawn only where it is, within a pixel at its edges.
+template <typename Cast>
+int count_strays(const Raster& raster, const ScreenMapping& mapping, Cast cast) {
+  constexpr int kRaysAcross = 4;
+  int strays = 0;
+  for (int y = 0; y < raster.height(); ++y) {
+    for (int x = 0; x < raster.width(); ++x) {
+      bool met = !raster.covered(x, y);
+      for (int i = 0; i < 3 * kRaysAcross && !met; ++i) {
+        for (int j = 0; j < 3 * kRaysAcross && !met; ++j) {
+          met = cast(mapping.ray_through(x - 1 + (i + 0.5) / kRaysAcross,
+                                         y - 1 + (j + 0.5) / kRaysAcross))
+                    .has_value();
+        }
+      }
+      strays += met ? 0 : 1;
+    }
+  }
+  return strays;
+}
+
 inline RayCastComparison compare_with_rays(const Picture& picture, double major_radius,
                                            const EulerAngles& angles, Vec3d light,
                                            int row_step = 1) {

@@ -16,31 +16,12 @@
 #include "donut/surface/solids.hpp"
 #include "donut/surface/surface_table.hpp"
 #include "render_checks.hpp"
+#include "surface_checks.hpp"
 
 namespace donut {
 namespace {
 
 using namespace testing;  // NOLINT: the shared checks
-
-std::size_t row(std::string_view name) {
-  const auto index = find_surface(name);
-  EXPECT_TRUE(index.has_value()) << name;
-  return index.value_or(0);
-}
-
-// A model of the surface `shape` at `values` (its defaults when empty).
-Model surface_model(std::size_t shape, CellGrid cells, RenderMode mode, Projection projection,
-                    const EulerAngles& angles, std::optional<SurfaceValues> values = {}) {
-  DonutState start;
-  start.shape = shape;
-  if (values) {
-    start.shape_values[shape] = *values;
-  }
-  start.mode = mode;
-  start.projection = projection;
-  start.angles = angles;
-  return Model(start, cells);
-}
 
 // The exact picture of the model's surface: the sphere or a superquadric (the grid surfaces here).
 struct ModelSurfaceCast {
@@ -63,24 +44,6 @@ struct ModelSurfaceCast {
   bool sphere;
   double radius;
 };
-
-void turn_to(Model& model, const EulerAngles& angles) {
-  const EulerAngles& now = model.angles();
-  model.nudge({angles.alpha - now.alpha, angles.beta - now.beta, angles.gamma - now.gamma});
-}
-
-std::string describe_model(const Model& model) {
-  std::string text =
-      std::string(model.surface().name) + " " + std::string(mode_spec(model.state().mode).name) +
-      (model.state().projection == Projection::Perspective ? " perspective" : " orthographic");
-  for (std::size_t k = 0; k < model.surface().parameter_count; ++k) {
-    text += " " + std::string(model.surface().parameters[k].key) + "=" +
-            std::to_string(model.surface_values()[k]);
-  }
-  const EulerAngles& a = model.angles();
-  return text + " angles " + std::to_string(a.alpha) + "," + std::to_string(a.beta) + "," +
-         std::to_string(a.gamma);
-}
 
 // The grid surfaces at the values the pixel tests try: the defaults and the ends of the bounds.
 std::vector<std::pair<std::size_t, SurfaceValues>> grid_surfaces_to_try() {

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// What the pixel tests of the surfaces share: a model of a surface table row, turned to an
+// orientation, and its description for a failure.
+
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "donut/scene/model.hpp"
+#include "donut/surface/surface_table.hpp"
+
+namespace donut::testing {
+
+inline std::size_t row(std::string_view name) {
+  const auto index = find_surface(name);
+  EXPECT_TRUE(index.has_value()) << name;
+  return index.value_or(0);
+}
+
+// A model of the surface `shape` at `values` (its defaults when empty).
+inline Model surface_model(std::size_t shape, CellGrid cells, RenderMode mode, Projection projection,
+                    const EulerAngles& angles, std::optional<SurfaceValues> values = {}) {
+  DonutState start;
+  start.shape = shape;
+  if (values) {
+    start.shape_values[shape] = *values;
+  }
+  start.mode = mode;
+  start.projection = projection;
+  start.angles = angles;
+  return Model(start, cells);
+}
+
+inline void turn_to(Model& model, const EulerAngles& angles) {
+  const EulerAngles& now = model.angles();
+  model.nudge({angles.alpha - now.alpha, angles.beta - now.beta, angles.gamma - now.gamma});
+}
+
+inline std::string describe_model(const Model& model) {
+  std::string text =
+      std::string(model.surface().name) + " " + std::string(mode_spec(model.state().mode).name) +
+      (model.state().projection == Projection::Perspective ? " perspective" : " orthographic");
+  for (std::size_t k = 0; k < model.surface().parameter_count; ++k) {
+    text += " " + std::string(model.surface().parameters[k].key) + "=" +
+            std::to_string(model.surface_values()[k]);
+  }
+  const EulerAngles& a = model.angles();
+  return text + " angles " + std::to_string(a.alpha) + "," + std::to_string(a.beta) + "," +
+         std::to_string(a.gamma);
+}
+
+}  // namespace donut::testing
