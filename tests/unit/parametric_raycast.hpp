@@ -38,8 +38,8 @@ struct Box {
   Vec3d centre() const { return 0.5 * (low + high); }
 };
 
-// Whether the ray passes through the box somewhere in [0, before] (the slab test).
-inline bool enters_before(const Box& box, const Ray& ray, double before) {
+// Where the ray enters the box, if it does within [0, before] (the slab test).
+inline std::optional<double> enters_before(const Box& box, const Ray& ray, double before) {
   double near = 0.0, far = before;
   const double origin[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
   const double direction[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
@@ -48,7 +48,7 @@ inline bool enters_before(const Box& box, const Ray& ray, double before) {
   for (int axis = 0; axis < 3; ++axis) {
     if (std::abs(direction[axis]) < 1e-300) {
       if (origin[axis] < low[axis] || origin[axis] > high[axis]) {
-        return false;
+        return std::nullopt;
       }
       continue;
     }
@@ -60,7 +60,7 @@ inline bool enters_before(const Box& box, const Ray& ray, double before) {
     near = std::max(near, a);
     far = std::min(far, b);
   }
-  return near <= far;
+  return near <= far ? std::optional(near) : std::nullopt;
 }
 
 // A bounding-box tree over primitives given by their boxes: nearest() visits only the primitives
@@ -79,13 +79,16 @@ class BoxTree {
   std::optional<std::pair<std::size_t, double>> nearest(const Ray& ray, const Hit& hit) const {
     std::optional<std::pair<std::size_t, double>> best;
     double before = 1e300;
-    std::array<std::uint32_t, 64> stack{};  // deeper than any tree of a few million boxes
-    std::size_t depth = 1;
+    std::array<std::pair<std::uint32_t, double>, 64> stack{};  // deeper than any tree here
+    std::size_t depth = 0;
+    if (const auto entry = enters_before(nodes_[0].box, ray, before)) {
+      stack[depth++] = {0, *entry};
+    }
     while (depth > 0) {
-      const std::uint32_t here = stack[--depth];
+      const auto [here, entry] = stack[--depth];
       const Node& node = nodes_[here];
-      if (!enters_before(node.box, ray, before)) {
-        continue;
+      if (entry > before) {
+        continue;  // something nearer was found since
       }
       if (node.count > 0) {
         for (std::size_t k = node.first; k < node.first + node.count; ++k) {
@@ -94,9 +97,20 @@ class BoxTree {
             best = std::pair{order_[k], *t};
           }
         }
-      } else {
-        stack[depth++] = node.right;
-        stack[depth++] = here + 1;  // the left child follows its parent
+        continue;
+      }
+      // The nearer child is looked at first (the left child follows its parent).
+      const auto left = enters_before(nodes_[here + 1].box, ray, before);
+      const auto right = enters_before(nodes_[node.right].box, ray, before);
+      const bool right_first = right && (!left || *right < *left);
+      if (left && right_first) {
+        stack[depth++] = {here + 1, *left};
+      }
+      if (right) {
+        stack[depth++] = {node.right, *right};
+      }
+      if (left && !right_first) {
+        stack[depth++] = {here + 1, *left};
       }
     }
     return best;
@@ -133,10 +147,11 @@ class BoxTree {
       return axis == 0 ? c.x : axis == 1 ? c.y : c.z;
     };
     const std::size_t middle = first + (last - first) / 2;
-    std::nth_element(order_.begin() + static_cast<std::ptrdiff_t>(first),
-                     order_.begin() + static_cast<std::ptrdiff_t>(middle),
-                     order_.begin() + static_cast<std::ptrdiff_t>(last),
-                     [&](std::size_t a, std::size_t b) { return along(boxes[a]) < along(boxes[b]); });
+    std::nth_element(
+        order_.begin() + static_cast<std::ptrdiff_t>(first),
+        order_.begin() + static_cast<std::ptrdiff_t>(middle),
+        order_.begin() + static_cast<std::ptrdiff_t>(last),
+        [&](std::size_t a, std::size_t b) { return along(boxes[a]) < along(boxes[b]); });
     build(boxes, first, middle);
     const std::uint32_t right = build(boxes, middle, last);
     nodes_[index].right = right;
@@ -274,9 +289,8 @@ class FineTriangulation {
 
   std::optional<LocalHit> nearest(const Ray& ray) const {
     double u = 0.0, v = 0.0;
-    const auto hit = tree_->nearest(ray, [&](std::size_t k, const Ray& r, double before) {
-      return meets(k, r, before, u, v);
-    });
+    const auto hit = tree_->nearest(
+        ray, [&](std::size_t k, const Ray& r, double before) { return meets(k, r, before, u, v); });
     if (!hit) {
       return std::nullopt;
     }

@@ -97,41 +97,64 @@ struct Range {
   }
 };
 
+// What the rays through pixel (x, y) see: `across` x `across` of them, at the centres of as many
+// sub-pixels or, `to_edges`, on a grid that includes the pixel's edges.
+struct PixelSeen {
+  int hits = 0;
+  Range depth, illumination;
+};
+
+template <typename Cast>
+PixelSeen seen_in_pixel(const ScreenMapping& mapping, Cast& cast, Vec3d light, int x, int y,
+                        int across, bool to_edges) {
+  PixelSeen seen;
+  const double step = to_edges ? 1.0 / (across - 1) : 1.0 / across;
+  const double offset = to_edges ? 0.0 : step / 2;
+  for (int i = 0; i < across; ++i) {
+    for (int j = 0; j < across; ++j) {
+      const auto hit = cast(mapping.ray_through(x + offset + i * step, y + offset + j * step));
+      if (hit) {
+        ++seen.hits;
+        seen.depth.add(hit->depth);
+        seen.illumination.add(dot(hit->normal, light));
+      }
+    }
+  }
+  return seen;
+}
+
 // Casts a 4x4 grid of rays through every pixel. The drawn depth and light must lie within what
-// the rays see there: a far surface drawn over a near one, or a wrong light, falls outside.
+// the rays see there: a far surface drawn over a near one, or a wrong light, falls outside. Where
+// they do not, 17 x 17 rays out to the pixel's edges look again: a sample of a near surface
+// that only crosses the pixel's border lies between the first rays.
 // `row_step`: only every so many rows, to keep large rasters quick. `cast(ray)` is the surface's
 // exact picture: an optional RayHit.
 template <typename Cast>
 RayCastComparison compare_raster_with_rays(const Raster& raster, const ScreenMapping& mapping,
                                            Cast cast, Vec3d light, int row_step = 1) {
   constexpr int kRaysAcross = 4;
+  constexpr int kRaysToTheEdges = 17;
   RayCastComparison result;
   for (int y = 0; y < raster.height(); y += row_step) {
     for (int x = 0; x < raster.width(); ++x) {
-      Range depth, illumination;
-      int hits = 0;
-      for (int i = 0; i < kRaysAcross; ++i) {
-        for (int j = 0; j < kRaysAcross; ++j) {
-          const auto hit =
-              cast(mapping.ray_through(x + (i + 0.5) / kRaysAcross, y + (j + 0.5) / kRaysAcross));
-          if (hit) {
-            ++hits;
-            depth.add(hit->depth);
-            illumination.add(dot(hit->normal, light));
-          }
-        }
-      }
-      if (hits < kRaysAcross * kRaysAcross) {
+      const PixelSeen seen = seen_in_pixel(mapping, cast, light, x, y, kRaysAcross, false);
+      if (seen.hits < kRaysAcross * kRaysAcross) {
         continue;  // an edge: rays miss parts of the pixel where samples may be
       }
       ++result.must_cover;
       result.holes += raster.covered(x, y) ? 0 : 1;
-      if (raster.covered(x, y)) {
-        ++result.compared;
-        result.wrong_depth += depth.holds(static_cast<double>(raster.depth(x, y))) ? 0 : 1;
-        result.wrong_light +=
-            illumination.holds(static_cast<double>(raster.illumination(x, y))) ? 0 : 1;
+      if (!raster.covered(x, y)) {
+        continue;
       }
+      ++result.compared;
+      const auto depth = static_cast<double>(raster.depth(x, y));
+      const auto illumination = static_cast<double>(raster.illumination(x, y));
+      if (seen.depth.holds(depth) && seen.illumination.holds(illumination)) {
+        continue;
+      }
+      const PixelSeen closer = seen_in_pixel(mapping, cast, light, x, y, kRaysToTheEdges, true);
+      result.wrong_depth += closer.depth.holds(depth) ? 0 : 1;
+      result.wrong_light += closer.illumination.holds(illumination) ? 0 : 1;
     }
   }
   return result;

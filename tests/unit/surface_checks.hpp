@@ -23,8 +23,9 @@ inline std::size_t row(std::string_view name) {
 }
 
 // A model of the surface `shape` at `values` (its defaults when empty).
-inline Model surface_model(std::size_t shape, CellGrid cells, RenderMode mode, Projection projection,
-                    const EulerAngles& angles, std::optional<SurfaceValues> values = {}) {
+inline Model surface_model(std::size_t shape, CellGrid cells, RenderMode mode,
+                           Projection projection, const EulerAngles& angles,
+                           std::optional<SurfaceValues> values = {}) {
   DonutState start;
   start.shape = shape;
   if (values) {

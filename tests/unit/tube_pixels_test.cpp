@@ -112,6 +112,11 @@ std::vector<Case> cases() {
   };
 }
 
+// The radius of the circle the fit keeps within the margin, in pixel widths.
+double fitted_circle(const RasterGeometry& g) {
+  return std::min(g.width / 2.0 - g.margin_x, (g.height / 2.0 - g.margin_y) * g.pixel_aspect);
+}
+
 class TubesAndStrips : public ::testing::TestWithParam<Case> {
  protected:
   Model model_of(CellGrid cells, RenderMode mode, Projection projection) const {
@@ -124,6 +129,9 @@ class TubesAndStrips : public ::testing::TestWithParam<Case> {
     }
     return *reference_;
   }
+  // In every mode at a few orientations: no holes, nothing drawn where no ray meets the
+  // surface, and the depth and light the rays see.
+  void expect_drawn_as_the_rays_see_it(Projection projection);
   auto cast_of(const Model& model) {
     return [&model, &surface = reference()](const Ray& ray) {
       return cast_turned(surface, ray, rotation_zyx(model.angles()), model.mapping());
@@ -138,26 +146,33 @@ CellGrid cells_for(RenderMode mode) {
   return mode == RenderMode::Text ? CellGrid{80, 24, 2.0} : CellGrid{40, 12, 2.0};
 }
 
-TEST_P(TubesAndStrips, NoHolesNoStraysAndTheNearestWinsInEveryMode) {
+void TubesAndStrips::expect_drawn_as_the_rays_see_it(Projection projection) {
   for (const ModeSpec& mode : render_modes()) {
-    for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
-      Model model = model_of(cells_for(mode.mode), mode.mode, projection);
-      FrameRenderer renderer;
-      for (const EulerAngles& angles : test_orientations(3)) {
-        turn_to(model, angles);
-        const Raster& raster = renderer.rasterize(model);
-        const auto cast = cast_of(model);
-        const auto result = compare_raster_with_rays(raster, model.mapping(), cast,
-                                                     kLightFromViewer);
-        const std::string where = describe_model(model);
-        EXPECT_EQ(result.holes, 0) << where << " of " << result.must_cover;
-        EXPECT_EQ(count_strays(raster, model.mapping(), cast), 0) << where;
-        const int allowed = 2 + result.compared / 100;
-        EXPECT_LE(result.wrong_depth, allowed) << where << " of " << result.compared;
-        EXPECT_LE(result.wrong_light, allowed) << where << " of " << result.compared;
-      }
+    Model model = model_of(cells_for(mode.mode), mode.mode, projection);
+    FrameRenderer renderer;
+    for (const EulerAngles& angles : test_orientations(3)) {
+      turn_to(model, angles);
+      const Raster& raster = renderer.rasterize(model);
+      const auto cast = cast_of(model);
+      // Every other row in the sub-cell modes, as surfaces_test does, to keep them quick.
+      const auto result = compare_raster_with_rays(raster, model.mapping(), cast, kLightFromViewer,
+                                                   mode.mode == RenderMode::Text ? 1 : 2);
+      const std::string where = describe_model(model);
+      EXPECT_EQ(result.holes, 0) << where << " of " << result.must_cover;
+      EXPECT_EQ(count_strays(raster, model.mapping(), cast), 0) << where;
+      const int allowed = 2 + result.compared / 100;
+      EXPECT_LE(result.wrong_depth, allowed) << where << " of " << result.compared;
+      EXPECT_LE(result.wrong_light, allowed) << where << " of " << result.compared;
     }
   }
+}
+
+TEST_P(TubesAndStrips, NoHolesNoStraysAndTheNearestWinsInEveryModeInPerspective) {
+  expect_drawn_as_the_rays_see_it(Projection::Perspective);
+}
+
+TEST_P(TubesAndStrips, NoHolesNoStraysAndTheNearestWinsInEveryModeOrthographic) {
+  expect_drawn_as_the_rays_see_it(Projection::Orthographic);
 }
 
 // The closed tubes are drawn culled; drawn whole, their far side must still lose every pixel.
@@ -201,10 +216,66 @@ TEST_P(TubesAndStrips, NeverClippedAtAnyAngleInAnyMode) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Surfaces, TubesAndStrips, ::testing::ValuesIn(cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return info.param.name + std::to_string(info.index);
-                         });
+// The fit rule is the torus's for every shape: the bounding sphere, as the camera sees it, fills
+// the screen less a cell's margin on every side (fit_sphere_to_raster), and every surface reaches
+// its bounding sphere. So at its widest orientation each picture reaches the circle the fit keeps
+// within the margin, within a pixel, and none goes past it, as the torus does. A sphere is that
+// wide at every orientation; a torus only turned the right way (face-on in perspective it is 13%
+// smaller: its rim is on the sphere's equator, not on the silhouette the camera sees), which is
+// why a sphere looks larger.
+void expect_the_fit_reached(Model& model, int orientations) {
+  const RasterGeometry g = model.viewport();
+  FrameRenderer renderer;
+  double widest = 0.0;  // pixel centres from the centre, in pixel widths
+  for (const EulerAngles& angles : test_orientations(orientations)) {
+    turn_to(model, angles);
+    const Raster& raster = renderer.rasterize(model);
+    for (int y = 0; y < raster.height(); ++y) {
+      for (int x = 0; x < raster.width(); ++x) {
+        if (raster.covered(x, y)) {
+          widest = std::max(widest, std::hypot(x + 0.5 - g.width / 2.0,
+                                               (y + 0.5 - g.height / 2.0) * g.pixel_aspect));
+        }
+      }
+    }
+  }
+  // A pixel's centre is within half its diagonal of the samples in it.
+  const double pixel = std::hypot(1.0, g.pixel_aspect);
+  EXPECT_LE(widest, fitted_circle(g) + pixel / 2) << describe_model(model);
+  EXPECT_GE(widest, fitted_circle(g) - pixel) << describe_model(model);
+}
+
+TEST_P(TubesAndStrips, TheFitFillsTheScreenAsTheTorussDoes) {
+  for (const ModeSpec& mode : render_modes()) {
+    for (const CellGrid cells : {CellGrid{80, 24, 2.0}, CellGrid{40, 60, 2.0}}) {
+      for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+        Model model = model_of(cells, mode.mode, projection);
+        expect_the_fit_reached(model, 24);
+      }
+    }
+  }
+}
+
+std::string case_name(const ::testing::TestParamInfo<Case>& tried) {
+  std::string name = tried.param.name;
+  name += std::to_string(tried.index);
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Surfaces, TubesAndStrips, ::testing::ValuesIn(cases()), case_name);
+
+// Every row of the table, the torus too, on the screen of the review that found the sphere
+// larger than the torus (100 x 30).
+TEST(SurfaceFit, EveryShapeReachesTheFittedCircleAtItsWidestAndNoneGoesPast) {
+  for (const RenderMode mode : {RenderMode::Text, RenderMode::Braille}) {
+    for (std::size_t shape = 0; shape < surface_table().size(); ++shape) {
+      for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+        Model model = surface_model(shape, {100, 30, 2.0}, mode, projection, {});
+        expect_the_fit_reached(model, 60);
+      }
+    }
+  }
+}
 
 }  // namespace
 }  // namespace donut
