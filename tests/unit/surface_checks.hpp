@@ -47,8 +47,10 @@ inline std::string describe_model(const Model& model) {
       std::string(model.surface().name) + " " + std::string(mode_spec(model.state().mode).name) +
       (model.state().projection == Projection::Perspective ? " perspective" : " orthographic");
   for (std::size_t k = 0; k < model.surface().parameter_count; ++k) {
-    text += " " + std::string(model.surface().parameters[k].key) + "=" +
-            std::to_string(model.surface_values()[k]);
+    text += ' ';  // appended piece by piece: GCC 12 warns (-Wrestrict) at " " + a temporary
+    text += model.surface().parameters[k].key;
+    text += '=';
+    text += std::to_string(model.surface_values()[k]);
   }
   const EulerAngles& a = model.angles();
   return text + " angles " + std::to_string(a.alpha) + "," + std::to_string(a.beta) + "," +

@@ -140,7 +140,7 @@ TEST(SurfaceTable, TheSphereIsSampledEvenly) {
   EXPECT_GE(narrowest, widest / 2.0);
 }
 
-TEST(Surfaces, NoHolesAndTheNearestWinsAgainstExactRayCastingInEveryMode) {
+TEST(Surfaces, NoHolesNoStraysAndTheNearestWinsAgainstExactRayCastingInEveryMode) {
   for (const ModeSpec& mode : render_modes()) {
     const CellGrid cells =
         mode.mode == RenderMode::Text ? CellGrid{80, 24, 2.0} : CellGrid{40, 12, 2.0};
@@ -157,6 +157,7 @@ TEST(Surfaces, NoHolesAndTheNearestWinsAgainstExactRayCastingInEveryMode) {
           const std::string where = describe_model(model);
           EXPECT_GT(result.must_cover, 20) << where;
           EXPECT_EQ(result.holes, 0) << where << " of " << result.must_cover;
+          EXPECT_EQ(count_strays(raster, model.mapping(), ModelSurfaceCast(model)), 0) << where;
           const int allowed = 2 + result.compared / 100;
           EXPECT_LE(result.wrong_depth, allowed) << where << " of " << result.compared;
           EXPECT_LE(result.wrong_light, allowed) << where << " of " << result.compared;

@@ -21,6 +21,7 @@
 
 #include <cmath>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <variant>
 #include <vector>
@@ -37,11 +38,18 @@ namespace {
 
 using namespace testing;  // NOLINT: the shared checks
 
-// A surface at the values tried, and its reference picture in its own frame.
+// A surface at the values tried.
 struct Case {
   std::string name;
   SurfaceValues values;
 };
+
+void PrintTo(const Case& tried, std::ostream* out) {
+  *out << tried.name << " " << tried.values[0] << ", " << tried.values[1] << ", "
+       << tried.values[2];
+}
+
+// Its reference picture, in its own frame.
 
 class Reference {
  public:
