@@ -200,10 +200,7 @@ TEST_P(SubCellRays, NoHolesAndRightDepthAndLightAgainstRayCastingFrom20x6To400x1
         const std::string where = std::to_string(cells.columns) + "x" + std::to_string(cells.rows) +
                                   " cells, " + describe(2.0, projection, geometry, angles);
         EXPECT_GT(result.must_cover, 0) << where;
-        EXPECT_EQ(result.holes, 0) << where << " of " << result.must_cover;
-        const int allowed = 2 + result.compared / 100;
-        EXPECT_LE(result.wrong_depth, allowed) << where << " of " << result.compared;
-        EXPECT_LE(result.wrong_light, allowed) << where << " of " << result.compared;
+        expect_as_the_rays_see(result, where);
       }
     }
   }

@@ -4,6 +4,8 @@
 // What the renderer's property tests share: a picture drawn at a geometry, the orientations to
 // try, the covered box, and the comparison with ray casting.
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <random>
 #include <string>
@@ -83,6 +85,16 @@ struct RayCastComparison {
   int wrong_depth = 0;
   int wrong_light = 0;
 };
+
+// The picture is what the rays see: no holes in what the surface covers whole, and another depth
+// or light at few pixels (2, and 1 in 100 more: where a fold grazes the view inside a pixel,
+// depth changes steeply between rays).
+inline void expect_as_the_rays_see(const RayCastComparison& result, const std::string& where) {
+  EXPECT_EQ(result.holes, 0) << where << " of " << result.must_cover;
+  const int allowed = 2 + result.compared / 100;
+  EXPECT_LE(result.wrong_depth, allowed) << where << " of " << result.compared;
+  EXPECT_LE(result.wrong_light, allowed) << where << " of " << result.compared;
+}
 
 struct Range {
   double low = 1e300, high = -1e300;

@@ -152,11 +152,7 @@ TEST(Render, NoHolesAndRightDepthAndLightAgainstRayCasting) {
         if (geometry.width >= 40) {
           EXPECT_GT(result.must_cover, 0) << where;
         }
-        EXPECT_EQ(result.holes, 0) << where << " of " << result.must_cover;
-        // Where a fold grazes the view inside a pixel, depth changes steeply between rays.
-        const int allowed = 2 + result.compared / 100;
-        EXPECT_LE(result.wrong_depth, allowed) << where << " of " << result.compared;
-        EXPECT_LE(result.wrong_light, allowed) << where << " of " << result.compared;
+        expect_as_the_rays_see(result, where);
       }
     }
   }

@@ -193,10 +193,7 @@ TEST(Surfaces, NoHolesAndTheNearestWinsAgainstExactRayCastingInEveryMode) {
                                        kLightFromViewer, mode.mode == RenderMode::Text ? 1 : 2);
           const std::string where = describe_model(model);
           EXPECT_GT(result.must_cover, 20) << where;
-          EXPECT_EQ(result.holes, 0) << where << " of " << result.must_cover;
-          const int allowed = 2 + result.compared / 100;
-          EXPECT_LE(result.wrong_depth, allowed) << where << " of " << result.compared;
-          EXPECT_LE(result.wrong_light, allowed) << where << " of " << result.compared;
+          expect_as_the_rays_see(result, where);
         }
       }
     }
