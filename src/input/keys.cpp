@@ -394,10 +394,7 @@ std::string_view help_title() {
 }
 
 std::vector<std::string> help_lines() {
-  std::size_t width = 0;
-  for (const KeyCommand& command : key_table()) {
-    width = std::max(width, command.keys.size());
-  }
+  const auto width = static_cast<std::size_t>(widest_keys());
   std::vector<std::string> lines;
   for (const KeyCommand& command : key_table()) {
     std::string line(command.keys);

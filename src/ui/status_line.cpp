@@ -11,6 +11,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 
 namespace donut {
 namespace {
@@ -107,6 +108,16 @@ RateText rate_text(double rate) {
   return out;
 }
 
+// The longest of the rows' names (a member, or a member function), and at least `least`.
+template <typename Rows, typename Name>
+int longest_name(const Rows& rows, Name name, std::size_t least = 0) {
+  std::size_t longest = least;
+  for (const auto& row : rows) {
+    longest = std::max(longest, std::string_view(std::invoke(name, row)).size());
+  }
+  return static_cast<int>(longest);
+}
+
 int digits(int value) {
   int count = 1;
   for (; value >= 10; value /= 10) {
@@ -116,27 +127,15 @@ int digits(int value) {
 }
 
 int longest_light_name() {
-  std::size_t longest = std::strlen("custom");
-  for (const LightPreset& preset : light_presets()) {
-    longest = std::max(longest, preset.name.size());
-  }
-  return static_cast<int>(longest);
+  return longest_name(light_presets(), &LightPreset::name, std::strlen("custom"));
 }
 
 int longest_mode_name() {
-  std::size_t longest = 0;
-  for (const ModeSpec& mode : render_modes()) {
-    longest = std::max(longest, mode.name.size());
-  }
-  return static_cast<int>(longest);
+  return longest_name(render_modes(), &ModeSpec::name);
 }
 
 int longest_palette_name() {
-  std::size_t longest = 0;
-  for (const ColourPalette& palette : colour_palettes()) {
-    longest = std::max(longest, palette.name.size());
-  }
-  return static_cast<int>(longest);
+  return longest_name(colour_palettes(), &ColourPalette::name);
 }
 
 // The slot widths for the usual values: "x -9.80 y -9.80 z -9.80", "R 9.75" (10 reads max),
@@ -403,11 +402,7 @@ std::string status_line(const Model& model, std::string_view ramp_name, int widt
 }
 
 int longest_ramp_name(const RampLibrary& ramps) {
-  std::size_t longest = 0;
-  for (const LuminanceRamp& ramp : ramps.ramps()) {
-    longest = std::max(longest, ramp.name().size());
-  }
-  return static_cast<int>(longest);
+  return longest_name(ramps.ramps(), &LuminanceRamp::name);
 }
 
 }  // namespace donut
