@@ -156,11 +156,8 @@ TEST(Surfaces, NoHolesNoStraysAndTheNearestWinsAgainstExactRayCastingInEveryMode
                                        kLightFromViewer, mode.mode == RenderMode::Text ? 1 : 2);
           const std::string where = describe_model(model);
           EXPECT_GT(result.must_cover, 20) << where;
-          EXPECT_EQ(result.holes, 0) << where << " of " << result.must_cover;
+          expect_as_the_rays_see(result, where);
           EXPECT_EQ(count_strays(raster, model.mapping(), ModelSurfaceCast(model)), 0) << where;
-          const int allowed = 2 + result.compared / 100;
-          EXPECT_LE(result.wrong_depth, allowed) << where << " of " << result.compared;
-          EXPECT_LE(result.wrong_light, allowed) << where << " of " << result.compared;
         }
       }
     }
