@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "donut/colour/palette.hpp"
 #include "donut/frame/ansi_frame.hpp"
 #include "donut/frame/frame_renderer.hpp"
+#include "donut/mesh/mesh_file.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/text/input_error.hpp"
 #include "donut/text/unicode_locale.hpp"
@@ -22,9 +24,8 @@ namespace donut {
 namespace {
 
 Model headless_model(const Options& options) {
-  Model model(options.start, {options.width, options.height, options.cell_aspect}, options.fps);
-  model.set_mesh(options.mesh);  // --model's, or none
-  return model;
+  return Model(options.start, {options.width, options.height, options.cell_aspect}, options.fps,
+               load_model(options));
 }
 
 // The most resident memory this process has used, from /proc/self/status, in KiB (0 if unknown).
@@ -151,6 +152,14 @@ double FrameTimes::quantile_ms(double quantile) const {
     }
   }
   return 0.0;
+}
+
+LoadedMesh load_model(const Options& options) {
+  if (options.model.empty()) {
+    return {};
+  }
+  return {std::make_shared<const Mesh>(load_mesh_file(options.model)),
+          std::filesystem::path(options.model).filename().string()};
 }
 
 void run_dump(const Options& options, const RampLibrary& ramps, std::ostream& out) {

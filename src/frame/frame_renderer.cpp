@@ -9,13 +9,8 @@ const Raster& FrameRenderer::rasterize(const Model& model) {
   if (raster_.geometry() != model.viewport()) {
     raster_.resize(model.viewport());
   }
-  if (const Mesh* mesh = model.mesh()) {
-    triangles_.draw(*mesh, bounding_radius(model.state().major_radius), model.angles(),
-                    model.scene(), raster_);
-    return raster_;
-  }
   const ShapeLayers drawing = model.layers();
-  // The torus's rasterizer clears the raster itself; the grid rasterizer draws over it.
+  // The torus's rasterizer clears the raster itself; the grid and mesh rasterizers draw over it.
   if (drawing.layers[0].cloud == nullptr) {
     raster_.clear();
   }
@@ -23,6 +18,8 @@ const Raster& FrameRenderer::rasterize(const Model& model) {
     const ShapeLayer& layer = drawing.layers[static_cast<std::size_t>(k)];
     if (layer.cloud != nullptr) {
       rasterizer_.draw(*layer.cloud, model.angles(), layer.scene, raster_);
+    } else if (layer.mesh != nullptr) {
+      triangles_.draw(*layer.mesh, kMeshDrawnRadius, model.angles(), layer.scene, raster_);
     } else {
       grid_rasterizer_.draw(*layer.grid, layer.cull_back_faces, model.angles(), layer.scene,
                             raster_);

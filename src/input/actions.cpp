@@ -83,12 +83,8 @@ Reaction cycle_ramp(const Target& t, int step) {
   return reaction;
 }
 
-// n and N: the next shape, unless a --model mesh is drawn, which stays (it is fitted to the
-// torus's screen; the shapes are not drawn while it is loaded).
+// n and N: the next shape of the cycle (a --model mesh is one of them).
 Reaction step_shape(const Target& t, int step) {
-  if (t.model.mesh() != nullptr) {
-    return Reaction::saying({"the model stays: run without --model for the shapes", "model stays"});
-  }
   t.model.cycle_shape(step);
   return Reaction::featuring(StatusField::Shape);
 }

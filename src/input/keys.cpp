@@ -30,11 +30,13 @@ std::string stepping_through(std::string_view what, const Rows& rows) {
   return text + " / back";
 }
 
-// "first / second what", for a key that toggles between the two rows of `rows`.
+// "what: first or second, each press the other", for a key that toggles between the two rows
+// of `rows`.
 template <typename Rows>
 std::string toggling_between(const Rows& rows, std::string_view what) {
   static_assert(std::tuple_size_v<Rows> == 2, "a toggle has two sides");
-  return std::string(rows[0].name) + " / " + std::string(rows[1].name) + " " + std::string(what);
+  return std::string(what) + ": " + std::string(rows[0].name) + " or " + std::string(rows[1].name) +
+         ", each press the other";
 }
 
 }  // namespace
@@ -79,9 +81,8 @@ const std::vector<KeyCommand>& key_table() {
       {"Tab / Shift-Tab",
        "next / previous ramp",
        {{key::kTab, Action::NextRamp}, {key::kBackTab, Action::PreviousRamp}}},
-      {"o / g",
-       toggling_between(kProjectionNames, "projection") + "; shadows on / off",
-       {{'o', Action::ToggleProjection}, {'g', Action::ToggleShadows}}},
+      {"o", toggling_between(kProjectionNames, "projection"), {{'o', Action::ToggleProjection}}},
+      {"g", "shadows on or off, each press the other", {{'g', Action::ToggleShadows}}},
       {"l / L",
        stepping_through("light", light_presets()),
        {{'l', Action::NextLight}, {'L', Action::PreviousLight}}},

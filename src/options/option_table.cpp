@@ -225,7 +225,9 @@ void read_shape(const OptionRow& row, const std::string& text, const std::string
     std::string what = label;
     what += ' ';
     what += key;
-    const double value = bounded.number(pair.substr(equals + 1), what);
+    const std::string number = pair.substr(equals + 1);
+    const double value =
+        parameter.whole ? bounded.integer(number, what) : bounded.number(number, what);
     if (spec.kind == SurfaceKind::Torus && k == 0) {
       start.major_radius = value;  // the torus's R is --radius's
     } else {
@@ -243,8 +245,8 @@ std::string shape_details() {
     for (std::size_t k = 0; k < spec.parameter_count; ++k) {
       const SurfaceParameter& p = spec.parameters[k];
       text += "; " + std::string(p.key) + ", " + std::string(p.description) + ", " +
-              number_text(p.low) + " to " + number_text(p.high) + ", default " +
-              number_text(p.default_value);
+              (p.whole ? "a whole number " : "") + number_text(p.low) + " to " +
+              number_text(p.high) + ", default " + number_text(p.default_value);
     }
     text += "), ";
   }
@@ -324,11 +326,12 @@ void add_shape_rows(std::vector<OptionRow>& rows) {
   rows.push_back(file_name_into(
       &Options::model,
       {.names = "--model",
-       .summary = "draw a mesh from a file instead of the torus",
+       .summary = "draw a mesh from a file, one more shape",
        .details = "draw the triangle mesh in FILE (OBJ, STL, PLY, glTF and the other formats of "
-                  "Open Asset Import Library) instead of the torus, fitted to the screen as the "
-                  "torus is (see MODEL FILES)",
-       .unset = "the torus",
+                  "Open Asset Import Library), fitted to the screen as the torus is: one more "
+                  "shape, after the others, that n and N step to and the run starts on unless "
+                  "--shape is given too (see MODEL FILES)",
+       .unset = "the shapes alone",
        .runs = kSettingRuns,
        .config_key = true}));
   rows.push_back({.names = "--ramp",
@@ -494,9 +497,10 @@ void add_manner_rows(std::vector<OptionRow>& rows) {
       &Options::tour, {kMinTourSeconds, kMaxTourSeconds},
       {.names = "--tour",
        .value_name = "SECONDS",
-       .summary = "a new mode, colour and light every SECONDS",
-       .details = "move on through a tour of modes, colours and lights every SECONDS seconds, "
-                  "switching halfway through a transition of a second (with -s or without)",
+       .summary = "a new shape and look every SECONDS",
+       .details = "move on through a tour of shapes and looks (modes, colours and lights) every "
+                  "SECONDS seconds, with a transition of a second (with -s or without); --shape "
+                  "or --model keeps the shape",
        .unset = std::to_string(kDefaultTourSeconds) + " with -s, else none",
        .runs = kRunInteractive}));
 }

@@ -15,7 +15,6 @@
 
 #include "donut/files/output_file.hpp"
 #include "donut/input/keys.hpp"
-#include "donut/mesh/mesh_file.hpp"
 #include "donut/options/config_file.hpp"
 #include "donut/options/option_table.hpp"
 #include "donut/ramps/ramp_search.hpp"
@@ -259,6 +258,46 @@ void keep_samples_or_density(Settings& settings) {
   throw InputError(samples->second.label + " sets the counts exactly; leave out " + leave_out);
 }
 
+// --radius and --shape torus:R=... both set the torus's R: one of them, and the command line's
+// over the file's (the file's R= left out of its --shape, or its --radius left out).
+void keep_one_radius(Settings& settings) {
+  const auto radius = settings.find(&row_named("--radius"));
+  const auto shape = settings.find(&row_named("--shape"));
+  const SurfaceSpec& torus = surface_table()[0];
+  const std::string prefix = std::string(torus.name) + ":";
+  if (radius == settings.end() || shape == settings.end() ||
+      shape->second.text.rfind(prefix, 0) != 0) {
+    return;
+  }
+  std::string others;  // the --shape pairs but R's
+  bool sets_radius = false;
+  std::string rest = shape->second.text.substr(prefix.size());
+  for (std::size_t comma = 0; comma != std::string::npos;) {
+    comma = rest.find(',');
+    const std::string pair = rest.substr(0, comma);
+    rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+    if (pair.substr(0, pair.find('=')) == torus.parameters[0].key) {
+      sets_radius = true;
+    } else {
+      others += (others.empty() ? "" : ",") + pair;
+    }
+  }
+  if (!sets_radius) {
+    return;
+  }
+  if (radius->second.from_file != shape->second.from_file) {
+    if (radius->second.from_file) {
+      settings.erase(radius);
+    } else {
+      shape->second.text = others.empty() ? std::string(torus.name) : prefix + others;
+    }
+    return;
+  }
+  throw InputError(radius->second.label + " and " + shape->second.label + " " +
+                   std::string(torus.parameters[0].key) +
+                   "= both set the torus's major radius; give one of them");
+}
+
 // The ramp as --print-config writes it: a file (named by a path, or by a bare name that no ramp
 // of the library has) by its absolute path, so that it is the same file wherever the config file
 // goes; a name as it is.
@@ -293,8 +332,12 @@ std::string printed_config(const Settings& settings, bool colour_off_for_no_colo
                                : "# " + config_line(row, fallback, row.long_name()) + "\n";
       continue;
     }
-    const std::string value = &row == &row_named("--ramp") ? printed_ramp(setting->second, program)
-                                                           : setting->second.text;
+    std::string value = &row == &row_named("--ramp") ? printed_ramp(setting->second, program)
+                                                     : setting->second.text;
+    if (&row == &row_named("--model")) {
+      // By its absolute path, as a ramp file: the same file wherever the config is read from.
+      value = std::filesystem::absolute(value).lexically_normal().string();
+    }
     text += config_line(row, value, setting->second.label) + "\n";
     if (&row == &row_named("--colour") && colour_off_for_no_color) {
       text += "# (NO_COLOR is set: no colour while it is)\n";
@@ -306,6 +349,7 @@ std::string printed_config(const Settings& settings, bool colour_off_for_no_colo
 Options options_from(Settings settings, Run run, const OptionEnvironment& environment,
                      const std::string& program) {
   keep_samples_or_density(settings);
+  keep_one_radius(settings);
   // NO_COLOR turns off a colour the file asked for; one asked for on the command line stays. So
   // does --dump, whose text goes to files and pipes: coloured only when its command line says.
   const auto colour = settings.find(&row_named("--colour"));
@@ -330,10 +374,15 @@ Options options_from(Settings settings, Run run, const OptionEnvironment& enviro
   options.colour_by_default = colour == settings.end() && own_palette == settings.end() &&
                               settings.find(&row_named("--look")) == settings.end() &&
                               !environment.no_color;
+  // --model's mesh is one more shape, the one drawn first unless the command line names another;
+  // either pins the tour to its shape.
+  const auto shape = settings.find(&row_named("--shape"));
+  if (!options.model.empty() && (shape == settings.end() || shape->second.from_file)) {
+    options.start.shape = surface_table().size();
+  }
+  options.shape_pinned = !options.model.empty() || shape != settings.end();
   if (run == kRunPrintConfig) {
     options.printed_config = printed_config(settings, colour_off_for_no_color, program);
-  } else if (!options.model.empty()) {
-    options.mesh = std::make_shared<const Mesh>(load_mesh_file(options.model));
   }
   return options;
 }

@@ -141,7 +141,6 @@ void fill_all(const FrameSetup& frame, const Mesh& mesh, const std::vector<Corne
 
 void TriangleRasterizer::draw(const Mesh& mesh, double scale, const EulerAngles& angles,
                               const Scene& scene, Raster& raster) {
-  raster.clear();
   const ScreenMapping& mapping = scene.mapping;
   if (mapping.empty()) {
     return;

@@ -31,6 +31,12 @@ constexpr std::array<std::array<WanderTerm, 2>, 3> kWanderTerms = {{
     {{{80.9017, 1.0}, {111.8034, -1.0}}},
 }};
 
+// The row of a mesh read from a file: no parameters, drawn at kMeshDrawnRadius.
+SurfaceExtent mesh_extent(const SurfaceValues&) {
+  return {kMeshDrawnRadius, 0.0, 0.0};
+}
+void build_nothing(const SurfaceValues&, int, int, SurfaceGrid&) {}
+
 double drift(const std::array<WanderTerm, 2>& terms, double seconds) {
   double sum = 0.0;
   for (const WanderTerm& term : terms) {
@@ -48,7 +54,7 @@ AngularRates wandering_rates(const AngularRates& around, double seconds) {
           within(around.gamma + drift(kWanderTerms[2], seconds))};
 }
 
-Model::Model(const DonutState& start, CellGrid screen, int fps)
+Model::Model(const DonutState& start, CellGrid screen, int fps, LoadedMesh mesh)
     : start_(start),
       state_(start),
       screen_(screen),
@@ -61,7 +67,8 @@ Model::Model(const DonutState& start, CellGrid screen, int fps)
   if (start_.palette >= colour_palettes().size()) {
     start_.palette = kPaletteOff;
   }
-  if (start_.shape >= surface_table().size()) {
+  install_mesh(std::move(mesh));
+  if (start_.shape >= shape_count()) {
     start_.shape = 0;
   }
   state_.angles = start_.angles;
@@ -255,9 +262,10 @@ void Model::refit() {
     // The shape drawn so far shrinks away as it was.
     leaving_.shape = drawn_shape_;
     leaving_.mapping = mapping_;
-    if (surface_table()[drawn_shape_].kind == SurfaceKind::Torus) {
+    const SurfaceKind leaving = spec_of(drawn_shape_).kind;
+    if (leaving == SurfaceKind::Torus) {
       leaving_.cloud = cloud_;
-    } else {
+    } else if (leaving == SurfaceKind::Grid) {
       std::swap(leaving_.grid, grid_);
       grid_counts_ = {};
     }
@@ -266,10 +274,12 @@ void Model::refit() {
   }
   viewport_ = pixel_grid(screen_, state_.mode);
   const SurfaceValues values = surface_values();
-  const bool torus = surface().kind == SurfaceKind::Torus;
+  const SurfaceKind kind = surface().kind;
+  const bool torus = kind == SurfaceKind::Torus;
   if (torus) {
     extent_ = {bounding_radius(cloud_radius()), 0.0, 0.0};
-  } else if (state_.shape != grid_shape_ || values != grid_values_ || extent_.u_length == 0.0) {
+  } else if (kind == SurfaceKind::Mesh || state_.shape != grid_shape_ || values != grid_values_ ||
+             extent_.u_length == 0.0) {
     extent_ = surface().extent(values);
   }
   mapping_ = fit_sphere_to_raster(extent_.bounding_radius, state_.projection, viewport_);
@@ -279,7 +289,7 @@ void Model::refit() {
     if (counts != cloud_.counts() || cloud_radius() != cloud_.major_radius()) {
       cloud_ = PristineCloud(cloud_radius(), counts);
     }
-  } else {
+  } else if (kind == SurfaceKind::Grid) {
     refit_grid(values);
   }
 }
@@ -299,8 +309,8 @@ double Model::cloud_radius() const {
 }
 
 SurfaceValues Model::surface_values_of(std::size_t shape) const {
-  SurfaceValues values = surface_table()[shape].clamped(state_.shape_values[shape]);
-  if (surface_table()[shape].kind == SurfaceKind::Torus) {
+  SurfaceValues values = spec_of(shape).clamped(state_.shape_values[shape]);
+  if (spec_of(shape).kind == SurfaceKind::Torus) {
     values[0] = state_.major_radius;
   }
   return values;
@@ -311,8 +321,46 @@ SurfaceValues Model::surface_values() const {
 }
 
 void Model::cycle_shape(int steps) {
-  state_.shape = cycled(static_cast<long long>(state_.shape), steps, surface_table().size());
+  state_.shape = cycled(static_cast<long long>(state_.shape), steps, shape_count());
   refit();
+}
+
+void Model::install_mesh(LoadedMesh mesh) {
+  mesh_ = std::move(mesh);
+  if (!mesh_.mesh) {
+    mesh_name_.reset();
+    mesh_spec_ = {};
+    return;
+  }
+  mesh_name_ = std::make_shared<const std::string>(std::move(mesh_.name));
+  mesh_spec_ = {.name = *mesh_name_,
+                .description = "a mesh read from a file",
+                .kind = SurfaceKind::Mesh,
+                .parameter_count = 0,
+                .parameters = {},
+                .closed = mesh_.mesh->closed,
+                .orientable = true,
+                .extent = mesh_extent,
+                .build = build_nothing};
+}
+
+void Model::set_mesh(std::shared_ptr<const Mesh> mesh, std::string name) {
+  const std::size_t row = surface_table().size();
+  install_mesh({std::move(mesh), std::move(name)});
+  // A load (or an unload) is no change of shape: no transition.
+  transition_left_ = 0.0;
+  if (this->mesh() != nullptr) {
+    start_.shape = state_.shape = row;
+  } else {
+    start_.shape = start_.shape < row ? start_.shape : 0;
+    state_.shape = state_.shape < row ? state_.shape : 0;
+  }
+  drawn_shape_ = state_.shape;
+  refit();
+}
+
+const SurfaceSpec& Model::spec_of(std::size_t shape) const {
+  return shape < surface_table().size() ? surface_table()[shape] : mesh_spec_;
 }
 
 void Model::change_main_parameter(int steps) {
@@ -331,18 +379,24 @@ void Model::change_main_parameter(int steps) {
 }
 
 SampleCounts Model::sample_counts() const {
-  return surface().kind == SurfaceKind::Torus ? cloud_.counts()
-                                              : SampleCounts{grid_.u_count, grid_.v_count};
+  switch (surface().kind) {
+    case SurfaceKind::Torus: return cloud_.counts();
+    case SurfaceKind::Grid: return {grid_.u_count, grid_.v_count};
+    case SurfaceKind::Mesh: break;
+  }
+  return {};  // a mesh has its triangles, no samples
 }
 
 ShapeLayers Model::layers() const {
   const Scene lit = scene();
-  const auto layer = [&lit](std::size_t shape, const PristineCloud& cloud, const SurfaceGrid& grid,
-                            const ScreenMapping& mapping, double scale) {
+  const auto layer = [this, &lit](std::size_t shape, const PristineCloud& cloud,
+                                  const SurfaceGrid& grid, const ScreenMapping& mapping,
+                                  double scale) {
     ShapeLayer drawn;
-    const SurfaceSpec& spec = surface_table()[shape];
+    const SurfaceSpec& spec = spec_of(shape);
     drawn.cloud = spec.kind == SurfaceKind::Torus ? &cloud : nullptr;
-    drawn.grid = spec.kind == SurfaceKind::Torus ? nullptr : &grid;
+    drawn.grid = spec.kind == SurfaceKind::Grid ? &grid : nullptr;
+    drawn.mesh = spec.kind == SurfaceKind::Mesh ? mesh() : nullptr;
     drawn.cull_back_faces = spec.culls_back_faces();
     drawn.scene = lit;
     drawn.scene.mapping = mapping;

@@ -57,37 +57,45 @@ TourMoment tour_moment(std::size_t stop_count, double period, double seconds) {
   return {from, to, into / transition};
 }
 
-std::vector<TourStop> tour_stops(const DonutState& start, bool unicode, bool colour) {
-  std::vector<TourStop> stops;
-  stops.push_back({"as started", start.mode, start.palette,
-                   start.light >= 0 ? std::optional<int>(start.light) : std::nullopt});
+std::vector<TourStop> tour_stops(const DonutState& start, bool unicode, bool colour,
+                                 const TourRange& range) {
+  std::vector<TourStop> looks{{"as started", start, std::nullopt}};
   for (const TourRow& row : kTourRows) {
     if (mode_spec(row.mode).needs_unicode && !unicode) {
       continue;
     }
-    TourStop stop{row.name, row.mode, std::nullopt, light_named(row.light)};
-    if (colour) {
-      stop.palette = find_palette(row.palette);
+    TourStop stop{row.name, start, std::nullopt};
+    stop.dressed.mode = row.mode;
+    stop.dressed.palette = colour ? find_palette(row.palette) : start.palette;
+    if (const std::optional<int> light = light_named(row.light)) {
+      stop.dressed.light = *light;
+      stop.dressed.toward_light = light_presets()[static_cast<std::size_t>(*light)].toward;
     }
-    stops.push_back(stop);
+    looks.push_back(stop);
+  }
+  for (const TourLook& look : range.looks) {
+    if (!mode_spec(look.dressed.mode).needs_unicode || unicode) {
+      looks.push_back({look.name, look.dressed, std::nullopt});
+      looks.back().dressed.palette = colour ? look.dressed.palette : start.palette;
+    }
+  }
+  if (range.shape_pinned || range.shape_count < 2) {
+    return looks;
+  }
+  // Whole rounds of the shapes, so that the last stop's shape is the one before the first's.
+  const std::size_t rounds = (looks.size() + range.shape_count - 1) / range.shape_count;
+  std::vector<TourStop> stops;
+  for (std::size_t k = 0; k < rounds * range.shape_count; ++k) {
+    stops.push_back(looks[k % looks.size()]);
+    stops.back().shape = (start.shape + k) % range.shape_count;
   }
   return stops;
 }
 
-void apply_tour_stop(Model& model, const TourStop& stop, bool unicode) {
-  if (stop.palette && *stop.palette < colour_palettes().size()) {
-    const auto now = static_cast<long long>(model.state().palette);
-    model.cycle_palette(static_cast<int>(static_cast<long long>(*stop.palette) - now));
-  }
-  // The light and the mode step along their cycles to the stop's (a few steps at most).
-  for (std::size_t tries = 0;
-       stop.light && model.state().light != *stop.light && tries <= light_presets().size();
-       ++tries) {
-    model.cycle_light(1);
-  }
-  for (std::size_t tries = 0;
-       stop.mode && model.state().mode != *stop.mode && tries <= render_modes().size(); ++tries) {
-    model.cycle_mode(1, unicode);
+void apply_tour_stop(Model& model, const TourStop& stop) {
+  model.wear(stop.dressed);
+  if (stop.shape && *stop.shape != model.state().shape && *stop.shape < model.shape_count()) {
+    model.cycle_shape(static_cast<int>(*stop.shape) - static_cast<int>(model.state().shape));
   }
 }
 

@@ -125,20 +125,20 @@ const std::array kSurfaces = {
                 .orientable = true,
                 .extent = superquadric_row_extent,
                 .build = build_superquadric_row},
-    SurfaceSpec{
-        .name = "knot",
-        .description = "a tube around the (p,q) torus knot, the trefoil by default",
-        .kind = SurfaceKind::Grid,
-        .parameter_count = 3,
-        .parameters = {{{"p", "p", "turns about the axis", kKnotTurnsMin, kKnotTurnsMax, 2.0, 1.0},
-                        {"q", "q", "windings around the core", kKnotTurnsMin, kKnotTurnsMax, 3.0,
-                         1.0},
-                        {"tube", "tube", "the tube's radius", kKnotTubeRadiusMin,
-                         kKnotTubeRadiusMax, KnotParams{}.tube_radius, 0.05}}},
-        .closed = kKnotClosed,
-        .orientable = kKnotOrientable,
-        .extent = knot_row_extent,
-        .build = build_knot_row},
+    SurfaceSpec{.name = "knot",
+                .description = "a tube around the (p,q) torus knot, the trefoil by default",
+                .kind = SurfaceKind::Grid,
+                .parameter_count = 3,
+                .parameters = {{{"p", "p", "turns about the axis", kKnotTurnsMin, kKnotTurnsMax,
+                                 2.0, 1.0, true},
+                                {"q", "q", "windings around the core", kKnotTurnsMin, kKnotTurnsMax,
+                                 3.0, 1.0, true},
+                                {"tube", "tube", "the tube's radius", kKnotTubeRadiusMin,
+                                 kKnotTubeRadiusMax, KnotParams{}.tube_radius, 0.05}}},
+                .closed = kKnotClosed,
+                .orientable = kKnotOrientable,
+                .extent = knot_row_extent,
+                .build = build_knot_row},
     SurfaceSpec{.name = "spring",
                 .description = "a helical tube closed by a cap at each end",
                 .kind = SurfaceKind::Grid,
@@ -197,7 +197,7 @@ SurfaceValues SurfaceSpec::clamped(const SurfaceValues& values) const {
   return within;
 }
 
-static_assert(kSurfaces.size() <= kMaxSurfaces);
+static_assert(kSurfaces.size() < kMaxSurfaces);  // and a row for a loaded mesh (scene/model)
 
 std::span<const SurfaceSpec> surface_table() {
   return kSurfaces;

@@ -68,4 +68,13 @@ bool wears_look(const Look& look, const RampLibrary& ramps, const DonutState& st
          (ramp == ramps.size() || state.ramp == ramp);
 }
 
+std::vector<TourLook> tour_looks(const DonutState& start, const RampLibrary& ramps) {
+  std::vector<TourLook> worn;
+  for (const Look& look : kLooks) {
+    worn.push_back({look.name, start});
+    wear_look(look, ramps, worn.back().dressed);
+  }
+  return worn;
+}
+
 }  // namespace donut

@@ -139,7 +139,8 @@ int longest_palette_name() {
   return static_cast<int>(longest);
 }
 
-// The slot widths for the usual values: "x -9.80 y -9.80 z -9.80", "R 9.75" (10 reads max),
+// The slot widths for the usual values: "x -9.80 y -9.80 z -9.80", "R 9.75" (10 reads max; the
+// shape's slot is as wide as the longest of the shapes' fields, see shape_width),
 // "density 0.96 max", "samples 1052x352" (up to nine digits and the x).
 constexpr int kRatesWidth = 23;
 constexpr int kRadiusWidth = 6;
@@ -168,19 +169,65 @@ void keep_featured_first(StatusField featured, std::array<Field, kSlotCount>& fi
   }
 }
 
+// The shape's slot: as wide as the longest field of a row of the surface table ("superquadric
+// e1 0.30"), so that stepping through the shapes moves no other field. A model's name is cut to
+// it.
+int shape_width() {
+  static const int width = [] {
+    std::size_t longest = kRadiusWidth;
+    for (const SurfaceSpec& spec : surface_table()) {
+      std::size_t length = spec.name.size();
+      if (spec.kind != SurfaceKind::Torus && spec.parameter_count > 0) {
+        const SurfaceParameter& main = spec.parameters[0];
+        std::array<char, 32> value{};  // its widest: the high end, " e1 2.00"
+        length += 2 + main.label.size() +
+                  static_cast<std::size_t>(
+                      std::max(0, std::snprintf(value.data(), value.size(), "%4.2f", main.high)));
+      }
+      longest = std::max(longest, length);
+    }
+    return static_cast<int>(longest);
+  }();
+  return width;
+}
+
 // A shape other than the torus, where the torus shows R: its name and its main parameter
-// ("superquadric e1 0.30", "sphere"), from the surface table.
+// ("superquadric e1 0.30", "sphere"), from the surface table; a model's name ("gem.obj").
 void compose_shape_field(const Model& model, std::array<Field, kSlotCount>& fields) {
   const SurfaceSpec& spec = model.surface();
+  const int width = shape_width();
   if (spec.parameter_count == 0) {
-    format(fields[kSlotRadius], kKeepRadius, kRadiusWidth, "%.*s",
-           static_cast<int>(spec.name.size()), spec.name.data());
+    const auto length = static_cast<int>(spec.name.size());
+    if (length > width) {  // "a-very-long-na..."
+      format(fields[kSlotRadius], kKeepRadius, width, "%.*s...", width - 3, spec.name.data());
+    } else {
+      format(fields[kSlotRadius], kKeepRadius, width, "%.*s", length, spec.name.data());
+    }
     return;
   }
   const SurfaceParameter& main = spec.parameters[0];
-  format(fields[kSlotRadius], kKeepRadius, kRadiusWidth, "%.*s %.*s %4.2f",
+  format(fields[kSlotRadius], kKeepRadius, width, "%.*s %.*s %4.2f",
          static_cast<int>(spec.name.size()), spec.name.data(), static_cast<int>(main.label.size()),
          main.label.data(), model.surface_values()[0]);
+}
+
+// How much the mode's field says of a mode asked for that the locale cannot show: why and the
+// locale missing, why, or the mode alone.
+enum ModeWords { kModeAlone, kModeNeeds, kModeWhy };
+
+void mode_field(Field& field, RenderMode shown, const StatusExtras& extras, ModeWords words) {
+  const std::string_view mode = mode_spec(shown).name;
+  if (extras.mode_unavailable.empty() || words == kModeAlone) {
+    format(field, kKeepMode, longest_mode_name(), "%.*s", static_cast<int>(mode.size()),
+           mode.data());
+    return;
+  }
+  const bool note = words == kModeWhy && !extras.locale_note.empty();
+  format(field, kKeepModeMissing, longest_mode_name(), "%.*s (%.*s needs UTF-8%s%.*s)",
+         static_cast<int>(mode.size()), mode.data(),
+         static_cast<int>(extras.mode_unavailable.size()), extras.mode_unavailable.data(),
+         note ? "; " : "", note ? static_cast<int>(extras.locale_note.size()) : 0,
+         extras.locale_note.data());
 }
 
 // The frame rate's field: "PAUSED", "still", "30 fps" or "29/30 fps".
@@ -256,22 +303,12 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
   if (model.surface().kind != SurfaceKind::Torus) {
     compose_shape_field(model, fields);
   } else if (state.major_radius <= kMinMajorRadius || state.major_radius >= kMaxMajorRadius) {
-    format(fields[kSlotRadius], kKeepRadius, kRadiusWidth, "R %4s",
+    format(fields[kSlotRadius], kKeepRadius, shape_width(), "R %4s",
            state.major_radius <= kMinMajorRadius ? "min" : "max");
   } else {
-    format(fields[kSlotRadius], kKeepRadius, kRadiusWidth, "R %4.2f", state.major_radius);
+    format(fields[kSlotRadius], kKeepRadius, shape_width(), "R %4.2f", state.major_radius);
   }
-  const std::string_view mode = mode_spec(state.mode).name;
-  if (extras.mode_unavailable.empty()) {
-    format(fields[kSlotMode], kKeepMode, longest_mode_name(), "%.*s", static_cast<int>(mode.size()),
-           mode.data());
-  } else {
-    format(fields[kSlotMode], kKeepModeMissing, longest_mode_name(),
-           "%.*s (%.*s needs UTF-8%s%.*s)", static_cast<int>(mode.size()), mode.data(),
-           static_cast<int>(extras.mode_unavailable.size()), extras.mode_unavailable.data(),
-           extras.locale_note.empty() ? "" : "; ", static_cast<int>(extras.locale_note.size()),
-           extras.locale_note.data());
-  }
+  mode_field(fields[kSlotMode], state.mode, extras, kModeWhy);
   format(fields[kSlotRamp], kKeepRamp, 5 + extras.ramp_name_width, "ramp %.*s",
          static_cast<int>(ramp_name.size()), ramp_name.data());
   const std::string_view projection =
@@ -297,8 +334,12 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
   } else {
     blank(fields[kSlotShadows], kKeepShadows, kShadowsWidth);
   }
-  format(fields[kSlotSamples], kKeepSamples, kSamplesWidth, "samples %dx%d", counts.theta,
-         counts.phi);
+  if (model.surface().kind == SurfaceKind::Mesh) {
+    blank(fields[kSlotSamples], kKeepSamples, kSamplesWidth);  // triangles, not samples
+  } else {
+    format(fields[kSlotSamples], kKeepSamples, kSamplesWidth, "samples %dx%d", counts.theta,
+           counts.phi);
+  }
   format(fields[kSlotLook], kKeepLook, 0, extras.look.empty() ? "%.*s" : "look %.*s",
          static_cast<int>(extras.look.size()), extras.look.data());
   format(fields[kSlotNotice], kKeepNotice, 0, "%.*s", static_cast<int>(extras.notice.size()),
@@ -349,6 +390,14 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
     format(fields[kSlotNotice], kKeepNotice, 0, "%.*s",
            static_cast<int>(extras.notice_short.size()), extras.notice_short.data());
     kept = kept_slots(fields, width);
+  }
+  // Why the mode fell back in fewer words, or not at all, where the whole note does not fit: it
+  // would take every field after it off the line.
+  for (const ModeWords words : {kModeNeeds, kModeAlone}) {
+    if (!kept[kSlotMode] && !extras.mode_unavailable.empty()) {
+      mode_field(fields[kSlotMode], model.state().mode, extras, words);
+      kept = kept_slots(fields, width);
+    }
   }
   // The direct-colour note in fewer words where the whole one leaves out what they keep.
   if (extras.direct_colour_fallback > 0 && fields[kSlotColour].keep == kKeepColourMissing) {

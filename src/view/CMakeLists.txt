@@ -1,6 +1,6 @@
 # view: curses only. The session, signals, drawing, the interactive loop; it decides
 # nothing about the donut. (fault_injection.cpp is compiled into each program, not here.)
-donut_layer(view DEPENDS options ui frame SOURCES
+donut_layer(view DEPENDS app options ui frame SOURCES
   colours.cpp
   interactive.cpp
   recording.cpp

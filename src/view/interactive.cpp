@@ -14,8 +14,10 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <variant>
 
+#include "donut/app/headless.hpp"
 #include "donut/colour/palette.hpp"
 #include "donut/files/output_file.hpp"
 #include "donut/frame/frame_renderer.hpp"
@@ -114,14 +116,16 @@ bool too_small(TerminalSize size) {
 
 class InteractiveLoop {
  public:
-  InteractiveLoop(const Displayable& shown, TerminalSession& terminal, FrameLog& frame_log)
+  InteractiveLoop(const Displayable& shown, LoadedMesh mesh, TerminalSession& terminal,
+                  FrameLog& frame_log)
       : options_(shown.options),
         frame_log_(frame_log),
         ramps_(shown.ramps),
         mode_unavailable_(shown.mode_unavailable),
         locale_note_(shown.locale_note),
         terminal_(terminal),
-        model_(options_.start, cell_grid_for(terminal.size(), options_.cell_aspect), options_.fps),
+        model_(options_.start, cell_grid_for(terminal.size(), options_.cell_aspect), options_.fps,
+               std::move(mesh)),
         period_(std::chrono::duration_cast<Clock::duration>(
             std::chrono::duration<double>(1.0 / options_.fps))),
         frame_rate_(period_),
@@ -131,7 +135,6 @@ class InteractiveLoop {
     context_.ramp_count = ramps_.size();
     context_.unicode = unicode_locale();
     context_.ramps_left_out = shown.ramps_left_out;
-    model_.set_mesh(options_.mesh);  // --model's, or none
     look_ = options_.look;
   }
 
@@ -181,7 +184,9 @@ class InteractiveLoop {
     const bool turning = options_.screensaver || tour_period_ > 0 ||
                          std::max({std::abs(rates.alpha), std::abs(rates.beta),
                                    std::abs(rates.gamma)}) >= kSlowestRate;
-    return turning && !model_.paused() && !too_small(terminal_.size());
+    // A change of shape runs to its end, paused or still (Model::pass_time).
+    return (model_.changing_shape() || (turning && !model_.paused())) &&
+           !too_small(terminal_.size());
   }
 
   // The tour (with -s, or --tour): the stop it is at, `seconds` later, unless paused. The stops
@@ -193,17 +198,19 @@ class InteractiveLoop {
     if (tour_.empty()) {
       // Any palette but "off" tells whether this terminal shows colour at all.
       const bool colour = terminal_.screen().colours().available(kPaletteOff + 1);
-      tour_ = tour_stops(options_.start, context_.unicode, colour);
+      tour_looks_ = tour_looks(options_.start, ramps_);
+      tour_ = tour_stops(options_.start, context_.unicode, colour,
+                         {model_.shape_count(), options_.shape_pinned, tour_looks_});
     }
     if (!model_.paused()) {
       tour_seconds_ += seconds;
     }
-    // Nothing here morphs: each setting switches at the transition's midpoint.
+    // The look switches at the transition's midpoint, where the shapes' own change starts.
     const std::size_t shown =
         tour_moment(tour_.size(), static_cast<double>(tour_period_), tour_seconds_).shown();
     if (shown != tour_shown_) {
       tour_shown_ = shown;
-      apply_tour_stop(model_, tour_[shown], context_.unicode);
+      apply_tour_stop(model_, tour_[shown]);
     }
   }
 
@@ -370,6 +377,7 @@ class InteractiveLoop {
   std::optional<std::size_t> look_;  // the look --look chose, worn or not
   // The tour: seconds a stop (0: none), its stops, the one shown and its time so far.
   const int tour_period_ = options_.tour.value_or(options_.screensaver ? kDefaultTourSeconds : 0);
+  std::vector<TourLook> tour_looks_;  // what the looks' stops wear
   std::vector<TourStop> tour_;
   std::size_t tour_shown_ = 0;
   double tour_seconds_ = 0.0;
@@ -395,6 +403,7 @@ void report(const std::string& problem) {
 int run_interactive(const Options& options, const RampLibrary& ramps) {
   check_terminal_usable();
   const Displayable shown = displayable(options, ramps);
+  LoadedMesh mesh = load_model(options);  // a bad file is said before the terminal changes
   FrameLog frame_log(options.frame_log, Clock::now());
   std::optional<OutputFile> recording;
   if (!options.record.empty()) {
@@ -413,7 +422,7 @@ int run_interactive(const Options& options, const RampLibrary& ramps) {
       try {
         inject_start_fault_if_asked();
         const Displayable drawn = coloured_by_default(shown, terminal.screen().colours());
-        InteractiveLoop loop(drawn, terminal, frame_log);
+        InteractiveLoop loop(drawn, std::move(mesh), terminal, frame_log);
         read_error = loop.run();
         terminal.end();
         write_error = terminal.write_error();

@@ -289,6 +289,24 @@ TEST(ActionTable, AModeOrRampKeyThatFindsNoOtherSaysWhy) {
 }
 
 // The descriptions that list what a key cycles through name every choice there is.
+// "o / g: perspective / orthographic projection; shadows on / off" read as o for perspective and
+// g for orthographic: a toggle has its own entry, which names both of its sides.
+TEST(KeyTable, EachToggleKeyHasItsOwnEntryThatNamesBothSides) {
+  std::map<Action, const KeyCommand*> entry;
+  for (const KeyCommand& command : key_table()) {
+    for (const KeyBinding& binding : command.bindings) {
+      entry[binding.action] = &command;
+    }
+  }
+  const KeyCommand& projection = *entry.at(Action::ToggleProjection);
+  EXPECT_EQ(projection.keys, "o");
+  EXPECT_EQ(projection.description,
+            "projection: perspective or orthographic, each press the other");
+  const KeyCommand& shadows = *entry.at(Action::ToggleShadows);
+  EXPECT_EQ(shadows.keys, "g");
+  EXPECT_EQ(shadows.description, "shadows on or off, each press the other");
+}
+
 TEST(KeyTable, CyclingKeysNameEveryChoice) {
   const auto description = [](Action action) {
     for (const KeyCommand& command : key_table()) {
@@ -430,17 +448,33 @@ std::vector<std::pair<std::string, std::string>> rejoined_help(int columns, int 
   return entries;
 }
 
-// A --model mesh is fitted to the torus's screen: n and N leave it, and say so.
-TEST(ActionTable, TheShapeKeysLeaveAModelAndSaySo) {
+// A --model mesh is one more row of the shape cycle: n goes on from it to the torus and N back
+// from the torus to it, each with the change of shape every other row has.
+TEST(ActionTable, TheShapeKeysStepThroughAModelAsOneMoreShape) {
   Model model(DonutState{}, {80, 24, 2.0});
   model.set_mesh(std::make_shared<const Mesh>(
-      load_mesh_file(std::string(DONUT_SOURCE_DIR) + "/assets/models/gem.obj")));
+                     load_mesh_file(std::string(DONUT_SOURCE_DIR) + "/assets/models/gem.obj")),
+                 "gem.obj");
+  const std::size_t row = surface_table().size();
+  ASSERT_EQ(model.shape_count(), row + 1);
+  EXPECT_EQ(model.state().shape, row);
+  EXPECT_EQ(model.surface().name, "gem.obj");
+  EXPECT_FALSE(model.changing_shape()) << "loading it is no change of shape";
   ViewState view;
-  for (const Action action : {Action::NextShape, Action::PreviousShape}) {
-    const Reaction reaction = apply(action, model, view, kContext);
-    EXPECT_EQ(model.state().shape, 0U);
-    EXPECT_EQ(reaction.notice.short_text, "model stays");
-  }
+  const Reaction next = apply(Action::NextShape, model, view, kContext);
+  EXPECT_EQ(model.state().shape, 0U);
+  EXPECT_TRUE(next.notice.text.empty());
+  EXPECT_EQ(next.featured, StatusField::Shape);
+  EXPECT_TRUE(model.changing_shape());
+  apply(Action::PreviousShape, model, view, kContext);
+  EXPECT_EQ(model.state().shape, row);
+  EXPECT_TRUE(model.changing_shape());
+  apply(Action::PreviousShape, model, view, kContext);
+  EXPECT_EQ(model.surface().name, "klein");
+  // Without a model the cycle is the table's: back from the torus is the last row.
+  Model plain(DonutState{}, {80, 24, 2.0});
+  apply(Action::PreviousShape, plain, view, kContext);
+  EXPECT_EQ(plain.state().shape, row - 1);
 }
 
 TEST(HelpBox, EveryEntryCanBeReadWholeAtEverySize) {

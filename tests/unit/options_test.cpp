@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "as_nobody.hpp"
+#include "donut/app/headless.hpp"
 #include "donut/colour/palette.hpp"
 #include "donut/options/config_file.hpp"
 #include "donut/options/option_table.hpp"
@@ -27,6 +28,7 @@
 #include "donut/text/printable.hpp"
 #include "donut/text/utf8.hpp"
 #include "donut/ui/looks.hpp"
+#include "error_of.hpp"
 #include "temp_dir.hpp"
 
 namespace donut {
@@ -307,6 +309,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--samples", "99999999999x5"}, "far too large"},
         BadInput{{"--samples", "1.5x20"}, "whole number"},
         BadInput{{"--samples", "90x315", "--density", "2"}, "leave out --density"},
+        BadInput{{"--shape", "knot:p=1.5"}, "--shape p expects a whole number, got '1.5'"},
+        BadInput{{"--shape", "knot:q=3,p=2.0001"}, "--shape p expects a whole number"},
+        BadInput{{"--radius", "3", "--shape", "torus:r=0.5,R=4"},
+                 "--radius and --shape R= both set the torus's major radius; give one of them"},
         BadInput{{"--fps", "0"}, "out of range"}, BadInput{{"--fps", "241"}, "out of range"},
         BadInput{{"--fps", "30.5"}, "whole number"}, BadInput{{"--fps", "-5"}, "out of range"},
         BadInput{{"--cell-aspect", "0"}, "out of range"},
@@ -612,24 +618,31 @@ TEST(Options, AListWrittenWithSpacesIsExplained) {
   EXPECT_NE(early.err.find("lists take commas"), std::string::npos) << early.err;
 }
 
-TEST(Options, AModelFileIsReadWithTheOptions) {
+// The options name the model file; the run that draws reads it (load_model), before it starts.
+TEST(Options, AModelFileIsNamedByTheOptionsAndReadByTheRun) {
   const std::string gem = std::string(DONUT_SOURCE_DIR) + "/assets/models/gem.obj";
-  EXPECT_EQ(parse_ok({}).mesh, nullptr);
+  EXPECT_EQ(load_model(parse_ok({})).mesh, nullptr);
   const Options options = parse_ok({"--model", gem, "--dump"});
   EXPECT_EQ(options.model, gem);
-  ASSERT_NE(options.mesh, nullptr);
-  EXPECT_GT(options.mesh->triangles.size(), 10U);
+  EXPECT_EQ(options.start.shape, surface_table().size()) << "it starts on the model's row";
+  EXPECT_TRUE(options.shape_pinned);
+  const LoadedMesh loaded = load_model(options);
+  ASSERT_NE(loaded.mesh, nullptr);
+  EXPECT_GT(loaded.mesh->triangles.size(), 10U);
+  EXPECT_EQ(loaded.name, "gem.obj");
+  // --shape on the command line chooses the start instead; the model is still in the cycle.
+  EXPECT_EQ(parse_ok({"--model", gem, "--shape", "knot"}).start.shape, *find_surface("knot"));
+  EXPECT_FALSE(parse_ok({}).shape_pinned);
+  EXPECT_TRUE(parse_ok({"--shape", "sphere"}).shape_pinned);
   // --print-config only names it.
   const Options printing = parse_ok({"--model", gem, "--print-config"});
-  EXPECT_EQ(printing.mesh, nullptr);
   EXPECT_NE(printing.printed_config->find("model = "), std::string::npos)
       << *printing.printed_config;
-  // A bad one is a usage error naming it.
+  // A bad one parses (the parser reads no model) and is a usage error naming it when read.
   const testing::TempDir directory;
   const std::string empty = directory.write("empty.stl", "").string();
-  const auto early = std::get<EarlyExit>(parse({"--model", empty, "--dump"}));
-  EXPECT_EQ(early.code, kExitUsage);
-  EXPECT_EQ(early.err, "donut-tui: model file '" + empty + "': is empty\n");
+  const Options bad = parse_ok({"--model", empty, "--dump"});
+  EXPECT_EQ(testing::error_of([&] { load_model(bad); }), "model file '" + empty + "': is empty");
 }
 
 TEST(Options, ShadowsOnOrOffOrElseThePaletteDecides) {
@@ -674,7 +687,7 @@ std::string fingerprint(const Options& options) {
       << options.screensaver << ' ' << options.run << ' ' << options.frames << ' '
       << options.benchmark_frames.value_or(0) << ' ' << options.width << 'x' << options.height
       << " log=" << options.frame_log << " record=" << options.record << " model=" << options.model
-      << " mesh=" << (options.mesh ? options.mesh->triangles.size() : 0);
+      << " pinned=" << options.shape_pinned;
   return out.str();
 }
 
@@ -696,6 +709,20 @@ struct ConfigHome {
   }
   std::string path() const { return (home.path() / "donut-tui" / "config.toml").string(); }
 };
+
+// --radius and --shape torus:R= set the same R: both on the command line is an error (above);
+// one in the file and the other on the command line, the command line's wins.
+TEST(ConfigFile, TheCommandLinesRadiusWinsOverTheFilesAndTheOtherWay) {
+  const ConfigHome shape("shape = \"torus:R=3,r=0.5\"\n");
+  const auto radius_wins = std::get<Options>(parse_in(shape.environment, {"--radius", "4"}));
+  EXPECT_EQ(radius_wins.start.major_radius, 4.0);
+  EXPECT_EQ(radius_wins.start.shape_values[0][1], 0.5) << "the file's other parameters stay";
+  const ConfigHome radius("radius = 3\n");
+  const auto shape_wins = std::get<Options>(parse_in(radius.environment, {"--shape", "torus:R=5"}));
+  EXPECT_EQ(shape_wins.start.major_radius, 5.0);
+  EXPECT_EQ(parse_ok({"--shape", "knot:p=3,q=5"}).start.shape_values[*find_surface("knot")][0],
+            3.0);
+}
 
 TEST(ConfigFile, SetsTheSettingsAndTheCommandLineOverridesThem) {
   const ConfigHome config(
@@ -1235,6 +1262,13 @@ TEST(PrintConfig, WritesARelativeRampPathAsAnAbsoluteOne) {
   const std::string text = printed({}, {"--ramp", "./sub/../mine.ramp"});
   const std::string absolute = (std::filesystem::current_path() / "mine.ramp").string();
   EXPECT_NE(text.find("\nramp = \"" + absolute + "\"\n"), std::string::npos) << text;
+}
+
+// A model file too: the config file then draws it from any directory.
+TEST(PrintConfig, WritesARelativeModelPathAsAnAbsoluteOne) {
+  const std::string text = printed({}, {"--model", "./sub/../gem.obj"});
+  const std::string absolute = (std::filesystem::current_path() / "gem.obj").string();
+  EXPECT_NE(text.find("\nmodel = \"" + absolute + "\"\n"), std::string::npos) << text;
 }
 
 // A ramp file named by its bare name (it is no ramp of the library) is written by its path, so

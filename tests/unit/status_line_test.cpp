@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -169,9 +170,9 @@ TEST(StatusLine, FieldsKeepTheirPlacesAsSettingsChange) {
     for (const DonutState& start : starts) {
       for (const KeyCommand& command : key_table()) {
         for (const KeyBinding& binding : command.bindings) {
-          if (binding.action == Action::NextShape || binding.action == Action::PreviousShape) {
-            continue;  // another shape shows its own field where the torus shows R
-          }
+          // Another shape shows its own field where the torus shows R, in the same slot.
+          const bool shape =
+              binding.action == Action::NextShape || binding.action == Action::PreviousShape;
           Model model(start, {140, 40, 2.0});
           ViewState view;
           const std::string before = status_line(model, names[model.state().ramp], width, plain());
@@ -188,7 +189,7 @@ TEST(StatusLine, FieldsKeepTheirPlacesAsSettingsChange) {
               const bool speed =
                   binding.action >= Action::Speed1 && binding.action <= Action::Speed9;
               EXPECT_TRUE(label == "PAUSED" || label == "fps" || label == "density " ||
-                          label == "colour " || speed)
+                          label == "colour " || speed || (shape && label == "R "))
                   << "'" << command.keys << "' took " << label << " away at " << width << ":\n"
                   << before << "\n"
                   << after;
@@ -260,6 +261,48 @@ TEST(StatusLine, AModeTheLocaleCannotShowSaysWhyAsTheMessagesDo) {
   extras.locale_note = note;
   const std::string line = status_line(model, "classic", 200, extras);
   EXPECT_NE(line.find(" text (braille needs UTF-8; " + note + ") "), std::string::npos) << line;
+}
+
+// At 100 columns the whole note does not fit: the mode says why in fewer words, or is named
+// alone, rather than take the fields after it off the line.
+TEST(StatusLine, AModeNoteTooLongForTheLineIsShortenedNotDropped) {
+  const Model model(DonutState{}, {120, 30, 2.0});
+  StatusExtras extras = plain();
+  extras.mode_unavailable = "braille";
+  extras.locale_note = "LC_ALL='de_DE.UTF-8' is not installed here";
+  const std::string whole = status_line(model, "classic", 200, extras);
+  EXPECT_NE(whole.find("(braille needs UTF-8; " + std::string(extras.locale_note) + ")"),
+            std::string::npos)
+      << whole;
+  const std::string line = status_line(model, "classic", 99, extras);
+  EXPECT_NE(line.find(" text (braille needs UTF-8) "), std::string::npos) << line;
+  EXPECT_NE(line.find("? help"), std::string::npos) << line;
+  const std::string narrow = status_line(model, "classic", 80, extras);
+  EXPECT_NE(narrow.find(" text "), std::string::npos) << narrow;
+  EXPECT_EQ(field_columns(narrow)["R "], field_columns(whole)["R "]);
+}
+
+// Every shape's field fits one slot, as wide as the longest, so that n and N move nothing; a
+// model's long file name is cut to it.
+TEST(StatusLine, TheShapeSlotHoldsTheLongestShapeAndMovesNothing) {
+  Model model(DonutState{}, {140, 40, 2.0});
+  model.set_mesh(std::make_shared<const Mesh>(Mesh{}), "a-model-whose-name-is-far-too-long.stl");
+  model.cycle_shape(1);  // the torus
+  const auto columns = field_columns(status_line(model, "classic", 200, plain()));
+  const std::size_t mode_column = status_line(model, "classic", 200, plain()).find(" text ");
+  for (std::size_t k = 0; k < model.shape_count(); ++k) {
+    const std::string line = status_line(model, "classic", 200, plain());
+    auto now = field_columns(line);
+    now.erase("R ");
+    auto was = columns;
+    was.erase("R ");
+    EXPECT_EQ(now, was) << model.surface().name << ":\n" << line;
+    EXPECT_EQ(line.find(" text "), mode_column) << line;
+    model.cycle_shape(1);
+  }
+  model.cycle_shape(-1);
+  const std::string named = status_line(model, "classic", 200, plain());
+  EXPECT_NE(named.find("  a-model-whose-nam...  "), std::string::npos) << named;
 }
 
 TEST(StatusLine, PausedIsEmphasised) {

@@ -2,12 +2,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <vector>
 
 #include "donut/colour/palette.hpp"
 #include "donut/scene/lighting.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/scene/speed.hpp"
 #include "donut/scene/tour.hpp"
+#include "donut/surface/surface_table.hpp"
 
 namespace donut {
 namespace {
@@ -106,26 +109,22 @@ TEST(Tour, TheStopsStartAsAskedAndLeaveOutWhatTheTerminalCannotShow) {
   start.palette = find_palette("amber");
   const auto all = tour_stops(start, true, true);
   ASSERT_GE(all.size(), 4U);
-  EXPECT_EQ(all[0].palette, start.palette);
-  EXPECT_EQ(all[0].mode, start.mode);
-  EXPECT_EQ(all[0].light, start.light);
+  EXPECT_EQ(all[0].dressed.palette, start.palette);
+  EXPECT_EQ(all[0].dressed.mode, start.mode);
+  EXPECT_EQ(all[0].dressed.light, start.light);
   bool some_colour = false;
   const auto ascii = tour_stops(start, false, false);
   EXPECT_GE(ascii.size(), 2U);
   for (const TourStop& stop : ascii) {
-    ASSERT_TRUE(stop.mode.has_value());
-    EXPECT_FALSE(mode_spec(*stop.mode).needs_unicode) << stop.name;
+    EXPECT_FALSE(mode_spec(stop.dressed.mode).needs_unicode) << stop.name;
+    EXPECT_EQ(stop.dressed.palette, start.palette) << "no colours here: " << stop.name;
   }
   for (std::size_t i = 1; i < all.size(); ++i) {
-    some_colour = some_colour || (all[i].palette && *all[i].palette != kPaletteOff);
-    EXPECT_LT(all[i].palette.value_or(0), colour_palettes().size()) << all[i].name;
-    EXPECT_TRUE(all[i].light.has_value()) << all[i].name;
+    some_colour = some_colour || all[i].dressed.palette != start.palette;
+    EXPECT_LT(all[i].dressed.palette, colour_palettes().size()) << all[i].name;
+    EXPECT_GE(all[i].dressed.light, 0) << all[i].name;
   }
   EXPECT_TRUE(some_colour);
-  const auto plain = tour_stops(start, true, false);
-  for (std::size_t i = 1; i < plain.size(); ++i) {
-    EXPECT_FALSE(plain[i].palette.has_value()) << plain[i].name;
-  }
 }
 
 TEST(Tour, AStopSetsItsModeColourAndLightAndKeepsTheRest) {
@@ -134,15 +133,74 @@ TEST(Tour, AStopSetsItsModeColourAndLightAndKeepsTheRest) {
   Model model(start, kScreen);
   model.set_speed(7);
   for (const TourStop& stop : tour_stops(start, true, true)) {
-    apply_tour_stop(model, stop, true);
-    EXPECT_EQ(model.state().mode, stop.mode) << stop.name;
-    EXPECT_EQ(model.state().palette, stop.palette.value_or(model.state().palette)) << stop.name;
-    if (stop.light) {
-      EXPECT_EQ(model.state().light, *stop.light) << stop.name;
-    }
+    apply_tour_stop(model, stop);
+    EXPECT_EQ(model.state().mode, stop.dressed.mode) << stop.name;
+    EXPECT_EQ(model.state().palette, stop.dressed.palette) << stop.name;
+    EXPECT_EQ(model.state().light, stop.dressed.light) << stop.name;
     EXPECT_EQ(model.state().major_radius, 3.0);
     EXPECT_EQ(model.speed(), 7);
+    EXPECT_EQ(model.state().shape, 0U) << "a tour over the looks alone keeps the shape";
   }
+}
+
+// Looks worn over the start, as ui/looks.hpp makes them: a braille one and a text one.
+std::vector<TourLook> two_looks(const DonutState& start) {
+  std::vector<TourLook> looks{{"bright", start}, {"dim", start}};
+  looks[0].dressed.mode = RenderMode::Braille;
+  looks[0].dressed.specular = 0.6;
+  looks[0].dressed.palette = find_palette("ice");
+  looks[1].dressed.ambient = 0.3;
+  return looks;
+}
+
+// The tour at explicit times: every stop moves on to the next shape with the shapes' own
+// change (one shrinks as the next grows), and the looks are among the stops.
+TEST(Tour, ItMovesThroughTheShapesAndTheLooks) {
+  const DonutState start;
+  const auto looks = two_looks(start);
+  Model model(start, kScreen);
+  const auto stops = tour_stops(start, true, true, {model.shape_count(), false, looks});
+  ASSERT_GE(stops.size(), model.shape_count());
+  EXPECT_EQ(stops.size() % model.shape_count(), 0U) << "whole rounds of the shapes";
+  constexpr double kPeriod = 20.0;
+  std::set<std::size_t> shapes;
+  std::set<double> speculars;
+  std::size_t shown = 0;
+  for (double t = 0.0; t < kPeriod * static_cast<double>(stops.size()); t += 0.25) {
+    const std::size_t now = tour_moment(stops.size(), kPeriod, t).shown();
+    if (now != shown) {
+      shown = now;
+      const std::size_t before = model.state().shape;
+      apply_tour_stop(model, stops[now]);
+      EXPECT_NE(model.state().shape, before) << "at " << t << " s";
+      EXPECT_TRUE(model.changing_shape()) << "at " << t << " s";
+      EXPECT_EQ(model.layers().count, 2) << "both shapes drawn during the change";
+    }
+    model.advance(0.25);
+    shapes.insert(model.state().shape);
+    speculars.insert(model.state().specular);
+  }
+  EXPECT_EQ(shapes.size(), surface_table().size()) << "every shape of the table";
+  EXPECT_TRUE(speculars.count(0.6)) << "the looks' stops were worn";
+  // Long after the last stop began, its change of shape is over: one shape drawn.
+  EXPECT_FALSE(model.changing_shape());
+}
+
+// --shape or --model pins the tour to the start's shape; the looks still change.
+TEST(Tour, APinnedTourKeepsItsShapeAndChangesTheLooks) {
+  DonutState start;
+  start.shape = *find_surface("knot");
+  const auto looks = two_looks(start);
+  Model model(start, kScreen);
+  const auto stops = tour_stops(start, true, true, {model.shape_count(), true, looks});
+  std::set<RenderMode> modes;
+  for (double t = 0.0; t < 20.0 * static_cast<double>(stops.size()); t += 5.0) {
+    apply_tour_stop(model, stops[tour_moment(stops.size(), 20.0, t).shown()]);
+    EXPECT_EQ(model.state().shape, start.shape) << "at " << t << " s";
+    EXPECT_FALSE(model.changing_shape());
+    modes.insert(model.state().mode);
+  }
+  EXPECT_GE(modes.size(), 3U);
 }
 
 }  // namespace

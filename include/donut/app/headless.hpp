@@ -13,6 +13,11 @@
 
 namespace donut {
 
+// --model's mesh, read from its file and named by the file's base name, or none without
+// --model. The runs that draw read it at their start (the interactive one before the terminal
+// changes); a file that cannot be drawn is an InputError naming it.
+LoadedMesh load_model(const Options& options);
+
 // --dump: frame k is at the start angles plus k / fps seconds of turning; writes frame N - 1 as
 // exactly `height` lines of exactly `width` cells.
 void run_dump(const Options& options, const RampLibrary& ramps, std::ostream& out);

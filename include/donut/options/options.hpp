@@ -2,7 +2,6 @@
 #pragma once
 
 #include <array>
-#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -11,7 +10,6 @@
 
 #include "donut/colour/palette.hpp"
 #include "donut/math/vec3.hpp"
-#include "donut/mesh/mesh.hpp"
 #include "donut/ramps/ramp_search.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/scene/projection.hpp"
@@ -64,10 +62,10 @@ struct Options {
   // No --colour anywhere and NO_COLOR unset: the interactive run colours the picture in
   // kDefaultPalette where the terminal has 256 colours or more (--dump stays plain).
   bool colour_by_default = false;
-  std::string frame_log;  // --frame-log: when each frame was drawn, for pacing measurements
-  std::string record;     // --record: an asciicast v2 recording of what the terminal was sent
-  std::string model;      // --model: a mesh file, drawn instead of the torus
-  std::shared_ptr<const Mesh> mesh;  // read from `model` (not for --print-config)
+  std::string frame_log;      // --frame-log: when each frame was drawn, for pacing measurements
+  std::string record;         // --record: an asciicast v2 recording of what the terminal was sent
+  std::string model;          // --model: a mesh file, one more shape (the runs that draw read it)
+  bool shape_pinned = false;  // --shape or --model given: the tour keeps the start's shape
   // --print-config: the settings as a config file, to print once the ramp is found.
   std::optional<std::string> printed_config;
 };

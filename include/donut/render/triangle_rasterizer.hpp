@@ -15,7 +15,9 @@ namespace donut {
 // interpolated from the corners' (perspective-correct) and made unit, is lit as the rasterizer
 // lights the torus's. A pixel is covered when its centre is inside a triangle (edges included).
 // A closed mesh skips the faces seen from behind; an open one shows both sides, each lit as
-// seen. The corners are kept between frames, so drawing allocates only for a new mesh.
+// seen. It draws over what the raster holds (another shape, during a change of shape): clear it
+// first for the mesh alone. The corners are kept between frames, so drawing allocates only for a
+// new mesh.
 class TriangleRasterizer {
  public:
   // The mesh scaled by `scale` (its unit sphere to a sphere that radius), then turned by T.

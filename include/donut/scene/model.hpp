@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 
 #include "donut/math/angles.hpp"
@@ -69,15 +70,27 @@ struct DonutState {
 // A change of shape: the old one shrinks as the new one grows, over this long.
 inline constexpr double kShapeTransitionSeconds = 0.6;
 
-// One surface to draw: the torus's cloud or another surface's grid, where and how it is lit.
+// A mesh's bounding sphere is drawn at the default torus's size (the fit makes any size the same
+// picture).
+inline constexpr double kMeshDrawnRadius = kDefaultMajorRadius + 1.0;
+
+// A mesh read from a file (--model), and what the status line calls it (the file's base name).
+struct LoadedMesh {
+  std::shared_ptr<const Mesh> mesh;
+  std::string name;
+};
+
+// One surface to draw: the torus's cloud, another surface's grid or a model's mesh, where and
+// how it is lit.
 struct ShapeLayer {
   const PristineCloud* cloud = nullptr;  // the torus, for its own rasterizer
-  const SurfaceGrid* grid = nullptr;     // any other
+  const SurfaceGrid* grid = nullptr;     // a surface of the table but the torus
+  const Mesh* mesh = nullptr;            // the model, at kMeshDrawnRadius
   bool cull_back_faces = true;
   Scene scene;
 };
 // What a frame draws: one shape, or two during a change of shape (the torus, if either is it,
-// first: its rasterizer starts from an empty raster).
+// first: its rasterizer starts from an empty raster; the others draw over what is there).
 struct ShapeLayers {
   std::array<ShapeLayer, 2> layers;
   int count = 0;
@@ -85,10 +98,11 @@ struct ShapeLayers {
 
 // The donut: the state above, the pristine cloud it implies and the screen it is fitted to (the
 // terminal's cells, drawn at the pixels of the mode). Time moves only through advance() and
-// step(); drawing never changes the model.
+// step(); drawing never changes the model. A loaded mesh is one more row of the shape cycle,
+// after the table's (its index is surface_table().size()); `start.shape` may name it.
 class Model {
  public:
-  Model(const DonutState& start, CellGrid screen, int fps = kDefaultFps);
+  Model(const DonutState& start, CellGrid screen, int fps = kDefaultFps, LoadedMesh mesh = {});
 
   // Adds rate * speed_factor(speed) * seconds to the angle totals, unless paused.
   void advance(double seconds);
@@ -111,12 +125,15 @@ class Model {
   // viewer moves the way of the drag, by the drag's length on screen over the bounding radius.
   void turn_by_drag(int columns, int rows);
   void change_major_radius(double delta);
-  // Steps (+1 or -1) through the surface table, starting a change of shape.
+  // Steps (+1 or -1) through the shape cycle (the table's, then a loaded mesh), starting a change
+  // of shape.
   void cycle_shape(int steps);
+  std::size_t shape_count() const { return surface_table().size() + (mesh_.mesh ? 1 : 0); }
   // Steps the current surface's main parameter (R for the torus) by `steps` of its step.
   void change_main_parameter(int steps);
-  // The current surface's row and parameters (the torus's R from major_radius).
-  const SurfaceSpec& surface() const { return surface_table()[state_.shape]; }
+  // The current shape's row and parameters (the torus's R from major_radius); a mesh's row has
+  // its name and no parameters.
+  const SurfaceSpec& surface() const { return spec_of(state_.shape); }
   SurfaceValues surface_values() const;
   void scale_density(double factor);
   void toggle_projection();
@@ -135,10 +152,10 @@ class Model {
   // (preset and direction), the ambient, the specular and the ramp.
   void wear(const DonutState& dressed);
   void set_screen(CellGrid screen);
-  // A mesh read from a file (--model), drawn instead of the torus while it is set, fitted to
-  // the torus's bounding sphere; null for the torus again.
-  void set_mesh(std::shared_ptr<const Mesh> mesh) { mesh_ = std::move(mesh); }
-  const Mesh* mesh() const { return mesh_.get(); }
+  // A mesh read from a file (--model) as the last row of the shape cycle, shown at once and
+  // where reset returns to; null takes the row away again (back to the torus if it was shown).
+  void set_mesh(std::shared_ptr<const Mesh> mesh, std::string name = "model");
+  const Mesh* mesh() const { return mesh_.mesh.get(); }
 
   const DonutState& state() const { return state_; }
   const EulerAngles& angles() const { return state_.angles; }
@@ -178,6 +195,8 @@ class Model {
   SampleCounts base_counts() const;
   double cloud_radius() const;  // the torus's R over its tube radius
   SurfaceValues surface_values_of(std::size_t shape) const;
+  const SurfaceSpec& spec_of(std::size_t shape) const;
+  void install_mesh(LoadedMesh mesh);  // the mesh's row, or none; the shape as it was
   void pass_time(double seconds);
 
   // The shape that was current before a change of shape, as it was drawn, while it shrinks.
@@ -204,7 +223,9 @@ class Model {
   std::size_t drawn_shape_;
   LeavingShape leaving_;
   double transition_left_ = 0.0;  // seconds
-  std::shared_ptr<const Mesh> mesh_;
+  LoadedMesh mesh_;
+  SurfaceSpec mesh_spec_{};                       // the mesh's row; its name is mesh_name_'s
+  std::shared_ptr<const std::string> mesh_name_;  // shared: a copied model's row still names it
 };
 
 }  // namespace donut

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -17,13 +18,25 @@ inline constexpr int kMinTourSeconds = 2;
 inline constexpr int kMaxTourSeconds = 3600;
 inline constexpr double kTourTransitionSeconds = 1.0;
 
-// What a stop applies; what it leaves empty stays as it was. A new kind of stop (a shape, a
-// look) is one more member here and one more line in apply_tour_stop().
+// A look (ui/looks.hpp) for the tour: its name and the start state wearing it.
+struct TourLook {
+  std::string_view name;
+  DonutState dressed;
+};
+
+// What a stop applies: the fields a look sets (Model::wear) as `dressed` has them, and the shape,
+// where the tour moves through the shapes.
 struct TourStop {
   std::string_view name;
-  std::optional<RenderMode> mode;
-  std::optional<std::size_t> palette;  // index into colour_palettes()
-  std::optional<int> light;            // index into light_presets()
+  DonutState dressed;
+  std::optional<std::size_t> shape;  // a row of the shape cycle (Model::cycle_shape)
+};
+
+// What the tour moves through besides the mode, colour and light combinations of its table.
+struct TourRange {
+  std::size_t shape_count = 1;  // the rows of the shape cycle (Model::shape_count())
+  bool shape_pinned = false;    // --shape or --model: every stop keeps the start's shape
+  std::span<const TourLook> looks;
 };
 
 // Where a tour is: in a transition from stop `from` to stop `to`, `progress` (0 to 1) of the
@@ -42,13 +55,15 @@ struct TourMoment {
 // first min(kTourTransitionSeconds, period / 2) seconds of that; after the last, the first.
 TourMoment tour_moment(std::size_t stop_count, double period, double seconds);
 
-// The stops of the screensaver's tour, in order: the mode, colour and light combinations of the
-// table that this terminal shows (`unicode`: the sub-cell modes; `colour`: the palettes). The
-// first is the start state as it was asked for.
-std::vector<TourStop> tour_stops(const DonutState& start, bool unicode, bool colour);
+// The stops of the screensaver's tour, in order: the start state as it was asked for, then the
+// mode, colour and light combinations of the table and the looks of `range`, each that this
+// terminal shows (`unicode`: the sub-cell modes; `colour`: the palettes, which are left as they
+// started without). Unless pinned, each stop also moves on to the next shape of the cycle, over
+// whole rounds of the shapes (the looks start again where they run out).
+std::vector<TourStop> tour_stops(const DonutState& start, bool unicode, bool colour,
+                                 const TourRange& range = {});
 
-// Sets what `stop` names through the model's setters (a mode this terminal cannot show is
-// left out of tour_stops() beforehand).
-void apply_tour_stop(Model& model, const TourStop& stop, bool unicode);
+// Wears the stop's fields and steps to its shape, with the change of shape the keys make.
+void apply_tour_stop(Model& model, const TourStop& stop);
 
 }  // namespace donut

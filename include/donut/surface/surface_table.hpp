@@ -23,14 +23,17 @@ struct SurfaceParameter {
   double high;
   double default_value;
   double step;
+  bool whole = false;  // a count (a knot's turns): whole numbers only
 };
 
 inline constexpr std::size_t kMaxSurfaceParameters = 3;
 using SurfaceValues = std::array<double, kMaxSurfaceParameters>;
 
 // How the renderer draws a surface: the torus by its own ring-and-circle cloud and closed-form
-// facing tests (PristineCloud, Rasterizer), every other by its sampled grid (GridRasterizer).
-enum class SurfaceKind { Torus, Grid };
+// facing tests (PristineCloud, Rasterizer), every other by its sampled grid (GridRasterizer); a
+// mesh read from a file (--model) is a row of the shape cycle too, though not of this table (the
+// model makes its row: scene/model.hpp), drawn by the triangle rasterizer.
+enum class SurfaceKind { Torus, Grid, Mesh };
 
 // One row of the surface table: the options, the keys, the status line, the help, the man page
 // and the model all read it.

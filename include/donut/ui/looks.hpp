@@ -6,10 +6,12 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "donut/ramps/ramp.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/scene/render_mode.hpp"
+#include "donut/scene/tour.hpp"
 
 namespace donut {
 
@@ -41,5 +43,7 @@ void wear_look(const Look& look, const RampLibrary& ramps, DonutState& state);
 // Whether every field the look sets is as the look sets it: the status line names the look
 // while this holds.
 bool wears_look(const Look& look, const RampLibrary& ramps, const DonutState& state);
+// Every look worn over `start`, for the tour's stops (scene/tour.hpp).
+std::vector<TourLook> tour_looks(const DonutState& start, const RampLibrary& ramps);
 
 }  // namespace donut
