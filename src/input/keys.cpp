@@ -30,13 +30,11 @@ std::string stepping_through(std::string_view what, const Rows& rows) {
   return text + " / back";
 }
 
-// "what: first or second, each press the other", for a key that toggles between the two rows
-// of `rows`.
+// "first or second", for a key that toggles between the two rows of `rows`.
 template <typename Rows>
-std::string toggling_between(const Rows& rows, std::string_view what) {
+std::string either_of(const Rows& rows) {
   static_assert(std::tuple_size_v<Rows> == 2, "a toggle has two sides");
-  return std::string(what) + ": " + std::string(rows[0].name) + " or " + std::string(rows[1].name) +
-         ", each press the other";
+  return std::string(rows[0].name) + " or " + std::string(rows[1].name);
 }
 
 }  // namespace
@@ -81,8 +79,9 @@ const std::vector<KeyCommand>& key_table() {
       {"Tab / Shift-Tab",
        "next / previous ramp",
        {{key::kTab, Action::NextRamp}, {key::kBackTab, Action::PreviousRamp}}},
-      {"o", toggling_between(kProjectionNames, "projection"), {{'o', Action::ToggleProjection}}},
-      {"g", "shadows on or off, each press the other", {{'g', Action::ToggleShadows}}},
+      {"g, o",
+       "g: shadows on or off; o: " + either_of(kProjectionNames),
+       {{'o', Action::ToggleProjection}, {'g', Action::ToggleShadows}}},
       {"l / L",
        stepping_through("light", light_presets()),
        {{'l', Action::NextLight}, {'L', Action::PreviousLight}}},

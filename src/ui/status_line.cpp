@@ -140,7 +140,7 @@ int longest_palette_name() {
 }
 
 // The slot widths for the usual values: "x -9.80 y -9.80 z -9.80", "R 9.75" (10 reads max; the
-// shape's slot is as wide as the longest of the shapes' fields, see shape_width),
+// other shapes' slot is as wide as the longest of their fields, see shape_width),
 // "density 0.96 max", "samples 1052x352" (up to nine digits and the x).
 constexpr int kRatesWidth = 23;
 constexpr int kRadiusWidth = 6;
@@ -169,15 +169,19 @@ void keep_featured_first(StatusField featured, std::array<Field, kSlotCount>& fi
   }
 }
 
-// The shape's slot: as wide as the longest field of a row of the surface table ("superquadric
-// e1 0.30"), so that stepping through the shapes moves no other field. A model's name is cut to
+// The slot of a shape other than the torus: as wide as the longest such field ("superquadric e1
+// 0.30"), so that stepping through them moves no other field (the torus's "R 2.00" keeps its
+// own, narrower slot, so that the line at the start stays as it was). A model's name is cut to
 // it.
 int shape_width() {
   static const int width = [] {
-    std::size_t longest = kRadiusWidth;
+    std::size_t longest = 0;
     for (const SurfaceSpec& spec : surface_table()) {
+      if (spec.kind == SurfaceKind::Torus) {
+        continue;
+      }
       std::size_t length = spec.name.size();
-      if (spec.kind != SurfaceKind::Torus && spec.parameter_count > 0) {
+      if (spec.parameter_count > 0) {
         const SurfaceParameter& main = spec.parameters[0];
         std::array<char, 32> value{};  // its widest: the high end, " e1 2.00"
         length += 2 + main.label.size() +
@@ -303,10 +307,10 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
   if (model.surface().kind != SurfaceKind::Torus) {
     compose_shape_field(model, fields);
   } else if (state.major_radius <= kMinMajorRadius || state.major_radius >= kMaxMajorRadius) {
-    format(fields[kSlotRadius], kKeepRadius, shape_width(), "R %4s",
+    format(fields[kSlotRadius], kKeepRadius, kRadiusWidth, "R %4s",
            state.major_radius <= kMinMajorRadius ? "min" : "max");
   } else {
-    format(fields[kSlotRadius], kKeepRadius, shape_width(), "R %4.2f", state.major_radius);
+    format(fields[kSlotRadius], kKeepRadius, kRadiusWidth, "R %4.2f", state.major_radius);
   }
   mode_field(fields[kSlotMode], state.mode, extras, kModeWhy);
   format(fields[kSlotRamp], kKeepRamp, 5 + extras.ramp_name_width, "ramp %.*s",
@@ -350,6 +354,17 @@ void compose_fields(const Model& model, std::string_view ramp_name, const Status
     format(fields[kSlotHelp], kKeepHelp, 6, "%s", "? help");
   }
   keep_featured_first(extras.featured, fields);
+}
+
+// Whether `these` keep a slot that `those` leave out.
+bool keeps_more(const std::array<bool, kSlotCount>& these,
+                const std::array<bool, kSlotCount>& those) {
+  for (std::size_t slot = 0; slot < these.size(); ++slot) {
+    if (these[slot] && !those[slot]) {
+      return true;
+    }
+  }
+  return false;
 }
 
 // Which slots the line keeps: in Keep's order until one does not fit; a notice or a featured
@@ -404,11 +419,7 @@ void compose_status_line(const Model& model, std::string_view ramp_name, int wid
     const Field whole = fields[kSlotColour];
     direct_colour_note(fields[kSlotColour], model.state(), extras, true);
     const std::array<bool, kSlotCount> brief = kept_slots(fields, width);
-    bool brief_keeps_more = false;
-    for (std::size_t slot = 0; slot < brief.size(); ++slot) {
-      brief_keeps_more = brief_keeps_more || (brief[slot] && !kept[slot]);
-    }
-    if (brief_keeps_more) {
+    if (keeps_more(brief, kept)) {
       kept = brief;
     } else {
       fields[kSlotColour] = whole;

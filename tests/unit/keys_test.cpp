@@ -290,8 +290,8 @@ TEST(ActionTable, AModeOrRampKeyThatFindsNoOtherSaysWhy) {
 
 // The descriptions that list what a key cycles through name every choice there is.
 // "o / g: perspective / orthographic projection; shadows on / off" read as o for perspective and
-// g for orthographic: a toggle has its own entry, which names both of its sides.
-TEST(KeyTable, EachToggleKeyHasItsOwnEntryThatNamesBothSides) {
+// g for orthographic: the entry says which key does which, and each toggle names both sides.
+TEST(KeyTable, TheToggleEntrySaysWhichKeyDoesWhich) {
   std::map<Action, const KeyCommand*> entry;
   for (const KeyCommand& command : key_table()) {
     for (const KeyBinding& binding : command.bindings) {
@@ -299,12 +299,9 @@ TEST(KeyTable, EachToggleKeyHasItsOwnEntryThatNamesBothSides) {
     }
   }
   const KeyCommand& projection = *entry.at(Action::ToggleProjection);
-  EXPECT_EQ(projection.keys, "o");
-  EXPECT_EQ(projection.description,
-            "projection: perspective or orthographic, each press the other");
-  const KeyCommand& shadows = *entry.at(Action::ToggleShadows);
-  EXPECT_EQ(shadows.keys, "g");
-  EXPECT_EQ(shadows.description, "shadows on or off, each press the other");
+  EXPECT_EQ(&projection, entry.at(Action::ToggleShadows));
+  EXPECT_EQ(projection.keys, "g, o");
+  EXPECT_EQ(projection.description, "g: shadows on or off; o: perspective or orthographic");
 }
 
 TEST(KeyTable, CyclingKeysNameEveryChoice) {

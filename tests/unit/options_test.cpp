@@ -686,8 +686,8 @@ std::string fingerprint(const Options& options) {
       << options.cell_aspect << ' ' << options.status_line << ' ' << options.mouse << ' '
       << options.screensaver << ' ' << options.run << ' ' << options.frames << ' '
       << options.benchmark_frames.value_or(0) << ' ' << options.width << 'x' << options.height
-      << " log=" << options.frame_log << " record=" << options.record << " model=" << options.model
-      << " pinned=" << options.shape_pinned;
+      << " log=" << options.frame_log << " record=" << options.record
+      << " model=" << options.model;  // (shape_pinned aside: --shape torus pins the tour)
   return out.str();
 }
 
