@@ -279,7 +279,8 @@ void keep_one_radius(Settings& settings) {
     if (pair.substr(0, pair.find('=')) == torus.parameters[0].key) {
       sets_radius = true;
     } else {
-      others += (others.empty() ? "" : ",") + pair;
+      others += others.empty() ? "" : ",";
+      others += pair;
     }
   }
   if (!sets_radius) {

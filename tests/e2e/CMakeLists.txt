@@ -63,6 +63,7 @@ set(DONUT_E2E_SCENARIOS
   small_answers          # 23. ? too small, m and Tab without UTF-8 say why; 0 says still
   speed_digits           # 24. 1 to 9 set the speed; --speed shows it; --speed bad is one line
   tour                   # 25. --tour 3 moves on to the tour's next stops
+  model_shape            # 26. --model is one more shape of n / N; a still change of shape ends
 )
 
 # A scenario waits for what it expects until a generous deadline (the harness's PATIENCE, 30 s),

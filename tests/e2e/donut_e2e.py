@@ -2065,6 +2065,26 @@ def tour():
         check(t.exit_code() == 0, "q: exit %d" % t.exit_code())
 
 
+@scenario("model_shape")
+def model_shape():
+    """--model is one more row of the shape cycle: the run starts on it, named by its file's
+    base name, n goes on to the torus and N back to it; with every rate at 0 a change of shape
+    still runs to its end, the torus whole as --dump draws it (issue 19)."""
+    gem = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "assets",
+                       "models", "gem.obj")
+    with Tmux("modelshape") as t:
+        t.start_wrapped(["--model", gem, "--rates", "0,0,0"], 80, 24)
+        t.wait_screen(lambda s: " gem.obj " in s.last_row, harness.PATIENCE, "gem.obj named")
+        t.type("n")
+        torus = SUITE.dump(BINARY, 80, 24, ["--rates", "0,0,0"]).picture()
+        t.wait_screen(lambda s: " R 2.00 " in s.last_row and s.picture() == torus,
+                      harness.PATIENCE, "n: the torus, whole, though nothing turns")
+        t.type("N")
+        t.wait_screen(lambda s: " gem.obj " in s.last_row, harness.PATIENCE, "N: gem.obj again")
+        t.type("q")
+        check(t.exit_code() == 0, "q: exit %d" % t.exit_code())
+
+
 @scenario("small_answers")
 def small_answers():
     """Keys that cannot do what they say answer why: ? at 12x5 (85 pages before), m at 40
