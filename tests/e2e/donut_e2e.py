@@ -2052,11 +2052,13 @@ def speed_digits():
 
 @scenario("tour")
 def tour():
-    """--tour 3 in the interactive run moves on to the tour's next stop (braille, upper-left)
-    after 3 s and on again after that (issue 19)."""
+    """--tour 3 in the interactive run moves on to the tour's next stop (the sphere, braille,
+    upper-left) after 3 s and on again after that (issue 19). Wide enough for the light beside
+    the longest shape's field."""
     with Tmux("tour") as t:
-        t.start_wrapped(["--tour", "3"], 100, 30)
+        t.start_wrapped(["--tour", "3"], 140, 30)
         t.wait_status(lambda s: s["mode"] == "text", harness.PATIENCE, "text at the start")
+        t.wait_screen(lambda s: " sphere " in s.last_row, harness.PATIENCE, "the sphere next")
         t.wait_status(lambda s: s["mode"] == "braille" and s["light"] == "upper-left",
                       harness.PATIENCE, "the tour's braille stop")
         t.wait_status(lambda s: s["mode"] == "text" and s["light"] == "above",
