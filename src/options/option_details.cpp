@@ -23,8 +23,8 @@ constexpr auto kDetails = std::to_array<OptionDetails>({
      "exact sample counts: T around the ring (theta), P around the tube (phi); not with --density"},
     {"--model",
      "draw the triangle mesh in FILE (OBJ, STL, PLY, glTF and the other formats of Open Asset "
-     "Import Library) instead of the torus, fitted to the screen as the torus is (see MODEL "
-     "FILES)"},
+     "Import Library), fitted to the screen as the torus is: one more shape, after the others, "
+     "that n and N step to and the run starts on unless --shape is given too (see MODEL FILES)"},
     {"--list-ramps", "list the ramps with their glyphs and files, and exit"},
     {"--cell-aspect", "height / width of a terminal cell, so that circles look round"},
     {"--look",
@@ -57,8 +57,9 @@ constexpr auto kDetails = std::to_array<OptionDetails>({
      "a screensaver: no status line, no help, the rates wander, and any key or click quits (a "
      "resize does not)"},
     {"--tour",
-     "move on through a tour of modes, colours and lights every SECONDS seconds, switching halfway "
-     "through a transition of a second (with -s or without)"},
+     "move on through a tour of shapes and looks (modes, colours and lights) every SECONDS "
+     "seconds, with a transition of a second (with -s or without); --shape or --model keeps the "
+     "shape"},
     {"--dump",
      "print one frame and exit: UTF-8 text, exactly H lines of W cells in the --mode asked for, "
      "and with --colour (on the command line: not the config file's) the SGR sequences that colour "

@@ -184,7 +184,9 @@ void read_shape(const OptionRow& row, const std::string& text, const std::string
     std::string what = label;
     what += ' ';
     what += key;
-    const double value = bounded.number(pair.substr(equals + 1), what);
+    const std::string number = pair.substr(equals + 1);
+    const double value =
+        parameter.whole ? bounded.integer(number, what) : bounded.number(number, what);
     if (spec.kind == SurfaceKind::Torus && k == 0) {
       start.major_radius = value;  // the torus's R is --radius's
     } else {
@@ -202,8 +204,8 @@ std::string shape_details() {
     for (std::size_t k = 0; k < spec.parameter_count; ++k) {
       const SurfaceParameter& p = spec.parameters[k];
       text += "; " + std::string(p.key) + ", " + std::string(p.description) + ", " +
-              number_text(p.low) + " to " + number_text(p.high) + ", default " +
-              number_text(p.default_value);
+              (p.whole ? "a whole number " : "") + number_text(p.low) + " to " +
+              number_text(p.high) + ", default " + number_text(p.default_value);
     }
     text += "), ";
   }

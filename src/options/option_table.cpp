@@ -113,8 +113,8 @@ void add_shape_rows(std::vector<OptionRow>& rows) {
                   .read = read_samples});
   rows.push_back(
       file_name_into(&Options::model, {.names = "--model",
-                                       .summary = "draw a mesh from a file instead of the torus",
-                                       .unset = "the torus",
+                                       .summary = "draw a mesh from a file, one more shape",
+                                       .unset = "the shapes alone",
                                        .runs = kSettingRuns,
                                        .config_key = true}));
   rows.push_back({.names = "--ramp",
@@ -240,7 +240,7 @@ void add_manner_rows(std::vector<OptionRow>& rows) {
   rows.push_back(number_into(&Options::tour, {kMinTourSeconds, kMaxTourSeconds},
                              {.names = "--tour",
                               .value_name = "SECONDS",
-                              .summary = "a new mode, colour and light every SECONDS",
+                              .summary = "a new shape and look every SECONDS",
                               .unset = std::to_string(kDefaultTourSeconds) + " with -s, else none",
                               .runs = kRunInteractive}));
 }

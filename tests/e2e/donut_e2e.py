@@ -2052,15 +2052,37 @@ def speed_digits():
 
 @scenario("tour")
 def tour():
-    """--tour 3 in the interactive run moves on to the tour's next stop (braille, upper-left)
-    after 3 s and on again after that (issue 19)."""
+    """--tour 3 in the interactive run moves on to the tour's next stop (the sphere, braille,
+    upper-left) after 3 s and on again after that (issue 19). Wide enough for the light beside
+    the longest shape's field."""
     with Tmux("tour") as t:
-        t.start_wrapped(["--tour", "3"], 100, 30)
+        t.start_wrapped(["--tour", "3"], 140, 30)
         t.wait_status(lambda s: s["mode"] == "text", harness.PATIENCE, "text at the start")
+        t.wait_screen(lambda s: " sphere " in s.last_row, harness.PATIENCE, "the sphere next")
         t.wait_status(lambda s: s["mode"] == "braille" and s["light"] == "upper-left",
                       harness.PATIENCE, "the tour's braille stop")
         t.wait_status(lambda s: s["mode"] == "text" and s["light"] == "above",
                       harness.PATIENCE, "the tour's next stop")
+        t.type("q")
+        check(t.exit_code() == 0, "q: exit %d" % t.exit_code())
+
+
+@scenario("model_shape")
+def model_shape():
+    """--model is one more row of the shape cycle: the run starts on it, named by its file's
+    base name, n goes on to the torus and N back to it; with every rate at 0 a change of shape
+    still runs to its end, the torus whole as --dump draws it (issue 19)."""
+    gem = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "assets",
+                       "models", "gem.obj")
+    with Tmux("modelshape") as t:
+        t.start_wrapped(["--model", gem, "--rates", "0,0,0"], 80, 24)
+        t.wait_screen(lambda s: " gem.obj " in s.last_row, harness.PATIENCE, "gem.obj named")
+        t.type("n")
+        torus = SUITE.dump(BINARY, 80, 24, ["--rates", "0,0,0"]).picture()
+        t.wait_screen(lambda s: " R 2.00 " in s.last_row and s.picture() == torus,
+                      harness.PATIENCE, "n: the torus, whole, though nothing turns")
+        t.type("N")
+        t.wait_screen(lambda s: " gem.obj " in s.last_row, harness.PATIENCE, "N: gem.obj again")
         t.type("q")
         check(t.exit_code() == 0, "q: exit %d" % t.exit_code())
 
