@@ -122,8 +122,10 @@ void keep_proper_triangles(MeshSource& source, std::string_view name) {
                        " has a coordinate that is not a finite number; the file is broken");
     }
   }
+  const bool flat = !source.face_normals.empty();
   std::size_t kept = 0;
-  for (const TriangleIndices& t : source.triangles) {
+  for (std::size_t i = 0; i < source.triangles.size(); ++i) {
+    const TriangleIndices t = source.triangles[i];
     for (std::uint32_t corner : t) {
       if (corner >= source.positions.size()) {
         throw InputError(at + "a triangle names vertex " + std::to_string(corner + 1ULL) + " of " +
@@ -132,10 +134,14 @@ void keep_proper_triangles(MeshSource& source, std::string_view name) {
     }
     const double area = length(area_vector(source.positions, t));
     if (area > 0.0 && std::isfinite(area)) {
+      if (flat) {
+        source.face_normals[kept] = source.face_normals[i];
+      }
       source.triangles[kept++] = t;
     }
   }
   source.triangles.resize(kept);
+  source.face_normals.resize(flat ? kept : 0);
   if (kept == 0) {
     throw InputError(at + "no triangle with any area in it; is it a mesh of lines or points?");
   }
@@ -212,10 +218,8 @@ Vec3d surface_centroid(const MeshSource& source) {
 void fit_unit_sphere(MeshSource& source) {
   const Vec3d centre = surface_centroid(source);
   double radius = 0.0;
-  for (const TriangleIndices& t : source.triangles) {
-    for (std::uint32_t corner : t) {
-      radius = std::max(radius, length(to_double(source.positions[corner]) - centre));
-    }
+  for (const Vec3f p : source.positions) {  // each of them a corner (drop_unused_vertices)
+    radius = std::max(radius, length(to_double(p) - centre));
   }
   const double scale = radius > 0.0 ? 1.0 / radius : 1.0;
   for (Vec3f& p : source.positions) {
@@ -283,6 +287,52 @@ std::vector<Vec3f> unit_normals(MeshSource& source, bool closed) {
   return normals;
 }
 
+// The mesh of flat faces: each triangle's corners their own vertices, with the triangle's normal
+// made unit, as unit_normals() makes the normals of a source whose corners are not shared.
+Mesh unfolded(MeshSource& source, bool closed) {
+  std::vector<Vec3f> faces = std::move(source.face_normals);
+  bool complete = true;
+  for (Vec3f& n : faces) {
+    const float size = length(n);
+    n = size > 0.0F && std::isfinite(size) ? (1.0F / size) * n : Vec3f{};
+    complete = complete && size > 0.0F && std::isfinite(size);
+  }
+  if (complete) {
+    double agreement = 0.0;
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      agreement += dot(area_vector(source.positions, source.triangles[i]),
+                       to_double(faces[i] + faces[i] + faces[i]));
+    }
+    if (closed && agreement < 0.0) {
+      for (Vec3f& n : faces) {
+        n = -1.0F * n;
+      }
+    }
+  }
+  Mesh mesh;
+  mesh.vertices.reserve(3 * faces.size());
+  mesh.normals.reserve(3 * faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    TriangleIndices& t = source.triangles[i];
+    // Where the file gives none, the triangle's own (see unit_normals).
+    const Vec3d area =
+        faces[i] != Vec3f{} ? Vec3d{} : to_double(to_float(area_vector(source.positions, t)));
+    const double size = length(area);
+    for (std::uint32_t& corner : t) {
+      const Vec3d p = to_double(source.positions[corner]);
+      mesh.vertices.push_back(source.positions[corner]);
+      mesh.normals.push_back(faces[i] != Vec3f{} ? faces[i]
+                             : size > 0.0        ? to_float((1.0 / size) * area)
+                             : length(p) > 0.0   ? to_float(normalized(p))
+                                                 : Vec3f{0.0F, 0.0F, -1.0F});
+      corner = static_cast<std::uint32_t>(mesh.vertices.size() - 1);
+    }
+  }
+  mesh.triangles = std::move(source.triangles);
+  mesh.closed = closed;
+  return mesh;
+}
+
 }  // namespace
 
 std::uint32_t PlaceJoiner::join(Vec3f p) {
@@ -317,6 +367,9 @@ Mesh build_mesh(MeshSource&& source, std::string_view name) {
   fit_unit_sphere(source);
   if (closed) {
     wind_outward(source);
+  }
+  if (!source.face_normals.empty()) {
+    return unfolded(source, closed);
   }
   Mesh mesh;
   mesh.normals = unit_normals(source, closed);

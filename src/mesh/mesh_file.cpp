@@ -334,6 +334,41 @@ void append_joined(const Instance& instance, MeshSource& source, PlaceJoiner& jo
   }
 }
 
+// Whether a mesh is made of flat faces as STL has them: each triangle its own three vertices, and
+// they with the same normal.
+bool flat_faces(const aiMesh& mesh) {
+  if (mesh.mNormals == nullptr || mesh.mNumVertices != 3ULL * mesh.mNumFaces) {
+    return false;
+  }
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+    const unsigned* corner = mesh.mFaces[f].mIndices;
+    const aiVector3D* normal = mesh.mNormals + 3ULL * f;
+    if (mesh.mFaces[f].mNumIndices != 3 || corner[0] != 3 * f || corner[1] != 3 * f + 1 ||
+        corner[2] != 3 * f + 2 || !(normal[0] == normal[1]) || !(normal[0] == normal[2])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Adds one placed mesh of flat faces: its corners joined by place, a normal for each triangle.
+void append_flat(const Instance& instance, MeshSource& source, PlaceJoiner& joiner) {
+  const aiMesh& mesh = *instance.mesh;
+  aiMatrix3x3 turn(instance.transform);
+  turn.Inverse().Transpose();  // normals turn by the inverse transpose
+  const bool moved = !instance.transform.IsIdentity();
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+    TriangleIndices& t = source.triangles.emplace_back();
+    for (unsigned k = 0; k < 3; ++k) {
+      const aiVector3D& v = mesh.mVertices[3 * f + k];
+      const aiVector3D p = moved ? instance.transform * v : v;
+      t[k] = joiner.join({p.x, p.y, p.z});
+    }
+    const aiVector3D n = moved ? turn * mesh.mNormals[3 * f] : mesh.mNormals[3 * f];
+    source.face_normals.push_back({n.x, n.y, n.z});
+  }
+}
+
 // Whether a mesh gives normals: some that are not zero (STL writers often leave them zero).
 bool gives_normals(const aiMesh& mesh) {
   return mesh.mNormals != nullptr &&
@@ -342,7 +377,8 @@ bool gives_normals(const aiMesh& mesh) {
 }
 
 // The placed meshes' geometry, their corners joined by place when none of them gives normals (for
-// smooth ones): then only one copy of each place is ever made.
+// smooth ones) or all are of flat faces (a normal a triangle): then only one copy of each place
+// is ever made.
 MeshSource copied(const std::vector<Instance>& instances, std::uintmax_t vertices,
                   std::uintmax_t triangles, const std::string& at) {
   MeshSource source;
@@ -352,6 +388,15 @@ MeshSource copied(const std::vector<Instance>& instances, std::uintmax_t vertice
     PlaceJoiner joiner(source.positions);
     for (const Instance& instance : instances) {
       append_joined(instance, source, joiner, at);
+    }
+    return source;
+  }
+  if (std::all_of(instances.begin(), instances.end(),
+                  [](const Instance& instance) { return flat_faces(*instance.mesh); })) {
+    source.face_normals.reserve(triangles);
+    PlaceJoiner joiner(source.positions);
+    for (const Instance& instance : instances) {
+      append_flat(instance, source, joiner);
     }
     return source;
   }

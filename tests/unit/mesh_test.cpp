@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "donut/mesh/mesh.hpp"
@@ -269,6 +270,50 @@ std::string binary_stl(const std::vector<std::array<float, 9>>& triangles, std::
     bytes.append(2, '\0');
   }
   return bytes;
+}
+
+// The cube wound inward, each triangle's corners their own and given the normal of its face
+// (not unit, pointing in), as STL gives them; and the same as corners shared, one normal a face.
+// The face numbered `bare` has none (zero).
+std::pair<MeshSource, MeshSource> flat_cube(std::size_t bare) {
+  const MeshSource shared = cube(true);
+  MeshSource corners, faces;
+  faces.positions = shared.positions;
+  faces.triangles = shared.triangles;
+  for (std::size_t i = 0; i < shared.triangles.size(); ++i) {
+    const TriangleIndices& t = shared.triangles[i];
+    const Vec3f a = shared.positions[t[0]];
+    const Vec3f normal =
+        i == bare
+            ? Vec3f{}
+            : 2.0F * normalized(cross(shared.positions[t[1]] - a, shared.positions[t[2]] - a));
+    const auto first = static_cast<std::uint32_t>(corners.positions.size());
+    for (const std::uint32_t corner : t) {
+      corners.positions.push_back(shared.positions[corner]);
+      corners.normals.push_back(normal);
+    }
+    corners.triangles.push_back({first, first + 1, first + 2});
+    faces.face_normals.push_back(normal);
+  }
+  return {std::move(corners), std::move(faces)};
+}
+
+TEST(Mesh, FlatFacesMakeTheMeshTheirCornersWould) {
+  for (const std::size_t bare : {std::size_t{99}, std::size_t{4}}) {
+    SCOPED_TRACE(bare);
+    auto [corners, faces] = flat_cube(bare);
+    const Mesh expected = build_mesh(std::move(corners), "corners");
+    const Mesh mesh = build_mesh(std::move(faces), "faces");
+    EXPECT_TRUE(mesh.closed);
+    ASSERT_EQ(mesh.triangles.size(), expected.triangles.size());
+    EXPECT_EQ(mesh.vertices.size(), 3 * mesh.triangles.size());
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_EQ(mesh.vertices[mesh.triangles[i][k]], expected.vertices[expected.triangles[i][k]]);
+        EXPECT_EQ(mesh.normals[mesh.triangles[i][k]], expected.normals[expected.triangles[i][k]]);
+      }
+    }
+  }
 }
 
 TEST(Mesh, AJoinerNumbersPlacesInTheOrderTheyCome) {

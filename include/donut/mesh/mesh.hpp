@@ -30,6 +30,10 @@ struct MeshSource {
   std::vector<Vec3f> positions;
   std::vector<Vec3f> normals;  // empty, or one per position (zero where it has none)
   std::vector<TriangleIndices> triangles;
+  // Empty, or one per triangle for flat faces as STL has them: the normal of all three corners
+  // (zero where it has none), which are then each their own vertex in the mesh, whatever
+  // positions they share here. With these, `normals` is empty.
+  std::vector<Vec3f> face_normals;
 };
 
 // Numbers positions by place as they come, appending each new place to `positions` (empty at
