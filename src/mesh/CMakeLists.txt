@@ -3,5 +3,6 @@
 # model is read (donut_assimp in the top CMakeLists.txt), not linked.
 donut_layer(mesh DEPENDS text math SOURCES
   mesh.cpp
-  mesh_file.cpp)
+  mesh_file.cpp
+  model_files.cpp)
 target_link_libraries(donut_mesh PRIVATE donut_assimp)

@@ -240,18 +240,30 @@ void wind_outward(MeshSource& source) {
   }
 }
 
+// Each normal made unit (zero where it has no direction); whether all of them had one.
+bool made_unit(std::vector<Vec3f>& normals) {
+  bool complete = true;
+  for (Vec3f& n : normals) {
+    const float size = length(n);
+    const bool proper = size > 0.0F && std::isfinite(size);
+    n = proper ? (1.0F / size) * n : Vec3f{};
+    complete = complete && proper;
+  }
+  return complete;
+}
+
+void turn_round(std::vector<Vec3f>& normals) {
+  for (Vec3f& n : normals) {
+    n = -1.0F * n;
+  }
+}
+
 // Unit normals: the file's where it has one, else the area-weighted mean of the triangles'
 // around the vertex.
 std::vector<Vec3f> unit_normals(MeshSource& source, bool closed) {
   std::vector<Vec3f> normals = std::move(source.normals);
   const bool given = normals.size() == source.positions.size();
-  bool complete = given;
-  for (Vec3f& n : normals) {
-    const float size = length(n);
-    n = size > 0.0F && std::isfinite(size) ? (1.0F / size) * n : Vec3f{};
-    complete = complete && size > 0.0F && std::isfinite(size);
-  }
-  if (complete) {
+  if (made_unit(normals) && given) {
     // A closed mesh is drawn from outside only: normals that point in are turned out.
     double agreement = 0.0;
     for (const TriangleIndices& t : source.triangles) {
@@ -259,9 +271,7 @@ std::vector<Vec3f> unit_normals(MeshSource& source, bool closed) {
                        to_double(normals[t[0]] + normals[t[1]] + normals[t[2]]));
     }
     if (closed && agreement < 0.0) {
-      for (Vec3f& n : normals) {
-        n = -1.0F * n;
-      }
+      turn_round(normals);
     }
     return normals;
   }
@@ -291,22 +301,14 @@ std::vector<Vec3f> unit_normals(MeshSource& source, bool closed) {
 // made unit, as unit_normals() makes the normals of a source whose corners are not shared.
 Mesh unfolded(MeshSource& source, bool closed) {
   std::vector<Vec3f> faces = std::move(source.face_normals);
-  bool complete = true;
-  for (Vec3f& n : faces) {
-    const float size = length(n);
-    n = size > 0.0F && std::isfinite(size) ? (1.0F / size) * n : Vec3f{};
-    complete = complete && size > 0.0F && std::isfinite(size);
-  }
-  if (complete) {
+  if (made_unit(faces)) {
     double agreement = 0.0;
     for (std::size_t i = 0; i < faces.size(); ++i) {
       agreement += dot(area_vector(source.positions, source.triangles[i]),
                        to_double(faces[i] + faces[i] + faces[i]));
     }
     if (closed && agreement < 0.0) {
-      for (Vec3f& n : faces) {
-        n = -1.0F * n;
-      }
+      turn_round(faces);
     }
   }
   Mesh mesh;
