@@ -254,14 +254,14 @@ void append_flat(const Instance& instance, MeshSource& source, PlaceJoiner& join
   aiMatrix3x3 turn(instance.transform);
   turn.Inverse().Transpose();  // normals turn by the inverse transpose
   const bool moved = !instance.transform.IsIdentity();
-  for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+  for (std::size_t first = 0; first < 3ULL * mesh.mNumFaces; first += 3) {
     TriangleIndices& t = source.triangles.emplace_back();
-    for (unsigned k = 0; k < 3; ++k) {
-      const aiVector3D& v = mesh.mVertices[3 * f + k];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const aiVector3D& v = mesh.mVertices[first + k];
       const aiVector3D p = moved ? instance.transform * v : v;
       t[k] = joiner.join({p.x, p.y, p.z});
     }
-    const aiVector3D n = moved ? turn * mesh.mNormals[3 * f] : mesh.mNormals[3 * f];
+    const aiVector3D n = moved ? turn * mesh.mNormals[first] : mesh.mNormals[first];
     source.face_normals.push_back({n.x, n.y, n.z});
   }
 }

@@ -28,7 +28,7 @@ BAD = {
     "missing": (None, "no such file; check the path"),
     "empty": (b"", "is empty"),
     "truncated": (stl([GOOD] * 4)[:-70], "not a model the importer can read"),
-    "junk": (bytes((i * 7919 + 13) % 251 for i in range(3000)), "not a model the importer can read"),
+    "junk": (bytes((i * 7919 + 13) % 251 for i in range(3000)), "not in a format the importer knows"),
     "degenerate": (stl([(0, 0, 0, 1, 1, 1, 2, 2, 2)] * 3), "no triangle with any area in it"),
     "nan": (stl([(0, 0, 0, float("nan"), 0, 0, 0, 1, 0)]), "not a finite number"),
     "too_big": (b"solid", "larger than the limit of 256 MB"),
