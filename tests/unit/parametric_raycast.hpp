@@ -313,29 +313,20 @@ class FineTriangulation {
     return k % 2 == 0 ? std::array{a, b, a + 1} : std::array{a + 1, b, b + 1};
   }
 
-  // Moeller and Trumbore; on a hit before `before`, (u, v) are the parameters there.
+  // On a hit before `before`, (u, v) are the parameters there.
   std::optional<double> meets(std::size_t k, const Ray& ray, double before, double& u,
                               double& v) const {
     const auto [ia, ib, ic] = triangle(k);
     const Vec3d a = corners_[ia].point;
-    const Vec3d ab = corners_[ib].point - a, ac = corners_[ic].point - a;
-    const Vec3d p = cross(ray.direction, ac);
-    const double determinant = dot(ab, p);
-    if (std::abs(determinant) < 1e-300) {
+    const auto met =
+        meet_triangle(ray, a, corners_[ib].point - a, corners_[ic].point - a, before, 1e-300);
+    if (!met) {
       return std::nullopt;
     }
-    const Vec3d from_a = ray.origin - a;
-    const double b1 = dot(from_a, p) / determinant;
-    const Vec3d q = cross(from_a, ab);
-    const double b2 = dot(ray.direction, q) / determinant;
-    const double t = dot(ac, q) / determinant;
-    if (b1 < 0.0 || b2 < 0.0 || b1 + b2 > 1.0 || t <= 0.0 || t >= before) {
-      return std::nullopt;
-    }
-    const double b0 = 1.0 - b1 - b2;
-    u = b0 * corners_[ia].u + b1 * corners_[ib].u + b2 * corners_[ic].u;
-    v = b0 * corners_[ia].v + b1 * corners_[ib].v + b2 * corners_[ic].v;
-    return t;
+    const double b0 = 1.0 - met->weight_b - met->weight_c;
+    u = b0 * corners_[ia].u + met->weight_b * corners_[ib].u + met->weight_c * corners_[ic].u;
+    v = b0 * corners_[ia].v + met->weight_b * corners_[ib].v + met->weight_c * corners_[ic].v;
+    return met->distance;
   }
 
   Point point_;

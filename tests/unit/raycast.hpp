@@ -124,6 +124,30 @@ inline std::optional<RayHit> cast_superquadric(const Ray& ray, const Mat3& turn,
 // nearest triangle the ray meets (Moeller and Trumbore), its face normal turned towards the ray.
 namespace donut::testing {
 
+// Where the ray meets triangle (a, a + ab, a + ac) before `before` (Moeller and Trumbore): the
+// distance along it and the weights of b and c there. `flat`: determinants below it are edge-on.
+struct TriangleMeeting {
+  double distance, weight_b, weight_c;
+};
+
+inline std::optional<TriangleMeeting> meet_triangle(const Ray& ray, Vec3d a, Vec3d ab, Vec3d ac,
+                                                    double before, double flat) {
+  const Vec3d p = cross(ray.direction, ac);
+  const double determinant = dot(ab, p);
+  if (std::abs(determinant) < flat) {
+    return std::nullopt;
+  }
+  const Vec3d from_a = ray.origin - a;
+  const double u = dot(from_a, p) / determinant;
+  const Vec3d q = cross(from_a, ab);
+  const double v = dot(ray.direction, q) / determinant;
+  const double distance = dot(ac, q) / determinant;
+  if (u < 0.0 || v < 0.0 || u + v > 1.0 || distance <= 0.0 || distance >= before) {
+    return std::nullopt;
+  }
+  return TriangleMeeting{distance, u, v};
+}
+
 inline std::optional<RayHit> cast(const Ray& ray, const Mat3& turn, double scale, const Mesh& mesh,
                                   const ScreenMapping& mapping) {
   const auto place = [&](std::uint32_t corner) {
@@ -137,19 +161,11 @@ inline std::optional<RayHit> cast(const Ray& ray, const Mat3& turn, double scale
     const Vec3d a = place(t[0]);
     const Vec3d ab = place(t[1]) - a;
     const Vec3d ac = place(t[2]) - a;
-    const Vec3d p = cross(ray.direction, ac);
-    const double determinant = dot(ab, p);
-    if (std::abs(determinant) < 1e-14) {
+    const auto met = meet_triangle(ray, a, ab, ac, nearest_t, 1e-14);
+    if (!met) {
       continue;
     }
-    const Vec3d from_a = ray.origin - a;
-    const double u = dot(from_a, p) / determinant;
-    const Vec3d q = cross(from_a, ab);
-    const double v = dot(ray.direction, q) / determinant;
-    const double distance = dot(ac, q) / determinant;
-    if (u < 0.0 || v < 0.0 || u + v > 1.0 || distance <= 0.0 || distance >= nearest_t) {
-      continue;
-    }
+    const double distance = met->distance;
     nearest_t = distance;
     Vec3d normal = normalized(cross(ab, ac));
     if (dot(normal, ray.direction) > 0.0) {

@@ -13,6 +13,7 @@
 
 #include "donut/scene/model.hpp"
 #include "donut/surface/surface_table.hpp"
+#include "render_checks.hpp"
 
 namespace donut::testing {
 
@@ -55,6 +56,17 @@ inline std::string describe_model(const Model& model) {
   const EulerAngles& a = model.angles();
   return text + " angles " + std::to_string(a.alpha) + "," + std::to_string(a.beta) + "," +
          std::to_string(a.gamma);
+}
+
+// Something is drawn, and nothing in the margin the viewport keeps: never clipped.
+inline void expect_within_the_margin(const Raster& raster, const Model& model) {
+  const Bounds box = covered_bounds(raster);
+  const RasterGeometry g = model.viewport();
+  ASSERT_GE(box.bottom, 0) << describe_model(model);
+  ASSERT_GE(box.left, static_cast<int>(g.margin_x)) << describe_model(model);
+  ASSERT_GE(box.top, static_cast<int>(g.margin_y)) << describe_model(model);
+  ASSERT_LT(box.right, g.width - static_cast<int>(g.margin_x)) << describe_model(model);
+  ASSERT_LT(box.bottom, g.height - static_cast<int>(g.margin_y)) << describe_model(model);
 }
 
 }  // namespace donut::testing

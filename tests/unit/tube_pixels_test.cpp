@@ -211,13 +211,7 @@ TEST_P(TubesAndStrips, NeverClippedAtAnyAngleInAnyMode) {
         FrameRenderer renderer;
         for (const EulerAngles& angles : test_orientations(12)) {
           turn_to(model, angles);
-          const Bounds box = covered_bounds(renderer.rasterize(model));
-          const RasterGeometry g = model.viewport();
-          ASSERT_GE(box.bottom, 0) << describe_model(model);
-          ASSERT_GE(box.left, static_cast<int>(g.margin_x)) << describe_model(model);
-          ASSERT_GE(box.top, static_cast<int>(g.margin_y)) << describe_model(model);
-          ASSERT_LT(box.right, g.width - static_cast<int>(g.margin_x)) << describe_model(model);
-          ASSERT_LT(box.bottom, g.height - static_cast<int>(g.margin_y)) << describe_model(model);
+          expect_within_the_margin(renderer.rasterize(model), model);
         }
       }
     }
