@@ -6,16 +6,18 @@
 // The references are independent of the grids the renderer draws:
 // - A tube is every point within its radius of its centre curve, so a ray meets it where it
 //   first comes that near the curve: TubeAroundPolyline, exact for a polyline of the curve. With
-//   8192 segments on the knot (the longest curve, p = q = 7, is about 120 long: chords of 0.015
-//   on bends of radius at least 0.8) and 1024 a turn on the spring, a chord is off the curve by
-//   at most h^2 k / 8 < 4e-5, a thousandth of the smallest pixel here (about 0.07).
+//   8192 segments on the knot (at p = q = 7 a chord is at most 0.015, on bends of radius at
+//   least 0.8) and 1024 a turn on the spring, a chord is off the curve by at most h^2 k / 8 <
+//   4e-5, under a thousandth of the smallest pixel here (about 0.06 units, the near side of the
+//   narrowest strip in braille, in perspective).
 // - The Moebius strip and the Klein bottle have no such distance, so the rays meet a
 //   triangulation of the same parametrisation (mobius_point, klein_point), far finer than any
 //   grid drawn: 1536 x 32 cells on the strip (its lines across are straight, so only its twist
-//   bends a cell: 0.013 along by 0.09 across, off by less than 1e-4) and 768 x 512 on the Klein
-//   bottle (cells at most 0.04 along the figure eight, whose tightest bend has radius 1/8, and
-//   0.045 around: off by at most 0.04^2 * 8 / 8 = 1.6e-3, a fortieth of the smallest pixel). The
+//   bends a cell of 0.015 along by 0.094 across, off by about 1e-4) and 768 x 512 on the Klein
+//   bottle (cells at most 0.03 along the figure eight, whose tightest bend has radius 1/8, and
+//   0.045 around: off by at most 0.03^2 * 8 / 8 < 1e-3, a sixtieth of the smallest pixel). The
 //   normal is the parametrisation's own at the (u, v) the ray meets, so the light is exact too.
+// The sphere's roundness and the grid surfaces' own pixel tests are in surfaces_test.
 
 #include <gtest/gtest.h>
 
