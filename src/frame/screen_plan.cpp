@@ -331,7 +331,9 @@ void settle_frame(CellFrame& next, const CellFrame* shown, const ColourPlan& pla
                   double threshold) {
   const bool known =
       shown != nullptr && shown->width() == next.width() && shown->height() == next.height();
-  if (next.width() == 0) {
+  // Without background levels (text mode and braille, or few colours) a glyph's colour goes with
+  // its brightness (a ramp's brighter character is never dimmer): all as it is.
+  if (next.width() == 0 || !plan.backgrounds) {
     return;
   }
   for (int row = 0; row < next.height(); ++row) {

@@ -75,7 +75,10 @@ constexpr std::string_view kPasteOff = "\033[?2004l";
 // CSI ? 2026 ; 1 (or 2) $ y, which the decoder reads as a ModeReport; one that does not, nothing
 // or 0 or 4. Nothing waits for the answer: until it comes, terminfo's Sync alone decides.
 constexpr int kSynchronizedUpdates = 2026;
-constexpr std::string_view kAskSynchronizedUpdates = "\033[?2026$p";
+// Inside a save and restore of the cursor, then erased to the line's end: a terminal that takes
+// CSI ? 2026 $ for a whole sequence and p for text (the Linux console, pyte) prints a p there,
+// which goes again; the screen is blank then.
+constexpr std::string_view kAskSynchronizedUpdates = "\0337\033[?2026$p\0338\033[K";
 // A paste whose end marker never comes is over when the input has been quiet this long.
 constexpr auto kUnterminatedPasteWait = std::chrono::seconds(2);
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "donut/frame/frame_renderer.hpp"
@@ -290,18 +291,21 @@ TEST_P(EveryMode, TheScreensSpansAndStylesMakeNoAllocation) {
       plan_colours(1, true, {ColourDepth::Indexed, 32767, -1, true, true, true});
   FrameRenderer renderer;
   CellFrame shown;
+  CellFrame settled;
   long written = 0;  // kept, so that the work is not optimised away
   const auto draw = [&] {
     model.advance(1.0 / model.fps());
-    const CellFrame& next = renderer.render(model, ramp, c.colour, plan.backgrounds);
-    const bool same = shown.width() == next.width() && shown.height() == next.height();
-    for (int row = 0; row < next.height(); ++row) {
-      const Span span = span_to_write(next, same ? &shown : nullptr, row);
+    // As Screen::draw: the frame settled over what shows, then its spans.
+    settled = renderer.render(model, ramp, c.colour, plan.backgrounds);
+    const bool same = shown.width() == settled.width() && shown.height() == settled.height();
+    settle_frame(settled, same ? &shown : nullptr, plan);
+    for (int row = 0; row < settled.height(); ++row) {
+      const Span span = span_to_write(settled, same ? &shown : nullptr, row);
       for (int x = span.first; x < span.end; ++x) {
-        written += plan.style_of(next.at(x, row)).pair;
+        written += plan.style_of(settled.at(x, row)).pair;
       }
     }
-    shown = next;
+    std::swap(shown, settled);
   };
   for (int i = 0; i < 3; ++i) {
     draw();

@@ -433,6 +433,9 @@ def steps_in_one_write(run, steps=STEPS):
                 time.sleep(0.005)
         finally:
             termios.tcflow(run.slave, termios.TCOON)
+        # The pty may hand its bytes on after the writer is back in ppoll: the write's count
+        # first, then whatever else comes.
+        run.wait_for(lambda out: len(out) - mark >= blocked[1], 30, "step %d" % (step + 1))
         run.settle()
         sent = len(run.out) - mark
         if blocked != (1, sent):
@@ -456,7 +459,7 @@ def case_colour_frame_one_write(binary):
         print("%d frames, %d bytes, each in one write()" % (STEPS, len(sent)))
 
 
-ASK_SYNC = b"\x1b[?2026$p"
+ASK_SYNC = b"\x1b7\x1b[?2026$p\x1b8\x1b[K"
 SYNC_ON, SYNC_OFF = b"\x1b[?2026h", b"\x1b[?2026l"
 
 

@@ -300,7 +300,8 @@ void expect_shades_near(const VirtualTerminal& terminal, const CellFrame& frame,
 // spans: what shows stays within the threshold of each frame; returns what curses would send.
 Sent settled_frames(RenderMode mode, std::size_t palette, const Depth& depth, CellGrid size,
                     int frames, double threshold) {
-  const ColourPlan plan = plan_colours(palette, true, depth.terminal);
+  const ColourPlan plan = plan_colours(
+      palette, mode != RenderMode::Text && mode != RenderMode::Braille, depth.terminal);
   EXPECT_GE(plan.levels.size(), 2U);
   DonutState start;
   start.mode = mode;
@@ -331,12 +332,13 @@ Sent settled_frames(RenderMode mode, std::size_t palette, const Depth& depth, Ce
   return sent;
 }
 
-// Over three seconds of the default spin, every palette in 256 and in 24-bit colour: what shows
+// Over three seconds of the default spin, each block mode and palette in 256 and in 24-bit colour:
+// what shows
 // stays within the threshold of each frame (settled_frames checks every frame), and less is sent:
 // in 24-bit colour, whose levels are about the threshold apart, at most 0.8 of it (0.57 to 0.77
 // when this was written).
 TEST(SettleFrame, WhatShowsStaysWithinTheThresholdAndLessIsSent) {
-  for (const RenderMode mode : {RenderMode::Half, RenderMode::Quadrant, RenderMode::Text}) {
+  for (const RenderMode mode : {RenderMode::Half, RenderMode::Quadrant, RenderMode::Sextant}) {
     for (std::size_t palette = 1; palette < colour_palettes().size(); ++palette) {
       for (const Depth& depth : {kDepths[1], kDepths[3]}) {
         SCOPED_TRACE(std::string(mode_spec(mode).name) + " " +
@@ -351,6 +353,16 @@ TEST(SettleFrame, WhatShowsStaysWithinTheThresholdAndLessIsSent) {
         }
       }
     }
+  }
+}
+
+// Text mode keeps every colour: a brighter glyph never shows a dimmer colour.
+TEST(SettleFrame, TextModeIsLeftAsItIs) {
+  for (const Depth& depth : {kDepths[1], kDepths[3]}) {
+    const Sent exact = settled_frames(RenderMode::Text, 2, depth, {100, 30, 2.0}, 30, 0.0);
+    const Sent settled =
+        settled_frames(RenderMode::Text, 2, depth, {100, 30, 2.0}, 30, kUnseenColourDifference);
+    EXPECT_EQ(settled.bytes, exact.bytes) << depth.name;
   }
 }
 

@@ -99,7 +99,9 @@ bool looks_alike(const Cell& cell, const Cell& shown, const ColourPlan& plan, do
 // no difference that shows: a cell that already shows as it should keeps what is shown, and is
 // not written; a cell that is written takes the shades of the cell before it in its row where
 // that looks alike, so that curses need not change colours between them. Every cell shows its
-// shades' levels or colours within `threshold` of the shades' own, frame after frame.
+// shades' levels or colours within `threshold` of the shades' own, frame after frame. Only where
+// the plan has background levels (the block modes): elsewhere a glyph's brightness goes with its
+// colour, and the frame stays as it is.
 void settle_frame(CellFrame& next, const CellFrame* shown, const ColourPlan& plan,
                   double threshold = kUnseenColourDifference);
 
