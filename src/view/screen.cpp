@@ -106,6 +106,7 @@ void Screen::take_synchronized_updates(bool taken) {
   answered_synchronized_ = taken;
   synchronized_ = taken || !terminfo_string("Sync").empty();
 }
+
 Screen::~Screen() = default;
 
 // Writes cells [first, end) of one row of the picture: each cell's glyph, and the colour pair
