@@ -445,6 +445,8 @@ void add_look_rows(std::vector<OptionRow>& rows) {
                   "NO_COLOR says otherwise, the picture is in fire where the terminal has 256 "
                   "colours or more (--dump stays plain), and --colour off gives the monochrome "
                   "picture",
+       .unset = std::string(kDefaultPalette) +
+                " where the terminal has 256 colours and NO_COLOR is unset, else off",
        .runs = kSettingRuns,
        .config_key = true},
       find_palette));

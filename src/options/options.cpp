@@ -303,17 +303,39 @@ std::string printed_config(const Settings& settings, bool colour_off_for_no_colo
   return text;
 }
 
+// The palette the colour settings ask for, read: --palette is in place of --colour's palette,
+// but not of --colour off (monochrome), the command line's over the config file's either way.
+// NO_COLOR turns off a colour that only the file asks for (by --colour, --palette or a look); one
+// asked for on the command line stays. So does --dump, whose text goes to files and pipes:
+// coloured only when its command line says. Returns whether NO_COLOR turned one off.
+bool settle_colour(const Settings& settings, Run run, const OptionEnvironment& environment,
+                   Options& options) {
+  const OptionRow& colour_row = row_named("--colour");
+  const auto colour = settings.find(&colour_row);
+  const auto own_palette = settings.find(&row_named("--palette"));
+  if (colour != settings.end() && own_palette != settings.end() &&
+      (colour->second.from_file == own_palette->second.from_file
+           ? find_palette(colour->second.text) == kPaletteOff
+           : !colour->second.from_file)) {
+    colour_row.read(colour_row, colour->second.text, colour->second.label, options);
+  }
+  bool in_file = false;
+  bool on_line = false;
+  for (const auto& setting : {colour, own_palette, settings.find(&row_named("--look"))}) {
+    if (setting != settings.end()) {
+      (setting->second.from_file ? in_file : on_line) = true;
+    }
+  }
+  const bool only_in_file = in_file && !on_line;
+  if (only_in_file && (environment.no_color || run == kRunDump)) {
+    options.start.palette = kPaletteOff;  // read all the same: a bad name is an error
+  }
+  return only_in_file && environment.no_color;
+}
+
 Options options_from(Settings settings, Run run, const OptionEnvironment& environment,
                      const std::string& program) {
   keep_samples_or_density(settings);
-  // NO_COLOR turns off a colour the file asked for; one asked for on the command line stays. So
-  // does --dump, whose text goes to files and pipes: coloured only when its command line says.
-  const auto colour = settings.find(&row_named("--colour"));
-  const auto own_palette = settings.find(&row_named("--palette"));
-  const bool colour_from_file = (colour != settings.end() && colour->second.from_file) ||
-                                (own_palette != settings.end() && own_palette->second.from_file);
-  const bool colour_off_for_no_color = environment.no_color && colour_from_file;
-  const bool file_colour_off = colour_off_for_no_color || (colour_from_file && run == kRunDump);
   Options options;
   options.run = run;
   for (const OptionRow& row : option_table()) {
@@ -322,14 +344,12 @@ Options options_from(Settings settings, Run run, const OptionEnvironment& enviro
       row.read(row, setting->second.text, setting->second.label, options);
     }
   }
-  if (file_colour_off) {
-    options.start.palette = kPaletteOff;  // read all the same: a bad name is an error
-  }
+  const bool colour_off_for_no_color = settle_colour(settings, run, environment, options);
   options.dump_depth = environment.direct_colour ? ColourDepth::Direct : ColourDepth::Indexed;
   // A look brings its own colour, or none (classic).
-  options.colour_by_default = colour == settings.end() && own_palette == settings.end() &&
-                              settings.find(&row_named("--look")) == settings.end() &&
-                              !environment.no_color;
+  options.colour_by_default = !settings.contains(&row_named("--colour")) &&
+                              !settings.contains(&row_named("--palette")) &&
+                              !settings.contains(&row_named("--look")) && !environment.no_color;
   if (run == kRunPrintConfig) {
     options.printed_config = printed_config(settings, colour_off_for_no_color, program);
   } else if (!options.model.empty()) {

@@ -861,6 +861,56 @@ TEST(ConfigFile, DumpTakesNoColourFromTheFile) {
   EXPECT_NE(printed_colour.find("\ncolour = \"ice\"\n"), std::string::npos) << printed_colour;
 }
 
+// A look in the config file brings colour as colour = "..." does: none under NO_COLOR, none in
+// --dump unless the command line asks for colour.
+TEST(ConfigFile, ALookFromTheFileKeepsToNoColorAndDumpsPlainRule) {
+  ConfigHome config("look = \"glacier\"\n");
+  EXPECT_EQ(std::get<Options>(parse_in(config.environment, {})).start.palette, find_palette("ice"));
+  EXPECT_EQ(std::get<Options>(parse_in(config.environment, {"--dump"})).start.palette, kPaletteOff);
+  EXPECT_EQ(std::get<Options>(parse_in(config.environment, {"--dump", "--colour", "amber"}))
+                .start.palette,
+            find_palette("amber"));
+  EXPECT_EQ(
+      std::get<Options>(parse_in(config.environment, {"--dump", "--look", "ember"})).start.palette,
+      find_palette("fire"));
+  config.environment.no_color = true;
+  const Options plain = std::get<Options>(parse_in(config.environment, {}));
+  EXPECT_EQ(plain.start.palette, kPaletteOff);
+  EXPECT_EQ(plain.start.mode, RenderMode::Quadrant) << "the rest of the look stays";
+  EXPECT_EQ(std::get<Options>(parse_in(config.environment, {"--colour", "green"})).start.palette,
+            find_palette("green"));
+}
+
+// --palette is in place of --colour's palette but not of --colour off, which is monochrome; the
+// command line's wins over the config file's.
+TEST(Options, ColourOffIsMonochromeWhateverThePalette) {
+  const auto palette_of = [](const OptionEnvironment& environment, std::vector<std::string> args) {
+    return colour_palettes().at(std::get<Options>(parse_in(environment, args)).start.palette).name;
+  };
+  const OptionEnvironment none;
+  EXPECT_EQ(palette_of(none, {"--palette", "#000000,#ffffff", "--colour", "off"}), "off");
+  EXPECT_EQ(palette_of(none, {"--colour", "off", "--palette", "#000000,#ffffff"}), "off");
+  EXPECT_EQ(palette_of(none, {"--colour", "ice", "--palette", "#000000,#ffffff"}), kCustomPalette);
+  const ConfigHome file_palette("palette = [\"#201000\", \"#ffffe0\"]\n");
+  EXPECT_EQ(palette_of(file_palette.environment, {"--colour", "off"}), "off");
+  EXPECT_EQ(palette_of(file_palette.environment, {"--colour", "ice"}), "ice");
+  EXPECT_EQ(palette_of(file_palette.environment, {}), kCustomPalette);
+  const ConfigHome file_off("colour = \"off\"\n");
+  EXPECT_EQ(palette_of(file_off.environment, {"--palette", "#000000,#ffffff"}), kCustomPalette);
+}
+
+// --help and the man page say what the picture is coloured by without --colour.
+TEST(Options, HelpSaysTheRealDefaultColour) {
+  const OptionRow* colour = find_option("--colour");
+  ASSERT_NE(colour, nullptr);
+  EXPECT_EQ(colour->default_value, "");
+  const std::string help = std::get<EarlyExit>(parse({"--help"})).out;
+  EXPECT_NE(help.find("[fire where the terminal has 256 colours and NO_COLOR is unset, else off]"),
+            std::string::npos)
+      << help;
+  EXPECT_EQ(help.find("NAME [off]"), std::string::npos) << help;
+}
+
 TEST(ConfigFile, RecordAndFrameLogNeverOverwriteAFileReadOrEachOther) {
   const ConfigHome config("radius = 3\n");
   const std::string other = (config.home.path() / "run.cast").string();

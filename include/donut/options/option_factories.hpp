@@ -189,8 +189,9 @@ inline OptionRow file_name_into(std::string Options::*member, OptionRow row) {
 }
 
 // One of `names` (the table that owns them gives them, in its order), into the field as its
-// index; `find` looks a name up where the table knows more spellings, and `origin`, where set,
-// keeps where the value came from.
+// index (the default is the field's, unless row.unset says what happens without it); `find` looks a
+// name up where the table knows more spellings, and `origin`, where set, keeps where the value came
+// from.
 template <class Member>
 OptionRow choice_into(Member member, std::vector<std::string> names, OptionRow row,
                       std::size_t (*find)(std::string_view) = nullptr,
@@ -198,7 +199,9 @@ OptionRow choice_into(Member member, std::vector<std::string> names, OptionRow r
   using Field = std::decay_t<decltype(default_of(member))>;
   row.kind = ValueKind::Text;
   row.completion = Completion::Choices;
-  row.default_value = names.at(static_cast<std::size_t>(default_of(member)));
+  if (row.unset.empty()) {
+    row.default_value = names.at(static_cast<std::size_t>(default_of(member)));
+  }
   row.choices = std::move(names);
   row.read = [member, find, origin](const OptionRow& self, const std::string& text,
                                     const std::string& label, Options& options) {
