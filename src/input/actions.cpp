@@ -83,6 +83,13 @@ Reaction cycle_ramp(const Target& t, int step) {
   return reaction;
 }
 
+// v and V: the loop wears the look `steps` on (the looks are the ui layer's).
+Reaction stepping_looks(int steps) {
+  Reaction reaction;
+  reaction.look_steps = steps;
+  return reaction;
+}
+
 // n and N: the next shape, unless a --model mesh is drawn, which stays (it is fitted to the
 // torus's screen; the shapes are not drawn while it is loaded).
 Reaction step_shape(const Target& t, int step) {
@@ -202,6 +209,8 @@ constexpr std::array<ActionRow, kActionCount> kActions = {{
     {PreviousMode, [](const Target& t) { return cycle_mode(t, -1); }},
     {NextShape, [](const Target& t) { return step_shape(t, 1); }},
     {PreviousShape, [](const Target& t) { return step_shape(t, -1); }},
+    {NextLook, [](const Target&) { return stepping_looks(1); }},
+    {PreviousLook, [](const Target&) { return stepping_looks(-1); }},
     // Seen face-on, the near side of the donut moves the way the arrow points.
     {NudgeUp,
      [](const Target& t) {

@@ -47,6 +47,18 @@ std::string look_names() {
   return names;
 }
 
+std::size_t next_look(std::optional<std::size_t> worn, int steps, bool unicode) {
+  const auto count = static_cast<long>(kLooks.size());
+  long at = worn ? static_cast<long>(*worn) : (steps > 0 ? -1 : count);
+  for (long tried = 0; tried < count; ++tried) {
+    at = ((at + steps) % count + count) % count;
+    if (unicode || !mode_spec(kLooks[static_cast<std::size_t>(at)].mode).needs_unicode) {
+      break;
+    }
+  }
+  return static_cast<std::size_t>(at);
+}
+
 void wear_look(const Look& look, const RampLibrary& ramps, DonutState& state) {
   const std::size_t light = light_index(look.light);
   state.mode = look.mode;

@@ -316,6 +316,13 @@ class InteractiveLoop {
     if (reaction.snapshot) {
       save_snapshot_of_screen();
     }
+    if (reaction.look_steps != 0) {
+      // The status line names it until a setting changes.
+      look_ = next_look(look_, reaction.look_steps, context_.unicode);
+      DonutState dressed = model_.state();
+      wear_look(looks()[*look_], ramps_, dressed);
+      model_.wear(dressed);
+    }
   }
 
   // Returns whether anything arrived that needs a redraw.
@@ -367,7 +374,7 @@ class InteractiveLoop {
   InputBindings bindings_;
   ActionContext context_;            // what every action is told (the drag aside)
   KeyAnswers answers_;               // the featured field and the notice, each for a while
-  std::optional<std::size_t> look_;  // the look --look chose, worn or not
+  std::optional<std::size_t> look_;  // the look --look or the look key chose, worn or not
   // The tour: seconds a stop (0: none), its stops, the one shown and its time so far.
   const int tour_period_ = options_.tour.value_or(options_.screensaver ? kDefaultTourSeconds : 0);
   std::vector<TourStop> tour_;

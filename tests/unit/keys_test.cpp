@@ -100,6 +100,8 @@ TEST(KeyTable, TheRequiredBindingsExist) {
   EXPECT_EQ(action_for('C'), Action::PreviousPalette);
   EXPECT_EQ(action_for('Q'), Action::Quit);  // Caps Lock on
   EXPECT_EQ(action_for('S'), Action::SaveSnapshot);
+  EXPECT_EQ(action_for('v'), Action::NextLook);
+  EXPECT_EQ(action_for('V'), Action::PreviousLook);
   EXPECT_EQ(action_for('s'), std::nullopt) << "only the capital saves a file";
   EXPECT_EQ(action_for('k'), std::nullopt);
   EXPECT_EQ(action_for(key::kOther), std::nullopt);
@@ -181,6 +183,9 @@ bool has_effect(Action action) {
     case Action::PreviousMode:
       return b.mode == RenderMode::Braille &&
              press(action, {}, plain_context()).model.state().mode == a.mode;
+    // The loop wears the look (ui/looks.hpp); the model stays as it was.
+    case Action::NextLook: return after.reaction.look_steps == 1 && b.mode == a.mode;
+    case Action::PreviousLook: return after.reaction.look_steps == -1 && b.mode == a.mode;
     case Action::NudgeUp: return b.angles.alpha > a.angles.alpha;
     case Action::NudgeDown: return b.angles.alpha < a.angles.alpha;
     case Action::NudgeLeft: return b.angles.beta > a.angles.beta;
@@ -258,6 +263,10 @@ TEST(ActionTable, EachActionReactsAsTheLoopNeeds) {
     EXPECT_EQ(reaction.quit, action == Quit || action == CloseHelpOrQuit) << "action " << i;
     EXPECT_EQ(reaction.repaint, action == Redraw) << "action " << i;
     EXPECT_EQ(reaction.snapshot, action == SaveSnapshot) << "action " << i;
+    EXPECT_EQ(reaction.look_steps, action == NextLook       ? 1
+                                   : action == PreviousLook ? -1
+                                                            : 0)
+        << "action " << i;
     EXPECT_TRUE(reaction.notice.text.empty()) << "action " << i;
   }
 }

@@ -131,5 +131,26 @@ TEST(Looks, AreFoundByNameAndListed) {
   EXPECT_EQ(look_names().rfind("classic, glacier, ", 0), 0U) << look_names();
 }
 
+// The look key (v / V) steps through the table and round, from the look worn or, with none, from
+// the first (or the last); without Unicode it skips the looks whose mode needs it.
+TEST(Looks, TheLookKeyStepsThroughTheTable) {
+  const std::size_t count = looks().size();
+  EXPECT_EQ(next_look(std::nullopt, 1, true), 0U);
+  EXPECT_EQ(next_look(std::nullopt, -1, true), count - 1);
+  EXPECT_EQ(next_look(0, 1, true), 1U);
+  EXPECT_EQ(next_look(count - 1, 1, true), 0U);
+  EXPECT_EQ(next_look(0, -1, true), count - 1);
+  std::set<std::size_t> seen;
+  std::optional<std::size_t> at;
+  for (std::size_t i = 0; i < count; ++i) {
+    at = next_look(at, 1, false);
+    EXPECT_FALSE(mode_spec(looks()[*at].mode).needs_unicode) << looks()[*at].name;
+    seen.insert(*at);
+  }
+  EXPECT_TRUE(seen.contains(find_look("classic")));
+  EXPECT_TRUE(seen.contains(find_look("phosphor")));
+  EXPECT_FALSE(seen.contains(find_look("glacier")));
+}
+
 }  // namespace
 }  // namespace donut

@@ -49,6 +49,8 @@ enum class Action {
   PreviousMode,
   NextShape,
   PreviousShape,
+  NextLook,
+  PreviousLook,
   NudgeUp,
   NudgeDown,
   NudgeLeft,
@@ -118,6 +120,7 @@ struct Reaction {
   bool quit = false;
   bool repaint = false;   // repaint the whole screen, not only what changed (Ctrl-L)
   bool snapshot = false;  // save the picture on the screen to a file
+  int look_steps = 0;     // wear the look this many steps on (back when negative; ui/looks.hpp)
   StatusField featured = StatusField::None;  // the setting changed, shown first for a while
   Notice notice;                             // empty: none
 

@@ -35,6 +35,10 @@ std::size_t find_look(std::string_view name);
 // "classic, glacier, ...": for --help and the error about a name that is none of them.
 std::string look_names();
 
+// The look the look key wears after `worn` (none: before the first), `steps` (+1 or -1) along
+// the table and round, skipping those whose mode needs Unicode when `unicode` is false.
+std::size_t next_look(std::optional<std::size_t> worn, int steps, bool unicode);
+
 // Sets the look's fields of `state`: the mode, the palette, the light preset (its direction too),
 // the ambient, the specular and the ramp (left as it is where `ramps` has no ramp of that name).
 void wear_look(const Look& look, const RampLibrary& ramps, DonutState& state);
