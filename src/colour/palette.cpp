@@ -15,6 +15,8 @@ namespace {
 // How much more chroma counts than lightness in choosing among 8 colours: a gray start would
 // otherwise take dim red, the nearest in lightness.
 constexpr double kEightChromaWeight = 6.0;
+constexpr short kWhite = 7;
+constexpr double kGrayChroma = 0.01;  // less than this has no hue worth keeping
 
 int channel(int rgb, int shift) {
   return rgb >> shift & 0xFF;
@@ -159,8 +161,66 @@ std::vector<std::size_t> nearest_rising(const std::vector<OkLab>& wanted,
   return taken;
 }
 
+// Whether `colour` has a hue within a sixth of a turn of one along `path` (any where either has
+// too little colour to have a hue).
+bool hue_on_path(const OkLab& colour, const std::vector<OkLab>& path) {
+  constexpr double kHued = 0.03;
+  bool hued_path = false;
+  for (const OkLab& point : path) {
+    if (chroma_of(point) < kHued) {
+      continue;
+    }
+    hued_path = true;
+    if (std::abs(std::remainder(hue_of(colour) - hue_of(point), 2.0 * std::numbers::pi)) <=
+        std::numbers::pi / 3.0) {
+      return true;
+    }
+  }
+  return !hued_path || chroma_of(colour) < kHued;
+}
+
+// The 8-colour version of `path`: colours 1-7 at each intensity (black does not show on black;
+// bold black is gray on some terminals only), of hues near the path's, the nearest to it with
+// lightness rising; white only dim, because 8-colour terminals are often white (xterm -rv or
+// -bg white), and there white and bold white, as the brightest light, would vanish: the top is
+// instead the bright colour of the path's last hue.
+std::vector<PaletteColour8> eight_colours_along(const std::vector<OkLab>& path) {
+  std::vector<PaletteColour8> eight;
+  std::vector<OkLab> shown;
+  for (short colour = 1; colour < 8; ++colour) {
+    for (Intensity intensity : {Intensity::Dim, Intensity::Normal, Intensity::Bold}) {
+      const OkLab lab = oklab_of(eight_colour_rgb({colour, intensity}));
+      if ((colour != kWhite || intensity == Intensity::Dim) && hue_on_path(lab, path)) {
+        eight.push_back({colour, intensity});
+        shown.push_back(lab);
+      }
+    }
+  }
+  std::vector<std::size_t> taken = nearest_rising(path, shown, kEightChromaWeight);
+  if (const OkLab top = path.back(); chroma_of(top) > kGrayChroma && !taken.empty()) {
+    std::size_t best = 0;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < eight.size(); ++i) {
+      const double turn =
+          std::abs(std::remainder(hue_of(shown[i]) - hue_of(top), 2.0 * std::numbers::pi));
+      if (eight[i].intensity == Intensity::Bold && turn < nearest) {
+        best = i;
+        nearest = turn;
+      }
+    }
+    if (shown[best].lightness > shown[taken.back()].lightness) {
+      taken.push_back(best);
+    }
+  }
+  std::vector<PaletteColour8> colours;
+  for (std::size_t i : taken) {
+    colours.push_back(eight[i]);
+  }
+  return colours;
+}
+
 ColourPalette palette_of(std::string_view name, std::vector<int> anchors) {
-  ColourPalette palette{name, std::move(anchors), {}, {}, {}};
+  ColourPalette palette{name, std::move(anchors), {}, {}, {}, false};
   if (palette.anchors.size() < 2) {
     return palette;
   }
@@ -178,21 +238,29 @@ ColourPalette palette_of(std::string_view name, std::vector<int> anchors) {
   for (std::size_t i : nearest_rising(fine, xterm_colours, 1.0)) {
     palette.colours256.push_back(static_cast<short>(16 + i));
   }
-  // Eight colours: 1-7 at each intensity (black does not show on black; bold black is gray on
-  // some terminals only).
-  std::vector<PaletteColour8> eight;
-  for (short colour = 1; colour < 8; ++colour) {
-    for (Intensity intensity : {Intensity::Dim, Intensity::Normal, Intensity::Bold}) {
-      eight.push_back({colour, intensity});
-    }
+  palette.colours8 = eight_colours_along(fine);
+  return palette;
+}
+
+// The terminal's own colours 1-15 (0 is most often its background), dimmest first by the
+// lightness of xterm's defaults, which most colour schemes keep in the same order; at 8 colours
+// 1-7 and, bold, their bright ones.
+ColourPalette terminal_palette() {
+  std::vector<PaletteColour8> order;
+  for (short colour = 1; colour < 16; ++colour) {
+    order.push_back(
+        {static_cast<short>(colour & 7), colour < 8 ? Intensity::Normal : Intensity::Bold});
   }
-  std::vector<OkLab> eight_colours;
-  eight_colours.reserve(eight.size());
-  for (const PaletteColour8& colour : eight) {
-    eight_colours.push_back(oklab_of(eight_colour_rgb(colour)));
-  }
-  for (std::size_t i : nearest_rising(fine, eight_colours, kEightChromaWeight)) {
-    palette.colours8.push_back(eight[i]);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const PaletteColour8& one, const PaletteColour8& other) {
+                     return oklab_of(eight_colour_rgb(one)).lightness <
+                            oklab_of(eight_colour_rgb(other)).lightness;
+                   });
+  ColourPalette palette{"ansi", {}, {}, {}, order, true};
+  for (const PaletteColour8& colour : order) {
+    palette.colours24.push_back(eight_colour_rgb(colour));
+    palette.colours256.push_back(
+        static_cast<short>(colour.colour + (colour.intensity == Intensity::Bold ? 8 : 0)));
   }
   return palette;
 }
@@ -212,6 +280,11 @@ int rgb_of(const OkLab& colour) {
     rgb = rgb << 8 | static_cast<int>(std::lround(encoded * 255.0));
   }
   return rgb;
+}
+
+double luminance_of(int rgb) {
+  return 0.2126 * linear_of(channel(rgb, 16) / 255.0) +
+         0.7152 * linear_of(channel(rgb, 8) / 255.0) + 0.0722 * linear_of(channel(rgb, 0) / 255.0);
 }
 
 double oklab_distance(const OkLab& one, const OkLab& other) {
@@ -237,6 +310,7 @@ std::vector<ColourPalette>& palette_list() {
       palette_of("ice", {0x1060A0, 0x00AAFF, 0x87FFFF, 0xE0FFFF}),
       palette_of("fire", {0x800000, 0xE02000, 0xFF8C00, 0xFFE060, 0xFFFFF0}),
       palette_of("green", {0x005F00, 0x00C000, 0x80FF80, 0xE8FFE8}),  // as cmatrix's rain
+      terminal_palette(),
   };
   return palettes;
 }
@@ -297,6 +371,10 @@ std::size_t find_palette(std::string_view name) {
 bool announces_direct_colour(const char* colorterm) {
   return colorterm != nullptr &&
          (std::strcmp(colorterm, "truecolor") == 0 || std::strcmp(colorterm, "24bit") == 0);
+}
+
+ColourDepth shown_depth(const ColourPalette& palette, ColourDepth depth) {
+  return palette.terminal_colours && depth == ColourDepth::Direct ? ColourDepth::Indexed : depth;
 }
 
 std::vector<PaletteColour> palette_colours(const ColourPalette& palette, ColourDepth depth) {

@@ -53,7 +53,9 @@ TEST(Palette, OffComesFirstAndEveryOtherHasBothColourSets) {
     EXPECT_GE(palettes[i].colours256.size(), 2U) << palettes[i].name;
     EXPECT_GE(palettes[i].colours8.size(), 2U) << palettes[i].name;
     for (short colour : palettes[i].colours256) {
-      EXPECT_TRUE(colour >= 16 && colour < 256) << "xterm's fixed colours, not the themeable 0-15";
+      EXPECT_TRUE(palettes[i].terminal_colours ? colour >= 0 && colour < 16
+                                               : colour >= 16 && colour < 256)
+          << "xterm's fixed colours, not the themeable 0-15, unless the terminal's own";
     }
     for (const PaletteColour8& colour : palettes[i].colours8) {
       EXPECT_TRUE(colour.colour >= 0 && colour.colour < 8);
@@ -69,8 +71,8 @@ TEST(Palette, ColoursLightenInOrderFromAVisibleStart) {
     return 0.2126 * (rgb >> 16 & 0xFF) + 0.7152 * (rgb >> 8 & 0xFF) + 0.0722 * (rgb & 0xFF);
   };
   for (std::size_t i = 1; i < colour_palettes().size(); ++i) {
-    if (colour_palettes()[i].name == kCustomPalette) {
-      continue;  // one of the config file's, made by another test: anything goes
+    if (colour_palettes()[i].name == kCustomPalette || colour_palettes()[i].terminal_colours) {
+      continue;  // one of the config file's, made by another test, or the terminal's own
     }
     const ColourPalette& palette = colour_palettes()[i];
     double previous = 0.0;
@@ -105,8 +107,8 @@ TEST(OkLab, OttossonsReferenceValuesAndBack) {
 // coarse, and only colours near the palette's path and lighter than the last are taken).
 TEST(Palette, EnoughLevelsAtEachDepthLighteningInOrder) {
   for (std::size_t i = 1; i < colour_palettes().size(); ++i) {
-    if (colour_palettes()[i].name == kCustomPalette) {
-      continue;  // one of the config file's, made by another test: anything goes
+    if (colour_palettes()[i].name == kCustomPalette || colour_palettes()[i].terminal_colours) {
+      continue;  // one of the config file's, made by another test, or the terminal's own
     }
     const ColourPalette& palette = colour_palettes()[i];
     const auto indexed = palette_colours(palette, ColourDepth::Indexed);
@@ -152,8 +154,8 @@ TEST(Palette, EnoughLevelsAtEachDepthLighteningInOrder) {
 // turning one way only (where there is colour enough to have a hue).
 TEST(Palette, TwentyFourBitStepsAreEqualAndHueAndChromaSmooth) {
   for (std::size_t i = 1; i < colour_palettes().size(); ++i) {
-    if (colour_palettes()[i].name == kCustomPalette) {
-      continue;  // one of the config file's, made by another test: anything goes
+    if (colour_palettes()[i].name == kCustomPalette || colour_palettes()[i].terminal_colours) {
+      continue;  // one of the config file's, made by another test, or the terminal's own
     }
     const ColourPalette& palette = colour_palettes()[i];
     std::vector<OkLab> colours;
@@ -225,6 +227,69 @@ TEST(Palette, DirectColourIsWhatTerminalsAnnounce) {
   EXPECT_FALSE(announces_direct_colour(nullptr));
   EXPECT_FALSE(announces_direct_colour(""));
   EXPECT_FALSE(announces_direct_colour("yes"));
+}
+
+// The terminal's own colours follow its colour scheme: at every depth only colours 0-15 are
+// sent (38;5;N at 256 colours and in place of 24-bit ones, 30-37 with bold at 8), dimmest first
+// by xterm's default colours; its pictures take those defaults.
+TEST(Palette, TheTerminalsOwnColoursAreItsSixteen) {
+  const ColourPalette& terminal = colour_palettes().at(find_palette("ansi"));
+  ASSERT_TRUE(terminal.terminal_colours);
+  EXPECT_EQ(terminal.colours256.size(), 15U);
+  EXPECT_EQ(shown_depth(terminal, ColourDepth::Direct), ColourDepth::Indexed);
+  EXPECT_EQ(shown_depth(terminal, ColourDepth::Eight), ColourDepth::Eight);
+  EXPECT_EQ(shown_depth(colour_palettes()[find_palette("fire")], ColourDepth::Direct),
+            ColourDepth::Direct);
+  double previous = -1.0;
+  for (std::size_t k = 0; k < terminal.colours256.size(); ++k) {
+    const short index = terminal.colours256[k];
+    EXPECT_TRUE(index >= 1 && index < 16) << index;
+    const PaletteColour8 eight = terminal.colours8.at(k);
+    EXPECT_EQ(eight.colour + (eight.intensity == Intensity::Bold ? 8 : 0), index);
+    EXPECT_EQ(terminal.colours24.at(k), eight_colour_rgb(eight));
+    const double lightness = oklab_of(terminal.colours24[k]).lightness;
+    EXPECT_GT(lightness, previous) << index;
+    previous = lightness;
+  }
+  EXPECT_EQ(terminal.colours256.back(), 15) << "bright white the brightest";
+  for (ColourDepth depth : {ColourDepth::Indexed, ColourDepth::Direct, ColourDepth::Eight}) {
+    const ColourDepth shown = shown_depth(terminal, depth);
+    for (const PaletteColour& colour : palette_colours(terminal, shown)) {
+      std::string sgr;
+      append_sgr(colour, shown, false, sgr);
+      const bool eight = sgr.size() >= 2 && sgr[0] == '3' && sgr[1] >= '0' && sgr[1] <= '7' &&
+                         (sgr.size() == 2 || sgr.substr(2) == ";1");
+      const bool indexed = sgr.rfind("38;5;", 0) == 0 && std::stoi(sgr.substr(5)) < 16;
+      EXPECT_TRUE(shown == ColourDepth::Eight ? eight : indexed) << sgr;
+    }
+  }
+}
+
+// 8-colour terminals are often white (xterm -rv, -bg white): there white and bold white vanish,
+// so no palette's 8 colours light up to them; a hued palette ends in the bright colour of its
+// top's hue instead (fire and amber in bold yellow, ice in bold cyan), and takes no colour of a
+// hue far from its own (fire no cyan).
+TEST(Palette, EightColoursNeverLightUpToWhite) {
+  for (std::size_t i = 1; i < colour_palettes().size(); ++i) {
+    const ColourPalette& palette = colour_palettes()[i];
+    if (palette.name == kCustomPalette || palette.terminal_colours) {
+      continue;
+    }
+    for (const PaletteColour8& colour : palette.colours8) {
+      EXPECT_TRUE(colour.colour != 7 || colour.intensity == Intensity::Dim)
+          << palette.name << ": white would vanish on a white terminal";
+    }
+    EXPECT_EQ(palette.colours8.back().intensity, Intensity::Bold) << palette.name;
+  }
+  const auto top = [](const char* name) {
+    return colour_palettes()[find_palette(name)].colours8.back();
+  };
+  EXPECT_EQ(top("fire").colour, 3);
+  EXPECT_EQ(top("amber").colour, 3);
+  EXPECT_EQ(top("ice").colour, 6);
+  for (const PaletteColour8& colour : colour_palettes()[find_palette("fire")].colours8) {
+    EXPECT_NE(colour.colour, 6) << "no cyan in fire";
+  }
 }
 
 TEST(Palette, GreyIsGray) {

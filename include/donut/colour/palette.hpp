@@ -16,7 +16,10 @@ namespace donut {
 // colours, xterm's 256-colour numbers (16-255, the colour cube and the gray ramp) and, for
 // 8-colour terminals, colours 0-7 drawn dim, normal or bold, each the nearest perceptual match
 // to the path with lightness still rising. The first palette, "off", has none: the terminal's
-// own colours.
+// own colours. One, "ansi", has no anchors: it is the terminal's own 16 colours (1-15, dimmest
+// first as xterm's defaults are), so that it follows the user's colour scheme; it is drawn by
+// those colour numbers at every depth (see shown_depth), and its 24-bit colours are xterm's
+// defaults, for pictures.
 enum class Intensity { Dim, Normal, Bold };
 
 struct PaletteColour8 {
@@ -30,6 +33,7 @@ struct ColourPalette {
   std::vector<int> colours24;
   std::vector<short> colours256;
   std::vector<PaletteColour8> colours8;
+  bool terminal_colours = false;  // colours256 are the terminal's own 0-15, never 24-bit
 };
 
 // A colour in OKLab: lightness 0 (black) to 1 (white), a (green to red), b (blue to yellow).
@@ -42,6 +46,8 @@ struct OkLab {
 // 0xRRGGBB (sRGB) in OKLab, and back (rounded to the nearest colour, clamped to the gamut).
 OkLab oklab_of(int rgb);
 int rgb_of(const OkLab& colour);
+// The luminance (linear light, 0 to 1; Rec. 709's weights) of 0xRRGGBB.
+double luminance_of(int rgb);
 // The perceptual difference of two colours (deltaE in OKLab: the Euclidean distance).
 double oklab_distance(const OkLab& one, const OkLab& other);
 // Chroma and hue (radians, -pi to pi) of an OKLab colour.
@@ -83,6 +89,10 @@ struct PaletteColour {
   int value = 0;
   Intensity intensity = Intensity::Normal;
 };
+
+// The depth `palette` is drawn at on a terminal of `depth`: the terminal's own colours are
+// numbers, never 24-bit ones.
+ColourDepth shown_depth(const ColourPalette& palette, ColourDepth depth);
 
 // A palette's colours at `depth`, dimmest first.
 std::vector<PaletteColour> palette_colours(const ColourPalette& palette, ColourDepth depth);
