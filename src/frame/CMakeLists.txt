@@ -6,6 +6,7 @@ donut_layer(frame DEPENDS render ramps SOURCES
   cell_frame.cpp
   composers.cpp
   frame_renderer.cpp
+  level_dither.cpp
   mode_drawing.cpp
   picture.cpp
   screen_plan.cpp

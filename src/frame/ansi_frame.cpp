@@ -13,17 +13,22 @@ struct Colours {
   friend constexpr bool operator==(const Colours&, const Colours&) = default;
 };
 
-// A shade's level in `colours`, or kNoShade (for kNoShade and kReversed).
-std::int16_t level_of(std::int16_t shade, std::size_t levels) {
-  return shade < 0
-             ? kNoShade
-             : static_cast<std::int16_t>(palette_level(static_cast<std::uint8_t>(shade), levels));
+// A shade's level in `levels` colours at (x, y) (`layer` 1 for the background), or kNoShade (for
+// kNoShade and kReversed).
+std::int16_t level_of(std::int16_t shade, std::size_t levels, const LevelDither& dither, int x,
+                      int y, int layer) {
+  if (shade < 0) {
+    return kNoShade;
+  }
+  const auto byte = static_cast<std::uint8_t>(shade);
+  return static_cast<std::int16_t>(dither.empty() ? palette_level(byte, levels)
+                                                  : dither.level(byte, x, y, layer));
 }
 
 }  // namespace
 
 std::string to_ansi(const CellFrame& frame, const std::vector<PaletteColour>& colours,
-                    ColourDepth depth) {
+                    ColourDepth depth, const LevelDither& dither) {
   std::string text;
   const std::size_t levels = colours.size();
   for (int y = 0; y < frame.height(); ++y) {
@@ -34,7 +39,8 @@ std::string to_ansi(const CellFrame& frame, const std::vector<PaletteColour>& co
       const bool blank = cell.glyph == U' ' && cell.background == kNoShade;
       Colours wanted;
       if (!blank && levels > 0) {
-        wanted = {level_of(cell.foreground, levels), level_of(cell.background, levels)};
+        wanted = {level_of(cell.foreground, levels, dither, x, y, 0),
+                  level_of(cell.background, levels, dither, x, y, 1)};
         // A glyph in the terminal's own background colour (see Cell): reverse video, the
         // background's colour as the foreground.
         if (cell.foreground == kNoShade && cell.glyph != U' ') {
@@ -67,7 +73,9 @@ std::string to_ansi(const CellFrame& frame, const std::vector<PaletteColour>& co
 }
 
 std::string to_ansi(const CellFrame& frame, std::size_t palette, ColourDepth depth) {
-  return to_ansi(frame, palette_colours(colour_palettes()[palette], depth), depth);
+  const ColourDepth shown = shown_depth(colour_palettes()[palette], depth);
+  const std::vector<PaletteColour> colours = palette_colours(colour_palettes()[palette], shown);
+  return to_ansi(frame, colours, shown, dither_for(palette, colours, shown));
 }
 
 }  // namespace donut

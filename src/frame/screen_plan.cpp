@@ -54,9 +54,15 @@ ColourPlan plan_colours(std::size_t palette, bool backgrounds, const ColourTermi
       levels_that_fit(terminal.pair_budget, false) < 2) {
     return plan;
   }
-  // The palette's colours at this depth, without the dim or bold this terminal cannot show.
+  // The palette's colours at this depth, without the dim or bold this terminal cannot show. The
+  // terminal's own colours on a direct-colour terminfo, whose numbers past 7 are 24-bit ones, are
+  // 1-7 and, bold, the bright ones.
+  const ColourPalette& chosen = colour_palettes()[palette];
+  const ColourDepth depth = chosen.terminal_colours && terminal.depth == ColourDepth::Direct
+                                ? ColourDepth::Eight
+                                : terminal.depth;
   std::vector<PaletteColour> all;
-  for (const PaletteColour& colour : palette_colours(colour_palettes()[palette], terminal.depth)) {
+  for (const PaletteColour& colour : palette_colours(chosen, depth)) {
     if ((colour.intensity != Intensity::Dim || terminal.dim_with_colour) &&
         (colour.intensity != Intensity::Bold || terminal.bold_with_colour)) {
       all.push_back(colour);
@@ -68,35 +74,39 @@ ColourPlan plan_colours(std::size_t palette, bool backgrounds, const ColourTermi
   if (levels < 2) {
     return plan;
   }
+  plan.depth = depth;
   plan.levels = evenly_picked(all, levels);
+  plan.dither = dither_for(palette, plan.levels, depth);
   const std::size_t slots = plan.backgrounds ? levels + 1 : 1;
   for (std::size_t level = 0; level < levels; ++level) {
     for (std::size_t slot = 0; slot < slots; ++slot) {
       const int background =
-          slot == 0 ? terminal.background : terminal_colour(plan.levels[slot - 1], terminal.depth);
+          slot == 0 ? terminal.background : terminal_colour(plan.levels[slot - 1], depth);
       plan.pairs.push_back({static_cast<int>(1 + level * slots + slot),
-                            terminal_colour(plan.levels[level], terminal.depth), background});
+                            terminal_colour(plan.levels[level], depth), background});
     }
   }
   return plan;
 }
 
-CellStyle ColourPlan::style_of(const Cell& cell) const {
+std::size_t ColourPlan::level_of(std::int16_t shade, int x, int y, int layer) const {
+  const auto byte = static_cast<std::uint8_t>(shade);
+  return dither.empty() ? palette_level(byte, levels.size()) : dither.level(byte, x, y, layer);
+}
+
+CellStyle ColourPlan::style_of(const Cell& cell, int x, int y) const {
   if (levels.empty() || (cell.foreground == kNoShade && cell.background == kNoShade)) {
     return {};
   }
-  const std::size_t count = levels.size();
-  const std::size_t slots = backgrounds ? count + 1 : 1;
+  const std::size_t slots = backgrounds ? levels.size() + 1 : 1;
   if (cell.foreground == kNoShade) {
     // The glyph in the terminal's own background colour on the shade: its pair, reversed.
-    const std::size_t level = palette_level(static_cast<std::uint8_t>(cell.background), count);
+    const std::size_t level = level_of(cell.background, x, y, 1);
     return {static_cast<int>(1 + level * slots), Intensity::Normal, true};
   }
-  const std::size_t level = palette_level(static_cast<std::uint8_t>(cell.foreground), count);
+  const std::size_t level = level_of(cell.foreground, x, y, 0);
   const std::size_t slot =
-      !backgrounds || cell.background == kNoShade
-          ? 0
-          : 1 + palette_level(static_cast<std::uint8_t>(cell.background), count);
+      !backgrounds || cell.background == kNoShade ? 0 : 1 + level_of(cell.background, x, y, 1);
   return {static_cast<int>(1 + level * slots + slot), levels[level].intensity, false};
 }
 

@@ -80,8 +80,8 @@ void TerminalColours::set_up_pairs(bool backgrounds) {
   }
 }
 
-TerminalColours::Style TerminalColours::style_of(const Cell& cell) const {
-  const CellStyle style = plan_.style_of(cell);
+TerminalColours::Style TerminalColours::style_of(const Cell& cell, int x, int y) const {
+  const CellStyle style = plan_.style_of(cell, x, y);
   return {style.reverse ? A_REVERSE : attribute_of(style.intensity), style.pair};
 }
 

@@ -92,7 +92,7 @@ void Screen::put_cells(const CellFrame& frame, int row, int first, int end) {
   int narrow_end = first;
   for (; narrow_end < end; ++narrow_end) {
     const Cell& cell = source[narrow_end];
-    const TerminalColours::Style style = colours_.style_of(cell);
+    const TerminalColours::Style style = colours_.style_of(cell, narrow_end, row);
     if (cell.glyph >= 0x80 || style.pair > 0xFF) {
       break;
     }
@@ -112,7 +112,7 @@ void Screen::put_cells(const CellFrame& frame, int row, int first, int end) {
     const bool reversed = cell.background == kReversed && can_reverse;
     const wchar_t glyph[2] = {
         static_cast<wchar_t>(reversed ? reversed_block(cell.glyph) : cell.glyph), L'\0'};
-    const TerminalColours::Style style = colours_.style_of(cell);
+    const TerminalColours::Style style = colours_.style_of(cell, x, row);
     int pair = style.pair;
     setcchar(&cells[static_cast<std::size_t>(x - first)], glyph,
              static_cast<attr_t>(style.attributes | (reversed ? A_REVERSE : 0)),

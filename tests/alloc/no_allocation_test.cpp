@@ -298,7 +298,7 @@ TEST_P(EveryMode, TheScreensSpansAndStylesMakeNoAllocation) {
     for (int row = 0; row < next.height(); ++row) {
       const Span span = span_to_write(next, same ? &shown : nullptr, row);
       for (int x = span.first; x < span.end; ++x) {
-        written += plan.style_of(next.at(x, row)).pair;
+        written += plan.style_of(next.at(x, row), x, row).pair;
       }
     }
     shown = next;

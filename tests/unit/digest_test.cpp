@@ -6,7 +6,8 @@
 // the colour block modes put a cell's top row in its background (no seams in xterm) and the
 // palettes came to be interpolated in OKLCh; the monochrome block modes' when the 4x4 Bayer
 // dither gave way to blue noise (its grain finer, with no checkers or bricks); colour braille's
-// when its dots were lifted onto a background to read as bright as half blocks.
+// when its dots were lifted onto a background to read as bright as half blocks; the colour cases
+// (256 colours) again when the levels came to be dithered between the two nearest xterm colours.
 
 #include <gtest/gtest.h>
 
@@ -62,13 +63,13 @@ TEST(Digest, FramesOfEveryModeAreAsTheyWere) {
       {RenderMode::Text, 80, 24, 45, 2.0, "off", 0xc24b658ba75fdaebULL},
       {RenderMode::Text, 200, 60, 100, 3.0, "off", 0x221b63d5c561821ULL},
       {RenderMode::Half, 80, 24, 45, 2.0, "off", 0x43e5791e62fac11ULL},
-      {RenderMode::Half, 80, 24, 45, 2.0, "amber", 0xc271c4e78acfb973ULL},
+      {RenderMode::Half, 80, 24, 45, 2.0, "amber", 0x85538ab4a295e33bULL},
       {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0x826f398b8e384cc4ULL},
-      {RenderMode::Quadrant, 120, 40, 200, 1.5, "gray", 0x3a10bc2c04b0c394ULL},
+      {RenderMode::Quadrant, 120, 40, 200, 1.5, "gray", 0x85b226442692a9f7ULL},
       {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0x2a7e5c7cf7e2c3a5ULL},
-      {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0xae3f7f86b4be502ULL},
+      {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0xece89c9c3c56544bULL},
       {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0x785755e261c6685bULL},
-      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0xbc3562a97ab3850aULL},
+      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x4474b9783777d104ULL},
   };
   for (const Case& c : cases) {
     EXPECT_EQ(digest_of(c), c.digest)

@@ -7,6 +7,7 @@
 #include <clocale>
 #include <cstdint>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -355,6 +356,82 @@ TEST(Dump, ColourIsTheFramesShadesThroughThePalette) {
   const auto direct = palette_colours(ice, ColourDepth::Direct);
   ASSERT_EQ(direct.size(), kDirectLevels);
   EXPECT_NE(to_ansi(frame, direct, ColourDepth::Direct).find("\x1b[0;38;2;"), std::string::npos);
+}
+
+// --dump and snapshots at 256 colours dither between the two nearest levels as the view does: a
+// flat shade's cells average to its 24-bit colour's luminance.
+TEST(Dump, TwoHundredFiftySixColoursAreDitheredToTheTwentyFourBitColour) {
+  const std::size_t ice = find_palette("ice");
+  const ColourPalette& palette = colour_palettes()[ice];
+  CellFrame frame;
+  frame.resize(64, 64);
+  const std::int16_t shade = 140;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      frame.at(x, y) = {U'@', shade, kNoShade};
+    }
+  }
+  const std::string text = to_ansi(frame, ice, ColourDepth::Indexed);
+  double total = 0.0;
+  int cells = 0;
+  std::set<int> numbers;
+  for (std::size_t at = text.find("38;5;"); at != std::string::npos;
+       at = text.find("38;5;", at + 1)) {
+    const int number = std::stoi(text.substr(at + 5));
+    numbers.insert(number);
+    const std::size_t end = text.find('m', at);
+    std::size_t next = text.find("\x1b[", end);
+    const std::size_t stop = next == std::string::npos ? text.size() : next;
+    const auto run = static_cast<int>(std::count(text.begin() + static_cast<long>(end),
+                                                 text.begin() + static_cast<long>(stop), '@'));
+    total += run * luminance_of(xterm_rgb(static_cast<short>(number)));
+    cells += run;
+  }
+  ASSERT_EQ(cells, 64 * 64);
+  EXPECT_EQ(numbers.size(), 2U);
+  const double wanted = luminance_of(
+      palette.colours24[palette_level(static_cast<std::uint8_t>(shade), kDirectLevels)]);
+  EXPECT_NEAR(total / cells, wanted, 0.002);
+}
+
+// The terminal's own colours: in every mode, and in place of 24-bit ones too, --dump sends colour
+// numbers 0-15 alone (38;5;N and 48;5;N), so that the picture takes the terminal's scheme.
+TEST(Dump, TheTerminalsOwnColoursAreNumbersBelowSixteen) {
+  const CtypeLocale utf8("C.UTF-8");
+  const RampLibrary ramps({kClassic});
+  for (const ModeSpec& mode : render_modes()) {
+    for (ColourDepth depth : {ColourDepth::Indexed, ColourDepth::Direct}) {
+      Options options = dump_options(61, 19);
+      options.start.mode = mode.mode;
+      options.start.palette = find_palette("ansi");
+      options.dump_depth = depth;
+      std::ostringstream out;
+      run_dump(options, ramps, out);
+      const std::string text = out.str();
+      std::set<int> numbers;
+      for (std::size_t at = text.find("\x1b["); at != std::string::npos;
+           at = text.find("\x1b[", at + 1)) {
+        const std::string sgr = text.substr(at + 2, text.find('m', at) - at - 2);
+        std::vector<int> parameters;
+        std::istringstream items(sgr);
+        for (std::string item; std::getline(items, item, ';');) {
+          parameters.push_back(std::stoi(item));
+        }
+        for (std::size_t k = 0; k < parameters.size(); ++k) {
+          if (parameters[k] == 38 || parameters[k] == 48) {
+            ASSERT_LT(k + 2, parameters.size()) << sgr;
+            EXPECT_EQ(parameters[k + 1], 5) << mode.name << ": " << sgr;
+            EXPECT_LT(parameters[k + 2], 16) << mode.name << ": " << sgr;
+            numbers.insert(parameters[k + 2]);
+            k += 2;
+          } else {
+            EXPECT_TRUE(parameters[k] == 0 || parameters[k] == 7) << mode.name << ": " << sgr;
+          }
+        }
+      }
+      EXPECT_GE(numbers.size(), 5U) << mode.name << ": the picture takes many of them";
+    }
+  }
 }
 
 TEST(Dump, ASubCellModeNeedsAUtf8Locale) {

@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <map>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -46,7 +49,7 @@ class VirtualTerminal {
     ASSERT_LE(span.end, frame.width());
     for (int x = span.first; x < span.end; ++x) {
       const Cell& cell = frame.at(x, row);
-      const CellStyle style = plan_.style_of(cell);
+      const CellStyle style = plan_.style_of(cell, x, row);
       Shown shown{cell.glyph, -1, -1, style.intensity};
       if (style.pair != 0) {
         const auto pair = pairs_.find(style.pair);
@@ -73,25 +76,23 @@ class VirtualTerminal {
 // Every cell shows its shades in their levels' colours, as the plan has them at this depth.
 void expect_shades_shown(const VirtualTerminal& terminal, const CellFrame& frame,
                          const ColourPlan& plan, const ColourTerminal& colours) {
-  const auto colour_of = [&](std::int16_t shade) {
-    const std::size_t level = palette_level(static_cast<std::uint8_t>(shade), plan.levels.size());
-    return terminal_colour(plan.levels[level], colours.depth);
-  };
   for (int y = 0; y < frame.height(); ++y) {
     for (int x = 0; x < frame.width(); ++x) {
+      const auto colour_of = [&](std::int16_t shade, int layer) {
+        return terminal_colour(plan.levels[plan.level_of(shade, x, y, layer)], plan.depth);
+      };
       const Cell& cell = frame.at(x, y);
       const Shown& shown = terminal.at(x, y);
       Shown expected{cell.glyph, -1, -1, Intensity::Normal};
       if (cell.foreground != kNoShade) {
-        expected.foreground = colour_of(cell.foreground);
+        expected.foreground = colour_of(cell.foreground, 0);
         expected.background = plan.backgrounds && cell.background != kNoShade
-                                  ? colour_of(cell.background)
+                                  ? colour_of(cell.background, 1)
                                   : colours.background;
-        const std::size_t level =
-            palette_level(static_cast<std::uint8_t>(cell.foreground), plan.levels.size());
-        expected.intensity = plan.levels[level].intensity;
+        expected.intensity = plan.levels[plan.level_of(cell.foreground, x, y, 0)].intensity;
       } else if (cell.background != kNoShade) {
-        expected = {cell.glyph, colours.background, colour_of(cell.background), Intensity::Normal};
+        expected = {cell.glyph, colours.background, colour_of(cell.background, 1),
+                    Intensity::Normal};
       }
       ASSERT_EQ(shown, expected) << "cell " << x << "," << y;
     }
@@ -247,6 +248,78 @@ TEST(PlanColours, FewPairsMeanFewerLevelsAndNoneBelowTwo) {
 TEST(PlanColours, DirectColoursBelow0x100StayColours) {
   EXPECT_EQ(terminal_colour({0x0000FF, Intensity::Normal}, ColourDepth::Direct), 0x1FF);
   EXPECT_EQ(terminal_colour({0x0000FF, Intensity::Normal}, ColourDepth::Indexed), 0xFF);
+}
+
+}  // namespace
+}  // namespace donut
+
+namespace donut {
+namespace {
+
+// The mean luminance (linear light) of what a flat `shade` over a 64x64 patch shows, one cell
+// after another, at 256 colours.
+double mean_light(const ColourPlan& plan, std::int16_t shade, bool background) {
+  double total = 0.0;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const std::size_t level = plan.level_of(shade, x + 5, y + 3, background ? 1 : 0);
+      total += luminance_of(xterm_rgb(static_cast<short>(plan.levels.at(level).value)));
+    }
+  }
+  return total / (64.0 * 64.0);
+}
+
+// At 256 colours neighbouring shades would round to the same xterm colour and band; dithered
+// between the two nearest, a flat region shows on average the 24-bit colour's luminance (within
+// half a percent of the step between levels), in the foreground and the background alike.
+TEST(LevelDither, AFlatShadeAveragesToItsTwentyFourBitColour) {
+  const ColourTerminal xterm256{ColourDepth::Indexed, 32767, -1, true, true, true};
+  for (const char* name : {"ice", "fire", "gray"}) {
+    const std::size_t palette = find_palette(name);
+    const ColourPlan plan = plan_colours(palette, true, xterm256);
+    ASSERT_FALSE(plan.dither.empty()) << name;
+    const std::vector<int>& targets = colour_palettes()[palette].colours24;
+    double worst_rounded = 0.0;
+    for (int shade = 0; shade < 256; shade += 3) {
+      const double wanted =
+          luminance_of(targets[palette_level(static_cast<std::uint8_t>(shade), targets.size())]);
+      const double top = luminance_of(xterm_rgb(static_cast<short>(plan.levels.back().value)));
+      const double bottom = luminance_of(xterm_rgb(static_cast<short>(plan.levels[0].value)));
+      const double expected = std::clamp(wanted, bottom, top);
+      for (bool background : {false, true}) {
+        EXPECT_NEAR(mean_light(plan, static_cast<std::int16_t>(shade), background), expected, 0.002)
+            << name << " shade " << shade;
+      }
+      const std::size_t rounded =
+          palette_level(static_cast<std::uint8_t>(shade), plan.levels.size());
+      worst_rounded = std::max(
+          worst_rounded,
+          std::abs(luminance_of(xterm_rgb(static_cast<short>(plan.levels[rounded].value))) -
+                   expected));
+    }
+    EXPECT_GT(worst_rounded, 0.01) << name << ": rounding alone would be off";
+  }
+}
+
+// The dither is the screen's: the same cell takes the same level frame after frame, and only
+// 256 colours have it (24 bits have their colour; 8 colours and the terminal's own are the
+// terminal's to show).
+TEST(LevelDither, OnlyAt256ColoursAndFixedToTheScreen) {
+  const std::size_t ice = find_palette("ice");
+  const ColourTerminal xterm256{ColourDepth::Indexed, 32767, -1, true, true, true};
+  const ColourPlan plan = plan_colours(ice, false, xterm256);
+  const Cell cell{U'@', 100, kNoShade};
+  EXPECT_EQ(plan.style_of(cell, 7, 9), plan.style_of(cell, 7, 9));
+  std::set<int> pairs;
+  for (int x = 0; x < 64; ++x) {
+    pairs.insert(plan.style_of(cell, x, 0).pair);
+  }
+  EXPECT_EQ(pairs.size(), 2U) << "two neighbouring levels";
+  EXPECT_TRUE(
+      plan_colours(ice, false, {ColourDepth::Direct, 32767, -1, true, true, true}).dither.empty());
+  EXPECT_TRUE(
+      plan_colours(ice, false, {ColourDepth::Eight, 63, -1, true, true, true}).dither.empty());
+  EXPECT_TRUE(plan_colours(find_palette("ansi"), false, xterm256).dither.empty());
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "donut/colour/palette.hpp"
 #include "donut/frame/cell_frame.hpp"
+#include "donut/frame/level_dither.hpp"
 
 namespace donut {
 
@@ -65,18 +66,24 @@ int terminal_colour(const PaletteColour& colour, ColourDepth depth);
 // quantised to the pairs the terminal has. Made when the palette or the need for backgrounds
 // changes, never per frame; style_of() is what each frame asks.
 struct ColourPlan {
-  bool backgrounds = false;           // the pairs have background levels
-  std::size_t wanted_levels = 0;      // the levels the palette has at this depth
-  std::vector<PaletteColour> levels;  // the levels in use, dimmest first (none: plain)
-  std::vector<ColourPair> pairs;      // to set up, in order
+  bool backgrounds = false;                // the pairs have background levels
+  std::size_t wanted_levels = 0;           // the levels the palette has at this depth
+  ColourDepth depth = ColourDepth::Eight;  // the levels' (the terminal's, but see plan_colours)
+  std::vector<PaletteColour> levels;       // the levels in use, dimmest first (none: plain)
+  std::vector<ColourPair> pairs;           // to set up, in order
+  LevelDither dither;                      // between the levels, at 256 colours (level_dither.hpp)
 
-  // The pair and attributes that draw `cell` (its shades through the levels in use).
-  CellStyle style_of(const Cell& cell) const;
+  // The level of a shade (0 to 255) of the cell at (x, y); `layer` 1 for its background.
+  std::size_t level_of(std::int16_t shade, int x, int y, int layer) const;
+  // The pair and attributes that draw `cell`, at (x, y) (its shades through the levels in use).
+  CellStyle style_of(const Cell& cell, int x, int y) const;
 };
 
 // The plan for `palette` (an index into colour_palettes()) with background levels when
 // `backgrounds` and the terminal shows them (more than 8 colours, and reverse video for the
-// block modes' uncovered pixels). No levels when the palette is off or fewer than two fit.
+// block modes' uncovered pixels). No levels when the palette is off or fewer than two fit. The
+// terminal's own colours on a direct-colour terminal are at 8 colours (its terminfo's numbers
+// past 7 are 24-bit ones); at 256 colours the levels are dithered.
 ColourPlan plan_colours(std::size_t palette, bool backgrounds, const ColourTerminal& terminal);
 
 // Whether pairs with background levels are used on this terminal when the mode wants them.

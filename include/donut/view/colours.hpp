@@ -42,7 +42,7 @@ class TerminalColours {
     unsigned long attributes = 0;  // attr_t
     int pair = 0;
   };
-  Style style_of(const Cell& cell) const;
+  Style style_of(const Cell& cell, int x, int y) const;  // the cell at (x, y)
 
  private:
   void set_up_pairs(bool backgrounds);
