@@ -161,6 +161,11 @@ std::vector<std::size_t> nearest_rising(const std::vector<OkLab>& wanted,
   return taken;
 }
 
+// How far apart the hues of two colours are: radians, 0 to pi.
+double hue_turn(const OkLab& one, const OkLab& other) {
+  return std::abs(std::remainder(hue_of(one) - hue_of(other), 2.0 * std::numbers::pi));
+}
+
 // Whether `colour` has a hue within a sixth of a turn of one along `path` (any where either has
 // too little colour to have a hue).
 bool hue_on_path(const OkLab& colour, const std::vector<OkLab>& path) {
@@ -171,8 +176,7 @@ bool hue_on_path(const OkLab& colour, const std::vector<OkLab>& path) {
       continue;
     }
     hued_path = true;
-    if (std::abs(std::remainder(hue_of(colour) - hue_of(point), 2.0 * std::numbers::pi)) <=
-        std::numbers::pi / 3.0) {
+    if (hue_turn(colour, point) <= std::numbers::pi / 3.0) {
       return true;
     }
   }
@@ -201,11 +205,9 @@ std::vector<PaletteColour8> eight_colours_along(const std::vector<OkLab>& path) 
     std::size_t best = 0;
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < eight.size(); ++i) {
-      const double turn =
-          std::abs(std::remainder(hue_of(shown[i]) - hue_of(top), 2.0 * std::numbers::pi));
-      if (eight[i].intensity == Intensity::Bold && turn < nearest) {
+      if (eight[i].intensity == Intensity::Bold && hue_turn(shown[i], top) < nearest) {
         best = i;
-        nearest = turn;
+        nearest = hue_turn(shown[i], top);
       }
     }
     if (shown[best].lightness > shown[taken.back()].lightness) {
