@@ -81,7 +81,7 @@ def main(argv):
         (["--mode", ""], {"text", "half", "quadrant", "sextant", "braille"}),
         (["--mode", "=", "b"], {"braille"}),
         (["--mode", "s"], {"sextant"}),
-        (["--colour", ""], {"off", "gray", "amber", "ice", "fire", "green"}),
+        (["--colour", ""], {"off", "gray", "amber", "ice", "fire", "green", "ansi"}),
         (["--color", "i"], {"ice"}),
         (["--projection", ""], {"perspective", "orthographic"}),
         (["--light", ""], {"front", "above", "upper-left", "right", "behind"}),

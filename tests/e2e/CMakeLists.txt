@@ -28,6 +28,7 @@ set(DONUT_E2E_SCENARIOS
   hangup                 # 9b. the terminal goes away: the program must end
   suspend                # 10. Ctrl-Z, fg (also after a resize while stopped), q
   keys                   # 11. the keys reach their actions
+  look_key               # 11a. v / V wear the looks; the status line names the one worn
   colour                 # 11b. 'c' and --colour, in 256 and 8 colours
   screen_matches_dump    # 11b3. only changed cells written, nothing stale: help, m, c, Ctrl-L
   modes                  # 11b2. m / M and --mode, each mode's glyphs; 24-bit under COLORTERM

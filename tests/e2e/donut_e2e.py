@@ -352,6 +352,26 @@ def hud():
         t.wait_status(lambda s: True, what="'i' to show the status line under --no-hud")
 
 
+@scenario("look_key")
+def look_key():
+    """v wears the next look, V the one before: the status line names it (and shows its mode)
+    until a setting changes."""
+    with Tmux("look_key") as t:
+        t.start_wrapped(["--paused"], 160, 40)
+        t.wait_status(lambda s: True, what="the status line")
+        t.type("v")
+        t.wait_screen(lambda s: "look classic" in s.last_row and " text " in s.last_row, 2.0,
+                      "'v' to wear classic, the first look")
+        t.type("v")
+        t.wait_screen(lambda s: "look glacier" in s.last_row and "quadrant" in s.last_row, 2.0,
+                      "'v' again to wear glacier")
+        t.type("V")
+        t.wait_screen(lambda s: "look classic" in s.last_row, 2.0, "'V' back to classic")
+        t.type("l")
+        t.wait_screen(lambda s: "look" not in s.last_row, 2.0,
+                      "another light: classic no longer named")
+
+
 def styled_cells(line):
     """(glyph, foreground, intensity, background) per cell of a line captured with escapes
     (tmux capture -e).
