@@ -185,23 +185,26 @@ bool hue_on_path(const OkLab& colour, const std::vector<OkLab>& path) {
 
 // The 8-colour version of `path`: colours 1-7 at each intensity (black does not show on black;
 // bold black is gray on some terminals only), of hues near the path's, the nearest to it with
-// lightness rising; white only dim, because 8-colour terminals are often white (xterm -rv or
-// -bg white), and there white and bold white, as the brightest light, would vanish: the top is
-// instead the bright colour of the path's last hue.
+// lightness rising. A path whose top has a hue takes white only dim, because 8-colour terminals
+// are often white (xterm -rv or -bg white), and there white and bold white, as the brightest
+// light, would vanish: its top is instead the bright colour of that hue. (A gray has only white.)
 std::vector<PaletteColour8> eight_colours_along(const std::vector<OkLab>& path) {
+  const OkLab top = path.back();
+  const bool hued_top = chroma_of(top) > kGrayChroma;
   std::vector<PaletteColour8> eight;
   std::vector<OkLab> shown;
   for (short colour = 1; colour < 8; ++colour) {
     for (Intensity intensity : {Intensity::Dim, Intensity::Normal, Intensity::Bold}) {
       const OkLab lab = oklab_of(eight_colour_rgb({colour, intensity}));
-      if ((colour != kWhite || intensity == Intensity::Dim) && hue_on_path(lab, path)) {
+      const bool white = colour == kWhite && intensity != Intensity::Dim;
+      if (!(white && hued_top) && hue_on_path(lab, path)) {
         eight.push_back({colour, intensity});
         shown.push_back(lab);
       }
     }
   }
   std::vector<std::size_t> taken = nearest_rising(path, shown, kEightChromaWeight);
-  if (const OkLab top = path.back(); chroma_of(top) > kGrayChroma && !taken.empty()) {
+  if (hued_top && !taken.empty()) {
     std::size_t best = 0;
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < eight.size(); ++i) {

@@ -421,7 +421,9 @@ def uncoloured(lines):
 def colour_problems(lines, brightness):
     """What is wrong with the colours of a picture: every glyph coloured, on the terminal's
     own background, by a colour whose `brightness` (a number, or None for a colour that must not
-    appear) rises with the glyph's place on the classic ramp, using at least three colours."""
+    appear) rises with the glyph's place on the classic ramp, using at least three colours. At
+    256 colours a shade is dithered between two neighbouring colours, so neighbouring glyphs may
+    share one: the dimmest and the brightest colour of a glyph each rise."""
     ramp = ".,-~:;=!*#$@"
     seen = {}
     for glyph, foreground, intensity, background in picture_cells(lines):
@@ -438,7 +440,8 @@ def colour_problems(lines, brightness):
     ranks = sorted(seen)
     return ["glyph %r is brighter than %r but has a dimmer colour (%s vs %s)"
             % (ramp[b], ramp[a], seen[b], seen[a])
-            for a, b in zip(ranks, ranks[1:]) if min(seen[b]) < max(seen[a])]
+            for a, b in zip(ranks, ranks[1:])
+            if min(seen[b]) < min(seen[a]) or max(seen[b]) < max(seen[a])]
 
 
 def luma(red, green, blue):
@@ -709,9 +712,16 @@ def colour():
         check(not uncoloured(lines) and not colour_problems(lines, xterm_luma),
               "256 colours and no NO_COLOR: the picture should be in fire: %s\n%s"
               % (colour_problems(lines, xterm_luma), "\n".join(lines)))
-        for names in (("green",), ("off",), ("gray", "amber", "ice", "fire")):
+        for names in (("green",), ("ansi",), ("off",), ("gray", "amber", "ice", "fire")):
             for name in names:
                 lines = press_c_for(t, name)
+                if name == "ansi":
+                    # The terminal's own colours: numbers 0-15 alone.
+                    used = {colour for _, foreground, _, background in picture_cells(lines)
+                            for colour in (foreground, background) if colour is not None}
+                    check(used and all(isinstance(c, int) and c < 16 for c in used),
+                          "ansi takes colours %s, not the terminal's 0-15" % used)
+                    continue
                 if name == "off":
                     t.wait_status(lambda s: s["colour"] is None, 5.0,
                                   "'colour off' to go after a while")
@@ -950,7 +960,7 @@ def screen_matches_dump():
         matches("at the start")
         for keys, what in ((["?", "?", "?"], "after the help's pages"),
                            (["m"] * 5, "after m through every mode"),
-                           (["c"] * 6, "after c through every palette"),  # off and 5
+                           (["c"] * 7, "after c through every palette"),  # off, 5 and ansi
                            (["C-l"], "after Ctrl-L"),
                            (["?", "Escape"], "after Esc closed the help")):
             for key in keys:

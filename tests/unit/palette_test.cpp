@@ -266,13 +266,13 @@ TEST(Palette, TheTerminalsOwnColoursAreItsSixteen) {
 }
 
 // 8-colour terminals are often white (xterm -rv, -bg white): there white and bold white vanish,
-// so no palette's 8 colours light up to them; a hued palette ends in the bright colour of its
-// top's hue instead (fire and amber in bold yellow, ice in bold cyan), and takes no colour of a
-// hue far from its own (fire no cyan).
+// so no hued palette's 8 colours light up to them; it ends in the bright colour of its top's hue
+// instead (fire and amber in bold yellow, ice in bold cyan), and takes no colour of a hue far
+// from its own (fire no cyan). Gray has only the whites.
 TEST(Palette, EightColoursNeverLightUpToWhite) {
   for (std::size_t i = 1; i < colour_palettes().size(); ++i) {
     const ColourPalette& palette = colour_palettes()[i];
-    if (palette.name == kCustomPalette || palette.terminal_colours) {
+    if (palette.name == kCustomPalette || palette.terminal_colours || palette.name == "gray") {
       continue;
     }
     for (const PaletteColour8& colour : palette.colours8) {
@@ -289,6 +289,9 @@ TEST(Palette, EightColoursNeverLightUpToWhite) {
   EXPECT_EQ(top("ice").colour, 6);
   for (const PaletteColour8& colour : colour_palettes()[find_palette("fire")].colours8) {
     EXPECT_NE(colour.colour, 6) << "no cyan in fire";
+  }
+  for (const PaletteColour8& colour : colour_palettes()[find_palette("gray")].colours8) {
+    EXPECT_EQ(colour.colour, 7);
   }
 }
 
