@@ -1102,12 +1102,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"fps = 30.5\n", "line 1: fps expects a whole number, got '30.5'"},
         BadConfig{"rates = [1, 2]\n",
                   "line 1: rates expects 3 comma-separated numbers like 1,0.5,0, got '1,2'"},
-        BadConfig{
-            "colour = \"plaid\"\n",
-            "line 1: colour 'plaid' is unknown; use one of off, gray, amber, ice, fire, green, ansi"},
-        BadConfig{
-            "color = \"plaid\"\n",
-            "line 1: colour 'plaid' is unknown; use one of off, gray, amber, ice, fire, green, ansi"},
+        BadConfig{"colour = \"plaid\"\n",
+                  "line 1: colour 'plaid' is unknown; use one of off, gray, amber, ice, fire, "
+                  "green, ansi"},
+        BadConfig{"color = \"plaid\"\n",
+                  "line 1: colour 'plaid' is unknown; use one of off, gray, amber, ice, fire, "
+                  "green, ansi"},
         BadConfig{"paused = yes\n", "line 1: a value of no kind TOML knows" + kValueHint},
         BadConfig{"light = [0, 0, 0]\n",
                   "line 1: light 0,0,0 has no direction; give a non-zero X,Y,Z"},
