@@ -88,9 +88,15 @@ ColourPlan plan_colours(std::size_t palette, bool backgrounds, const ColourTermi
       levels_that_fit(terminal.pair_budget, false) < 2) {
     return plan;
   }
-  // The palette's colours at this depth, without the dim or bold this terminal cannot show.
+  // The palette's colours at this depth, without the dim or bold this terminal cannot show. The
+  // terminal's own colours on a direct-colour terminfo, whose numbers past 7 are 24-bit ones, are
+  // 1-7 and, bold, the bright ones.
+  const ColourPalette& chosen = colour_palettes()[palette];
+  const ColourDepth depth = chosen.terminal_colours && terminal.depth == ColourDepth::Direct
+                                ? ColourDepth::Eight
+                                : terminal.depth;
   std::vector<PaletteColour> all;
-  for (const PaletteColour& colour : palette_colours(colour_palettes()[palette], terminal.depth)) {
+  for (const PaletteColour& colour : palette_colours(chosen, depth)) {
     if ((colour.intensity != Intensity::Dim || terminal.dim_with_colour) &&
         (colour.intensity != Intensity::Bold || terminal.bold_with_colour)) {
       all.push_back(colour);
@@ -102,39 +108,43 @@ ColourPlan plan_colours(std::size_t palette, bool backgrounds, const ColourTermi
   if (levels < 2) {
     return plan;
   }
+  plan.depth = depth;
   plan.levels = evenly_picked(all, levels);
+  plan.dither = dither_for(palette, plan.levels, depth);
   for (const PaletteColour& level : plan.levels) {
-    plan.seen.push_back(oklab_of(shown_rgb(level, terminal.depth)));
+    plan.seen.push_back(oklab_of(shown_rgb(level, depth)));
   }
   plan.shades = shade_colours(plan.seen);
   const std::size_t slots = plan.backgrounds ? levels + 1 : 1;
   for (std::size_t level = 0; level < levels; ++level) {
     for (std::size_t slot = 0; slot < slots; ++slot) {
       const int background =
-          slot == 0 ? terminal.background : terminal_colour(plan.levels[slot - 1], terminal.depth);
+          slot == 0 ? terminal.background : terminal_colour(plan.levels[slot - 1], depth);
       plan.pairs.push_back({static_cast<int>(1 + level * slots + slot),
-                            terminal_colour(plan.levels[level], terminal.depth), background});
+                            terminal_colour(plan.levels[level], depth), background});
     }
   }
   return plan;
 }
 
-CellStyle ColourPlan::style_of(const Cell& cell) const {
+std::size_t ColourPlan::level_of(std::int16_t shade, int x, int y, int layer) const {
+  const auto byte = static_cast<std::uint8_t>(shade);
+  return dither.empty() ? palette_level(byte, levels.size()) : dither.level(byte, x, y, layer);
+}
+
+CellStyle ColourPlan::style_of(const Cell& cell, int x, int y) const {
   if (levels.empty() || (cell.foreground == kNoShade && cell.background == kNoShade)) {
     return {};
   }
-  const std::size_t count = levels.size();
-  const std::size_t slots = backgrounds ? count + 1 : 1;
+  const std::size_t slots = backgrounds ? levels.size() + 1 : 1;
   if (cell.foreground == kNoShade) {
     // The glyph in the terminal's own background colour on the shade: its pair, reversed.
-    const std::size_t level = palette_level(static_cast<std::uint8_t>(cell.background), count);
+    const std::size_t level = level_of(cell.background, x, y, 1);
     return {static_cast<int>(1 + level * slots), Intensity::Normal, true};
   }
-  const std::size_t level = palette_level(static_cast<std::uint8_t>(cell.foreground), count);
+  const std::size_t level = level_of(cell.foreground, x, y, 0);
   const std::size_t slot =
-      !backgrounds || cell.background == kNoShade
-          ? 0
-          : 1 + palette_level(static_cast<std::uint8_t>(cell.background), count);
+      !backgrounds || cell.background == kNoShade ? 0 : 1 + level_of(cell.background, x, y, 1);
   return {static_cast<int>(1 + level * slots + slot), levels[level].intensity, false};
 }
 
@@ -142,8 +152,8 @@ namespace {
 
 // The shade a space in colour shows (its background: reversed, the shade behind it), or
 // kNoShade for the terminal's own; kReversed where it is not a space in colour.
-std::int16_t space_shade(const Cell& cell, const ColourPlan& plan) {
-  if (cell.glyph != U' ' || cell.background == kReversed || plan.style_of(cell).pair == 0) {
+std::int16_t space_shade(const Cell& cell, const ColourPlan& plan, int x, int y) {
+  if (cell.glyph != U' ' || cell.background == kReversed || plan.style_of(cell, x, y).pair == 0) {
     return kReversed;
   }
   if (cell.foreground == kNoShade) {
@@ -154,14 +164,15 @@ std::int16_t space_shade(const Cell& cell, const ColourPlan& plan) {
 
 }  // namespace
 
-bool looks_alike(const Cell& cell, const Cell& shown, const ColourPlan& plan, double threshold) {
+bool looks_alike(const Cell& cell, const Cell& shown, const ColourPlan& plan, double threshold,
+                 int x, int y) {
   if (cell.glyph != shown.glyph) {
     return false;
   }
   // A space shows its background alone, however it is drawn (reverse video or a pair with it).
-  if (const std::int16_t behind = space_shade(cell, plan);
+  if (const std::int16_t behind = space_shade(cell, plan, x, y);
       behind >= 0 && plan.shades.size() == 256) {
-    const std::int16_t shown_behind = space_shade(shown, plan);
+    const std::int16_t shown_behind = space_shade(shown, plan, x, y);
     if (shown_behind < 0) {
       return false;
     }
@@ -172,8 +183,8 @@ bool looks_alike(const Cell& cell, const Cell& shown, const ColourPlan& plan, do
     return level == shown_level ||
            oklab_distance(plan.shades[at], plan.seen[shown_level]) <= threshold;
   }
-  const CellStyle style = plan.style_of(cell);
-  const CellStyle shown_style = plan.style_of(shown);
+  const CellStyle style = plan.style_of(cell, x, y);
+  const CellStyle shown_style = plan.style_of(shown, x, y);
   if (plan.shades.size() != 256 || style.pair == 0 || shown_style.pair == 0) {
     return cell == shown ||
            (style.pair == 0 && shown_style.pair == 0 && cell.foreground == shown.foreground &&
@@ -276,17 +287,17 @@ void close_run(ColourRun& run, Cell* cells, const Cell* before, int end, std::si
   }
 }
 
-void settle_row(Cell* cells, const Cell* before, int width, const ColourPlan& plan,
+void settle_row(Cell* cells, const Cell* before, int width, int row, const ColourPlan& plan,
                 double threshold) {
   const std::size_t count = plan.levels.size();
   ColourRun run;
   for (int x = 0; x < width; ++x) {
     const Cell exact = cells[x];
-    const bool kept = before != nullptr && looks_alike(exact, before[x], plan, threshold);
+    const bool kept = before != nullptr && looks_alike(exact, before[x], plan, threshold, x, row);
     if (kept) {
       cells[x] = before[x];
     }
-    const CellStyle style = plan.style_of(cells[x]);
+    const CellStyle style = plan.style_of(cells[x], x, row);
     if (style.pair == 0 || plan.shades.size() != 256 || exact.background == kReversed) {
       if (!kept) {
         close_run(run, cells, before, x, count);
@@ -297,7 +308,7 @@ void settle_row(Cell* cells, const Cell* before, int width, const ColourPlan& pl
     cell.start = x;
     cell.open = true;
     // A space on a shade shows no foreground: any pair with that background draws it.
-    const bool space = !kept && plan.backgrounds && space_shade(exact, plan) >= 0;
+    const bool space = !kept && plan.backgrounds && space_shade(exact, plan, x, row) >= 0;
     cell.reverse = style.reverse && !space;
     cell.background =
         space || (!style.reverse && plan.backgrounds && cells[x].background != kNoShade);
@@ -332,12 +343,14 @@ void settle_frame(CellFrame& next, const CellFrame* shown, const ColourPlan& pla
   const bool known =
       shown != nullptr && shown->width() == next.width() && shown->height() == next.height();
   // Without background levels (text mode and braille, or few colours) a glyph's colour goes with
-  // its brightness (a ramp's brighter character is never dimmer): all as it is.
-  if (next.width() == 0 || !plan.backgrounds) {
+  // its brightness (a ramp's brighter character is never dimmer): all as it is. Dithered levels
+  // (256 colours) stay as the dither put them: a settled cell would lose its share of the mean.
+  if (next.width() == 0 || !plan.backgrounds || !plan.dither.empty()) {
     return;
   }
   for (int row = 0; row < next.height(); ++row) {
-    settle_row(&next.at(0, row), known ? shown->row(row) : nullptr, next.width(), plan, threshold);
+    settle_row(&next.at(0, row), known ? shown->row(row) : nullptr, next.width(), row, plan,
+               threshold);
   }
 }
 

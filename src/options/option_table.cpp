@@ -206,6 +206,9 @@ void add_look_rows(std::vector<OptionRow>& rows) {
                               .alias = "--color",
                               .value_name = "NAME",
                               .summary = "colour by brightness",
+                              .unset = std::string(kDefaultPalette) +
+                                       " where the terminal has 256 colours and NO_COLOR is "
+                                       "unset, else off",
                               .runs = kSettingRuns,
                               .config_key = true},
                              find_palette));

@@ -302,7 +302,7 @@ TEST_P(EveryMode, TheScreensSpansAndStylesMakeNoAllocation) {
     for (int row = 0; row < settled.height(); ++row) {
       const Span span = span_to_write(settled, same ? &shown : nullptr, row);
       for (int x = span.first; x < span.end; ++x) {
-        written += plan.style_of(settled.at(x, row)).pair;
+        written += plan.style_of(settled.at(x, row), x, row).pair;
       }
     }
     std::swap(shown, settled);

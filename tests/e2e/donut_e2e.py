@@ -352,6 +352,26 @@ def hud():
         t.wait_status(lambda s: True, what="'i' to show the status line under --no-hud")
 
 
+@scenario("look_key")
+def look_key():
+    """v wears the next look, V the one before: the status line names it (and shows its mode)
+    until a setting changes."""
+    with Tmux("look_key") as t:
+        t.start_wrapped(["--paused"], 160, 40)
+        t.wait_status(lambda s: True, what="the status line")
+        t.type("v")
+        t.wait_screen(lambda s: "look classic" in s.last_row and " text " in s.last_row, 2.0,
+                      "'v' to wear classic, the first look")
+        t.type("v")
+        t.wait_screen(lambda s: "look glacier" in s.last_row and "quadrant" in s.last_row, 2.0,
+                      "'v' again to wear glacier")
+        t.type("V")
+        t.wait_screen(lambda s: "look classic" in s.last_row, 2.0, "'V' back to classic")
+        t.type("l")
+        t.wait_screen(lambda s: "look" not in s.last_row, 2.0,
+                      "another light: classic no longer named")
+
+
 def styled_cells(line):
     """(glyph, foreground, intensity, background) per cell of a line captured with escapes
     (tmux capture -e).
@@ -401,7 +421,9 @@ def uncoloured(lines):
 def colour_problems(lines, brightness):
     """What is wrong with the colours of a picture: every glyph coloured, on the terminal's
     own background, by a colour whose `brightness` (a number, or None for a colour that must not
-    appear) rises with the glyph's place on the classic ramp, using at least three colours."""
+    appear) rises with the glyph's place on the classic ramp, using at least three colours. At
+    256 colours a shade is dithered between two neighbouring colours, so neighbouring glyphs may
+    share one: the dimmest and the brightest colour of a glyph each rise."""
     ramp = ".,-~:;=!*#$@"
     seen = {}
     for glyph, foreground, intensity, background in picture_cells(lines):
@@ -418,7 +440,8 @@ def colour_problems(lines, brightness):
     ranks = sorted(seen)
     return ["glyph %r is brighter than %r but has a dimmer colour (%s vs %s)"
             % (ramp[b], ramp[a], seen[b], seen[a])
-            for a, b in zip(ranks, ranks[1:]) if min(seen[b]) < max(seen[a])]
+            for a, b in zip(ranks, ranks[1:])
+            if min(seen[b]) < min(seen[a]) or max(seen[b]) < max(seen[a])]
 
 
 def luma(red, green, blue):
@@ -689,9 +712,16 @@ def colour():
         check(not uncoloured(lines) and not colour_problems(lines, xterm_luma),
               "256 colours and no NO_COLOR: the picture should be in fire: %s\n%s"
               % (colour_problems(lines, xterm_luma), "\n".join(lines)))
-        for names in (("green",), ("off",), ("gray", "amber", "ice", "fire")):
+        for names in (("green",), ("ansi",), ("off",), ("gray", "amber", "ice", "fire")):
             for name in names:
                 lines = press_c_for(t, name)
+                if name == "ansi":
+                    # The terminal's own colours: numbers 0-15 alone.
+                    used = {colour for _, foreground, _, background in picture_cells(lines)
+                            for colour in (foreground, background) if colour is not None}
+                    check(used and all(isinstance(c, int) and c < 16 for c in used),
+                          "ansi takes colours %s, not the terminal's 0-15" % used)
+                    continue
                 if name == "off":
                     t.wait_status(lambda s: s["colour"] is None, 5.0,
                                   "'colour off' to go after a while")
@@ -930,7 +960,7 @@ def screen_matches_dump():
         matches("at the start")
         for keys, what in ((["?", "?", "?"], "after the help's pages"),
                            (["m"] * 5, "after m through every mode"),
-                           (["c"] * 6, "after c through every palette"),  # off and 5
+                           (["c"] * 7, "after c through every palette"),  # off, 5 and ansi
                            (["C-l"], "after Ctrl-L"),
                            (["?", "Escape"], "after Esc closed the help")):
             for key in keys:
