@@ -153,7 +153,7 @@ void set_input_and_output_modes() {
 }  // namespace
 
 TerminalSession::TerminalSession(SignalHandlers& signals, bool mouse, OutputFile* recording)
-    : signals_(signals) {
+    : signals_(signals), terminal_copy_(::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3)) {
   termios modes{};
   ::tcgetattr(STDIN_FILENO, &modes);
   const int escape_delay = escape_delay_ms();
@@ -269,7 +269,10 @@ void TerminalSession::note_write_error(int error) {
 }
 
 int TerminalSession::terminal_fd() const {
-  return tee_ ? tee_->terminal_fd() : STDOUT_FILENO;
+  if (tee_) {
+    return tee_->terminal_fd();
+  }
+  return terminal_copy_.valid() ? terminal_copy_.get() : STDOUT_FILENO;
 }
 
 void TerminalSession::follow_terminal_size() {

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "donut/files/output_file.hpp"
+#include "donut/files/unique_fd.hpp"
 #include "donut/input/input.hpp"
 #include "donut/options/terminal_size.hpp"
 #include "donut/view/screen.hpp"
@@ -87,7 +88,8 @@ class TerminalSession {
   void ask_for_synchronized_updates();
   // Mouse reports (where the session has them) and bracketed paste, on or off.
   void switch_input_modes(bool on);
-  // The terminal curses draws on (standard output, or what it was before a recording's tee).
+  // The terminal curses draws on (a copy of standard output, or what it was before a recording's
+  // tee).
   int terminal_fd() const;
   // After a SIGWINCH (before getch() sees it): curses resized to the terminal's new size, up to
   // drawn_size(). Throws SystemError when there is no memory for it.
@@ -110,6 +112,9 @@ class TerminalSession {
   SignalHandlers& signals_;
   // Before everything else and after it: the flags come back on every way out, throws included.
   BlockingTerminal blocking_;
+  // Standard output's terminal, kept for the crash handler: while curses writes a frame, the
+  // screen points standard output at a memory file (Screen::update).
+  UniqueFd terminal_copy_;
   OutputFile* recording_ = nullptr;  // --record's file, or none
   bool first_frame_drawn_ = false;
   std::unique_ptr<RecordingTee> tee_;  // before curses starts, after it ends
