@@ -6,11 +6,7 @@
 #include <type_traits>
 
 #include "donut/math/rotation.hpp"
-#include "donut/scene/sampling.hpp"
-
-#if defined(__x86_64__) || defined(__i386__)
-#define DONUT_HAS_AVX2_PASS 1  // see project_run_avx2
-#endif
+#include "donut/render/torus_arcs.hpp"
 
 namespace donut {
 namespace {
@@ -27,10 +23,6 @@ std::int32_t pixel_at(const Raster& raster, float column, float row) {
   return static_cast<std::int32_t>(raster.index(static_cast<int>(column), static_cast<int>(row)));
 }
 
-// Pass 1 works in blocks of this many samples: one AVX2 vector, two SSE2 ones.
-constexpr int kProjectBlock = 8;
-static_assert(PristineCloud::kWrapPadding >= kProjectBlock);
-
 // Everything pass 1 needs for a frame, in float.
 struct FrameProjection {
   Vec3f axis;  // T applied to e_z
@@ -44,6 +36,28 @@ struct FrameProjection {
   std::int32_t stride;
   std::int32_t spare_pixel;
 };
+
+FrameProjection frame_projection(const PristineCloud& cloud, const Mat3& turn, const Scene& scene,
+                                 const Raster& raster) {
+  FrameProjection frame{};
+  frame.axis = to_float(turn.column(2));
+  frame.light = to_float(scene.toward_light);
+  frame.half = to_float(half_vector(scene.toward_light));
+  frame.ambient = static_cast<float>(scene.ambient);
+  frame.specular = static_cast<float>(scene.specular);
+  frame.major_radius = static_cast<float>(cloud.major_radius());
+  frame.camera_distance = static_cast<float>(
+      scene.mapping.projection == Projection::Perspective ? scene.mapping.camera_distance : 0.0);
+  frame.center_x = static_cast<float>(scene.mapping.center_x);
+  frame.center_y = static_cast<float>(scene.mapping.center_y);
+  frame.scale_x = static_cast<float>(scene.mapping.scale_x);
+  frame.scale_y = static_cast<float>(scene.mapping.scale_y);
+  frame.width = static_cast<float>(raster.width());
+  frame.height = static_cast<float>(raster.height());
+  frame.stride = raster.width();
+  frame.spare_pixel = static_cast<std::int32_t>(raster.spare_pixel());
+  return frame;
+}
 
 // One sample: (s, c) = (sin phi, cos phi) around the tube, (rx, ry, rz) its ring's radial
 // direction T (cos theta, sin theta, 0). Stores its depth, light and pixel (the raster's spare
@@ -104,22 +118,6 @@ template <bool kPerspective, bool kShaded, bool kFill>
   }
 }
 
-// Pass 1 over a run of samples, in whole blocks (`length` is a multiple of kProjectBlock and the
-// arrays hold the extra samples), so the vectorised loop needs no scalar tail, which on short
-// runs cost as much as the rest. Either along a ring (phi varies, the radial is the ring's) or
-// along a circle around the axis (theta varies, phi is the circle's).
-struct RingRun {
-  const float* __restrict sin_phi;
-  const float* __restrict cos_phi;
-  Vec3f radial;
-};
-struct CircleRun {
-  const float* __restrict radial_x;
-  const float* __restrict radial_y;
-  const float* __restrict radial_z;
-  float sin_phi, cos_phi;
-};
-
 template <bool kPerspective, bool kShaded, bool kFill, typename Run>
 [[gnu::always_inline]] inline void project_run(const FrameProjection& frame, const Run& run,
                                                int length, const ProjectedRun& out) {
@@ -166,15 +164,6 @@ void project_run_portable(const FrameProjection& frame, const void* run, int len
   project_run<kPerspective, kShaded, kFill>(frame, *static_cast<const Run*>(run), length, out);
 }
 
-bool processor_has_avx2() {
-#ifdef DONUT_HAS_AVX2_PASS
-  static const bool avx2 = __builtin_cpu_supports("avx2") != 0;
-  return avx2;
-#else
-  return false;
-#endif
-}
-
 template <bool kPerspective, bool kShaded, bool kFill, typename Run>
 ProjectRunFunction project_run_function([[maybe_unused]] bool avx2) {
 #ifdef DONUT_HAS_AVX2_PASS
@@ -212,100 +201,16 @@ void depth_test_with_fill(const ProjectedRun& run, int length, float* __restrict
     }
   }
 }
-
-// The shadow pass, the samples seen from the light: per sample its depth along the light and
-// its texel, the spare one unless it faces away from the light (see ShadowMap). As pass 1,
-// branch-free and in whole blocks, built for AVX2 too.
-struct ShadowProjection {
-  Vec3f axis;
-  float major_radius;
-  ShadowMap::Frame light;
-};
-
-template <typename Run>
-[[gnu::always_inline]] inline void project_shadow_run(const ShadowProjection& frame, const Run& run,
-                                                      int length, float* __restrict depths,
-                                                      std::int32_t* __restrict texels) {
-  const ShadowProjection r = frame;
-  const Run u = run;
-  for (int block = 0; block < length; block += kProjectBlock) {
-    for (int k = block; k < block + kProjectBlock; ++k) {
-      float s, c, rx, ry, rz;
-      if constexpr (std::is_same_v<Run, RingRun>) {
-        s = u.sin_phi[k], c = u.cos_phi[k], rx = u.radial.x, ry = u.radial.y, rz = u.radial.z;
-      } else {
-        s = u.sin_phi, c = u.cos_phi, rx = u.radial_x[k], ry = u.radial_y[k], rz = u.radial_z[k];
-      }
-      const Vec3f normal{s * rx + c * r.axis.x, s * ry + c * r.axis.y, s * rz + c * r.axis.z};
-      const Vec3f point =
-          Vec3f{r.major_radius * rx, r.major_radius * ry, r.major_radius * rz} + normal;
-      const std::int32_t texel =
-          ShadowMap::texel_in(r.light, dot(point, r.light.across), dot(point, r.light.up));
-      texels[k] = dot(normal, r.light.along) >= 0.0F ? texel : r.light.spare;
-      depths[k] = dot(point, r.light.along);
-    }
-  }
-}
-
-using ShadowRunFunction = void (*)(const ShadowProjection&, const void*, int, float*,
-                                   std::int32_t*);
-
-#ifdef DONUT_HAS_AVX2_PASS
-template <typename Run>
-[[gnu::target("avx2")]] void project_shadow_run_avx2(const ShadowProjection& frame, const void* run,
-                                                     int length, float* depths,
-                                                     std::int32_t* texels) {
-  project_shadow_run(frame, *static_cast<const Run*>(run), length, depths, texels);
-}
-#endif
-
-template <typename Run>
-void project_shadow_run_portable(const ShadowProjection& frame, const void* run, int length,
-                                 float* depths, std::int32_t* texels) {
-  project_shadow_run(frame, *static_cast<const Run*>(run), length, depths, texels);
-}
-
-template <typename Run>
-ShadowRunFunction shadow_run_function([[maybe_unused]] bool avx2) {
-#ifdef DONUT_HAS_AVX2_PASS
-  if (avx2) {
-    return project_shadow_run_avx2<Run>;
-  }
-#endif
-  return project_shadow_run_portable<Run>;
-}
-
-// As pass 2, the nearest sample to the light wins, but without a branch: texels are wider than
-// the samples are apart, so the test would often compare near-equal depths, mispredicted.
-void shadow_depth_test(const std::int32_t* __restrict texels, const float* __restrict depths,
-                       int length, float* __restrict map) {
-  for (int k = 0; k < length; ++k) {
-    map[texels[k]] = std::min(map[texels[k]], depths[k]);
-  }
-}
-
-// atan2 to within 1.2e-5 rad (Abramowitz and Stegun 4.4.49 on [0, 1], extended by symmetry);
-// about five times cheaper than the library's, and the runs are padded for the error.
-double fast_atan2(double y, double x) {
-  const double ax = std::abs(x), ay = std::abs(y);
-  const double big = std::max(ax, ay);
-  if (big == 0.0) {
-    return 0.0;
-  }
-  const double t = std::min(ax, ay) / big;
-  const double t2 = t * t;
-  double angle =
-      t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
-  if (ay > ax) {
-    angle = kTwoPi / 4.0 - angle;
-  }
-  if (x < 0.0) {
-    angle = kTwoPi / 2.0 - angle;
-  }
-  return y < 0.0 ? -angle : angle;
-}
-
 }  // namespace
+
+bool processor_has_avx2() {
+#ifdef DONUT_HAS_AVX2_PASS
+  static const bool avx2 = __builtin_cpu_supports("avx2") != 0;
+  return avx2;
+#else
+  return false;
+#endif
+}
 
 bool projection_pass_available(ProjectionPass pass) {
   return pass != ProjectionPass::Avx2 || processor_has_avx2();
@@ -314,52 +219,9 @@ bool projection_pass_available(ProjectionPass pass) {
 void Rasterizer::use_projection_pass(ProjectionPass pass) {
   pass_ = projection_pass_available(pass) ? pass : ProjectionPass::Automatic;
 }
-
-FacingWave facing_wave(double a, double b) {
-  return {std::sqrt(a * a + b * b), fast_atan2(b, a)};
-}
-
-FacingWave scaled_wave(const FacingWave& wave, double factor) {
-  return {std::abs(factor) * wave.amplitude, factor < 0.0 ? wave.phase + kTwoPi / 2.0 : wave.phase};
-}
-
-SampleRuns front_facing_runs(double a, double b, double c, int count) {
-  return front_facing_runs(facing_wave(a, b), c, count);
-}
-
-SampleRuns front_facing_runs(const FacingWave& wave, double c, int count) {
-  // Slack in the facing test, far above float rounding, so no sample the per-sample test would
-  // keep is left out; two more samples on each side cover fast_atan2's error (at most 2.4e-5 rad
-  // for the two calls, less than one step of the finest circle, 2 pi / 100000).
-  constexpr double kSlack = 1e-4;
-  SampleRuns runs;
-  // Front-facing where sin(phi + phase) <= -k.
-  const double k = (c - kSlack) / std::max(wave.amplitude, 1e-300);
-  if (k >= 1.0) {
-    return runs;  // the whole circle faces away
-  }
-  int first = 0;
-  int length = count;
-  if (k > -1.0) {
-    const double asin_k = fast_atan2(k, std::sqrt(1.0 - k * k));
-    const double pi = kTwoPi / 2.0;
-    const double per_radian = count / kTwoPi;
-    const double begin = std::floor((pi + asin_k - wave.phase) * per_radian) - 2.0;
-    const double end = std::ceil((kTwoPi - asin_k - wave.phase) * per_radian) + 3.0;
-    if (end - begin < count) {
-      first = static_cast<int>(begin - std::floor(begin / count) * count);
-      length = static_cast<int>(end - begin);
-    }
-  }
-  runs.begin[0] = first;
-  runs.end[0] = std::min(count, first + length);
-  runs.runs = 1;
-  if (first + length > count) {
-    runs.begin[1] = 0;
-    runs.end[1] = first + length - count;
-    runs.runs = 2;
-  }
-  return runs;
+bool Rasterizer::use_avx2() const {
+  return pass_ == ProjectionPass::Avx2 ||
+         (pass_ == ProjectionPass::Automatic && processor_has_avx2());
 }
 
 void Rasterizer::draw(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
@@ -405,68 +267,6 @@ void Rasterizer::turn_radials(const PristineCloud& cloud, const Mat3& turn) {
   }
 }
 
-template <typename DrawArc>
-void Rasterizer::visit_arcs(const PristineCloud& cloud, const Mat3& turn, const Facing& facing,
-                            DrawArc&& draw_arc) {
-  const SampleCounts counts = cloud.counts();
-  const Vec3d turned_x = turn.column(0);
-  const Vec3d turned_y = turn.column(1);
-  const double x_w = dot(turned_x, facing.toward);
-  const double y_w = dot(turned_y, facing.toward);
-  const double axis_w = dot(turn.column(2), facing.toward);
-  const double major_radius = cloud.major_radius();
-  // The arc of the runs as one stretch of a wrapped circle: its start and its length.
-  const auto arc = [](const SampleRuns& runs) {
-    return std::pair{runs.begin[0], runs.runs == 0
-                                        ? 0
-                                        : runs.end[0] - runs.begin[0] +
-                                              (runs.runs == 2 ? runs.end[1] - runs.begin[1] : 0)};
-  };
-
-  if (counts.phi >= counts.theta) {
-    // Ring by ring: T turns each ring's radial direction once. With normal n = s radial + c axis
-    // and point p = R radial + n, n . p = R s + 1, so the facing test is linear in s and c.
-    // Every ring's arc first, as for the circles below.
-    const std::vector<PristineCloud::Ring>& rings = cloud.rings();
-    arcs_.resize(rings.size());
-    for (std::size_t i = 0; i < rings.size(); ++i) {
-      const double radial_w = rings[i].cos_theta * x_w + rings[i].sin_theta * y_w;
-      arcs_[i] = arc(front_facing_runs(facing.along_point * major_radius + radial_w, axis_w,
-                                       facing.along_point, counts.phi));
-    }
-    for (std::size_t i = 0; i < rings.size(); ++i) {
-      const auto [begin, length] = arcs_[i];
-      const Vec3d radial = rings[i].cos_theta * turned_x + rings[i].sin_theta * turned_y;
-      draw_arc(RingRun{cloud.sin_phi_wrapped().data() + begin,
-                       cloud.cos_phi_wrapped().data() + begin, to_float(radial)},
-               length);
-    }
-    return;
-  }
-  // Circle by circle around the axis, when the rings are the short way: the same samples with
-  // the same arithmetic, in longer runs (turn_radials() has turned the radial directions). Along
-  // a circle the facing test is linear in cos theta and sin theta, and the wave's phase is the
-  // same for every circle (its amplitude scales with sin phi), so it is found once. Every
-  // circle's arc first, in a loop of its own: each is a chain of divisions and square roots,
-  // which that way overlap.
-  const FacingWave wave = facing_wave(y_w, x_w);
-  arcs_.resize(static_cast<std::size_t>(counts.phi));
-  for (std::size_t j = 0; j < arcs_.size(); ++j) {
-    const double s = cloud.sin_phi_exact()[j];
-    const double c = cloud.cos_phi_exact()[j];
-    arcs_[j] = arc(front_facing_runs(scaled_wave(wave, s),
-                                     facing.along_point * (major_radius * s + 1.0) + c * axis_w,
-                                     counts.theta));
-  }
-  for (std::size_t j = 0; j < arcs_.size(); ++j) {
-    const auto [begin, length] = arcs_[j];
-    const auto at = static_cast<std::size_t>(begin);
-    draw_arc(CircleRun{radial_x_.data() + at, radial_y_.data() + at, radial_z_.data() + at,
-                       cloud.sin_phi()[j], cloud.cos_phi()[j]},
-             length);
-  }
-}
-
 template <bool kDepthTest, bool kShaded, bool kFill>
 void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles,
                            const Scene& scene, Raster& raster) {
@@ -488,24 +288,8 @@ void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles
   const Mat3 turn = rotation_zyx(angles);
   const bool perspective = scene.mapping.projection == Projection::Perspective;
   const double distance = perspective ? scene.mapping.camera_distance : 0.0;
-  FrameProjection frame{};
-  frame.axis = to_float(turn.column(2));
-  frame.light = to_float(scene.toward_light);
-  frame.half = to_float(half_vector(scene.toward_light));
-  frame.ambient = static_cast<float>(scene.ambient);
-  frame.specular = static_cast<float>(scene.specular);
-  frame.major_radius = static_cast<float>(cloud.major_radius());
-  frame.camera_distance = static_cast<float>(distance);
-  frame.center_x = static_cast<float>(scene.mapping.center_x);
-  frame.center_y = static_cast<float>(scene.mapping.center_y);
-  frame.scale_x = static_cast<float>(scene.mapping.scale_x);
-  frame.scale_y = static_cast<float>(scene.mapping.scale_y);
-  frame.width = static_cast<float>(raster.width());
-  frame.height = static_cast<float>(raster.height());
-  frame.stride = raster.width();
-  frame.spare_pixel = static_cast<std::int32_t>(raster.spare_pixel());
-  const bool avx2 =
-      pass_ == ProjectionPass::Avx2 || (pass_ == ProjectionPass::Automatic && processor_has_avx2());
+  const FrameProjection frame = frame_projection(cloud, turn, scene, raster);
+  const bool avx2 = use_avx2();
   const ProjectedRun out{depth_.data(), illumination_.data(), fill_.data(), pixel_.data()};
 
   if (counts.phi < counts.theta) {
@@ -530,45 +314,6 @@ void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles
                  raster.illumination_data());
     }
   });
-}
-
-void Rasterizer::cast_shadows(const PristineCloud& cloud, const Mat3& turn, const Scene& scene) {
-  // Texels a pixel wide at the donut's middle, wider where the samples are sparse: each texel the
-  // surface covers must hold a sample, so they lie no further apart than kMaxSampleSpacingPixels
-  // of a texel. Where the samples are closer than that need (in perspective, at the automatic
-  // density, they are close enough for the nearest points, twice as near), the map is drawn
-  // from a cloud with fewer of them: a quarter.
-  const SampleCounts counts = cloud.counts();
-  const double major_radius = cloud.major_radius();
-  const double bound = bounding_radius(major_radius);
-  const double spacing = kTwoPi * std::max(bound / counts.theta, kTubeRadius / counts.phi);
-  const double pixel = 1.0 / std::max(scene.mapping.scale_x, scene.mapping.scale_y);
-  const int stride = std::clamp(static_cast<int>(pixel * kMaxSampleSpacingPixels / spacing), 1, 2);
-  const SampleCounts sparse{(counts.theta + stride - 1) / stride,
-                            (counts.phi + stride - 1) / stride};
-  if (!shadow_cloud_ || shadow_cloud_->counts() != sparse ||
-      shadow_cloud_->major_radius() != major_radius) {
-    shadow_cloud_.emplace(major_radius, sparse);
-  }
-  const double texel = std::max(pixel, stride * spacing / kMaxSampleSpacingPixels);
-  // A lit point meets only occluders' far sides (see ShadowMap): the bias covers the half pixel
-  // by which its point, taken at the pixel's centre, may be off the surface.
-  shadow_map_.begin(scene.toward_light, bound, texel, texel);
-  const ShadowProjection frame{to_float(turn.column(2)), static_cast<float>(major_radius),
-                               shadow_map_.frame()};
-  if (sparse.phi < sparse.theta) {
-    turn_radials(*shadow_cloud_, turn);
-  }
-  const bool avx2 =
-      pass_ == ProjectionPass::Avx2 || (pass_ == ProjectionPass::Automatic && processor_has_avx2());
-  // The light's back faces: n . L <= 0.
-  visit_arcs(*shadow_cloud_, turn, Facing{scene.toward_light, 0.0},
-             [&](const auto& run, int length) {
-               const int blocks = (length + kProjectBlock - 1) / kProjectBlock * kProjectBlock;
-               shadow_run_function<std::decay_t<decltype(run)>>(avx2)(frame, &run, blocks,
-                                                                      depth_.data(), pixel_.data());
-               shadow_depth_test(pixel_.data(), depth_.data(), length, shadow_map_.depth_data());
-             });
 }
 
 void rasterize(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,

@@ -9,6 +9,7 @@
 #include "donut/math/angles.hpp"
 #include "donut/math/rotation.hpp"
 #include "donut/math/vec3.hpp"
+#include "donut/render/facing_arcs.hpp"
 #include "donut/render/raster.hpp"
 #include "donut/render/shadow_map.hpp"
 #include "donut/scene/scene.hpp"
@@ -53,7 +54,9 @@ class Rasterizer {
   void draw_runs(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
                  Raster& raster);
   void turn_radials(const PristineCloud& cloud, const Mat3& turn);
-  // Calls draw_arc(run, length) on the arc of each ring or circle that `facing` keeps.
+  bool use_avx2() const;  // for pass 1 and the shadow pass
+  // Calls draw_arc(run, length) on the arc of each ring or circle that `facing` keeps (defined
+  // in torus_arcs.hpp, for both passes).
   template <typename DrawArc>
   void visit_arcs(const PristineCloud& cloud, const Mat3& turn, const Facing& facing,
                   DrawArc&& draw_arc);
@@ -82,27 +85,5 @@ void rasterize(const PristineCloud& cloud, const EulerAngles& angles, const Scen
 // through T and the illumination is their difference. Slower; kept to check Rasterizer.
 void rasterize_per_sample(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
                           Raster& raster);
-
-// The samples j of a circle of `count` that may face the viewer, as up to two runs [begin, end).
-struct SampleRuns {
-  int begin[2] = {0, 0};
-  int end[2] = {0, 0};
-  int runs = 0;
-};
-
-// Front-facing means a sin(phi) + b cos(phi) + c <= 0 (see rasterizer.cpp); the runs cover every
-// sample for which float rounding could still say so.
-SampleRuns front_facing_runs(double a, double b, double c, int count);
-
-// a sin(x) + b cos(x) = amplitude sin(x + phase), amplitude >= 0 and phase in [-pi, 2 pi], x
-// the angle along the circle. Circles that share a phase need it found once: along the circles
-// around the axis (x = theta), (a, b) is sin phi times the frame's.
-struct FacingWave {
-  double amplitude;
-  double phase;
-};
-FacingWave facing_wave(double a, double b);
-FacingWave scaled_wave(const FacingWave& wave, double factor);  // of (factor a, factor b)
-SampleRuns front_facing_runs(const FacingWave& wave, double c, int count);
 
 }  // namespace donut
