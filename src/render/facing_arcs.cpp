@@ -10,7 +10,7 @@ namespace donut {
 namespace {
 
 // atan2 to within 1.2e-5 rad (Abramowitz and Stegun 4.4.49 on [0, 1], extended by symmetry);
-// about five times cheaper than the library's, and the runs are padded for the error.
+// about five times cheaper than the library's, and the strips are padded for the error.
 double fast_atan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   const double big = std::max(ax, ay);
@@ -40,20 +40,20 @@ FacingWave scaled_wave(const FacingWave& wave, double factor) {
   return {std::abs(factor) * wave.amplitude, factor < 0.0 ? wave.phase + kTwoPi / 2.0 : wave.phase};
 }
 
-SampleRuns front_facing_runs(double a, double b, double c, int count) {
-  return front_facing_runs(facing_wave(a, b), c, count);
+SampleStrips front_facing_strips(double a, double b, double c, int count) {
+  return front_facing_strips(facing_wave(a, b), c, count);
 }
 
-SampleRuns front_facing_runs(const FacingWave& wave, double c, int count) {
+SampleStrips front_facing_strips(const FacingWave& wave, double c, int count) {
   // Slack in the facing test, far above float rounding, so no sample the per-sample test would
   // keep is left out; two more samples on each side cover fast_atan2's error (at most 2.4e-5 rad
   // for the two calls, less than one step of the finest circle, 2 pi / 100000).
   constexpr double kSlack = 1e-4;
-  SampleRuns runs;
+  SampleStrips strips;
   // Front-facing where sin(phi + phase) <= -k.
   const double k = (c - kSlack) / std::max(wave.amplitude, 1e-300);
   if (k >= 1.0) {
-    return runs;  // the whole circle faces away
+    return strips;  // the whole circle faces away
   }
   int first = 0;
   int length = count;
@@ -68,15 +68,15 @@ SampleRuns front_facing_runs(const FacingWave& wave, double c, int count) {
       length = static_cast<int>(end - begin);
     }
   }
-  runs.begin[0] = first;
-  runs.end[0] = std::min(count, first + length);
-  runs.runs = 1;
+  strips.begin[0] = first;
+  strips.end[0] = std::min(count, first + length);
+  strips.count = 1;
   if (first + length > count) {
-    runs.begin[1] = 0;
-    runs.end[1] = first + length - count;
-    runs.runs = 2;
+    strips.begin[1] = 0;
+    strips.end[1] = first + length - count;
+    strips.count = 2;
   }
-  return runs;
+  return strips;
 }
 
 }  // namespace donut

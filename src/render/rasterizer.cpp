@@ -66,7 +66,7 @@ FrameProjection frame_projection(const PristineCloud& cloud, const Mat3& turn, c
 // is the seed's n . L.
 // Samples, their depths, lights and pixels; with kFill, also the part of the light that is the
 // ambient fill, which a shadow leaves.
-struct ProjectedRun {
+struct ProjectedStrip {
   float* __restrict depths;
   float* __restrict lights;
   float* __restrict fills;
@@ -118,11 +118,11 @@ template <bool kPerspective, bool kShaded, bool kFill>
   }
 }
 
-template <bool kPerspective, bool kShaded, bool kFill, typename Run>
-[[gnu::always_inline]] inline void project_run(const FrameProjection& frame, const Run& run,
-                                               int length, const ProjectedRun& out) {
+template <bool kPerspective, bool kShaded, bool kFill, typename Strip>
+[[gnu::always_inline]] inline void project_strip(const FrameProjection& frame, const Strip& strip,
+                                                 int length, const ProjectedStrip& out) {
   const FrameProjection r = frame;
-  const Run u = run;
+  const Strip u = strip;
   float* __restrict depths = out.depths;
   float* __restrict lights = out.lights;
   float* __restrict fills = out.fills;
@@ -131,7 +131,7 @@ template <bool kPerspective, bool kShaded, bool kFill, typename Run>
   for (int block = 0; block < length; block += kProjectBlock) {
     for (int k = block; k < block + kProjectBlock; ++k) {
       float& fill = kFill ? fills[k] : unused;
-      if constexpr (std::is_same_v<Run, RingRun>) {
+      if constexpr (std::is_same_v<Strip, RingStrip>) {
         project_sample<kPerspective, kShaded, kFill>(r, u.sin_phi[k], u.cos_phi[k], u.radial.x,
                                                      u.radial.y, u.radial.z, depths[k], lights[k],
                                                      fill, pixels[k]);
@@ -144,34 +144,37 @@ template <bool kPerspective, bool kShaded, bool kFill, typename Run>
   }
 }
 
-// On x86, pass 1 built twice, for AVX2 and for any x86-64, one picked at run time: twice the
+// On x86, pass 1 built twice, for AVX2 and for any x86-64, one picked for the processor: twice the
 // lanes where the processor has them. (No FMA in either, so both give the same bits.) Chosen by
 // hand rather than with target_clones, which clang does not take on templates. Elsewhere, the
 // portable pass alone, which the compiler vectorises for that processor's baseline.
-using ProjectRunFunction = void (*)(const FrameProjection&, const void*, int, const ProjectedRun&);
+using ProjectStripFunction = void (*)(const FrameProjection&, const void*, int,
+                                      const ProjectedStrip&);
 
 #ifdef DONUT_HAS_AVX2_PASS
-template <bool kPerspective, bool kShaded, bool kFill, typename Run>
-[[gnu::target("avx2")]] void project_run_avx2(const FrameProjection& frame, const void* run,
-                                              int length, const ProjectedRun& out) {
-  project_run<kPerspective, kShaded, kFill>(frame, *static_cast<const Run*>(run), length, out);
+template <bool kPerspective, bool kShaded, bool kFill, typename Strip>
+[[gnu::target("avx2")]] void project_strip_avx2(const FrameProjection& frame, const void* strip,
+                                                int length, const ProjectedStrip& out) {
+  project_strip<kPerspective, kShaded, kFill>(frame, *static_cast<const Strip*>(strip), length,
+                                              out);
 }
 #endif
 
-template <bool kPerspective, bool kShaded, bool kFill, typename Run>
-void project_run_portable(const FrameProjection& frame, const void* run, int length,
-                          const ProjectedRun& out) {
-  project_run<kPerspective, kShaded, kFill>(frame, *static_cast<const Run*>(run), length, out);
+template <bool kPerspective, bool kShaded, bool kFill, typename Strip>
+void project_strip_portable(const FrameProjection& frame, const void* strip, int length,
+                            const ProjectedStrip& out) {
+  project_strip<kPerspective, kShaded, kFill>(frame, *static_cast<const Strip*>(strip), length,
+                                              out);
 }
 
-template <bool kPerspective, bool kShaded, bool kFill, typename Run>
-ProjectRunFunction project_run_function([[maybe_unused]] bool avx2) {
+template <bool kPerspective, bool kShaded, bool kFill, typename Strip>
+ProjectStripFunction project_strip_function([[maybe_unused]] bool avx2) {
 #ifdef DONUT_HAS_AVX2_PASS
   if (avx2) {
-    return project_run_avx2<kPerspective, kShaded, kFill, Run>;
+    return project_strip_avx2<kPerspective, kShaded, kFill, Strip>;
   }
 #endif
-  return project_run_portable<kPerspective, kShaded, kFill, Run>;
+  return project_strip_portable<kPerspective, kShaded, kFill, Strip>;
 }
 
 // Pass 2: the nearest sample in each pixel wins. Samples that land nowhere go to the spare
@@ -190,14 +193,14 @@ void depth_test(const std::int32_t* __restrict pixels, const float* __restrict d
 }
 
 // Pass 2 keeping the fill too, for the shadows.
-void depth_test_with_fill(const ProjectedRun& run, int length, float* __restrict raster_depth,
+void depth_test_with_fill(const ProjectedStrip& strip, int length, float* __restrict raster_depth,
                           float* __restrict raster_light, float* __restrict raster_fill) {
   for (int k = 0; k < length; ++k) {
-    const std::int32_t pixel = run.pixels[k];
-    if (run.depths[k] < raster_depth[pixel]) {
-      raster_depth[pixel] = run.depths[k];
-      raster_light[pixel] = run.lights[k];
-      raster_fill[pixel] = run.fills[k];
+    const std::int32_t pixel = strip.pixels[k];
+    if (strip.depths[k] < raster_depth[pixel]) {
+      raster_depth[pixel] = strip.depths[k];
+      raster_light[pixel] = strip.lights[k];
+      raster_fill[pixel] = strip.fills[k];
     }
   }
 }
@@ -227,11 +230,11 @@ bool Rasterizer::use_avx2() const {
 void Rasterizer::draw(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
                       Raster& raster) {
   if (scene.plain_light()) {
-    draw_runs<true, false, false>(cloud, angles, scene, raster);
+    draw_strips<true, false, false>(cloud, angles, scene, raster);
   } else if (scene.shadows) {
-    draw_runs<true, true, true>(cloud, angles, scene, raster);
+    draw_strips<true, true, true>(cloud, angles, scene, raster);
   } else {
-    draw_runs<true, true, false>(cloud, angles, scene, raster);
+    draw_strips<true, true, false>(cloud, angles, scene, raster);
   }
   if (scene.shadows && !scene.mapping.empty()) {
     cast_shadows(cloud, rotation_zyx(angles), scene);
@@ -242,7 +245,7 @@ void Rasterizer::draw(const PristineCloud& cloud, const EulerAngles& angles, con
 
 void Rasterizer::transform_only(const PristineCloud& cloud, const EulerAngles& angles,
                                 const Scene& scene, Raster& raster) {
-  draw_runs<false, false, false>(cloud, angles, scene, raster);
+  draw_strips<false, false, false>(cloud, angles, scene, raster);
 }
 
 void Rasterizer::turn_radials(const PristineCloud& cloud, const Mat3& turn) {
@@ -268,8 +271,8 @@ void Rasterizer::turn_radials(const PristineCloud& cloud, const Mat3& turn) {
 }
 
 template <bool kDepthTest, bool kShaded, bool kFill>
-void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles,
-                           const Scene& scene, Raster& raster) {
+void Rasterizer::draw_strips(const PristineCloud& cloud, const EulerAngles& angles,
+                             const Scene& scene, Raster& raster) {
   raster.clear();
   if (scene.mapping.empty()) {
     return;
@@ -290,7 +293,7 @@ void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles
   const double distance = perspective ? scene.mapping.camera_distance : 0.0;
   const FrameProjection frame = frame_projection(cloud, turn, scene, raster);
   const bool avx2 = use_avx2();
-  const ProjectedRun out{depth_.data(), illumination_.data(), fill_.data(), pixel_.data()};
+  const ProjectedStrip out{depth_.data(), illumination_.data(), fill_.data(), pixel_.data()};
 
   if (counts.phi < counts.theta) {
     turn_radials(cloud, turn);
@@ -299,13 +302,13 @@ void Rasterizer::draw_runs(const PristineCloud& cloud, const EulerAngles& angles
   // n.z <= 0 (orthographic).
   const Facing facing =
       perspective ? Facing{Vec3d{0.0, 0.0, distance}, 1.0} : Facing{Vec3d{0.0, 0.0, 1.0}, 0.0};
-  // Projects and depth-tests one arc of `length` samples from `begin` of a wrapped run.
-  visit_arcs(cloud, turn, facing, [&](const auto& run, int length) {
+  // Projects and depth-tests one arc of `length` samples from `begin` of a wrapped strip.
+  visit_arcs(cloud, turn, facing, [&](const auto& strip, int length) {
     const int blocks = (length + kProjectBlock - 1) / kProjectBlock * kProjectBlock;
-    using Run = std::decay_t<decltype(run)>;
+    using Strip = std::decay_t<decltype(strip)>;
     (perspective
-         ? project_run_function<true, kShaded, kFill, Run>(avx2)
-         : project_run_function<false, kShaded, kFill, Run>(avx2))(frame, &run, blocks, out);
+         ? project_strip_function<true, kShaded, kFill, Strip>(avx2)
+         : project_strip_function<false, kShaded, kFill, Strip>(avx2))(frame, &strip, blocks, out);
     if constexpr (kDepthTest && kFill) {
       depth_test_with_fill(out, length, raster.depth_data(), raster.illumination_data(),
                            pixel_fill_.data());

@@ -20,16 +20,17 @@ struct ShadowProjection {
   ShadowMap::Frame light;
 };
 
-template <typename Run>
-[[gnu::always_inline]] inline void project_shadow_run(const ShadowProjection& frame, const Run& run,
-                                                      int length, float* __restrict depths,
-                                                      std::int32_t* __restrict texels) {
+template <typename Strip>
+[[gnu::always_inline]] inline void project_shadow_strip(const ShadowProjection& frame,
+                                                        const Strip& strip, int length,
+                                                        float* __restrict depths,
+                                                        std::int32_t* __restrict texels) {
   const ShadowProjection r = frame;
-  const Run u = run;
+  const Strip u = strip;
   for (int block = 0; block < length; block += kProjectBlock) {
     for (int k = block; k < block + kProjectBlock; ++k) {
       float s, c, rx, ry, rz;
-      if constexpr (std::is_same_v<Run, RingRun>) {
+      if constexpr (std::is_same_v<Strip, RingStrip>) {
         s = u.sin_phi[k], c = u.cos_phi[k], rx = u.radial.x, ry = u.radial.y, rz = u.radial.z;
       } else {
         s = u.sin_phi, c = u.cos_phi, rx = u.radial_x[k], ry = u.radial_y[k], rz = u.radial_z[k];
@@ -45,32 +46,32 @@ template <typename Run>
   }
 }
 
-using ShadowRunFunction = void (*)(const ShadowProjection&, const void*, int, float*,
-                                   std::int32_t*);
+using ShadowStripFunction = void (*)(const ShadowProjection&, const void*, int, float*,
+                                     std::int32_t*);
 
 #ifdef DONUT_HAS_AVX2_PASS
-template <typename Run>
-[[gnu::target("avx2")]] void project_shadow_run_avx2(const ShadowProjection& frame, const void* run,
-                                                     int length, float* depths,
-                                                     std::int32_t* texels) {
-  project_shadow_run(frame, *static_cast<const Run*>(run), length, depths, texels);
+template <typename Strip>
+[[gnu::target("avx2")]] void project_shadow_strip_avx2(const ShadowProjection& frame,
+                                                       const void* strip, int length, float* depths,
+                                                       std::int32_t* texels) {
+  project_shadow_strip(frame, *static_cast<const Strip*>(strip), length, depths, texels);
 }
 #endif
 
-template <typename Run>
-void project_shadow_run_portable(const ShadowProjection& frame, const void* run, int length,
-                                 float* depths, std::int32_t* texels) {
-  project_shadow_run(frame, *static_cast<const Run*>(run), length, depths, texels);
+template <typename Strip>
+void project_shadow_strip_portable(const ShadowProjection& frame, const void* strip, int length,
+                                   float* depths, std::int32_t* texels) {
+  project_shadow_strip(frame, *static_cast<const Strip*>(strip), length, depths, texels);
 }
 
-template <typename Run>
-ShadowRunFunction shadow_run_function([[maybe_unused]] bool avx2) {
+template <typename Strip>
+ShadowStripFunction shadow_strip_function([[maybe_unused]] bool avx2) {
 #ifdef DONUT_HAS_AVX2_PASS
   if (avx2) {
-    return project_shadow_run_avx2<Run>;
+    return project_shadow_strip_avx2<Strip>;
   }
 #endif
-  return project_shadow_run_portable<Run>;
+  return project_shadow_strip_portable<Strip>;
 }
 
 // As pass 2, the nearest sample to the light wins, but without a branch: texels are wider than
@@ -114,10 +115,10 @@ void Rasterizer::cast_shadows(const PristineCloud& cloud, const Mat3& turn, cons
   const bool avx2 = use_avx2();
   // The light's back faces: n . L <= 0.
   visit_arcs(*shadow_cloud_, turn, Facing{scene.toward_light, 0.0},
-             [&](const auto& run, int length) {
+             [&](const auto& strip, int length) {
                const int blocks = (length + kProjectBlock - 1) / kProjectBlock * kProjectBlock;
-               shadow_run_function<std::decay_t<decltype(run)>>(avx2)(frame, &run, blocks,
-                                                                      depth_.data(), pixel_.data());
+               shadow_strip_function<std::decay_t<decltype(strip)>>(avx2)(
+                   frame, &strip, blocks, depth_.data(), pixel_.data());
                shadow_depth_test(pixel_.data(), depth_.data(), length, shadow_map_.depth_data());
              });
 }

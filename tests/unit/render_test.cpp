@@ -280,7 +280,7 @@ TEST(Render, BothOrientationsMatchTheSeedsPerSampleMethod) {
   }
 }
 
-// Pass 1 is built for AVX2 and for any processor; the first is what x86 machines run, the
+// Pass 1 is built for AVX2 and for any processor; the first is what x86 machines use, the
 // second what every other one does, so the two must draw the same bits: both orientations, both
 // projections, the seed's light and a shaded one.
 TEST(Render, PortableAndAvx2ProjectionPassesDrawTheSameBits) {
@@ -340,7 +340,7 @@ TEST(Render, EmptyAndTinyRastersAreSafe) {
 namespace donut {
 namespace {
 
-// The rasterizer's per-sample facing test, in float as it runs there: normal n = s radial +
+// The rasterizer's per-sample facing test, in float as it is there: normal n = s radial +
 // c axis, point p = R radial + n; front-facing where the result is <= 0.
 float float_facing(Projection projection, const Vec3f& radial, const Vec3f& axis, float s, float c,
                    float major_radius, float distance) {
@@ -350,26 +350,26 @@ float float_facing(Projection projection, const Vec3f& radial, const Vec3f& axis
                                                : n.z;
 }
 
-bool in_runs(const SampleRuns& runs, int j) {
-  for (int run = 0; run < runs.runs; ++run) {
-    if (j >= runs.begin[run] && j < runs.end[run]) {
+bool in_strips(const SampleStrips& strips, int j) {
+  for (int k = 0; k < strips.count; ++k) {
+    if (j >= strips.begin[k] && j < strips.end[k]) {
       return true;
     }
   }
   return false;
 }
 
-int run_length(const SampleRuns& runs) {
+int strip_length(const SampleStrips& strips) {
   int length = 0;
-  for (int run = 0; run < runs.runs; ++run) {
-    length += runs.end[run] - runs.begin[run];
+  for (int k = 0; k < strips.count; ++k) {
+    length += strips.end[k] - strips.begin[k];
   }
   return length;
 }
 
-TEST(FrontFacingRuns, AlongACircleAroundTheAxisToo) {
+TEST(FrontFacingStrips, AlongACircleAroundTheAxisToo) {
   // Circle by circle (phi fixed, theta varying), the facing test is linear in cos theta and
-  // sin theta: the runs the rasterizer asks for must hold every sample its float test keeps.
+  // sin theta: the strips the rasterizer asks for must hold every sample its float test keeps.
   std::mt19937 random(78);
   std::uniform_real_distribution<double> angle(0.0, kTwoPi);
   for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
@@ -385,7 +385,7 @@ TEST(FrontFacingRuns, AlongACircleAroundTheAxisToo) {
           const double s = std::sin(phi), c = std::cos(phi);
           // As the rasterizer asks: the frame's wave, scaled by sin phi.
           const bool perspective = projection == Projection::Perspective;
-          const SampleRuns runs = front_facing_runs(
+          const SampleStrips strips = front_facing_strips(
               scaled_wave(perspective ? facing_wave(distance * ty.z, distance * tx.z)
                                       : facing_wave(ty.z, tx.z),
                           s),
@@ -400,21 +400,21 @@ TEST(FrontFacingRuns, AlongACircleAroundTheAxisToo) {
             const Vec3f u = to_float(ring.cos_theta * tx + ring.sin_theta * ty);
             if (float_facing(projection, u, v, sf, cf, r, d) <= 0.0F) {
               ++kept;
-              ASSERT_TRUE(in_runs(runs, i)) << "sample " << i << " of " << count;
+              ASSERT_TRUE(in_strips(strips, i)) << "sample " << i << " of " << count;
             }
           }
-          EXPECT_LE(run_length(runs), std::min(count, kept + 8 + count / 50));
+          EXPECT_LE(strip_length(strips), std::min(count, kept + 8 + count / 50));
         }
       }
     }
   }
 }
 
-TEST(FrontFacingRuns, AScaledWaveIsTheWaveOfTheScaledCoefficients) {
+TEST(FrontFacingStrips, AScaledWaveIsTheWaveOfTheScaledCoefficients) {
   // a sin x + b cos x = amplitude sin(x + phase), checked at a few x, with amplitude >= 0 (the
-  // runs take a negative one for "faces away everywhere"); the phase is fast_atan2's, within
+  // strips take a negative one for "faces away everywhere"); the phase is fast_atan2's, within
   // 1.2e-5 rad. A wave scaled from another is, but for rounding, the wave of the scaled
-  // coefficients (negative factors turn the phase by pi), so the runs are those as well.
+  // coefficients (negative factors turn the phase by pi), so the strips are those as well.
   std::mt19937 random(79);
   std::uniform_real_distribution<double> value(-3.0, 3.0);
   for (int trial = 0; trial < 1000; ++trial) {
@@ -438,9 +438,9 @@ TEST(FrontFacingRuns, AScaledWaveIsTheWaveOfTheScaledCoefficients) {
   }
 }
 
-TEST(FrontFacingRuns, HoldEverySampleTheFloatTestKeepsAndLittleElse) {
-  // The rasterizer's per-sample test, in float as it runs there, for random rings of random
-  // orientations: every sample it keeps must be inside the runs.
+TEST(FrontFacingStrips, HoldEverySampleTheFloatTestKeepsAndLittleElse) {
+  // The rasterizer's per-sample test, in float as it is there, for random rings of random
+  // orientations: every sample it keeps must be inside the strips.
   std::mt19937 random(77);
   std::uniform_real_distribution<double> angle(0.0, kTwoPi);
   for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
@@ -454,10 +454,10 @@ TEST(FrontFacingRuns, HoldEverySampleTheFloatTestKeepsAndLittleElse) {
           const double theta = angle(random);
           const Vec3d radial = std::cos(theta) * turn.column(0) + std::sin(theta) * turn.column(1);
           const Vec3d axis = turn.column(2);
-          const SampleRuns runs = projection == Projection::Perspective
-                                      ? front_facing_runs(major_radius + distance * radial.z,
-                                                          distance * axis.z, 1.0, count)
-                                      : front_facing_runs(radial.z, axis.z, 0.0, count);
+          const SampleStrips strips = projection == Projection::Perspective
+                                          ? front_facing_strips(major_radius + distance * radial.z,
+                                                                distance * axis.z, 1.0, count)
+                                          : front_facing_strips(radial.z, axis.z, 0.0, count);
           const Vec3f u = to_float(radial), v = to_float(axis);
           const auto r = static_cast<float>(major_radius);
           const auto d = static_cast<float>(distance);
@@ -467,12 +467,12 @@ TEST(FrontFacingRuns, HoldEverySampleTheFloatTestKeepsAndLittleElse) {
             const float c = cloud.cos_phi()[static_cast<std::size_t>(j)];
             if (float_facing(projection, u, v, s, c, r, d) <= 0.0F) {
               ++kept;
-              ASSERT_TRUE(in_runs(runs, j)) << "sample " << j << " of " << count;
+              ASSERT_TRUE(in_strips(strips, j)) << "sample " << j << " of " << count;
             }
           }
           // Padding is a few samples at each end, and the slack's share where the arc's ends are
           // shallow; no more.
-          EXPECT_LE(run_length(runs), std::min(count, kept + 8 + count / 50));
+          EXPECT_LE(strip_length(strips), std::min(count, kept + 8 + count / 50));
         }
       }
     }

@@ -28,8 +28,8 @@ bool projection_pass_available(ProjectionPass pass);  // Avx2: on x86 with AVX2 
 // the viewer are skipped: on a closed surface a nearer front-facing sample always hides them.
 //
 // T is applied once per ring (see PristineCloud). Per ring, the front-facing samples form one
-// arc of the tube circle, found in closed form, so the per-sample loop runs over that arc only;
-// it is split into a branch-free pass that projects a run of samples, which the compiler
+// arc of the tube circle, found in closed form, so the per-sample loop goes over that arc only;
+// it is split into a branch-free pass that projects a strip of samples, which the compiler
 // vectorises, and a pass that depth-tests them into the raster.
 // The scratch space is kept between frames, so drawing does not allocate once warmed up.
 class Rasterizer {
@@ -51,11 +51,11 @@ class Rasterizer {
     double along_point;
   };
   template <bool kDepthTest, bool kShaded, bool kFill>
-  void draw_runs(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
-                 Raster& raster);
+  void draw_strips(const PristineCloud& cloud, const EulerAngles& angles, const Scene& scene,
+                   Raster& raster);
   void turn_radials(const PristineCloud& cloud, const Mat3& turn);
   bool use_avx2() const;  // for pass 1 and the shadow pass
-  // Calls draw_arc(run, length) on the arc of each ring or circle that `facing` keeps (defined
+  // Calls draw_arc(strip, length) on the arc of each ring or circle that `facing` keeps (defined
   // in torus_arcs.hpp, for both passes).
   template <typename DrawArc>
   void visit_arcs(const PristineCloud& cloud, const Mat3& turn, const Facing& facing,
