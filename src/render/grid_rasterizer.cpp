@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include "donut/math/rotation.hpp"
+#include "donut/render/sample_shading.hpp"
 
 namespace donut {
 namespace {
@@ -14,14 +15,8 @@ constexpr std::size_t kBlock = 1024;
 // Everything the per-sample pass needs for a frame, in float.
 struct GridFrame {
   float m[3][3];  // T
-  Vec3f light;
-  Vec3f half;  // Blinn-Phong's half vector
-  float ambient, specular;
-  float camera_distance;
-  float center_x, center_y, scale_x, scale_y;
-  float width, height;
-  std::int32_t stride;
-  std::int32_t spare_pixel;
+  SampleLight light;
+  SampleScreen screen;
 };
 
 GridFrame grid_frame(const EulerAngles& angles, const Scene& scene, const Raster& raster) {
@@ -32,20 +27,8 @@ GridFrame grid_frame(const EulerAngles& angles, const Scene& scene, const Raster
       frame.m[r][c] = static_cast<float>(turn.m[r][c]);
     }
   }
-  frame.light = to_float(scene.toward_light);
-  frame.half = to_float(half_vector(scene.toward_light));
-  frame.ambient = static_cast<float>(scene.ambient);
-  frame.specular = static_cast<float>(scene.specular);
-  frame.camera_distance = static_cast<float>(
-      scene.mapping.projection == Projection::Perspective ? scene.mapping.camera_distance : 0.0);
-  frame.center_x = static_cast<float>(scene.mapping.center_x);
-  frame.center_y = static_cast<float>(scene.mapping.center_y);
-  frame.scale_x = static_cast<float>(scene.mapping.scale_x);
-  frame.scale_y = static_cast<float>(scene.mapping.scale_y);
-  frame.width = static_cast<float>(raster.width());
-  frame.height = static_cast<float>(raster.height());
-  frame.stride = raster.width();
-  frame.spare_pixel = static_cast<std::int32_t>(raster.spare_pixel());
+  frame.light = sample_light(scene);
+  frame.screen = sample_screen(scene.mapping, raster);
   return frame;
 }
 
@@ -65,9 +48,9 @@ template <bool kPerspective, bool kShaded, bool kCull>
   float facing = nz;
   float shrink = 1.0F;
   if constexpr (kPerspective) {
-    depth = pz + f.camera_distance;
+    depth = pz + f.screen.camera_distance;
     facing = nx * px + ny * py + nz * depth;
-    shrink = f.camera_distance / depth;
+    shrink = f.screen.camera_distance / depth;
   }
   if constexpr (!kCull) {
     // The side the viewer sees.
@@ -76,28 +59,9 @@ template <bool kPerspective, bool kShaded, bool kCull>
     ny *= side;
     nz *= side;
   }
-  const float column = f.center_x + px * shrink * f.scale_x;
-  const float row = f.center_y - py * shrink * f.scale_y;
-  bool inside = (column >= 0.0F) & (row >= 0.0F) & (column < f.width) & (row < f.height);
-  if constexpr (kCull) {
-    inside = inside & (facing <= 0.0F);
-  }
-  const auto x = static_cast<std::int32_t>(std::min(std::max(column, 0.0F), f.width - 1.0F));
-  const auto y = static_cast<std::int32_t>(std::min(std::max(row, 0.0F), f.height - 1.0F));
-  pixel_out = inside ? y * f.stride + x : f.spare_pixel;
+  pixel_out = pixel_of(f.screen, px, py, shrink, !kCull || facing <= 0.0F);
   depth_out = depth;
-  const float diffuse = nx * f.light.x + ny * f.light.y + nz * f.light.z;
-  if constexpr (kShaded) {
-    float highlight = std::max(0.0F, nx * f.half.x + ny * f.half.y + nz * f.half.z);
-    static_assert(kShininess == 32, "five squarings");
-    for (int square = 0; square < 5; ++square) {
-      highlight *= highlight;
-    }
-    light_out = f.ambient * std::max(0.0F, -nz) + (1.0F - f.ambient) * std::max(0.0F, diffuse) +
-                f.specular * highlight;
-  } else {
-    light_out = diffuse;
-  }
+  light_out = shade<kShaded>(f.light, nx, ny, nz);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "donut/math/rotation.hpp"
+#include "donut/render/sample_shading.hpp"
 #include "donut/render/torus_arcs.hpp"
 
 namespace donut {
@@ -26,37 +27,15 @@ std::int32_t pixel_at(const Raster& raster, float column, float row) {
 // Everything pass 1 needs for a frame, in float.
 struct FrameProjection {
   Vec3f axis;  // T applied to e_z
-  Vec3f light;
-  Vec3f half;  // Blinn-Phong's half vector
-  float ambient, specular;
   float major_radius;
-  float camera_distance;
-  float center_x, center_y, scale_x, scale_y;
-  float width, height;
-  std::int32_t stride;
-  std::int32_t spare_pixel;
+  SampleLight light;
+  SampleScreen screen;
 };
 
 FrameProjection frame_projection(const PristineCloud& cloud, const Mat3& turn, const Scene& scene,
                                  const Raster& raster) {
-  FrameProjection frame{};
-  frame.axis = to_float(turn.column(2));
-  frame.light = to_float(scene.toward_light);
-  frame.half = to_float(half_vector(scene.toward_light));
-  frame.ambient = static_cast<float>(scene.ambient);
-  frame.specular = static_cast<float>(scene.specular);
-  frame.major_radius = static_cast<float>(cloud.major_radius());
-  frame.camera_distance = static_cast<float>(
-      scene.mapping.projection == Projection::Perspective ? scene.mapping.camera_distance : 0.0);
-  frame.center_x = static_cast<float>(scene.mapping.center_x);
-  frame.center_y = static_cast<float>(scene.mapping.center_y);
-  frame.scale_x = static_cast<float>(scene.mapping.scale_x);
-  frame.scale_y = static_cast<float>(scene.mapping.scale_y);
-  frame.width = static_cast<float>(raster.width());
-  frame.height = static_cast<float>(raster.height());
-  frame.stride = raster.width();
-  frame.spare_pixel = static_cast<std::int32_t>(raster.spare_pixel());
-  return frame;
+  return {to_float(turn.column(2)), static_cast<float>(cloud.major_radius()), sample_light(scene),
+          sample_screen(scene.mapping, raster)};
 }
 
 // One sample: (s, c) = (sin phi, cos phi) around the tube, (rx, ry, rz) its ring's radial
@@ -88,33 +67,16 @@ template <bool kPerspective, bool kShaded, bool kFill>
   float facing = nz;
   float shrink = 1.0F;
   if constexpr (kPerspective) {
-    depth = pz + r.camera_distance;
+    depth = pz + r.screen.camera_distance;
     facing = nx * px + ny * py + nz * depth;
-    shrink = r.camera_distance / depth;
+    shrink = r.screen.camera_distance / depth;
   }
-  const float column = r.center_x + px * shrink * r.scale_x;
-  const float row = r.center_y - py * shrink * r.scale_y;
-  const bool inside =
-      (facing <= 0.0F) & (column >= 0.0F) & (row >= 0.0F) & (column < r.width) & (row < r.height);
-  // Clamped so that the conversion to int is defined whatever the sample.
-  const auto x = static_cast<std::int32_t>(std::min(std::max(column, 0.0F), r.width - 1.0F));
-  const auto y = static_cast<std::int32_t>(std::min(std::max(row, 0.0F), r.height - 1.0F));
-  pixel_out = inside ? y * r.stride + x : r.spare_pixel;
+  pixel_out = pixel_of(r.screen, px, py, shrink, facing <= 0.0F);
   depth_out = depth;
-  const float diffuse = nx * r.light.x + ny * r.light.y + nz * r.light.z;
-  if constexpr (kShaded) {
-    float highlight = std::max(0.0F, nx * r.half.x + ny * r.half.y + nz * r.half.z);
-    static_assert(kShininess == 32, "five squarings");
-    for (int square = 0; square < 5; ++square) {
-      highlight *= highlight;
-    }
-    const float fill = r.ambient * std::max(0.0F, -nz);
-    light_out = fill + (1.0F - r.ambient) * std::max(0.0F, diffuse) + r.specular * highlight;
-    if constexpr (kFill) {
-      fill_out = fill;
-    }
-  } else {
-    light_out = diffuse;
+  float fill = 0.0F;
+  light_out = shade<kShaded>(r.light, nx, ny, nz, fill);
+  if constexpr (kFill) {
+    fill_out = fill;
   }
 }
 

@@ -6,40 +6,16 @@
 #include <utility>
 
 #include "donut/math/rotation.hpp"
-#include "donut/scene/lighting.hpp"
+#include "donut/render/sample_shading.hpp"
 
 namespace donut {
 namespace {
 
 using Corner = TriangleRasterizer::Corner;
 
-// What a pixel's light needs, in float (see project_sample in rasterizer.cpp and
-// surface_brightness(), which this agrees with).
-struct Light {
-  Vec3f toward;
-  Vec3f half;
-  float ambient, specular;
-};
-
-template <bool kShaded>
-float lit(const Light& light, Vec3f n) {
-  const float diffuse = dot(n, light.toward);
-  if constexpr (kShaded) {
-    float highlight = std::max(0.0F, dot(n, light.half));
-    static_assert(kShininess == 32, "five squarings");
-    for (int square = 0; square < 5; ++square) {
-      highlight *= highlight;
-    }
-    return light.ambient * std::max(0.0F, -n.z) + (1.0F - light.ambient) * std::max(0.0F, diffuse) +
-           light.specular * highlight;
-  } else {
-    return diffuse;
-  }
-}
-
 // Per frame: where the view rays go (for lighting the side seen of an open mesh) and the light.
 struct FrameSetup {
-  Light light;
+  SampleLight light;
   float center_x, center_y, scale_x, scale_y;
   float camera_distance;  // 0 in orthographic
   int width, height;
@@ -107,7 +83,7 @@ void fill(const FrameSetup& frame, const Corner& a, const Corner& b, const Corne
         }
       }
       depths[pixel] = depth;
-      lights[pixel] = lit<kShaded>(frame.light, n);
+      lights[pixel] = shade<kShaded>(frame.light, n.x, n.y, n.z);
     }
   }
 }
@@ -148,8 +124,7 @@ void TriangleRasterizer::draw(const Mesh& mesh, double scale, const EulerAngles&
   }
   const bool perspective = mapping.projection == Projection::Perspective;
   FrameSetup frame{};
-  frame.light = {to_float(scene.toward_light), to_float(half_vector(scene.toward_light)),
-                 static_cast<float>(scene.ambient), static_cast<float>(scene.specular)};
+  frame.light = sample_light(scene);
   frame.center_x = static_cast<float>(mapping.center_x);
   frame.center_y = static_cast<float>(mapping.center_y);
   frame.scale_x = static_cast<float>(mapping.scale_x);
