@@ -61,16 +61,16 @@ const std::vector<Setup>& stage_setups() {
   return setups;
 }
 
-Model make_model(int width, int height, std::optional<SampleCounts> samples,
-                 RenderMode mode = RenderMode::Text) {
+// The default start, at `samples` (automatic when empty) and in `mode`.
+DonutState start_with(std::optional<SampleCounts> samples, RenderMode mode = RenderMode::Text) {
   DonutState start;
   start.samples = samples;
   start.mode = mode;
-  return Model(start, {width, height, 2.0}, kFps);
+  return start;
 }
 
 Model make_model(const Setup& setup) {
-  return make_model(setup.width, setup.height, setup.samples);
+  return Model(start_with(setup.samples), {setup.width, setup.height, 2.0}, kFps);
 }
 
 // One frame of spin; back to the start after kCycleFrames.
@@ -145,15 +145,16 @@ void glyphs_stage(benchmark::State& state, const Setup& setup) {
   count_samples(state, model);
 }
 
-// frame = Model::advance + FrameRenderer::render, what every frame of the program costs.
-void whole_frame(benchmark::State& state, int width, int height,
-                 std::optional<SampleCounts> samples, RenderMode mode) {
-  Model model = make_model(width, height, samples, mode);
+// frame = Model::advance + FrameRenderer::render, what every frame of the program costs: the
+// model started from `start` on a width x height screen, drawn in colour or monochrome.
+void whole_frame(benchmark::State& state, const DonutState& start, int width, int height,
+                 bool colour = false) {
+  Model model(start, {width, height, 2.0}, kFps);
   Spin spin(model);
   FrameRenderer renderer;
   for (auto _ : state) {
     spin.next();
-    benchmark::DoNotOptimize(renderer.render(model, classic_ramp()).row(0));
+    benchmark::DoNotOptimize(renderer.render(model, classic_ramp(), colour).row(0));
     benchmark::ClobberMemory();
   }
   count_samples(state, model);
@@ -175,45 +176,27 @@ void baseline_frame(benchmark::State& state, const Setup& setup, BackFaces back_
 
 // A whole frame in each render mode at the automatic density, monochrome.
 void mode_frame(benchmark::State& state, RenderMode mode, int width, int height) {
-  whole_frame(state, width, height, std::nullopt, mode);
+  whole_frame(state, start_with(std::nullopt, mode), width, height);
 }
 
 // A whole frame of each surface of the table at its defaults and the automatic density,
 // monochrome (issue 19's budget: each at most twice the torus's).
 void surface_frame(benchmark::State& state, std::size_t shape, RenderMode mode, int width,
                    int height) {
-  DonutState start;
+  DonutState start = start_with(std::nullopt, mode);
   start.shape = shape;
-  start.mode = mode;
-  Model model(start, {width, height, 2.0}, kFps);
-  Spin spin(model);
-  FrameRenderer renderer;
-  for (auto _ : state) {
-    spin.next();
-    benchmark::DoNotOptimize(renderer.render(model, classic_ramp()).row(0));
-    benchmark::ClobberMemory();
-  }
-  count_samples(state, model);
+  whole_frame(state, start, width, height);
 }
 
 // A whole frame in colour under a low light from the side ("right"), with the self-shadowing on
 // or off, to measure what the shadows cost in each mode.
 void shadow_frame(benchmark::State& state, RenderMode mode, int width, int height, bool shadows) {
-  DonutState start;
-  start.mode = mode;
+  DonutState start = start_with(std::nullopt, mode);
   start.palette = kPaletteOff + 1;
   start.light = 3;
   start.toward_light = light_presets()[3].toward;
   start.shadows = shadows;
-  Model model(start, {width, height, 2.0}, kFps);
-  Spin spin(model);
-  FrameRenderer renderer;
-  for (auto _ : state) {
-    spin.next();
-    benchmark::DoNotOptimize(renderer.render(model, classic_ramp(), true).row(0));
-    benchmark::ClobberMemory();
-  }
-  count_samples(state, model);
+  whole_frame(state, start, width, height, true);
 }
 
 // donut.c's frames (donut_c.h): one frame drawn and the angles stepped per iteration, started
@@ -241,13 +224,13 @@ void donut_c_frame(benchmark::State& state) {
 // to 3.1 million samples.
 void sample_sweep(benchmark::State& state) {
   const SampleCounts counts{static_cast<int>(state.range(0)), static_cast<int>(state.range(1))};
-  whole_frame(state, 200, 60, counts, RenderMode::Text);
+  whole_frame(state, start_with(counts), 200, 60);
 }
 
 // Time per frame against the terminal size, automatic density.
 void size_sweep(benchmark::State& state) {
-  whole_frame(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
-              std::nullopt, RenderMode::Text);
+  whole_frame(state, start_with(std::nullopt), static_cast<int>(state.range(0)),
+              static_cast<int>(state.range(1)));
 }
 
 // How closely the baseline's picture matches the fast path's over the cycle.
@@ -346,8 +329,8 @@ void register_benchmarks() {
     benchmark::RegisterBenchmark(("glyphs/" + setup.name).c_str(), glyphs_stage, setup)
         ->Unit(benchmark::kMicrosecond)
         ->ComputeStatistics("min", least);
-    benchmark::RegisterBenchmark(("frame/" + setup.name).c_str(), whole_frame, setup.width,
-                                 setup.height, setup.samples, RenderMode::Text)
+    benchmark::RegisterBenchmark(("frame/" + setup.name).c_str(), whole_frame,
+                                 start_with(setup.samples), setup.width, setup.height, false)
         ->Unit(benchmark::kMicrosecond)
         ->ComputeStatistics("min", least);
     benchmark::RegisterBenchmark(("baseline/" + setup.name).c_str(), baseline_frame, setup,
