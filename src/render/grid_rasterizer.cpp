@@ -11,6 +11,14 @@ namespace donut {
 namespace {
 
 constexpr std::size_t kBlock = 1024;
+// The pass projects whole groups of this many samples (one AVX2 vector), so that its vectorised
+// loop needs no scalar tail; the rows and the scratch space hold the extra samples.
+constexpr std::size_t kLanes = 8;
+static_assert(kBlock % kLanes == 0);
+
+std::size_t whole_lanes(std::size_t count) {
+  return (count + kLanes - 1) / kLanes * kLanes;
+}
 
 // Everything the per-sample pass needs for a frame, in float.
 struct GridFrame {
@@ -32,15 +40,15 @@ GridFrame grid_frame(const EulerAngles& angles, const Scene& scene, const Raster
   return frame;
 }
 
-// One sample: its depth, light and pixel (the raster's spare pixel when culled or outside). No
-// branches, so the loop around it vectorises. The light is Rasterizer's (surface_brightness()).
+// One sample, point (x, y, z) and normal (u, v, w): its depth, light and pixel (the raster's spare
+// pixel when culled or outside). No branches, so the loop around it vectorises. The light is
+// Rasterizer's (surface_brightness()).
 template <bool kPerspective, bool kShaded, bool kCull>
-[[gnu::always_inline]] inline void project_grid_sample(const GridFrame& f, const Vec3d& point,
-                                                       const Vec3d& normal, float& depth_out,
+[[gnu::always_inline]] inline void project_grid_sample(const GridFrame& f, const float (&point)[3],
+                                                       const float (&normal)[3], float& depth_out,
                                                        float& light_out, std::int32_t& pixel_out) {
-  const auto turned = [&f](const Vec3d& v, int r) {
-    return f.m[r][0] * static_cast<float>(v.x) + f.m[r][1] * static_cast<float>(v.y) +
-           f.m[r][2] * static_cast<float>(v.z);
+  const auto turned = [&f](const float(&v)[3], int r) {
+    return f.m[r][0] * v[0] + f.m[r][1] * v[1] + f.m[r][2] * v[2];
   };
   const float px = turned(point, 0), py = turned(point, 1), pz = turned(point, 2);
   float nx = turned(normal, 0), ny = turned(normal, 1), nz = turned(normal, 2);
@@ -64,7 +72,90 @@ template <bool kPerspective, bool kShaded, bool kCull>
   light_out = shade<kShaded>(f.light, nx, ny, nz);
 }
 
+// A block of samples: the rows of GridRasterizer::Samples from its first sample.
+struct GridBlock {
+  const float* __restrict x;
+  const float* __restrict y;
+  const float* __restrict z;
+  const float* __restrict nx;
+  const float* __restrict ny;
+  const float* __restrict nz;
+};
+
+// The pass over `length` samples of a block (a multiple of kLanes).
+template <bool kPerspective, bool kShaded, bool kCull>
+[[gnu::always_inline]] inline void project_block(const GridFrame& frame, const GridBlock& block,
+                                                 std::size_t length, float* __restrict depths,
+                                                 float* __restrict lights,
+                                                 std::int32_t* __restrict pixels) {
+  const GridFrame f = frame;
+  const GridBlock b = block;
+  for (std::size_t k = 0; k < length; ++k) {
+    const float point[3] = {b.x[k], b.y[k], b.z[k]};
+    const float normal[3] = {b.nx[k], b.ny[k], b.nz[k]};
+    project_grid_sample<kPerspective, kShaded, kCull>(f, point, normal, depths[k], lights[k],
+                                                      pixels[k]);
+  }
+}
+
+// Built for AVX2 and for any processor, as the torus's pass 1 (rasterizer.cpp).
+using ProjectBlockFunction = void (*)(const GridFrame&, const GridBlock&, std::size_t, float*,
+                                      float*, std::int32_t*);
+
+#ifdef DONUT_HAS_AVX2_PASS
+template <bool kPerspective, bool kShaded, bool kCull>
+[[gnu::target("avx2")]] void project_block_avx2(const GridFrame& frame, const GridBlock& block,
+                                                std::size_t length, float* depths, float* lights,
+                                                std::int32_t* pixels) {
+  project_block<kPerspective, kShaded, kCull>(frame, block, length, depths, lights, pixels);
+}
+#endif
+
+template <bool kPerspective, bool kShaded, bool kCull>
+void project_block_portable(const GridFrame& frame, const GridBlock& block, std::size_t length,
+                            float* depths, float* lights, std::int32_t* pixels) {
+  project_block<kPerspective, kShaded, kCull>(frame, block, length, depths, lights, pixels);
+}
+
+template <bool kPerspective, bool kShaded, bool kCull>
+ProjectBlockFunction project_block_function() {
+#ifdef DONUT_HAS_AVX2_PASS
+  if (processor_has_avx2()) {
+    return project_block_avx2<kPerspective, kShaded, kCull>;
+  }
+#endif
+  return project_block_portable<kPerspective, kShaded, kCull>;
+}
+
 }  // namespace
+
+const GridRasterizer::Samples& GridRasterizer::samples_of(const SurfaceGrid& grid) {
+  const std::size_t count = std::min(grid.points.size(), grid.normals.size());
+  for (const Samples& kept : samples_) {
+    if (grid.revision != 0 && kept.revision == grid.revision && kept.count == count) {
+      return kept;
+    }
+  }
+  Samples& samples = samples_[next_];
+  next_ = (next_ + 1) % samples_.size();
+  samples.revision = grid.revision;
+  samples.count = count;
+  samples.stride = whole_lanes(count);
+  samples.rows.assign(6 * samples.stride, 0.0F);
+  float* rows = samples.rows.data();
+  const std::size_t stride = samples.stride;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Vec3f point = to_float(grid.points[k]);
+    const Vec3f normal = to_float(grid.normals[k]);
+    rows[k] = point.x;
+    rows[stride + k] = point.y;
+    rows[2 * stride + k] = point.z;
+    rows[3 * stride + k] = normal.x;
+    rows[4 * stride + k] = normal.y;
+    rows[5 * stride + k] = normal.z;
+  }
+  return samples;
+}
 
 void GridRasterizer::draw(const SurfaceGrid& grid, bool cull_back_faces, const EulerAngles& angles,
                           const Scene& scene, Raster& raster) {
@@ -76,11 +167,11 @@ void GridRasterizer::draw(const SurfaceGrid& grid, bool cull_back_faces, const E
     illumination_.resize(kBlock);
     pixel_.resize(kBlock);
   }
+  const Samples& samples = samples_of(grid);
   const bool perspective = scene.mapping.projection == Projection::Perspective;
   const bool shaded = !scene.plain_light();
   // The eight builds of the pass, picked once a frame.
-  using Draw =
-      void (GridRasterizer::*)(const SurfaceGrid&, const EulerAngles&, const Scene&, Raster&);
+  using Draw = void (GridRasterizer::*)(const Samples&, const EulerAngles&, const Scene&, Raster&);
   static constexpr Draw kDraws[2][2][2] = {{{&GridRasterizer::draw_blocks<false, false, false>,
                                              &GridRasterizer::draw_blocks<false, false, true>},
                                             {&GridRasterizer::draw_blocks<false, true, false>,
@@ -89,35 +180,22 @@ void GridRasterizer::draw(const SurfaceGrid& grid, bool cull_back_faces, const E
                                              &GridRasterizer::draw_blocks<true, false, true>},
                                             {&GridRasterizer::draw_blocks<true, true, false>,
                                              &GridRasterizer::draw_blocks<true, true, true>}}};
-  (this->*kDraws[perspective][shaded][cull_back_faces])(grid, angles, scene, raster);
+  (this->*kDraws[perspective][shaded][cull_back_faces])(samples, angles, scene, raster);
 }
 
 template <bool kPerspective, bool kShaded, bool kCull>
-void GridRasterizer::draw_blocks(const SurfaceGrid& grid, const EulerAngles& angles,
+void GridRasterizer::draw_blocks(const Samples& samples, const EulerAngles& angles,
                                  const Scene& scene, Raster& raster) {
   const GridFrame frame = grid_frame(angles, scene, raster);
-  const std::size_t total = std::min(grid.points.size(), grid.normals.size());
-  float* __restrict depths = depth_.data();
-  float* __restrict lights = illumination_.data();
-  std::int32_t* __restrict pixels = pixel_.data();
-  float* __restrict raster_depth = raster.depth_data();
-  float* __restrict raster_light = raster.illumination_data();
-  for (std::size_t start = 0; start < total; start += kBlock) {
-    const std::size_t length = std::min(kBlock, total - start);
-    const Vec3d* __restrict points = grid.points.data() + start;
-    const Vec3d* __restrict normals = grid.normals.data() + start;
-    for (std::size_t k = 0; k < length; ++k) {
-      project_grid_sample<kPerspective, kShaded, kCull>(frame, points[k], normals[k], depths[k],
-                                                        lights[k], pixels[k]);
-    }
+  const ProjectBlockFunction project = project_block_function<kPerspective, kShaded, kCull>();
+  for (std::size_t start = 0; start < samples.count; start += kBlock) {
+    const std::size_t length = std::min(kBlock, samples.count - start);
+    const GridBlock block{samples.row(0) + start, samples.row(1) + start, samples.row(2) + start,
+                          samples.row(3) + start, samples.row(4) + start, samples.row(5) + start};
+    project(frame, block, whole_lanes(length), depth_.data(), illumination_.data(), pixel_.data());
     // The nearest sample in each pixel wins; those that land nowhere go to the spare pixel.
-    for (std::size_t k = 0; k < length; ++k) {
-      const std::int32_t pixel = pixels[k];
-      if (depths[k] < raster_depth[pixel]) {
-        raster_depth[pixel] = depths[k];
-        raster_light[pixel] = lights[k];
-      }
-    }
+    depth_test(pixel_.data(), depth_.data(), illumination_.data(), length, raster.depth_data(),
+               raster.illumination_data());
   }
 }
 

@@ -139,20 +139,7 @@ ProjectStripFunction project_strip_function([[maybe_unused]] bool avx2) {
   return project_strip_portable<kPerspective, kShaded, kFill, Strip>;
 }
 
-// Pass 2: the nearest sample in each pixel wins. Samples that land nowhere go to the spare
-// pixel, so the only branch is the depth test, which is well predicted: along a ring, depth
-// changes smoothly. (A branch-free select measured slower: it chains each store to the next load.)
-void depth_test(const std::int32_t* __restrict pixels, const float* __restrict depths,
-                const float* __restrict lights, int length, float* __restrict raster_depth,
-                float* __restrict raster_light) {
-  for (int k = 0; k < length; ++k) {
-    const std::int32_t pixel = pixels[k];
-    if (depths[k] < raster_depth[pixel]) {
-      raster_depth[pixel] = depths[k];
-      raster_light[pixel] = lights[k];
-    }
-  }
-}
+// Pass 2 is depth_test() (sample_shading.hpp).
 
 // Pass 2 keeping the fill too, for the shadows.
 void depth_test_with_fill(const ProjectedStrip& strip, int length, float* __restrict raster_depth,
@@ -275,8 +262,8 @@ void Rasterizer::draw_strips(const PristineCloud& cloud, const EulerAngles& angl
       depth_test_with_fill(out, length, raster.depth_data(), raster.illumination_data(),
                            pixel_fill_.data());
     } else if constexpr (kDepthTest) {
-      depth_test(pixel_.data(), depth_.data(), illumination_.data(), length, raster.depth_data(),
-                 raster.illumination_data());
+      depth_test(pixel_.data(), depth_.data(), illumination_.data(),
+                 static_cast<std::size_t>(length), raster.depth_data(), raster.illumination_data());
     }
   });
 }

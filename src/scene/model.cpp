@@ -288,6 +288,7 @@ void Model::refit_grid(const SurfaceValues& values) {
   const SampleCounts counts = scaled_counts(base_counts(), density(), sample_limit());
   if (counts != grid_counts_ || values != grid_values_ || state_.shape != grid_shape_) {
     surface().build(values, counts.theta, counts.phi, grid_);
+    grid_.revision = new_grid_revision();
     grid_counts_ = counts;
     grid_values_ = values;
     grid_shape_ = state_.shape;

@@ -12,9 +12,12 @@
 
 #include "donut/frame/composers.hpp"
 #include "donut/math/rotation.hpp"
+#include "donut/render/grid_rasterizer.hpp"
 #include "donut/render/rasterizer.hpp"
 #include "donut/scene/model.hpp"
 #include "donut/scene/sampling.hpp"
+#include "donut/surface/solids.hpp"
+#include "donut/surface/surface_table.hpp"
 #include "raycast.hpp"
 #include "render_checks.hpp"
 
@@ -610,6 +613,58 @@ TEST(Lighting, FromBehindTheAmbientFillShowsTheShape) {
   const float near_rim =
       raster.illumination(static_cast<int>(mapping.center_x + 2.9 * mapping.scale_x), 15);
   EXPECT_LT(near_rim, 0.5F * centre_of_tube);
+}
+
+// Depth and light equal in every pixel.
+bool same_picture(const Raster& a, const Raster& b) {
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) {
+      if (std::bit_cast<std::uint32_t>(a.depth(x, y)) !=
+              std::bit_cast<std::uint32_t>(b.depth(x, y)) ||
+          std::bit_cast<std::uint32_t>(a.illumination(x, y)) !=
+              std::bit_cast<std::uint32_t>(b.illumination(x, y))) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// The grid rasterizer keeps its float copy of a grid for as long as the grid's revision is the
+// same: a grid rebuilt in the same arrays under a new revision, or of revision 0, is drawn as it
+// is now, as a rasterizer that never saw it draws it.
+TEST(GridRasterizer, DrawsAGridRebuiltInPlaceAsItIsNow) {
+  const RasterGeometry geometry{60, 20, 2.0};
+  const Scene scene{fit_sphere_to_raster(1.0, Projection::Perspective, geometry)};
+  const EulerAngles angles{0.3, 0.2, 0.1};
+  for (const std::uint64_t revision : {std::uint64_t{0}, new_grid_revision()}) {
+    SurfaceGrid grid;
+    build_superquadric({1.0, 1.0}, 40, grid);
+    grid.revision = revision;
+    GridRasterizer kept;
+    Raster first(geometry), again(geometry), fresh(geometry);
+    first.clear();
+    kept.draw(grid, true, angles, scene, first);
+    build_superquadric({0.3, 0.3}, 40, grid);  // the same size: the same arrays
+    grid.revision = revision == 0 ? 0 : new_grid_revision();
+    again.clear();
+    kept.draw(grid, true, angles, scene, again);
+    fresh.clear();
+    GridRasterizer().draw(grid, true, angles, scene, fresh);
+    EXPECT_FALSE(same_picture(first, again)) << revision;
+    EXPECT_TRUE(same_picture(again, fresh)) << revision;
+  }
+}
+
+TEST(GridRasterizer, TheModelGivesEachGridItBuildsANewRevision) {
+  DonutState start;
+  start.shape = *find_surface("superquadric");
+  Model model(start, {80, 24, 2.0});
+  const std::uint64_t first = model.grid().revision;
+  EXPECT_NE(first, 0u);
+  model.change_main_parameter(1);
+  EXPECT_NE(model.grid().revision, first);
+  EXPECT_NE(model.grid().revision, 0u);
 }
 
 }  // namespace

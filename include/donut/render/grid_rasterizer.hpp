@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -16,18 +18,34 @@ namespace donut {
 // torus. `cull_back_faces` skips samples facing away, which only a closed, orientable surface
 // may do (its front hides them); otherwise a sample facing away is lit on the side the viewer
 // sees, its normal turned towards the viewer, for one-sided and self-crossing surfaces.
-// Blocks of samples go through a branch-free pass into scratch space kept between frames, so
-// drawing does not allocate once warmed up.
+// Blocks of samples go through a branch-free pass (built for AVX2 too, as the torus's) into
+// scratch space kept between frames, so drawing does not allocate once warmed up. The pass
+// reads the samples in float, a row per coordinate, copied from the grid once for each revision
+// of it (SurfaceGrid::revision; a grid of revision 0 is copied on every draw).
 class GridRasterizer {
  public:
   void draw(const SurfaceGrid& grid, bool cull_back_faces, const EulerAngles& angles,
             const Scene& scene, Raster& raster);
 
+  // The grid's samples in float, as the pass reads them: x, y, z of the points, then of the
+  // normals, each row `stride` long (padded to whole blocks).
+  struct Samples {
+    std::uint64_t revision = 0;
+    std::size_t count = 0;
+    std::size_t stride = 0;
+    std::vector<float> rows;
+    const float* row(std::size_t k) const { return rows.data() + k * stride; }
+  };
+
  private:
+  const Samples& samples_of(const SurfaceGrid& grid);
   template <bool kPerspective, bool kShaded, bool kCull>
-  void draw_blocks(const SurfaceGrid& grid, const EulerAngles& angles, const Scene& scene,
+  void draw_blocks(const Samples& samples, const EulerAngles& angles, const Scene& scene,
                    Raster& raster);
 
+  // The last two grids drawn: a change of shape draws two each frame.
+  std::array<Samples, 2> samples_;
+  std::size_t next_ = 0;
   std::vector<float> depth_;
   std::vector<float> illumination_;
   std::vector<std::int32_t> pixel_;

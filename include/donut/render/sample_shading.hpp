@@ -6,6 +6,7 @@
 // the loops around them vectorise. For render/ only.
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 
 #include "donut/math/vec3.hpp"
@@ -13,7 +14,14 @@
 #include "donut/scene/lighting.hpp"
 #include "donut/scene/scene.hpp"
 
+#if defined(__x86_64__) || defined(__i386__)
+#define DONUT_HAS_AVX2_PASS 1  // the passes are built for AVX2 too (project_strip_avx2)
+#endif
+
 namespace donut {
+
+// Whether the passes may take their AVX2 builds here (never off x86).
+bool processor_has_avx2();
 
 // The screen mapping and the raster, in float.
 struct SampleScreen {
@@ -89,6 +97,21 @@ template <bool kShaded>
 [[gnu::always_inline]] inline float shade(const SampleLight& light, float nx, float ny, float nz) {
   float fill = 0.0F;
   return shade<kShaded>(light, nx, ny, nz, fill);
+}
+
+// The nearest sample in each pixel wins. Samples that land nowhere go to the spare pixel, so the
+// only branch is the depth test, which is well predicted: along a strip, depth changes smoothly.
+// (A branch-free select measured slower: it chains each store to the next load.)
+inline void depth_test(const std::int32_t* __restrict pixels, const float* __restrict depths,
+                       const float* __restrict lights, std::size_t length,
+                       float* __restrict raster_depth, float* __restrict raster_light) {
+  for (std::size_t k = 0; k < length; ++k) {
+    const std::int32_t pixel = pixels[k];
+    if (depths[k] < raster_depth[pixel]) {
+      raster_depth[pixel] = depths[k];
+      raster_light[pixel] = lights[k];
+    }
+  }
 }
 
 }  // namespace donut

@@ -3,7 +3,7 @@
 
 // What the torus's two passes over its samples share, the picture's (rasterizer.cpp) and the
 // shadow map's (shadow_pass.cpp): the blocks pass 1 works in, the strips of samples it is given,
-// the choice of its AVX2 build, and the walk over the arcs that face the viewer or the light.
+// and the walk over the arcs that face the viewer or the light.
 // For render/ only.
 
 #include <algorithm>
@@ -12,10 +12,7 @@
 #include <vector>
 
 #include "donut/render/rasterizer.hpp"
-
-#if defined(__x86_64__) || defined(__i386__)
-#define DONUT_HAS_AVX2_PASS 1  // see project_strip_avx2
-#endif
+#include "donut/render/sample_shading.hpp"
 
 namespace donut {
 
@@ -38,9 +35,6 @@ struct CircleStrip {
   const float* __restrict radial_z;
   float sin_phi, cos_phi;
 };
-
-// Whether pass 1 may take its AVX2 build here (never off x86).
-bool processor_has_avx2();
 
 template <typename DrawArc>
 void Rasterizer::visit_arcs(const PristineCloud& cloud, const Mat3& turn, const Facing& facing,
