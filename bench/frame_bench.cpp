@@ -145,13 +145,16 @@ void glyphs_stage(benchmark::State& state, const Setup& setup) {
   count_samples(state, model);
 }
 
-// frame = Model::advance + FrameRenderer::render, what every frame of the program costs: the
-// model started from `start` on a width x height screen, drawn in colour or monochrome.
+// frame = Model::advance + FrameRenderer::render, what every frame of the program costs once
+// warmed up: the model started from `start` on a width x height screen, in colour or monochrome.
 void whole_frame(benchmark::State& state, const DonutState& start, int width, int height,
                  bool colour = false) {
   Model model(start, {width, height, 2.0}, kFps);
   Spin spin(model);
   FrameRenderer renderer;
+  // One frame first, so that the figure is the steady state: the first frame of a surface copies
+  // its grid's samples into the renderer (GridRasterizer), once.
+  renderer.render(model, classic_ramp(), colour);
   for (auto _ : state) {
     spin.next();
     benchmark::DoNotOptimize(renderer.render(model, classic_ramp(), colour).row(0));
