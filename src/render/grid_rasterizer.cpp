@@ -2,7 +2,9 @@
 #include "donut/render/grid_rasterizer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "donut/math/rotation.hpp"
 #include "donut/render/sample_shading.hpp"
@@ -127,6 +129,42 @@ ProjectBlockFunction project_block_function() {
   return project_block_portable<kPerspective, kShaded, kCull>;
 }
 
+using Cone = GridRasterizer::Samples::Cone;
+
+// The cone of the normals of samples [first, end), and their least n . p. A spread a little
+// wider than measured, for the rounding.
+Cone cone_of(const SurfaceGrid& grid, std::size_t first, std::size_t end) {
+  Vec3d sum{0.0, 0.0, 0.0};
+  double least_np = std::numeric_limits<double>::infinity();
+  for (std::size_t k = first; k < end; ++k) {
+    sum = sum + grid.normals[k];
+    least_np = std::min(least_np, dot(grid.normals[k], grid.points[k]));
+  }
+  const double size = length(sum);
+  if (!(size > 1e-9)) {
+    return {{0.0, 0.0, 1.0}, -1.0, 0.0, least_np};  // normals every way: any spread
+  }
+  const Vec3d axis = (1.0 / size) * sum;
+  double cos_spread = 1.0;
+  for (std::size_t k = first; k < end; ++k) {
+    cos_spread = std::min(cos_spread, dot(axis, grid.normals[k]));
+  }
+  cos_spread = std::clamp(cos_spread - 1e-6, -1.0, 1.0);
+  return {axis, cos_spread, std::sqrt(1.0 - cos_spread * cos_spread), least_np};
+}
+
+// Whether every sample of a group faces away from the viewer, by a margin far above the float
+// pass's rounding, so that the pass would cull each of them too: n . v > 0 in orthographic, v
+// the view axis in the surface's frame, and n . p + D n . v > 0 in perspective. Over the cone,
+// the least n . v is cos(angle to the axis + spread).
+bool faces_away(const Cone& cone, const Vec3d& view, double distance, double margin) {
+  const double cos_axis = dot(cone.axis, view);
+  const double sin_axis = std::sqrt(std::max(0.0, 1.0 - cos_axis * cos_axis));
+  const double least_nv =
+      cos_axis <= -cone.cos_spread ? -1.0 : cos_axis * cone.cos_spread - sin_axis * cone.sin_spread;
+  return (distance > 0.0 ? cone.least_np + distance * least_nv : least_nv) > margin;
+}
+
 }  // namespace
 
 const GridRasterizer::Samples& GridRasterizer::samples_of(const SurfaceGrid& grid) {
@@ -153,6 +191,14 @@ const GridRasterizer::Samples& GridRasterizer::samples_of(const SurfaceGrid& gri
     rows[3 * stride + k] = normal.x;
     rows[4 * stride + k] = normal.y;
     rows[5 * stride + k] = normal.z;
+  }
+  samples.cones.resize(stride / kLanes);
+  samples.reach = 0.0;
+  for (std::size_t group = 0; group < samples.cones.size(); ++group) {
+    samples.cones[group] = cone_of(grid, group * kLanes, std::min(count, (group + 1) * kLanes));
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    samples.reach = std::max(samples.reach, length(grid.points[k]));
   }
   return samples;
 }
@@ -188,12 +234,30 @@ void GridRasterizer::draw_blocks(const Samples& samples, const EulerAngles& angl
                                  const Scene& scene, Raster& raster) {
   const GridFrame frame = grid_frame(angles, scene, raster);
   const ProjectBlockFunction project = project_block_function<kPerspective, kShaded, kCull>();
-  for (std::size_t start = 0; start < samples.count; start += kBlock) {
-    const std::size_t length = std::min(kBlock, samples.count - start);
+  const Mat3 turn = rotation_zyx(angles);
+  const Vec3d view{turn.m[2][0], turn.m[2][1], turn.m[2][2]};
+  const double distance = kPerspective ? scene.mapping.camera_distance : 0.0;
+  const double margin = 1e-3 * (1.0 + distance) * (1.0 + samples.reach);
+  const auto culled = [&](std::size_t group) {
+    return kCull && faces_away(samples.cones[group], view, distance, margin);
+  };
+  // Strips of groups not wholly facing away, each at most a block long.
+  const std::size_t groups = samples.cones.size();
+  std::size_t group = 0;
+  while (group < groups) {
+    const std::size_t first = group;
+    while (group < groups && group - first < kBlock / kLanes && !culled(group)) {
+      ++group;
+    }
+    if (group == first) {
+      ++group;
+      continue;
+    }
+    const std::size_t start = first * kLanes;
+    const std::size_t length = std::min(group * kLanes, samples.count) - start;
     const GridBlock block{samples.row(0) + start, samples.row(1) + start, samples.row(2) + start,
                           samples.row(3) + start, samples.row(4) + start, samples.row(5) + start};
     project(frame, block, whole_lanes(length), depth_.data(), illumination_.data(), pixel_.data());
-    // The nearest sample in each pixel wins; those that land nowhere go to the spare pixel.
     depth_test(pixel_.data(), depth_.data(), illumination_.data(), length, raster.depth_data(),
                raster.illumination_data());
   }

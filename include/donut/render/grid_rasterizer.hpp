@@ -29,12 +29,23 @@ class GridRasterizer {
 
   // The grid's samples in float, as the pass reads them: x, y, z of the points, then of the
   // normals, each row `stride` long (padded to whole blocks).
+  // With them, for culling, what each group of eight faces (kept in the same pass).
   struct Samples {
     std::uint64_t revision = 0;
     std::size_t count = 0;
     std::size_t stride = 0;
     std::vector<float> rows;
     const float* row(std::size_t k) const { return rows.data() + k * stride; }
+    // The normals of a group lie within an angle of `axis` (its cosine and sine given), and each
+    // sample's n . p is at least `least_np`: enough to know, a frame at a time, that the whole
+    // group faces away.
+    struct Cone {
+      Vec3d axis;
+      double cos_spread, sin_spread;
+      double least_np;
+    };
+    std::vector<Cone> cones;
+    double reach = 0.0;  // the furthest sample from the origin
   };
 
  private:
