@@ -23,15 +23,10 @@ namespace {
 
 using namespace option_rows;  // the table's own building blocks
 
-// "0, or 0.35 for behind": the ambient light the presets bring.
-std::string preset_ambients() {
-  std::string text = "0";
-  for (const LightPreset& preset : light_presets()) {
-    if (preset.ambient != 0.0) {
-      text += ", or " + number_text(preset.ambient) + " for " + std::string(preset.name);
-    }
-  }
-  return text;
+// The ambient fill a light brings (light_ambient()), for --ambient's help.
+std::string lights_ambient() {
+  return "0 from the front, more as the light turns away, up to " + number_text(kMostAmbient) +
+         " from behind";
 }
 
 void read_light(const OptionRow& row, const std::string& text, const std::string& label,
@@ -397,7 +392,7 @@ void add_look_rows(std::vector<OptionRow>& rows) {
                               .summary = "fill light from the viewer's side",
                               .details = "a fill light from the viewer's side, so that the side "
                                          "the light misses still shows its shape",
-                              .unset = preset_ambients(),
+                              .unset = lights_ambient(),
                               .runs = kSettingRuns,
                               .config_key = true}));
   rows.push_back(number_into(&DonutState::specular, {0.0, 1.0},

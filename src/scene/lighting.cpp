@@ -13,7 +13,7 @@ const std::vector<LightPreset>& light_presets() {
       {"upper-left", normalized(Vec3d{-1.0, 1.0, -1.0})},
       {"right", normalized(Vec3d{1.0, 0.0, -0.4})},
       // Lit from behind, every visible point faces away: the ambient fill shows the shape.
-      {"behind", Vec3d{0.0, 0.0, 1.0}, 0.35},
+      {"behind", Vec3d{0.0, 0.0, 1.0}},
   };
   return presets;
 }
@@ -24,6 +24,12 @@ int find_light_preset(Vec3d toward) {
     return length(p.toward - toward) < 1e-9;
   });
   return preset == presets.end() ? -1 : static_cast<int>(preset - presets.begin());
+}
+
+double light_ambient(Vec3d toward_light) {
+  // The sine of half the angle between the light and the viewer's direction.
+  const double away = (1.0 - dot(toward_light, kLightFromViewer)) / 2.0;
+  return kMostAmbient * std::sqrt(std::clamp(away, 0.0, 1.0));
 }
 
 Vec3d half_vector(Vec3d toward_light) {

@@ -240,10 +240,8 @@ void Model::set_screen(CellGrid screen) {
 }
 
 Scene Model::scene() const {
-  const double preset_ambient =
-      state_.light >= 0 ? light_presets()[static_cast<std::size_t>(state_.light)].ambient : 0.0;
-  return {mapping_, state_.toward_light, state_.ambient.value_or(preset_ambient), state_.specular,
-          shadows()};
+  return {mapping_, state_.toward_light,
+          state_.ambient.value_or(light_ambient(state_.toward_light)), state_.specular, shadows()};
 }
 
 bool Model::shadows() const {

@@ -593,20 +593,21 @@ TEST(Lighting, TheFastPathShadesAsTheReferenceDoes) {
 }
 
 TEST(Lighting, FromBehindTheAmbientFillShowsTheShape) {
-  // The behind preset's own ambient: brightest where the surface faces the viewer, dark at the
-  // rims, so the picture is more than one flat shade.
+  // The ambient a light from behind brings: brightest where the surface faces the viewer, dark at
+  // the rims, so the picture is more than one flat shade.
   const RasterGeometry geometry{100, 30, 2.0};
   const int behind = find_light_preset(Vec3d{0, 0, 1});
   ASSERT_GE(behind, 0);
   const LightPreset& preset = light_presets()[static_cast<std::size_t>(behind)];
-  EXPECT_GT(preset.ambient, 0.0);
+  const double ambient = light_ambient(preset.toward);
+  EXPECT_EQ(ambient, kMostAmbient);
   const ScreenMapping mapping = fit_to_raster(2.0, Projection::Orthographic, geometry);
   const PristineCloud cloud(2.0, automatic_sample_counts(2.0, mapping));
   Raster raster(geometry);
-  rasterize(cloud, {}, {mapping, preset.toward, preset.ambient, 0.0}, raster);
+  rasterize(cloud, {}, {mapping, preset.toward, ambient, 0.0}, raster);
   const float centre_of_tube =
       raster.illumination(static_cast<int>(mapping.center_x + 2.0 * mapping.scale_x), 15);
-  EXPECT_NEAR(centre_of_tube, preset.ambient, 0.02);
+  EXPECT_NEAR(centre_of_tube, ambient, 0.02);
   const float near_rim =
       raster.illumination(static_cast<int>(mapping.center_x + 2.9 * mapping.scale_x), 15);
   EXPECT_LT(near_rim, 0.5F * centre_of_tube);

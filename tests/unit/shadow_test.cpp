@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "donut/colour/palette.hpp"
+#include "donut/colour/tone.hpp"
 #include "donut/math/rotation.hpp"
 #include "donut/render/rasterizer.hpp"
 #include "donut/render/shadow_map.hpp"
@@ -315,6 +316,53 @@ TEST(Shadows, TheToggleFlipsWhatThePaletteChoseAndResetRestoresIt) {
   model.reset();
   EXPECT_TRUE(model.shadows());
   EXPECT_FALSE(model.state().shadows.has_value());
+}
+
+// The share of the torus's visible pixels that show the palette's darkest colour (24-bit: the
+// first of kDirectLevels), in colour with the shadows on, lit from `toward` at `angles`.
+double darkest_share(Vec3d toward, const EulerAngles& angles) {
+  DonutState start;
+  start.light = find_light_preset(toward);
+  start.toward_light = toward;
+  start.palette = find_palette("amber");
+  start.mode = RenderMode::Half;
+  start.angles = angles;
+  const Model model(start, {100, 30, 2.0});
+  Raster raster(model.viewport());
+  Rasterizer().draw(model.cloud(), model.angles(), model.scene(), raster);
+  int covered = 0, darkest = 0;
+  for (int y = 0; y < raster.height(); ++y) {
+    for (int x = 0; x < raster.width(); ++x) {
+      if (raster.covered(x, y)) {
+        ++covered;
+        darkest += palette_level(perceived_shade(raster.illumination(x, y)), kDirectLevels) == 0;
+      }
+    }
+  }
+  return static_cast<double>(darkest) / std::max(covered, 1);
+}
+
+TEST(Lighting, EveryLightShowsTheShapeOverMostOfTheTorus) {
+  // The darkest colour is flat: no form shows in it. It takes intensities below about 0.013;
+  // with the fill a light brings (at least 0.13 for the presets but the front one) that is
+  // where n . V < 0.1, the rim turning away from the viewer, about 1% of the visible surface
+  // (the share of a sphere's disc with n . V < c is c^2); the bound leaves room for the torus's
+  // inner rims. Before the fill, the side lights left 36% to 60% of the torus in it (the side
+  // facing away and the shadows), at worst over these orientations.
+  std::vector<Vec3d> lights;
+  for (const LightPreset& preset : light_presets()) {
+    lights.push_back(preset.toward);
+  }
+  // And where the l key's orbit or --light X,Y,Z may put it: low on the left, behind and above.
+  lights.push_back(normalized(Vec3d{-1.0, -0.3, 0.2}));
+  lights.push_back(normalized(Vec3d{0.3, 1.0, 0.6}));
+  for (const Vec3d& light : lights) {
+    double worst = 0.0;
+    for (const EulerAngles& angles : test_orientations(12)) {
+      worst = std::max(worst, darkest_share(light, angles));
+    }
+    EXPECT_LT(worst, 0.05) << light.x << "," << light.y << "," << light.z;
+  }
 }
 
 TEST(ShadowMap, AnOccluderShadowsWhatIsBehindItAlongTheLight) {
