@@ -178,6 +178,13 @@ Cell dithered_cell(const CellPixels<kWide, kTall>& pixels, int cell_x, int cell_
       }
     }
   }
+  // Two covered columns, each like the pixel above it, one drawn and one not: either way one
+  // line is wrong. The top row's two pixels trade places, which keeps the cell's share of drawn
+  // pixels and leaves each unlike the pixel above it, so that neither way shows a wrong line.
+  if (blocks && kWide == 2 && (pixels.covered & kTopRow) == kTopRow &&
+      (pattern & kTopRow) == above && std::popcount(above) == 1) {
+    pattern ^= kTopRow;
+  }
   const unsigned top = pattern & kTopRow;
   const bool reversed =
       blocks && std::popcount(kTopRow & ~top & ~above) < std::popcount(top & above);

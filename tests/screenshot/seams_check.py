@@ -20,14 +20,14 @@ ANGLES = "0.9,0.3,0.4"
 # More than this many seam pixels fails: the screenshots before the fix had about 1500 in half
 # mode at 100x30; a handful may stay where the donut's outline cuts a cell's top row.
 MOST_SEAM_PIXELS = 40
-# Without colour a cell has two colours, and the row the font leaves out takes one of them: where
-# the top row's pixels and those above them disagree (a drawn pixel under a drawn one beside an
-# undrawn one under an undrawn one, in quadrants) a dark dash stays, as wrong as a bright one would
-# be, scattered with the dither's grain. Before the fix: about 4500 in half and quadrant modes and
-# 1200 in sextant mode (DejaVu has no sextants: xterm takes them from another font); after: about
-# 50, 300 and 10; with the dither on perceived lightness (more pixels drawn in the mid tones)
-# quadrant mode has about 670 of them (issue 18 keeps it open).
-MOST_SEAM_PIXELS_MONOCHROME = 720
+# Without colour a cell has two colours, and the row the font leaves out takes one of them. Before
+# the fix: about 4500 in half and quadrant modes and 1200 in sextant mode (DejaVu has no sextants:
+# xterm takes them from another font). Where a two-pixel top row had a drawn pair beside an
+# undrawn pair (a pixel and the one above it) a dark dash stayed whichever way, scattered with the
+# dither's grain: about 670 in quadrant mode; the top pixels trade places there now. What is left
+# is single pixels at the corners of the glyphs, whose edges the font blends (a 9-pixel cell
+# splits at 4.5): about 105, 300 and 16 in half, quadrant and sextant modes.
+MOST_SEAM_PIXELS_MONOCHROME = 360
 
 
 def load_ppm(path):

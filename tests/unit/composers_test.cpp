@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
@@ -12,6 +13,7 @@
 #include "donut/colour/tone.hpp"
 #include "donut/frame/composers.hpp"
 #include "donut/frame/mode_drawing.hpp"
+#include "donut/frame/picture.hpp"
 
 namespace donut {
 namespace {
@@ -92,7 +94,8 @@ TEST(Dither, APixelDrawnAtAShadeIsDrawnAtEveryBrighterOne) {
 
 TEST(Dither, TheGrainIsFixedToTheScreen) {
   // Two frames of one flat shade whose surfaces lie apart (a donut that turned): a cell covered
-  // whole in both draws the same pixels in both, as each pixel's threshold is its own.
+  // whole in both, and the pixels above it too (the block modes' seams depend on them), draws the
+  // same pixels in both, as each pixel's threshold is its own.
   const auto disc = [](int cx, int cy) {
     return [cx, cy](int x, int y) {
       return (x - cx) * (x - cx) + (y - cy) * (y - cy) < 26 * 26 ? 100 : -1;
@@ -115,7 +118,7 @@ TEST(Dither, TheGrainIsFixedToTheScreen) {
     for (int y = 0; y < first.height(); ++y) {
       for (int x = 0; x < first.width(); ++x) {
         bool whole = true;
-        for (int r = 0; r < mode.tall; ++r) {
+        for (int r = -1; r < mode.tall; ++r) {
           for (int c = 0; c < mode.wide; ++c) {
             const int px = x * mode.wide + c;
             const int py = y * mode.tall + r;
@@ -401,6 +404,39 @@ TEST(Blocks, WithoutColourACellUnderDrawnPixelsIsReversedSoItsTopRowShowsNoSeam)
   EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2584', kNoShade, kNoShade}));
   EXPECT_EQ(frame.at(0, 1), (Cell{U'\u2580', kNoShade, kReversed}));
   EXPECT_EQ(frame.at(0, 2), (Cell{U'\u2588', kNoShade, kNoShade})) << "nothing drawn above";
+}
+
+TEST(Blocks, WithoutColourNoCellInsideTheSurfaceShowsAWrongTopLine) {
+  // The top pixel row a font leaves out shows the cell's background: the terminal's (plain) or
+  // the drawn pixels' colour (reversed). It is wrong over a drawn pixel below a drawn one when
+  // plain, over an undrawn one below an undrawn one when reversed. Where the dither puts a drawn
+  // pair beside an undrawn pair in a two-pixel top row, one of them was wrong whichever way: the
+  // cell's top pixels trade places instead. Inside a flat surface of any mid shade, none is.
+  struct Case {
+    Composer compose;
+    RenderMode mode;
+    int wide, tall;
+  };
+  for (const Case& mode : {Case{compose_quadrant, RenderMode::Quadrant, 2, 2},
+                           Case{compose_sextant, RenderMode::Sextant, 2, 3}}) {
+    for (int shade : {40, 90, 120, 180, 220}) {
+      CellFrame frame;
+      mode.compose(raster_of(80, 24 * mode.tall, [shade](int, int) { return shade; }), {}, frame);
+      const unsigned top_row = (1U << static_cast<unsigned>(mode.wide)) - 1;
+      const unsigned bottom_shift = static_cast<unsigned>(mode.wide * (mode.tall - 1));
+      int wrong = 0;
+      for (int y = 1; y < frame.height(); ++y) {
+        for (int x = 0; x < frame.width(); ++x) {
+          const Cell& cell = frame.at(x, y);
+          const unsigned top = pixels_drawn(cell.glyph, mode.mode) & top_row;
+          const unsigned above = pixels_drawn(frame.at(x, y - 1).glyph, mode.mode) >> bottom_shift;
+          wrong +=
+              std::popcount(cell.background == kReversed ? top_row & ~top & ~above : top & above);
+        }
+      }
+      EXPECT_EQ(wrong, 0) << mode_spec(mode.mode).name << " shade " << shade;
+    }
+  }
 }
 
 TEST(CellFrame, TextIsUtf8LinesOfItsCells) {
