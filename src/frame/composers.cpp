@@ -90,9 +90,14 @@ Colouring colouring_of(const CompositionStyle& style, Colouring whole) {
 
 // Braille's dots cover about a fifth of a cell (2x2 of 9x19 pixels each in DejaVu Sans Mono):
 // drawn in the cell's mean shade alone, the picture reads at a fifth of the half blocks'. So a
-// cell covered whole takes a background a little dimmer than its mean and its dots brighter, and
-// a cell covered in part (the outline, where a background would square it off) brighter dots:
-// measured on screenshots (tests/screenshot), braille then reads as bright as half blocks.
+// cell takes a background a little dimmer than its mean and its dots brighter: measured on
+// screenshots (tests/screenshot), braille then reads as bright as half blocks. A cell the surface
+// covers in part (the outline) takes that background's lightness times the square of the share
+// it covers: without one, a cell at the edge went from dots on black to a lit cell when it
+// gained its last pixel, and the outline flickered from cell to cell as the donut turned. Mixed
+// as light (the uncovered pixels black), or in proportion to the share, a cell with a few dots
+// would be a dim lit box, and the outline and the hole would be squared off into cells; squared,
+// such a cell stays dots on nearly black, and one with a pixel or two left out nearly whole.
 constexpr int kDotsBackground = 95;  // percent of the mean shade
 constexpr int kDotsLift = 50;        // percent of the way from the mean shade to white
 
@@ -122,9 +127,11 @@ Cell coloured_cell(const CellPixels<kWide, kTall>& pixels, char32_t (*glyph)(uns
     return {glyph(pixels.covered), mean, kNoShade};
   }
   if (colouring == Colouring::Dots) {
+    constexpr int kPixels = kWide * kTall;
+    const int covered = std::popcount(pixels.covered);
     return {glyph(pixels.covered), brighter_dots(mean),
-            pixels.covered == kWhole ? static_cast<std::int16_t>(mean * kDotsBackground / 100)
-                                     : kNoShade};
+            static_cast<std::int16_t>(mean * kDotsBackground * covered * covered /
+                                      (100 * kPixels * kPixels))};
   }
   if (pixels.covered != kWhole) {
     // The top line in the terminal's background is wrong over a covered pixel below a covered

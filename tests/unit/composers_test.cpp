@@ -293,7 +293,10 @@ TEST(Braille, InColourEveryCoveredDotIsDrawnLiftedAndAWholeCellOnABackground) {
   const auto lifted = [](std::int16_t mean) {
     return static_cast<std::int16_t>(mean + (255 - mean) * 50 / 100);
   };
-  EXPECT_EQ(frame.at(0, 0), (Cell{U'\u2847', lifted(mixed({100, 110, 120, 130})), kNoShade}));
+  // Covered in half, on the whole cell's background times a quarter (the half squared).
+  const std::int16_t left = mixed({100, 110, 120, 130});
+  EXPECT_EQ(frame.at(0, 0),
+            (Cell{U'\u2847', lifted(left), static_cast<std::int16_t>(left * 95 / 100 / 4)}));
   compose_braille(raster_of(2, 4, [](int, int) { return 100; }), {nullptr, true}, frame);
   const std::int16_t whole = mixed({100});
   EXPECT_EQ(frame.at(0, 0),
@@ -301,6 +304,32 @@ TEST(Braille, InColourEveryCoveredDotIsDrawnLiftedAndAWholeCellOnABackground) {
   // Without background colours (8-colour terminals): the dots in the mean shade.
   compose_braille(raster_of(2, 4, [](int, int) { return 100; }), {nullptr, true, false}, frame);
   EXPECT_EQ(frame.at(0, 0), (Cell{U'\u28FF', whole, kNoShade}));
+}
+
+TEST(Braille, InColourAnEdgeCellFadesInAsTheSurfaceCoversItPixelByPixel) {
+  // As the outline crosses a cell, the cell gains its pixels one by one: its dots are the covered
+  // pixels and nothing else, and its background brightens step by step to a whole cell's, never
+  // by much at once (before, it stayed black until the last pixel and then jumped to all of it,
+  // so the outline flickered between dots on black and lit cells as the donut turned).
+  const std::array<int, 8> order = {7, 6, 5, 3, 4, 1, 2, 0};  // bits, from the bottom right
+  CellFrame frame;
+  int previous = 0;
+  unsigned covered = 0;
+  for (const int bit : order) {
+    covered |= 1U << static_cast<unsigned>(bit);
+    compose_braille(raster_of(2, 4,
+                              [covered](int x, int y) {
+                                return (covered >> static_cast<unsigned>(y * 2 + x) & 1U) != 0 ? 150
+                                                                                               : -1;
+                              }),
+                    {nullptr, true}, frame);
+    const Cell& cell = frame.at(0, 0);
+    EXPECT_EQ(pixels_drawn(cell.glyph, RenderMode::Braille), covered);
+    ASSERT_GE(cell.background, previous) << std::popcount(covered) << " pixels";
+    EXPECT_LE(cell.background - previous, mixed({150}) / 4) << std::popcount(covered) << " pixels";
+    previous = cell.background;
+  }
+  EXPECT_EQ(previous, mixed({150}) * 95 / 100);
 }
 
 TEST(Braille, WithoutColourTheDitherDecidesAndNothingIsColoured) {
