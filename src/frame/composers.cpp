@@ -97,9 +97,12 @@ Colouring colouring_of(const CompositionStyle& style, Colouring whole) {
 // gained its last pixel, and the outline flickered from cell to cell as the donut turned. Mixed
 // as light (the uncovered pixels black), or in proportion to the share, a cell with a few dots
 // would be a dim lit box, and the outline and the hole would be squared off into cells; squared,
-// such a cell stays dots on nearly black, and one with a pixel or two left out nearly whole.
+// such a cell stays dots on black, and one with a pixel or two left out nearly whole.
 constexpr int kDotsBackground = 95;  // percent of the mean shade
 constexpr int kDotsLift = 50;        // percent of the way from the mean shade to white
+// Dimmer than this, the terminal's own background: a palette's dimmest colour need not be black,
+// and a cell with a dot or two in it would show as a box.
+constexpr int kFaintestBackground = 24;
 
 std::int16_t brighter_dots(std::int16_t mean) {
   return static_cast<std::int16_t>(mean + (255 - mean) * kDotsLift / 100);
@@ -129,9 +132,9 @@ Cell coloured_cell(const CellPixels<kWide, kTall>& pixels, char32_t (*glyph)(uns
   if (colouring == Colouring::Dots) {
     constexpr int kPixels = kWide * kTall;
     const int covered = std::popcount(pixels.covered);
+    const int background = mean * kDotsBackground * covered * covered / (100 * kPixels * kPixels);
     return {glyph(pixels.covered), brighter_dots(mean),
-            static_cast<std::int16_t>(mean * kDotsBackground * covered * covered /
-                                      (100 * kPixels * kPixels))};
+            background < kFaintestBackground ? kNoShade : static_cast<std::int16_t>(background)};
   }
   if (pixels.covered != kWhole) {
     // The top line in the terminal's background is wrong over a covered pixel below a covered

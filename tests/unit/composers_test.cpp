@@ -325,9 +325,10 @@ TEST(Braille, InColourAnEdgeCellFadesInAsTheSurfaceCoversItPixelByPixel) {
                     {nullptr, true}, frame);
     const Cell& cell = frame.at(0, 0);
     EXPECT_EQ(pixels_drawn(cell.glyph, RenderMode::Braille), covered);
-    ASSERT_GE(cell.background, previous) << std::popcount(covered) << " pixels";
-    EXPECT_LE(cell.background - previous, mixed({150}) / 4) << std::popcount(covered) << " pixels";
-    previous = cell.background;
+    const int background = std::max<int>(cell.background, 0);  // kNoShade: the terminal's black
+    ASSERT_GE(background, previous) << std::popcount(covered) << " pixels";
+    EXPECT_LE(background - previous, mixed({150}) / 4) << std::popcount(covered) << " pixels";
+    previous = background;
   }
   EXPECT_EQ(previous, mixed({150}) * 95 / 100);
 }

@@ -68,7 +68,7 @@ TEST(Digest, FramesOfEveryModeAreAsTheyWere) {
       {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0xe233ba6c4a2b2510ULL},
       {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0xae3f7f86b4be502ULL},
       {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0x785755e261c6685bULL},
-      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x354e5f6f346cfc45ULL},
+      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x81fbfcf813600e24ULL},
   };
   for (const Case& c : cases) {
     EXPECT_EQ(digest_of(c), c.digest)
