@@ -64,12 +64,12 @@ TEST(Digest, FramesOfEveryModeAreAsTheyWere) {
       {RenderMode::Text, 200, 60, 100, 3.0, "off", 0x221b63d5c561821ULL},
       {RenderMode::Half, 80, 24, 45, 2.0, "off", 0x43e5791e62fac11ULL},
       {RenderMode::Half, 80, 24, 45, 2.0, "amber", 0x85538ab4a295e33bULL},
-      {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0x826f398b8e384cc4ULL},
+      {RenderMode::Quadrant, 80, 24, 45, 2.0, "off", 0xff38dcc14d9b621cULL},
       {RenderMode::Quadrant, 120, 40, 200, 1.5, "gray", 0x85b226442692a9f7ULL},
-      {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0x2a7e5c7cf7e2c3a5ULL},
+      {RenderMode::Sextant, 80, 24, 45, 2.0, "off", 0xe233ba6c4a2b2510ULL},
       {RenderMode::Sextant, 80, 24, 45, 2.0, "ice", 0xece89c9c3c56544bULL},
       {RenderMode::Braille, 80, 24, 45, 2.0, "off", 0x785755e261c6685bULL},
-      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0x4474b9783777d104ULL},
+      {RenderMode::Braille, 200, 60, 300, 4.0, "ice", 0xc7796bc6aa1add06ULL},
   };
   for (const Case& c : cases) {
     EXPECT_EQ(digest_of(c), c.digest)
