@@ -218,6 +218,7 @@ std::vector<PaletteColour8> eight_colours_along(const std::vector<OkLab>& path) 
     }
   }
   std::vector<PaletteColour8> colours;
+  colours.reserve(taken.size());
   for (std::size_t i : taken) {
     colours.push_back(eight[i]);
   }
