@@ -111,10 +111,14 @@ ColourPlan plan_colours(std::size_t palette, bool backgrounds, const ColourTermi
   plan.depth = depth;
   plan.levels = evenly_picked(all, levels);
   plan.dither = dither_for(palette, plan.levels, depth);
-  for (const PaletteColour& level : plan.levels) {
-    plan.seen.push_back(oklab_of(shown_rgb(level, depth)));
+  // How near two levels look is known for the palettes' own colours; the terminal's own are the
+  // user's colour scheme, unknown here: those frames are written as they are (no shades).
+  if (!chosen.terminal_colours) {
+    for (const PaletteColour& level : plan.levels) {
+      plan.seen.push_back(oklab_of(shown_rgb(level, depth)));
+    }
+    plan.shades = shade_colours(plan.seen);
   }
-  plan.shades = shade_colours(plan.seen);
   const std::size_t slots = plan.backgrounds ? levels + 1 : 1;
   for (std::size_t level = 0; level < levels; ++level) {
     for (std::size_t slot = 0; slot < slots; ++slot) {

@@ -243,7 +243,7 @@ void count_sent(const CellFrame& next, const CellFrame* shown, const ColourPlan&
 // terminal's own) stays out.
 std::map<int, OkLab> seen_colours(const ColourPlan& plan, const ColourTerminal& terminal) {
   std::map<int, OkLab> seen;
-  for (std::size_t level = 0; level < plan.levels.size(); ++level) {
+  for (std::size_t level = 0; level < plan.seen.size(); ++level) {
     seen[terminal_colour(plan.levels[level], terminal.depth)] = plan.seen[level];
   }
   return seen;
@@ -274,7 +274,7 @@ void expect_shades_near(const VirtualTerminal& terminal, const CellFrame& frame,
   const std::map<int, OkLab> seen = seen_colours(plan, colours);
   const auto near = [&](int shown, int wanted, std::int16_t shade) {
     return shown == wanted ||
-           (shade >= 0 && seen.contains(shown) &&
+           (shade >= 0 && !plan.seen.empty() && seen.contains(shown) &&
             oklab_distance(seen.at(shown), exact_colour(plan, shade)) <= threshold);
   };
   for (int y = 0; y < frame.height(); ++y) {
@@ -336,8 +336,8 @@ Sent settled_frames(RenderMode mode, std::size_t palette, const Depth& depth, Ce
 // Over three seconds of the default spin, each block mode and palette in 256 and in 24-bit colour:
 // what shows stays within the threshold of each frame (settled_frames checks every frame), and
 // less is sent: in 24-bit colour, whose levels are about the threshold apart, at most 0.85 of it
-// (0.70 to 0.81 when this was written), but for the terminal's own colours, whose levels are far
-// apart. At 256 colours the levels are dithered, and the dither's frames are sent as they are.
+// (0.70 to 0.81 when this was written). At 256 colours the levels are dithered, and the dither's
+// frames are sent as they are, as are the terminal's own colours'.
 TEST(SettleFrame, WhatShowsStaysWithinTheThresholdAndLessIsSent) {
   for (const RenderMode mode : {RenderMode::Half, RenderMode::Quadrant, RenderMode::Sextant}) {
     for (std::size_t palette = 1; palette < colour_palettes().size(); ++palette) {
@@ -349,13 +349,12 @@ TEST(SettleFrame, WhatShowsStaysWithinTheThresholdAndLessIsSent) {
             settled_frames(mode, palette, depth, {100, 30, 2.0}, 90, kUnseenColourDifference);
         const bool dithered = !plan_colours(palette, true, depth.terminal).dither.empty();
         EXPECT_LE(settled.bytes, exact.bytes);
-        if (dithered) {
+        if (dithered || colour_palettes()[palette].terminal_colours) {
           EXPECT_EQ(settled.colour_changes, exact.colour_changes);
           continue;
         }
         EXPECT_LT(settled.colour_changes, exact.colour_changes);
-        if (depth.terminal.depth == ColourDepth::Direct &&
-            !colour_palettes()[palette].terminal_colours) {
+        if (depth.terminal.depth == ColourDepth::Direct) {
           EXPECT_LE(static_cast<double>(settled.bytes), 0.85 * static_cast<double>(exact.bytes));
         }
       }
@@ -369,6 +368,21 @@ TEST(SettleFrame, TextModeIsLeftAsItIs) {
     const Sent exact = settled_frames(RenderMode::Text, 2, depth, {100, 30, 2.0}, 30, 0.0);
     const Sent settled =
         settled_frames(RenderMode::Text, 2, depth, {100, 30, 2.0}, 30, kUnseenColourDifference);
+    EXPECT_EQ(settled.bytes, exact.bytes) << depth.name;
+  }
+}
+
+// The terminal's own 16 colours are the user's scheme: how near two of them look is unknown, so
+// their frames are sent as they are (their levels all looked alike once, and the whole donut
+// became one colour).
+TEST(SettleFrame, TheTerminalsOwnColoursAreLeftAsTheyAre) {
+  const std::size_t ansi = find_palette("ansi");
+  ASSERT_LT(ansi, colour_palettes().size());
+  for (const Depth& depth : {kDepths[1], kDepths[3]}) {
+    const Sent exact = settled_frames(RenderMode::Half, ansi, depth, {100, 30, 2.0}, 30, 0.0);
+    const Sent settled =
+        settled_frames(RenderMode::Half, ansi, depth, {100, 30, 2.0}, 30, kUnseenColourDifference);
+    EXPECT_EQ(settled.colour_changes, exact.colour_changes) << depth.name;
     EXPECT_EQ(settled.bytes, exact.bytes) << depth.name;
   }
 }
