@@ -114,7 +114,7 @@ const std::vector<KeyCommand>& key_table() {
        {{'?', Action::ToggleHelp}, {'h', Action::ToggleHelp}, {key::kF1, Action::ToggleHelp}}},
       {"Ctrl-L", "redraw the screen", {{key::kCtrlL, Action::Redraw}}},
       // Capital: a stray key should not write files.
-      {"S", "snapshot: the picture to donut-*.txt (and .ans)", {{'S', Action::SaveSnapshot}}},
+      {"S", "snapshot: the picture to donut-*.txt, .ans and .png", {{'S', Action::SaveSnapshot}}},
   };
   return table;
 }

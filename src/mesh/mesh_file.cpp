@@ -313,6 +313,11 @@ Mesh mesh_of(Scene scene, const Importer& importer, const std::string& at, std::
     if (reason.starts_with("No suitable reader found")) {
       throw InputError(at + "not in a format the importer knows; OBJ, STL, PLY and glTF are some");
     }
+    if (reason.find("bad_alloc") != std::string::npos) {  // it counted on more than there is
+      throw InputError(at +
+                       "says it holds more than memory can; simplify the model or fix its "
+                       "header's counts");
+    }
     throw InputError(at + "not a model the importer can read (" + printable(reason) + ")");
   }
   std::vector<Instance> instances;

@@ -384,6 +384,15 @@ TEST(MeshFile, BadFilesSayWhatIsWrong) {
       "property float z\n";
   EXPECT_EQ(error("x.ply", ply + "end_header\n0 0 0\n1 0 0\n0 1 0\n"),
             at + ".ply': has no triangles (no faces at all); a model needs faces to be drawn");
+#ifndef __SANITIZE_ADDRESS__  // AddressSanitizer stops at such an allocation rather than throw
+  // A header counting more vertices than memory holds (the importer's own words were
+  // "std::bad_alloc").
+  EXPECT_EQ(error("x.ply",
+                  "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\n"
+                  "property float y\nproperty float z\nend_header\n0 0 0\n"),
+            at + ".ply': says it holds more than memory can; simplify the model or fix its "
+                 "header's counts");
+#endif
   // Cut short where its faces were to be (the importer's triangulation aborted on these).
   EXPECT_EQ(error("x.ply", ply + "element face 1\nproperty list uchar int vertex_indices\n"
                                  "end_header\n0 0 0\n1 0 0\n0 1 0\n"),
