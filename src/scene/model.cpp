@@ -92,6 +92,10 @@ void Model::step() {
 
 void Model::set_speed(int speed) {
   state_.speed = std::clamp(speed, kMinSpeed, kMaxSpeed);
+  if (state_.rates == AngularRates{}) {
+    state_.rates = stopped_rates_;
+  }
+  stopped_rates_ = {};
 }
 
 void Model::pass_time(double seconds) {
@@ -122,6 +126,9 @@ void Model::change_rate(Axis axis, double delta) {
 }
 
 void Model::stop_rotation() {
+  if (state_.rates != AngularRates{}) {
+    stopped_rates_ = state_.rates;
+  }
   state_.rates = {};
 }
 

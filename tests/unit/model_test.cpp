@@ -71,6 +71,24 @@ TEST(Model, AnglesStayWrapped) {
   }
 }
 
+// 0 stops every rate; a speed digit after it brings them back as they were (5 is "as set"),
+// and one after the rates were set again leaves those.
+TEST(Model, ASpeedAfterAStopBringsTheRatesBack) {
+  Model model(DonutState{}, {80, 24, 2.0});
+  const AngularRates before = model.rates();
+  model.stop_rotation();
+  EXPECT_EQ(model.rates(), AngularRates{});
+  model.set_speed(5);
+  EXPECT_EQ(model.rates(), before);
+  model.stop_rotation();
+  model.set_rates({0.5, 0.0, 0.0});
+  model.set_speed(7);
+  EXPECT_EQ(model.rates(), (AngularRates{0.5, 0.0, 0.0}));
+  model.set_rates({});
+  model.set_speed(5);
+  EXPECT_EQ(model.rates(), AngularRates{});
+}
+
 TEST(Model, PausedAdvanceDoesNothingButStepMovesOneFrame) {
   DonutState start;
   start.paused = true;

@@ -112,7 +112,8 @@ class Model {
   void reset();
 
   void toggle_pause() { state_.paused = !state_.paused; }
-  // Within kMinSpeed to kMaxSpeed; the rates stay as they are.
+  // Within kMinSpeed to kMaxSpeed; the rates stay as they are, but for rates stopped by
+  // stop_rotation() and not set since, which come back.
   void set_speed(int speed);
   // Moves the rate to the next multiple of |delta| in delta's direction, within +-kMaxRate.
   void change_rate(Axis axis, double delta);
@@ -197,6 +198,7 @@ class Model {
   SurfaceValues surface_values_of(std::size_t shape) const;
   const SurfaceSpec& spec_of(std::size_t shape) const;
   void install_mesh(LoadedMesh mesh);  // the mesh's row, or none; the shape as it was
+  AngularRates stopped_rates_;  // the rates stop_rotation() stopped, for a speed to bring back
   void pass_time(double seconds);
 
   // The shape that was current before a change of shape, as it was drawn, while it shrinks.
