@@ -166,6 +166,17 @@ std::int16_t space_shade(const Cell& cell, const ColourPlan& plan, int x, int y)
   return plan.backgrounds ? cell.background : kNoShade;
 }
 
+// Whether `shown_shade` draws `shade`: the shade's own level, as ever, or another whose colour
+// is within `threshold` of the shade's own.
+bool shows_near(std::int16_t shade, std::int16_t shown_shade, const ColourPlan& plan,
+                double threshold) {
+  const auto at = static_cast<std::uint8_t>(shade);
+  const std::size_t count = plan.levels.size();
+  const std::size_t shown_level = palette_level(static_cast<std::uint8_t>(shown_shade), count);
+  return palette_level(at, count) == shown_level ||
+         oklab_distance(plan.shades[at], plan.seen[shown_level]) <= threshold;
+}
+
 }  // namespace
 
 bool looks_alike(const Cell& cell, const Cell& shown, const ColourPlan& plan, double threshold,
@@ -180,12 +191,7 @@ bool looks_alike(const Cell& cell, const Cell& shown, const ColourPlan& plan, do
     if (shown_behind < 0) {
       return false;
     }
-    const auto at = static_cast<std::uint8_t>(behind);
-    const std::size_t level = palette_level(at, plan.levels.size());
-    const std::size_t shown_level =
-        palette_level(static_cast<std::uint8_t>(shown_behind), plan.levels.size());
-    return level == shown_level ||
-           oklab_distance(plan.shades[at], plan.seen[shown_level]) <= threshold;
+    return shows_near(behind, shown_behind, plan, threshold);
   }
   const CellStyle style = plan.style_of(cell, x, y);
   const CellStyle shown_style = plan.style_of(shown, x, y);
@@ -197,13 +203,8 @@ bool looks_alike(const Cell& cell, const Cell& shown, const ColourPlan& plan, do
   if (style.reverse != shown_style.reverse || style.intensity != shown_style.intensity) {
     return false;
   }
-  const std::size_t count = plan.levels.size();
-  // The shade's own level, as ever, or another whose colour is as near the shade's own.
   const auto near = [&](std::int16_t shade, std::int16_t shown_shade) {
-    const std::size_t level = palette_level(static_cast<std::uint8_t>(shade), count);
-    const std::size_t shown_level = palette_level(static_cast<std::uint8_t>(shown_shade), count);
-    return level == shown_level || oklab_distance(plan.shades[static_cast<std::uint8_t>(shade)],
-                                                  plan.seen[shown_level]) <= threshold;
+    return shows_near(shade, shown_shade, plan, threshold);
   };
   if (cell.foreground == kNoShade) {  // reverse video: the background's level alone
     return near(cell.background, shown.background);
